@@ -1,0 +1,301 @@
+//! Time responses of the half car by the transfer-function method: `X(s) = M(s)⁻¹F(s)`
+//! (paper eqs. 17–28), `sX(s)` and `s²X(s)`, inverted by the FFT-based NILT.
+//!
+//! Accelerations decay slowly in `s` (as `s^{β−2}` at the axles, and as `s^{β−1}` at the rear
+//! axle under the paper's rear input, whose road height jumps to `A sin φ` at `t = 0`), so a
+//! plain FFT inversion converges slowly and is wrong near `t = 0`. Each channel's expansion at
+//! `s → ∞` is therefore fitted by terms `c (s+λ)^p` (see [`SingularPart`]); they are subtracted
+//! before the FFT and added back in closed form, `c t^{−p−1} e^{−λt}/Γ(−p)`. The remainder
+//! decays at least like `s^{floor}` and inverts to near machine precision.
+
+use crate::model::half_car::{Dof, FractionalPowers, HalfCar, Road, Wheel};
+use crate::model::params::{ParamError, Params};
+use crate::numerics::nilt::{Nilt, NiltGrid};
+use crate::numerics::series::{BasisCombination, ShiftedPowerBasis, SingularPart};
+use num_complex::Complex64;
+use rustfft::FftPlanner;
+
+/// Displacement, velocity or acceleration.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub enum Derivative {
+    /// `x`, m or rad.
+    Displacement = 0,
+    /// `x'`, m/s or rad/s.
+    Velocity = 1,
+    /// `x''`, m/s² or rad/s².
+    Acceleration = 2,
+}
+
+impl Derivative {
+    /// All three, by order.
+    pub const ALL: [Self; 3] = [Self::Displacement, Self::Velocity, Self::Acceleration];
+
+    /// The suffix of CSV column names: `""`, `"_v"`, `"_a"`.
+    pub fn suffix(self) -> &'static str {
+        ["", "_v", "_a"][self as usize]
+    }
+
+    /// The unit for a degree of freedom, e.g. `m/s²` or `rad/s`.
+    pub fn unit(self, dof: Dof) -> &'static str {
+        match (dof == Dof::Pitch, self) {
+            (false, Self::Displacement) => "m",
+            (false, Self::Velocity) => "m/s",
+            (false, Self::Acceleration) => "m/s²",
+            (true, Self::Displacement) => "rad",
+            (true, Self::Velocity) => "rad/s",
+            (true, Self::Acceleration) => "rad/s²",
+        }
+    }
+}
+
+/// Settings of the inverse transform; the defaults serve every valid parameter set.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct NiltSettings {
+    /// Aliasing error `Er = e^{−2cT}`; 1e−10 balances aliasing and the rounding that `e^{ct}`
+    /// amplifies on `[0, T]` (`nilt-facts.md` §1).
+    pub relative_error: f64,
+    /// Shift λ of the subtracted terms, 1/s.
+    pub lambda: f64,
+    /// Exponent floor: all expansion terms above it are subtracted.
+    pub floor: f64,
+}
+
+impl Default for NiltSettings {
+    fn default() -> Self {
+        Self {
+            relative_error: 1e-10,
+            lambda: 10.0,
+            floor: -4.0,
+        }
+    }
+}
+
+/// Why a time response could not be computed.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+pub enum SolveError {
+    /// A parameter is out of range.
+    #[error(transparent)]
+    InvalidParams(#[from] ParamError),
+    /// The inversion produced a non-finite value (it should not for validated parameters).
+    #[error("the inverse Laplace transform of {channel} is not finite")]
+    NonFinite {
+        /// Which response.
+        channel: String,
+    },
+}
+
+/// The response of all four degrees of freedom on `t = 0, dt, …, t_end`.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Response {
+    /// Sample times, s.
+    pub t_s: Vec<f64>,
+    /// `values[dof][derivative][k]`, SI units.
+    pub values: [[Vec<f64>; 3]; 4],
+    /// Front road input z01 at the sample times, m.
+    pub road_front_m: Vec<f64>,
+    /// Rear road input z02 at the sample times, m.
+    pub road_rear_m: Vec<f64>,
+    /// Estimated absolute error of each channel, `[dof][derivative]`.
+    pub error_estimate: [[f64; 3]; 4],
+    /// Channels whose original is unbounded (or an impulse) at `t = 0⁺`: their first sample
+    /// holds only the bounded part. This happens under the paper's rear input, whose road
+    /// height jumps from 0 to `A sin(B(a+b))` at `t = 0`.
+    pub unbounded_at_zero: Vec<(Dof, Derivative)>,
+    /// The inversion grid that was used (its window `[0, T]` covers `[0, t_end]`).
+    pub grid: NiltGrid,
+}
+
+impl Response {
+    /// One channel.
+    pub fn series(&self, dof: Dof, derivative: Derivative) -> &[f64] {
+        &self.values[dof as usize][derivative as usize]
+    }
+
+    /// The largest error estimate relative to the channel's peak over all channels, taking
+    /// the peak over `t > 0` for channels unbounded at 0.
+    pub fn worst_relative_error(&self) -> f64 {
+        let mut worst = 0.0_f64;
+        for dof in Dof::ALL {
+            for derivative in Derivative::ALL {
+                let values = self.series(dof, derivative);
+                let peak = values
+                    .iter()
+                    .skip(1)
+                    .fold(0.0_f64, |acc, v| acc.max(v.abs()));
+                if peak > 0.0 {
+                    worst = worst.max(self.error_estimate[dof as usize][derivative as usize] / peak);
+                }
+            }
+        }
+        worst
+    }
+}
+
+/// Computes time responses, keeping FFT plans between calls (the app's recompute loop).
+pub struct ResponseSolver {
+    planner: FftPlanner<f64>,
+    /// Inversion settings.
+    pub settings: NiltSettings,
+}
+
+impl Default for ResponseSolver {
+    fn default() -> Self {
+        Self::new()
+    }
+}
+
+impl std::fmt::Debug for ResponseSolver {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("ResponseSolver").field("settings", &self.settings).finish()
+    }
+}
+
+/// The subtracted parts of one degree of freedom: `parts[derivative][wheel]`, each
+/// `s^d` times the displacement's part, and their sparse forms over the common basis.
+struct DofPlan {
+    parts: [[SingularPart; 2]; 3],
+    combinations: [[BasisCombination; 2]; 3],
+}
+
+impl ResponseSolver {
+    /// A solver with default settings.
+    pub fn new() -> Self {
+        Self {
+            planner: FftPlanner::new(),
+            settings: NiltSettings::default(),
+        }
+    }
+
+    /// The time response for `params` (validated first).
+    pub fn solve(&mut self, params: &Params) -> Result<Response, SolveError> {
+        params.validate()?;
+        let settings = self.settings;
+        let car = HalfCar::new(params);
+        let road = Road::new(params);
+        let len = params.sample_count();
+        let grid = NiltGrid::covering(params.t_end_s, params.dt_s, settings.relative_error);
+        let rear_delay = road.rear_delay();
+
+        // Expansions at s → ∞ of every displacement, fitted down to floor − 2 so that the
+        // velocity and acceleration remainders, s and s² times it, still fall like s^floor.
+        let floor = settings.floor - 2.0;
+        let transfer_series = car.transfer_asymptotics(floor - 1.0);
+        let road_series = [
+            road.transform_asymptotics(Wheel::Front, floor - 3.0),
+            road.transform_asymptotics(Wheel::Rear, floor - 3.0),
+        ];
+        let mut plans: Vec<DofPlan> = (0..4)
+            .map(|dof| {
+                let displacement = [0, 1].map(|wheel| {
+                    let expansion = transfer_series[wheel][dof].mul(&road_series[wheel], floor - 1.0);
+                    SingularPart::fit(&expansion, settings.lambda, floor)
+                });
+                let velocity = [0, 1].map(|wheel| displacement[wheel].times_s());
+                let acceleration = [0, 1].map(|wheel| velocity[wheel].times_s());
+                DofPlan {
+                    parts: [displacement, velocity, acceleration],
+                    combinations: Default::default(),
+                }
+            })
+            .collect();
+        let basis = ShiftedPowerBasis::new(plans.iter().flat_map(|plan| plan.parts.iter().flatten()));
+        for plan in &mut plans {
+            plan.combinations = [0, 1, 2]
+                .map(|d| [0, 1].map(|w| BasisCombination::new(&plan.parts[d][w], &basis)));
+        }
+
+        // Samples of the remainders at the NILT nodes: R(s) = X(s) − part(s) per degree of
+        // freedom, then s R and s² R for velocity and acceleration.
+        let nodes = grid.sample_count();
+        let mut samples = vec![vec![Complex64::new(0.0, 0.0); nodes]; 12];
+        let mut powers = vec![Complex64::new(0.0, 0.0); basis.len()];
+        for n in 0..nodes {
+            let s = grid.node(n);
+            let fractional = FractionalPowers::new(s, car.alpha, car.beta);
+            let [g_front, g_rear] = car.transfer_with(s, &fractional);
+            let z_front = road.front_transform(s);
+            let z_rear = road.rear_transform_undelayed(s);
+            let delay = if rear_delay > 0.0 {
+                (-s * rear_delay).exp()
+            } else {
+                Complex64::new(1.0, 0.0)
+            };
+            let shifted = s + settings.lambda;
+            basis.fill_laplace(shifted.ln(), 1.0 / shifted, &mut powers);
+            let s_squared = s * s;
+            for (dof, plan) in plans.iter().enumerate() {
+                let [front_part, rear_part] = &plan.combinations[0];
+                let remainder = g_front[dof] * z_front - front_part.combine_complex(&powers)
+                    + delay * (g_rear[dof] * z_rear - rear_part.combine_complex(&powers));
+                samples[3 * dof][n] = remainder;
+                samples[3 * dof + 1][n] = s * remainder;
+                samples[3 * dof + 2][n] = s_squared * remainder;
+            }
+        }
+
+        // Invert, then add the closed-form parts back.
+        let mut nilt = Nilt::new(grid, &mut self.planner);
+        let t_s: Vec<f64> = (0..len).map(|k| k as f64 * params.dt_s).collect();
+        let mut values: [[Vec<f64>; 3]; 4] = Default::default();
+        let mut error_estimate = [[0.0; 3]; 4];
+        let mut unbounded_at_zero = Vec::new();
+        let mut basis_values = vec![0.0; basis.len()];
+        let mut closed_form = vec![vec![0.0; len]; 12];
+        // The closed-form originals t^{−p−1}e^{−λt}/Γ(−p) have large coefficients (powers of
+        // λ and of the system's frequencies), so they are summed until e^{−λt} underflows.
+        let t_negligible = 745.0 / settings.lambda;
+        for (wheel, shift) in [(0usize, 0.0), (1usize, rear_delay)] {
+            for (k, &t) in t_s.iter().enumerate() {
+                let local = t - shift;
+                if local <= 0.0 || local > t_negligible {
+                    continue;
+                }
+                basis.fill_time(local, settings.lambda, &mut basis_values);
+                for (dof, plan) in plans.iter().enumerate() {
+                    for derivative in 0..3 {
+                        closed_form[3 * dof + derivative][k] +=
+                            plan.combinations[derivative][wheel].combine_real(&basis_values);
+                    }
+                }
+            }
+        }
+        for (channel, (transform, closed)) in samples.iter_mut().zip(&closed_form).enumerate() {
+            let (dof, derivative) = (channel / 3, channel % 3);
+            let parts = &plans[dof].parts[derivative];
+            let inverted = nilt.invert(transform, len);
+            let mut series = inverted.values;
+            for (value, closed) in series.iter_mut().zip(closed) {
+                *value += closed;
+            }
+            // At t = 0 (and at t = τ for a delayed rear input) only the bounded terms count.
+            series[0] += parts[0].value_at_zero();
+            if rear_delay == 0.0 {
+                series[0] += parts[1].value_at_zero();
+            }
+            if parts.iter().any(|part| part.is_unbounded_at_zero()) {
+                unbounded_at_zero.push((Dof::ALL[dof], Derivative::ALL[derivative]));
+            }
+            if series.iter().any(|v| !v.is_finite()) {
+                return Err(SolveError::NonFinite {
+                    channel: format!("{}{}", Dof::ALL[dof].key(), Derivative::ALL[derivative].suffix()),
+                });
+            }
+            error_estimate[dof][derivative] = inverted.error_estimate;
+            values[dof][derivative] = series;
+        }
+        Ok(Response {
+            road_front_m: t_s.iter().map(|&t| road.front(t)).collect(),
+            road_rear_m: t_s.iter().map(|&t| road.rear(t)).collect(),
+            t_s,
+            values,
+            error_estimate,
+            unbounded_at_zero,
+            grid,
+        })
+    }
+}
+
+/// The time response for `params` with default settings (plans a fresh FFT).
+pub fn simulate(params: &Params) -> Result<Response, SolveError> {
+    ResponseSolver::new().solve(params)
+}

@@ -1,0 +1,429 @@
+//! The 4-DOF half car with fractional Kelvin suspensions and tires in the Laplace domain
+//! (paper §3.3–3.4, signs as restored in `model.md`).
+//!
+//! Coordinates `X = [Zc, Θ, Z1, Z2]`: body bounce, pitch, front and rear axle. With
+//! `S2 = k2 + h2 s^α`, `S4 = k4 + h4 s^α`, `T1 = k1 + h1 s^β`, `T3 = k3 + h3 s^β`, the equations of
+//! motion (paper eqs. 13–16) become `M(s) X(s) = [0, 0, T1 Z01(s), T3 Z02(s)]ᵀ` with the symmetric
+//! dynamic-stiffness matrix of [`HalfCar::dynamic_stiffness`].
+
+use crate::model::params::{Params, RearInput};
+use crate::numerics::series::PowerSeries;
+use nalgebra::{Matrix4, Vector4};
+use num_complex::Complex64;
+
+/// Index of each degree of freedom in `X`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub enum Dof {
+    /// Body bounce zc, m.
+    Bounce = 0,
+    /// Body pitch θ, rad.
+    Pitch = 1,
+    /// Front axle z1, m.
+    FrontAxle = 2,
+    /// Rear axle z2, m.
+    RearAxle = 3,
+}
+
+impl Dof {
+    /// All four, in the order of `X`.
+    pub const ALL: [Self; 4] = [Self::Bounce, Self::Pitch, Self::FrontAxle, Self::RearAxle];
+
+    /// Short machine name as in the CLI's CSV header (`zc`, `theta`, `z1`, `z2`).
+    pub fn key(self) -> &'static str {
+        ["zc", "theta", "z1", "z2"][self as usize]
+    }
+
+    /// Human name.
+    pub fn label(self) -> &'static str {
+        ["body bounce zc", "body pitch θ", "front axle z1", "rear axle z2"][self as usize]
+    }
+
+    /// Unit of the displacement (`m` or `rad`).
+    pub fn unit(self) -> &'static str {
+        if self == Self::Pitch {
+            "rad"
+        } else {
+            "m"
+        }
+    }
+}
+
+/// Which road input drives a response.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Wheel {
+    /// The front wheel's input z01.
+    Front = 0,
+    /// The rear wheel's input z02.
+    Rear = 1,
+}
+
+/// The half car's matrices, assembled once from [`Params`].
+///
+/// `M(s) = s² Mass + K0 + s^α Kα + s^β Kβ`, with the tire stiffness and damping also forming
+/// the forcing `F(s) = [0, 0, T1 Z01, T3 Z02]ᵀ`.
+#[derive(Clone, Debug, PartialEq)]
+pub struct HalfCar {
+    /// Suspension order α.
+    pub alpha: f64,
+    /// Tire order β.
+    pub beta: f64,
+    /// `diag(m, I, m1, m2)`.
+    pub mass: Vector4<f64>,
+    /// Stiffness part of `M(s)`.
+    pub k0: Matrix4<f64>,
+    /// Suspension-damping part (multiplies `s^α`).
+    pub k_alpha: Matrix4<f64>,
+    /// Tire-damping part (multiplies `s^β`).
+    pub k_beta: Matrix4<f64>,
+    a: f64,
+    b: f64,
+    k1: f64,
+    k3: f64,
+    h1: f64,
+    h3: f64,
+    k2: f64,
+    k4: f64,
+    h2: f64,
+    h4: f64,
+}
+
+/// The element matrix of `M(s)` without the masses, for element impedances
+/// `S2, S4` (suspensions) and `T1, T3` (tires): the matrix of `model.md`.
+fn stiffness_matrix<T>(s2: T, s4: T, t1: T, t3: T, a: f64, b: f64) -> Matrix4<T>
+where
+    T: nalgebra::Scalar + Copy + std::ops::Add<Output = T> + std::ops::Mul<f64, Output = T>
+        + std::ops::Neg<Output = T>,
+{
+    let pitch_coupling = s2 * (-a) + s4 * b;
+    Matrix4::new(
+        s2 + s4,        pitch_coupling,         -s2,      -s4,
+        pitch_coupling, s2 * (a * a) + s4 * (b * b), s2 * a,   s4 * (-b),
+        -s2,            s2 * a,                 s2 + t1,  s2 * 0.0,
+        -s4,            s4 * (-b),              s2 * 0.0, s4 + t3,
+    )
+}
+
+impl HalfCar {
+    /// Assembles the matrices of `params` (not validated here: see [`Params::validate`]).
+    pub fn new(params: &Params) -> Self {
+        let (a, b) = (params.a_m, params.b_m);
+        Self {
+            alpha: params.alpha,
+            beta: params.beta,
+            mass: Vector4::new(
+                params.body_mass_kg,
+                params.inertia_kgm2,
+                params.front_axle_mass_kg,
+                params.rear_axle_mass_kg,
+            ),
+            k0: stiffness_matrix(
+                params.k2_n_per_m,
+                params.k4_n_per_m,
+                params.k1_n_per_m,
+                params.k3_n_per_m,
+                a,
+                b,
+            ),
+            k_alpha: stiffness_matrix(params.h2, params.h4, 0.0, 0.0, a, b),
+            k_beta: stiffness_matrix(0.0, 0.0, params.h1, params.h3, a, b),
+            a,
+            b,
+            k1: params.k1_n_per_m,
+            k3: params.k3_n_per_m,
+            h1: params.h1,
+            h3: params.h3,
+            k2: params.k2_n_per_m,
+            k4: params.k4_n_per_m,
+            h2: params.h2,
+            h4: params.h4,
+        }
+    }
+
+    /// The dynamic-stiffness matrix `M(s)` (model.md; paper eq. 17–21 rearranged).
+    pub fn dynamic_stiffness(&self, s: Complex64) -> Matrix4<Complex64> {
+        let powers = FractionalPowers::new(s, self.alpha, self.beta);
+        self.dynamic_stiffness_with(s, &powers)
+    }
+
+    fn dynamic_stiffness_with(&self, s: Complex64, powers: &FractionalPowers) -> Matrix4<Complex64> {
+        let (s2, s4, t1, t3) = self.impedances(powers);
+        let mut m = stiffness_matrix(s2, s4, t1, t3, self.a, self.b);
+        for i in 0..4 {
+            m[(i, i)] += s * s * self.mass[i];
+        }
+        m
+    }
+
+    /// `dM/ds = 2s Mass + α s^{α−1} Kα + β s^{β−1} Kβ`, for Newton's method on `det M`.
+    pub fn dynamic_stiffness_derivative(&self, s: Complex64) -> Matrix4<Complex64> {
+        let powers = FractionalPowers::new(s, self.alpha, self.beta);
+        let d_alpha = self.alpha * powers.s_alpha / s;
+        let d_beta = self.beta * powers.s_beta / s;
+        let mut m = self.k_alpha.map(|v| d_alpha * v) + self.k_beta.map(|v| d_beta * v);
+        for i in 0..4 {
+            m[(i, i)] += 2.0 * s * self.mass[i];
+        }
+        m
+    }
+
+    fn impedances(&self, p: &FractionalPowers) -> (Complex64, Complex64, Complex64, Complex64) {
+        (
+            self.k2 + self.h2 * p.s_alpha,
+            self.k4 + self.h4 * p.s_alpha,
+            self.k1 + self.h1 * p.s_beta,
+            self.k3 + self.h3 * p.s_beta,
+        )
+    }
+
+    /// The receptances to each wheel's road input: `G_front = M⁻¹[0,0,T1,0]ᵀ` and
+    /// `G_rear = M⁻¹[0,0,0,T3]ᵀ`, so that `X = G_front Z01 + G_rear Z02`. At `s = iω` they are
+    /// the two columns of the FRF matrix `H(ω)` (paper eq. 29).
+    ///
+    /// Solved by eliminating the axles (each couples only to the body point above it), which
+    /// leaves a 2×2 system for the body: a handful of complex operations per `s`.
+    pub fn transfer(&self, s: Complex64) -> [Vector4<Complex64>; 2] {
+        let powers = FractionalPowers::new(s, self.alpha, self.beta);
+        self.transfer_with(s, &powers)
+    }
+
+    /// [`Self::transfer`] with `s^α`, `s^β` already computed.
+    pub(crate) fn transfer_with(&self, s: Complex64, powers: &FractionalPowers) -> [Vector4<Complex64>; 2] {
+        let (s2, s4, t1, t3) = self.impedances(powers);
+        let s_sq = s * s;
+        let (a, b) = (self.a, self.b);
+        // Axle rows: z1 = (f3 + S2 zc1)/D3, z2 = (f4 + S4 zc2)/D4.
+        let d3 = self.mass[2] * s_sq + s2 + t1;
+        let d4 = self.mass[3] * s_sq + s4 + t3;
+        // Suspension in series with (axle + tire), seen from the body.
+        let e2 = s2 - s2 * s2 / d3;
+        let e4 = s4 - s4 * s4 / d4;
+        let m11 = self.mass[0] * s_sq + e2 + e4;
+        let m12 = -a * e2 + b * e4;
+        let m22 = self.mass[1] * s_sq + a * a * e2 + b * b * e4;
+        let det = m11 * m22 - m12 * m12;
+        let solve = |g2: Complex64, g4: Complex64, f3: Complex64, f4: Complex64| {
+            let r1 = g2 + g4;
+            let r2 = -a * g2 + b * g4;
+            let zc = (m22 * r1 - m12 * r2) / det;
+            let theta = (m11 * r2 - m12 * r1) / det;
+            let z1 = (f3 + s2 * (zc - a * theta)) / d3;
+            let z2 = (f4 + s4 * (zc + b * theta)) / d4;
+            Vector4::new(zc, theta, z1, z2)
+        };
+        let zero = Complex64::new(0.0, 0.0);
+        [
+            solve(s2 * t1 / d3, zero, t1, zero),
+            solve(zero, s4 * t3 / d4, zero, t3),
+        ]
+    }
+
+    /// Expansions at `s → ∞` of both receptances, `[wheel][dof]`, keeping the terms with
+    /// exponent above `floor`, from the Neumann series
+    /// `M⁻¹ = Σ_k (−1)^k s^{−2(k+1)} (Mass⁻¹ K(s))^k Mass⁻¹`.
+    pub fn transfer_asymptotics(&self, floor: f64) -> [[PowerSeries; 4]; 2] {
+        let tire = [
+            (2usize, self.k1, self.h1),
+            (3usize, self.k3, self.h3),
+        ];
+        tire.map(|(row, k, h)| {
+            // v_0 = Mass⁻¹ e_row T(s) s^{−2}
+            let mut term: [PowerSeries; 4] = Default::default();
+            term[row].add_term(-2.0, k / self.mass[row]);
+            term[row].add_term(self.beta - 2.0, h / self.mass[row]);
+            term[row] = term[row].scaled_shifted(1.0, 0.0, floor);
+            let mut total = term.clone();
+            while term.iter().any(|series| !series.is_empty()) {
+                // v_{k+1} = −s^{−2} Mass⁻¹ (K0 + s^α Kα + s^β Kβ) v_k
+                let mut next: [PowerSeries; 4] = Default::default();
+                for (i, next_i) in next.iter_mut().enumerate() {
+                    for (j, term_j) in term.iter().enumerate() {
+                        for (matrix, shift) in [
+                            (&self.k0, 0.0),
+                            (&self.k_alpha, self.alpha),
+                            (&self.k_beta, self.beta),
+                        ] {
+                            let entry = matrix[(i, j)];
+                            if entry != 0.0 {
+                                let part = term_j.scaled_shifted(
+                                    -entry / self.mass[i],
+                                    shift - 2.0,
+                                    floor,
+                                );
+                                *next_i = next_i.add(&part);
+                            }
+                        }
+                    }
+                }
+                for (total_i, next_i) in total.iter_mut().zip(&next) {
+                    *total_i = total_i.add(next_i);
+                }
+                term = next;
+            }
+            total
+        })
+    }
+}
+
+/// `s^α` and `s^β` on the principal branch, sharing one logarithm.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct FractionalPowers {
+    pub s_alpha: Complex64,
+    pub s_beta: Complex64,
+}
+
+impl FractionalPowers {
+    pub fn new(s: Complex64, alpha: f64, beta: f64) -> Self {
+        let log_s = s.ln();
+        let s_alpha = if alpha == 1.0 { s } else { (alpha * log_s).exp() };
+        let s_beta = if beta == 1.0 {
+            s
+        } else if beta == alpha {
+            s_alpha
+        } else {
+            (beta * log_s).exp()
+        };
+        Self { s_alpha, s_beta }
+    }
+}
+
+/// The sinusoidal road of paper §3.2 and its Laplace transforms.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Road {
+    /// Amplitude A, m.
+    pub amplitude_m: f64,
+    /// Circular frequency ω = Bv, rad/s.
+    pub omega_rad_s: f64,
+    /// Phase lead φ = B(a+b) of the paper's rear input, rad.
+    pub rear_phase_rad: f64,
+    /// Delay τ = (a+b)/v of the physical rear input, s.
+    pub rear_delay_s: f64,
+    /// Which rear-input model.
+    pub rear_input: RearInput,
+}
+
+impl Road {
+    /// The road of `params`.
+    pub fn new(params: &Params) -> Self {
+        Self {
+            amplitude_m: params.amplitude_m,
+            omega_rad_s: params.excitation_omega_rad_s(),
+            rear_phase_rad: params.rear_phase_rad(),
+            rear_delay_s: params.rear_delay_s(),
+            rear_input: params.rear_input,
+        }
+    }
+
+    /// Front input `z01(t) = A sin(ωt)` (paper eq. 11), m.
+    pub fn front(&self, t: f64) -> f64 {
+        if t < 0.0 {
+            0.0
+        } else {
+            self.amplitude_m * (self.omega_rad_s * t).sin()
+        }
+    }
+
+    /// Rear input z02(t), m: `A sin(ωt + φ)` for the paper's model (eq. 12/28, from `t = 0`),
+    /// `z01(t − τ)` for the delayed one.
+    pub fn rear(&self, t: f64) -> f64 {
+        match self.rear_input {
+            RearInput::PaperPhaseLead if t >= 0.0 => {
+                self.amplitude_m * (self.omega_rad_s * t + self.rear_phase_rad).sin()
+            }
+            RearInput::PaperPhaseLead => 0.0,
+            RearInput::Delayed => self.front(t - self.rear_delay_s),
+        }
+    }
+
+    /// `Z01(s) = Aω/(s² + ω²)` (paper eq. 27).
+    pub fn front_transform(&self, s: Complex64) -> Complex64 {
+        let w = self.omega_rad_s;
+        self.amplitude_m * w / (s * s + w * w)
+    }
+
+    /// The rear input's transform without the delay factor: the paper's
+    /// `A(s sin φ + ω cos φ)/(s² + ω²)` (eq. 28), or `Z01(s)` for the delayed model, whose full
+    /// transform is `e^{−sτ} Z01(s)`.
+    pub fn rear_transform_undelayed(&self, s: Complex64) -> Complex64 {
+        match self.rear_input {
+            RearInput::PaperPhaseLead => {
+                let (w, phi) = (self.omega_rad_s, self.rear_phase_rad);
+                self.amplitude_m * (s * phi.sin() + w * phi.cos()) / (s * s + w * w)
+            }
+            RearInput::Delayed => self.front_transform(s),
+        }
+    }
+
+    /// The delay of the rear input's original, s (0 for the paper's model).
+    pub fn rear_delay(&self) -> f64 {
+        match self.rear_input {
+            RearInput::PaperPhaseLead => 0.0,
+            RearInput::Delayed => self.rear_delay_s,
+        }
+    }
+
+    /// Expansion at `s → ∞` of the (undelayed) input transform of `wheel`, above `floor`:
+    /// `1/(s²+ω²) = Σ_j (−ω²)^j s^{−2−2j}`.
+    pub fn transform_asymptotics(&self, wheel: Wheel, floor: f64) -> PowerSeries {
+        let w = self.omega_rad_s;
+        let (lead_s, lead_const) = match (wheel, self.rear_input) {
+            (Wheel::Rear, RearInput::PaperPhaseLead) => (
+                self.amplitude_m * self.rear_phase_rad.sin(),
+                self.amplitude_m * w * self.rear_phase_rad.cos(),
+            ),
+            _ => (0.0, self.amplitude_m * w),
+        };
+        let mut series = PowerSeries::zero();
+        let mut j = 0;
+        let mut factor = 1.0;
+        while -1.0 - 2.0 * j as f64 > floor {
+            series.add_term(-1.0 - 2.0 * j as f64, lead_s * factor);
+            if -2.0 - 2.0 * j as f64 > floor {
+                series.add_term(-2.0 - 2.0 * j as f64, lead_const * factor);
+            }
+            factor *= -w * w;
+            j += 1;
+        }
+        series
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn elimination_solves_the_full_system() {
+        let car = HalfCar::new(&Params::default());
+        for s in [Complex64::new(0.3, 5.0), Complex64::new(-0.5, 40.0), Complex64::new(2.0, -1.0)] {
+            let m = car.dynamic_stiffness(s);
+            let p = FractionalPowers::new(s, car.alpha, car.beta);
+            let [g_front, g_rear] = car.transfer(s);
+            let f_front = Vector4::new(0.0.into(), 0.0.into(), 220000.0 + 400.0 * p.s_beta, 0.0.into());
+            let f_rear = Vector4::new(0.0.into(), 0.0.into(), 0.0.into(), 220000.0 + 400.0 * p.s_beta);
+            assert!((m * g_front - f_front).norm() < 1e-9 * f_front.norm());
+            assert!((m * g_rear - f_rear).norm() < 1e-9 * f_rear.norm());
+            assert!((m - m.transpose()).norm() == 0.0, "M(s) is symmetric");
+        }
+    }
+
+    #[test]
+    fn asymptotics_match_the_transfer_at_large_s() {
+        let car = HalfCar::new(&Params::default());
+        let floor = -6.0;
+        let series = car.transfer_asymptotics(floor);
+        for s in [Complex64::new(1.0, 2.0e3), Complex64::new(1.0, 2.0e4)] {
+            let exact = car.transfer(s);
+            for wheel in 0..2 {
+                for dof in 0..4 {
+                    let approx: Complex64 = series[wheel][dof]
+                        .terms()
+                        .iter()
+                        .map(|&(p, c)| c * (p * s.ln()).exp())
+                        .sum();
+                    let error = (exact[wheel][dof] - approx).norm();
+                    assert!(error < 1e3 * s.norm().powf(floor), "{wheel} {dof} {error:e}");
+                }
+            }
+        }
+    }
+}

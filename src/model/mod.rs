@@ -1,0 +1,4 @@
+//! The half car: parameters, the Laplace-domain model and the road.
+
+pub mod half_car;
+pub mod params;

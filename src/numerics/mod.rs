@@ -1,0 +1,4 @@
+//! Numerical building blocks with no knowledge of the vehicle.
+
+pub mod nilt;
+pub mod series;

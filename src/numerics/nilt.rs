@@ -1,0 +1,289 @@
+//! FFT-based numerical inverse Laplace transform (Durbin/Crump series, Brančík's form, with
+//! q-d acceleration of the tail), as the paper uses (its ref. [31]).
+//!
+//! With period `2T`, `Ω = π/T` and abscissa `c`,
+//!
+//! ```text
+//! f(t) ≈ (e^{ct}/T) [ F(c)/2 + Σ_{n≥1} Re{ F(c + inΩ) e^{inΩt} } ],
+//! ```
+//!
+//! whose error is the aliasing `Σ_{k≥1} e^{−2ckT} f(t + 2kT)` (Durbin 1974): relative size
+//! `Er = e^{−2cT}` for a bounded `f`. On the grid `t_k = k·2T/N` the first `N` terms for all `k`
+//! are one FFT; the rest of the series, `Σ_{m≥0} F_{N+m} z^m` with `z = e^{−iΩt_k}`, is summed by
+//! the q-d algorithm (de Hoog, Knight & Stokes 1982) as a continued fraction from `2P+1` more
+//! samples. Only the first half period `[0, T]` is used: there the rounding errors, amplified
+//! by `e^{ct}`, stay below `ε·Er^{−1/2}` (`nilt-facts.md` §1).
+
+use num_complex::Complex64;
+use rustfft::{Fft, FftPlanner};
+use std::sync::Arc;
+
+/// Order P of the q-d continued fraction (2P+1 tail samples), as Brančík's `niltv`/`niltm`.
+pub const QD_ORDER: usize = 3;
+
+/// The sampling of one inversion: output grid, period and abscissa.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct NiltGrid {
+    /// FFT length N (the period `2T` holds `N` output steps).
+    pub fft_len: usize,
+    /// Output step, s: `2T / N`.
+    pub dt: f64,
+    /// Half period T, s.
+    pub half_period: f64,
+    /// Abscissa c of the Bromwich line, 1/s.
+    pub abscissa: f64,
+    /// Relative aliasing error `Er = e^{−2cT}` the abscissa was chosen for.
+    pub relative_error: f64,
+}
+
+impl NiltGrid {
+    /// A grid with step `dt` whose first half period covers `[0, t_end]`, for aliasing error
+    /// `relative_error` (`c = ln(1/Er)/(2T)`, the `niltv` choice for abscissa of convergence 0).
+    ///
+    /// The FFT length is the smallest `2^a 3^b 5^c` with `N·dt/2 ≥ t_end`: the internal window
+    /// `[0, T]` then ends at or after `t_end`, never before it.
+    pub fn covering(t_end: f64, dt: f64, relative_error: f64) -> Self {
+        let steps = (t_end / dt).round().max(1.0) as usize;
+        let fft_len = smooth_len_at_least(2 * (steps + 1));
+        let half_period = fft_len as f64 * dt / 2.0;
+        Self {
+            fft_len,
+            dt,
+            half_period,
+            abscissa: (1.0 / relative_error).ln() / (2.0 * half_period),
+            relative_error,
+        }
+    }
+
+    /// Number of transform samples one inversion needs: `N + 2P + 1`.
+    pub fn sample_count(&self) -> usize {
+        self.fft_len + 2 * QD_ORDER + 1
+    }
+
+    /// The n-th node `s_n = c − inΩ` (the conjugate of the series node, as Brančík samples it).
+    pub fn node(&self, n: usize) -> Complex64 {
+        Complex64::new(
+            self.abscissa,
+            -(n as f64) * std::f64::consts::PI / self.half_period,
+        )
+    }
+}
+
+/// The smallest integer ≥ `n` with no prime factor above 5 (fast FFT sizes).
+fn smooth_len_at_least(n: usize) -> usize {
+    (n.max(2)..)
+        .find(|&candidate| {
+            let mut rest = candidate;
+            for prime in [2, 3, 5] {
+                while rest % prime == 0 {
+                    rest /= prime;
+                }
+            }
+            rest == 1
+        })
+        .unwrap_or(n)
+}
+
+/// Reusable FFT plans for inversions on one grid size.
+pub struct Nilt {
+    grid: NiltGrid,
+    fft: Arc<dyn Fft<f64>>,
+    scratch: Vec<Complex64>,
+    /// `z_k = e^{−2πik/N}` and `e^{ct_k}/T` for the output half period, shared by channels.
+    z: Vec<Complex64>,
+    growth: Vec<f64>,
+}
+
+impl std::fmt::Debug for Nilt {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("Nilt").field("grid", &self.grid).finish()
+    }
+}
+
+/// One inverted channel.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Inverted {
+    /// `f(t_k)` for `k = 0 … len−1`.
+    pub values: Vec<f64>,
+    /// Estimated absolute error bound over those samples: the change between the last two
+    /// convergents of the tail's continued fraction, plus the aliasing `Er·max|f|`, plus the
+    /// rounding `ε·e^{ct}·Σ|F_n|/T`.
+    pub error_estimate: f64,
+}
+
+impl Nilt {
+    /// Plans the FFT for `grid`.
+    pub fn new(grid: NiltGrid, planner: &mut FftPlanner<f64>) -> Self {
+        let fft = planner.plan_fft_forward(grid.fft_len);
+        let scratch = vec![Complex64::new(0.0, 0.0); fft.get_inplace_scratch_len()];
+        let half = grid.fft_len / 2 + 1;
+        let step_angle = -2.0 * std::f64::consts::PI / grid.fft_len as f64;
+        let z = (0..half)
+            .map(|k| Complex64::from_polar(1.0, step_angle * k as f64))
+            .collect();
+        let growth = (0..half)
+            .map(|k| (grid.abscissa * k as f64 * grid.dt).exp() / grid.half_period)
+            .collect();
+        Self {
+            grid,
+            fft,
+            scratch,
+            z,
+            growth,
+        }
+    }
+
+    /// The grid this inverter was planned for.
+    pub fn grid(&self) -> &NiltGrid {
+        &self.grid
+    }
+
+    /// Inverts one channel. `samples[n] = F(grid.node(n))` for `n < grid.sample_count()`; the
+    /// slice is overwritten. Returns `f` at the first `len` grid times (`len ≤ N/2 + 1`, i.e.
+    /// within `[0, T]`).
+    ///
+    /// At `t = 0` the series gives the mean of `f(0⁺)` and the periodic extension's value
+    /// `≈ 0`; like Brančík's codes this doubles it, which is exact when `f(0⁺) = 0` or when
+    /// the original jumps there.
+    pub fn invert(&mut self, samples: &mut [Complex64], len: usize) -> Inverted {
+        let grid = self.grid;
+        let n_fft = grid.fft_len;
+        let len = len.min(n_fft / 2 + 1);
+        debug_assert_eq!(samples.len(), grid.sample_count());
+        let f0 = samples[0].re;
+        let magnitude_sum: f64 = samples.iter().map(|s| s.l1_norm()).sum();
+        let tail = QdTail::new(&samples[n_fft..]);
+        let (head, _) = samples.split_at_mut(n_fft);
+        self.fft.process_with_scratch(head, &mut self.scratch);
+
+        let mut values = Vec::with_capacity(len);
+        let mut tail_change = 0.0_f64;
+        for ((sum, &z), &growth) in head.iter().zip(&self.z).zip(&self.growth).take(len) {
+            let (tail_sum, tail_delta) = tail.eval(z);
+            values.push(growth * ((sum + tail_sum).re - 0.5 * f0));
+            tail_change = tail_change.max(growth * tail_delta);
+        }
+        if let Some(first) = values.first_mut() {
+            *first *= 2.0;
+        }
+        let peak = values.iter().fold(0.0_f64, |acc, v| acc.max(v.abs()));
+        let last_growth = self.growth[len.saturating_sub(1)];
+        let rounding = f64::EPSILON * last_growth * magnitude_sum;
+        Inverted {
+            values,
+            error_estimate: tail_change + grid.relative_error * peak + rounding,
+        }
+    }
+}
+
+/// The q-d continued fraction of the series tail `Σ_{m≥0} c_m z^m` from `c_0 … c_{2P}`.
+struct QdTail {
+    /// Continued-fraction coefficients `d_0 … d_{2P}`, or `None` when the rhombus broke down
+    /// (a zero divisor), in which case the plain partial sum is used.
+    coefficients: Option<Vec<Complex64>>,
+    partial: Vec<Complex64>,
+}
+
+impl QdTail {
+    fn new(c: &[Complex64]) -> Self {
+        Self {
+            coefficients: qd_coefficients(c),
+            partial: c.to_vec(),
+        }
+    }
+
+    /// The tail at `z` and the change between the last two convergents.
+    fn eval(&self, z: Complex64) -> (Complex64, f64) {
+        let Some(d) = &self.coefficients else {
+            let mut sum = Complex64::new(0.0, 0.0);
+            let mut power = Complex64::new(1.0, 0.0);
+            for c in &self.partial {
+                sum += c * power;
+                power *= z;
+            }
+            let last = self.partial.last().map_or(0.0, |c| c.norm());
+            return (sum, last);
+        };
+        // A_n = A_{n−1} + d_n z A_{n−2}, likewise B; the value is A_n / B_n.
+        let one = Complex64::new(1.0, 0.0);
+        let (mut a_prev, mut a) = (Complex64::new(0.0, 0.0), d[0]);
+        let (mut b_prev, mut b) = (one, one);
+        for &dn in &d[1..] {
+            let a_next = a + dn * z * a_prev;
+            let b_next = b + dn * z * b_prev;
+            a_prev = a;
+            b_prev = b;
+            a = a_next;
+            b = b_next;
+        }
+        let current = a / b;
+        let previous = a_prev / b_prev;
+        if current.is_finite() && previous.is_finite() {
+            (current, (current - previous).l1_norm())
+        } else {
+            (Complex64::new(0.0, 0.0), f64::INFINITY)
+        }
+    }
+}
+
+/// The q-d algorithm (standard rhombus rules) for the corresponding continued fraction of
+/// `Σ c_m z^m`: `d_0 = c_0`, `d_{2r−1} = −q_0^{(r)}`, `d_{2r} = −e_0^{(r)}`.
+fn qd_coefficients(c: &[Complex64]) -> Option<Vec<Complex64>> {
+    let terms = c.len();
+    if terms < 3 || c.iter().any(|v| v.norm() == 0.0 || !v.is_finite()) {
+        return None;
+    }
+    let order = (terms - 1) / 2;
+    let mut d = Vec::with_capacity(2 * order + 1);
+    d.push(c[0]);
+    // q^{(1)}_i = c_{i+1}/c_i for i = 0 … 2P−1; e^{(0)}_i = 0.
+    let mut q: Vec<Complex64> = (0..terms - 1).map(|i| c[i + 1] / c[i]).collect();
+    let mut e: Vec<Complex64> = vec![Complex64::new(0.0, 0.0); terms];
+    for r in 1..=order {
+        // e^{(r)}_i = q^{(r)}_{i+1} − q^{(r)}_i + e^{(r−1)}_{i+1}
+        let e_new: Vec<Complex64> = (0..q.len() - 1)
+            .map(|i| q[i + 1] - q[i] + e[i + 1])
+            .collect();
+        d.push(-q[0]);
+        d.push(-e_new[0]);
+        // A zero e terminates the fraction: the approximant is exact from here on.
+        if r == order || e_new.iter().any(|v| v.norm() <= 1e-13 * q[0].norm()) {
+            break;
+        }
+        // q^{(r+1)}_i = q^{(r)}_{i+1} e^{(r)}_{i+1} / e^{(r)}_i
+        let q_new: Vec<Complex64> = (0..e_new.len() - 1)
+            .map(|i| q[i + 1] * e_new[i + 1] / e_new[i])
+            .collect();
+        q = q_new;
+        e = e_new;
+    }
+    if d.iter().all(|v| v.is_finite()) {
+        Some(d)
+    } else {
+        None
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn qd_reproduces_a_geometric_series() {
+        // Σ r^m z^m = 1/(1 − rz): the continued fraction is exact.
+        let r = Complex64::new(0.6, 0.2);
+        let c: Vec<Complex64> = (0..7).map(|m| r.powu(m)).collect();
+        let tail = QdTail::new(&c);
+        let z = Complex64::from_polar(1.0, 0.7);
+        let (value, _) = tail.eval(z);
+        assert!((value - 1.0 / (1.0 - r * z)).norm() < 1e-12);
+    }
+
+    #[test]
+    fn fft_sizes_are_smooth() {
+        assert_eq!(smooth_len_at_least(8002), 8100);
+        assert_eq!(smooth_len_at_least(1025), 1080);
+        let grid = NiltGrid::covering(20.0, 0.005, 1e-10);
+        assert!(grid.half_period >= 20.0);
+    }
+}
