@@ -1,8 +1,11 @@
 //! What is computed from the model: responses and their derived quantities.
 
+pub mod benchmark;
 pub mod comfort;
 pub mod frf;
+pub mod hysteresis;
 pub mod modes;
 pub mod recompute;
 pub mod response;
 pub mod spectrum;
+pub mod time_domain;

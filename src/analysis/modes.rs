@@ -65,14 +65,16 @@ pub fn undamped_omegas(car: &HalfCar) -> [f64; 4] {
     [omegas[0], omegas[1], omegas[2], omegas[3]]
 }
 
-/// Newton's method on `det M(s)` from `seed`; `None` if it does not converge on the principal
-/// sheet's upper half.
-pub fn refine_root(car: &HalfCar, seed: Complex64) -> Option<Complex64> {
+/// Newton's method on `det M(s) / Π (s − r_k)` from `seed`, deflated by the roots `known`
+/// so that two seeds cannot settle on the same root (the two wheel-hop roots lie close
+/// together); `None` if it does not converge on the principal sheet's upper half.
+pub fn refine_root(car: &HalfCar, seed: Complex64, known: &[Complex64]) -> Option<Complex64> {
     let mut s = seed;
     for _ in 0..100 {
         let m = car.dynamic_stiffness(s);
         let inverse = m.try_inverse()?;
-        let trace = (inverse * car.dynamic_stiffness_derivative(s)).trace();
+        let trace = (inverse * car.dynamic_stiffness_derivative(s)).trace()
+            - known.iter().map(|r| 1.0 / (s - r)).sum::<Complex64>();
         let step = 1.0 / trace;
         if !step.is_finite() {
             return None;
@@ -126,7 +128,7 @@ pub fn natural_frequencies(params: &Params, seeds_hz: &[f64]) -> Result<Vec<Mode
     seeds.extend(seeds_hz.iter().map(|&f| Complex64::new(-0.1 * 2.0 * PI * f, 2.0 * PI * f)));
     let mut roots: Vec<Complex64> = Vec::new();
     for seed in seeds {
-        if let Some(root) = refine_root(&car, seed) {
+        if let Some(root) = refine_root(&car, seed, &roots) {
             if roots.iter().all(|known| (known - root).norm() > 1e-6 * root.norm()) {
                 roots.push(root);
             }

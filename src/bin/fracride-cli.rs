@@ -1,1 +1,389 @@
-fn main(){}
+//! `fracride-cli`: the scriptable face of the solver. See `fracride-cli --help`.
+//!
+//! Every model flag comes from the parameter table (`fracride::model::params::PARAMS`), so the
+//! CLI, the app and the URL state accept the same names and ranges. Bad input exits with
+//! status 2 and one line on stderr naming the parameter, its value and the valid range.
+
+use fracride::analysis::recompute::Analyzer;
+use fracride::analysis::{benchmark, comfort, frf, hysteresis, modes, response};
+use fracride::model::half_car::{Dof, HalfCar};
+use fracride::model::params::PARAMS;
+use fracride::{Derivative, Params, RearInput};
+use std::collections::BTreeMap;
+use std::io::Write;
+use std::process::ExitCode;
+
+const USAGE: &str = "\
+fracride-cli: the fractional half car (Su, Xie & Li 2025) by inverse Laplace transform
+
+USAGE: fracride-cli COMMAND [FLAGS]
+
+COMMANDS
+  response    CSV t,zc,theta,z1,z2 and their velocities (_v) and accelerations (_a), SI units
+  frf         CSV f_hz and |H| of the eight FRF entries            [--f-min HZ --f-max HZ --points N]
+  modes       JSON: excitation frequency, FRF peaks, complex natural frequencies
+  validate    CSV of the 3-DOF benchmark, numerical and exact      [--t-end S --dt S] (50 s, 0.01 s)
+  comfort     JSON: maximum running a_v, overall RMS, interval     [--from S --to S]
+  hysteresis  CSV y,force of one steady FK loop, energy on stderr  --k --c --order --freq-hz --amplitude [--json]
+  bench       JSON: median wall time of a full default recompute  [--runs N]
+
+MODEL FLAGS (all optional; defaults: the paper's Table 1)
+";
+
+/// A user error: printed as one line, exit status 2.
+struct UsageError(String);
+
+impl<E: std::fmt::Display> From<E> for UsageError {
+    fn from(error: E) -> Self {
+        Self(error.to_string())
+    }
+}
+
+/// `--name value` / `--name=value` pairs after the command.
+struct Flags {
+    values: BTreeMap<String, String>,
+    switches: Vec<String>,
+}
+
+impl Flags {
+    fn parse(args: &[String], switch_names: &[&str]) -> Result<Self, UsageError> {
+        let mut values = BTreeMap::new();
+        let mut switches = Vec::new();
+        let mut iter = args.iter();
+        while let Some(arg) = iter.next() {
+            let Some(name) = arg.strip_prefix("--") else {
+                return Err(UsageError(format!("unexpected argument '{arg}'; flags start with --")));
+            };
+            if switch_names.contains(&name) {
+                switches.push(name.to_owned());
+                continue;
+            }
+            let (name, value) = match name.split_once('=') {
+                Some((name, value)) => (name.to_owned(), value.to_owned()),
+                None => {
+                    let value = iter
+                        .next()
+                        .ok_or_else(|| UsageError(format!("--{name} needs a value")))?;
+                    (name.to_owned(), value.clone())
+                }
+            };
+            if values.insert(name.clone(), value).is_some() {
+                return Err(UsageError(format!("--{name} is given twice")));
+            }
+        }
+        Ok(Self { values, switches })
+    }
+
+    /// Takes a numeric flag, naming the flag and its range on a parse error.
+    fn take_number(&mut self, name: &str, range: &str) -> Result<Option<f64>, UsageError> {
+        match self.values.remove(name) {
+            None => Ok(None),
+            Some(text) => text.trim().parse::<f64>().map(Some).map_err(|_| {
+                UsageError(format!("--{name} = '{text}' is not a number; valid range {range}"))
+            }),
+        }
+    }
+
+    fn take_count(&mut self, name: &str, range: &str) -> Result<Option<usize>, UsageError> {
+        match self.values.remove(name) {
+            None => Ok(None),
+            Some(text) => text.trim().parse::<usize>().map(Some).map_err(|_| {
+                UsageError(format!("--{name} = '{text}' is not a whole number; valid range {range}"))
+            }),
+        }
+    }
+
+    /// Refuses flags the command does not know, before anything is computed.
+    fn check_known(&self, model_flags: bool, extra: &[&str]) -> Result<(), UsageError> {
+        let known = |name: &str| {
+            extra.contains(&name)
+                || (model_flags
+                    && (name == "rear-input" || PARAMS.iter().any(|spec| spec.key == name)))
+        };
+        match self.values.keys().find(|name| !known(name)) {
+            Some(name) => Err(UsageError(format!("unknown flag --{name} (see --help)"))),
+            None => Ok(()),
+        }
+    }
+}
+
+/// Reads the model flags (every row of the parameter table, and `--rear-input`) and validates.
+fn take_params(flags: &mut Flags) -> Result<Params, UsageError> {
+    let mut params = Params::default();
+    for spec in PARAMS {
+        if let Some(value) = flags.take_number(spec.key, &format!("{} {}", spec.valid, spec.unit))? {
+            params.set(spec.id, value);
+        }
+    }
+    if let Some(name) = flags.values.remove("rear-input") {
+        params.rear_input = RearInput::from_key(&name).ok_or_else(|| {
+            UsageError(format!("--rear-input = '{name}' is not a rear-input model; valid: paper, delayed"))
+        })?;
+    }
+    params.validate()?;
+    Ok(params)
+}
+
+fn response_csv(flags: &mut Flags, out: &mut dyn Write) -> Result<(), UsageError> {
+    let params = take_params(flags)?;
+    let result = response::simulate(&params)?;
+    let mut header = vec!["t".to_owned()];
+    for derivative in Derivative::ALL {
+        for dof in Dof::ALL {
+            header.push(format!("{}{}", dof.key(), derivative.suffix()));
+        }
+    }
+    writeln!(out, "{}", header.join(","))?;
+    for (k, t) in result.t_s.iter().enumerate() {
+        let mut row = vec![t.to_string()];
+        for derivative in Derivative::ALL {
+            for dof in Dof::ALL {
+                row.push(result.series(dof, derivative)[k].to_string());
+            }
+        }
+        writeln!(out, "{}", row.join(","))?;
+    }
+    if !result.unbounded_at_zero.is_empty() {
+        let names: Vec<String> = result
+            .unbounded_at_zero
+            .iter()
+            .map(|(dof, d)| format!("{}{}", dof.key(), d.suffix()))
+            .collect();
+        eprintln!(
+            "note: {} unbounded at t = 0+ (the paper's rear road input jumps at t = 0); the t = 0 row holds the bounded part",
+            names.join(", ")
+        );
+    }
+    Ok(())
+}
+
+fn frf_csv(flags: &mut Flags, out: &mut dyn Write) -> Result<(), UsageError> {
+    let f_min = flags.take_number("f-min", "(0, f-max)")?.unwrap_or(frf::DEFAULT_F_MIN_HZ);
+    let f_max = flags.take_number("f-max", "(f-min, ∞)")?.unwrap_or(frf::DEFAULT_F_MAX_HZ);
+    let points = flags.take_count("points", "[2, 1000000]")?.unwrap_or(frf::DEFAULT_POINTS);
+    let params = take_params(flags)?;
+    let grid = frf::log_grid(f_min, f_max, points)?;
+    let result = frf::frf(&params, &grid)?;
+    let names: Vec<String> = frf::FrfEntry::ALL.iter().map(|e| e.key()).collect();
+    writeln!(out, "f_hz,{}", names.join(","))?;
+    for (f, row) in result.f_hz.iter().zip(&result.h) {
+        let amplitudes: Vec<String> = row.iter().map(|h| h.norm().to_string()).collect();
+        writeln!(out, "{f},{}", amplitudes.join(","))?;
+    }
+    Ok(())
+}
+
+fn modes_json(flags: &mut Flags, out: &mut dyn Write) -> Result<(), UsageError> {
+    let params = take_params(flags)?;
+    let grid = frf::log_grid(frf::DEFAULT_F_MIN_HZ, frf::DEFAULT_F_MAX_HZ, frf::DEFAULT_POINTS)?;
+    let result = frf::frf(&params, &grid)?;
+    let car = HalfCar::new(&params);
+    let mut peaks = serde_json::Map::new();
+    let mut seeds = Vec::new();
+    for (entry, name) in frf::FrfEntry::ALL.iter().enumerate() {
+        let entry_peaks = result.peaks(&car, entry);
+        seeds.extend(entry_peaks.iter().map(|p| p.f_hz));
+        peaks.insert(name.key(), serde_json::to_value(entry_peaks)?);
+    }
+    let roots = modes::natural_frequencies(&params, &seeds)?;
+    let roots: Vec<serde_json::Value> = roots
+        .iter()
+        .map(|mode| {
+            serde_json::json!({
+                "mode": modes::mode_name(mode.dominant),
+                "s": mode.s,
+                "f_d_hz": mode.f_d_hz,
+                "f_n_hz": mode.f_n_hz,
+                "zeta": mode.zeta,
+            })
+        })
+        .collect();
+    let json = serde_json::json!({
+        "excitation_hz": params.excitation_hz(),
+        "frf_peaks": peaks,
+        "roots": roots,
+    });
+    writeln!(out, "{}", serde_json::to_string_pretty(&json)?)?;
+    Ok(())
+}
+
+fn validate_csv(flags: &mut Flags, out: &mut dyn Write) -> Result<(), UsageError> {
+    let t_end = flags.take_number("t-end", "(0, 3600] s")?.unwrap_or(50.0);
+    let dt = flags.take_number("dt", "(0, 0.5] s")?.unwrap_or(0.01);
+    if !(t_end > 0.0 && t_end <= 3600.0) {
+        return Err(UsageError(format!("--t-end = {t_end} is outside its valid range (0, 3600] s")));
+    }
+    if !(dt > 0.0 && dt <= 0.5) || t_end / dt > fracride::model::params::MAX_SAMPLES as f64 {
+        return Err(UsageError(format!(
+            "--dt = {dt} is outside its valid range (0, 0.5] s (and t-end/dt ≤ {})",
+            fracride::model::params::MAX_SAMPLES
+        )));
+    }
+    let result = benchmark::run(t_end, dt);
+    writeln!(out, "t,x1,x2,x3,x1_exact,x2_exact,x3_exact")?;
+    for k in 0..result.t_s.len() {
+        writeln!(
+            out,
+            "{},{},{},{},{},{},{}",
+            result.t_s[k],
+            result.numerical[0][k],
+            result.numerical[1][k],
+            result.numerical[2][k],
+            result.exact[0][k],
+            result.exact[1][k],
+            result.exact[2][k]
+        )?;
+    }
+    eprintln!("max |x - x_exact| = {:.3e}", result.max_error);
+    Ok(())
+}
+
+fn comfort_json(flags: &mut Flags, out: &mut dyn Write) -> Result<(), UsageError> {
+    let from = flags.take_number("from", "[0, t-end) s")?;
+    let to = flags.take_number("to", "(from, t-end] s")?;
+    let params = take_params(flags)?;
+    let from = from.unwrap_or(0.0);
+    let to = to.unwrap_or(params.t_end_s);
+    if !(from >= 0.0 && to > from && to <= params.t_end_s) {
+        return Err(UsageError(format!(
+            "--from = {from}, --to = {to}: need 0 ≤ from < to ≤ t-end = {} s",
+            params.t_end_s
+        )));
+    }
+    let result = response::simulate(&params)?;
+    let value = comfort::comfort(&result, &params, comfort::DEFAULT_WINDOW_S, (from, to));
+    let json = serde_json::json!({
+        "max_av_mps2": value.max_av_mps2,
+        "max_at_s": value.max_at_s,
+        "overall_rms_mps2": value.overall_rms_mps2,
+        "interval_s": [value.interval_s.0, value.interval_s.1],
+        "running_window_s": value.window_s,
+        "weighting": "none (paper eq. 31): a_v = sqrt(kx^2 (L theta'')^2 + kz^2 zc''^2)",
+    });
+    writeln!(out, "{}", serde_json::to_string_pretty(&json)?)?;
+    Ok(())
+}
+
+fn hysteresis_csv(flags: &mut Flags, out: &mut dyn Write) -> Result<(), UsageError> {
+    let mut required = |name: &str, range: &str| -> Result<f64, UsageError> {
+        flags
+            .take_number(name, range)?
+            .ok_or_else(|| UsageError(format!("--{name} is required; valid range {range}")))
+    };
+    let k = required("k", "[0, 1e9] N/m")?;
+    let c = required("c", "[0, 1e9] N·s^α/m")?;
+    let order = required("order", "(0, 1]")?;
+    let freq_hz = required("freq-hz", "(0, 1e4] Hz")?;
+    let amplitude = required("amplitude", "(0, 1e3] m")?;
+    let json = flags.switches.iter().any(|s| s == "json");
+    let result = hysteresis::hysteresis_loop(k, c, order, freq_hz, amplitude)?;
+    if json {
+        writeln!(out, "{}", serde_json::to_string_pretty(&result)?)?;
+    } else {
+        writeln!(out, "y,force")?;
+        for (y, f) in result.displacement.iter().zip(&result.force) {
+            writeln!(out, "{y},{f}")?;
+        }
+        eprintln!(
+            "loop energy {:.6e} J (closed form pi c omega^alpha sin(alpha pi/2) Y^2 = {:.6e} J)",
+            result.energy_j, result.energy_closed_form_j
+        );
+    }
+    Ok(())
+}
+
+fn bench_json(flags: &mut Flags, out: &mut dyn Write) -> Result<(), UsageError> {
+    let runs = flags.take_count("runs", "[1, 10000]")?.unwrap_or(50);
+    if !(1..=10_000).contains(&runs) {
+        return Err(UsageError(format!("--runs = {runs} is outside its valid range [1, 10000]")));
+    }
+    let params = take_params(flags)?;
+    let mut analyzer = Analyzer::new();
+    let mut total = Vec::with_capacity(runs);
+    let mut parts: [Vec<f64>; 4] = Default::default();
+    for _ in 0..runs {
+        let start = std::time::Instant::now();
+        let analysis = analyzer.analyze(&params)?;
+        total.push(start.elapsed().as_secs_f64() * 1e3);
+        let t = analysis.timings;
+        for (part, value) in parts.iter_mut().zip([t.response_ms, t.spectra_ms, t.frf_ms, t.comfort_ms]) {
+            part.push(value);
+        }
+    }
+    let median = |values: &mut Vec<f64>| {
+        values.sort_by(f64::total_cmp);
+        values[values.len() / 2]
+    };
+    let json = serde_json::json!({
+        "recompute_median_ms": median(&mut total),
+        "runs": runs,
+        "parts_median_ms": {
+            "response_nilt_12_channels": median(&mut parts[0]),
+            "spectra_zc_theta": median(&mut parts[1]),
+            "frf_2000_points_peaks_roots": median(&mut parts[2]),
+            "comfort_running_av": median(&mut parts[3]),
+        },
+        "samples": params.sample_count(),
+    });
+    writeln!(out, "{}", serde_json::to_string_pretty(&json)?)?;
+    Ok(())
+}
+
+fn usage() -> String {
+    let mut text = USAGE.to_owned();
+    for spec in PARAMS {
+        let unit = if spec.unit.is_empty() { String::new() } else { format!(" {}", spec.unit) };
+        text.push_str(&format!(
+            "  --{:<14} {} ({}), default {}{unit}, valid {}\n",
+            spec.key, spec.label, spec.symbol, spec.default, spec.valid
+        ));
+    }
+    text.push_str("  --rear-input     paper (phase lead, eq. 28; default) or delayed (by (a+b)/v)\n");
+    text
+}
+
+fn run(args: &[String]) -> Result<(), UsageError> {
+    let Some(command) = args.first() else {
+        return Err(UsageError("no command given (see --help)".to_owned()));
+    };
+    let stdout = std::io::stdout();
+    let mut out = std::io::BufWriter::new(stdout.lock());
+    let mut flags = Flags::parse(&args[1..], &["json"])?;
+    let (model_flags, extra): (bool, &[&str]) = match command.as_str() {
+        "response" | "modes" => (true, &[]),
+        "frf" => (true, &["f-min", "f-max", "points"]),
+        "validate" => (false, &["t-end", "dt"]),
+        "comfort" => (true, &["from", "to"]),
+        "hysteresis" => (false, &["k", "c", "order", "freq-hz", "amplitude"]),
+        "bench" => (true, &["runs"]),
+        other => return Err(UsageError(format!("unknown command '{other}' (see --help)"))),
+    };
+    flags.check_known(model_flags, extra)?;
+    match command.as_str() {
+        "response" => response_csv(&mut flags, &mut out)?,
+        "frf" => frf_csv(&mut flags, &mut out)?,
+        "modes" => modes_json(&mut flags, &mut out)?,
+        "validate" => validate_csv(&mut flags, &mut out)?,
+        "comfort" => comfort_json(&mut flags, &mut out)?,
+        "hysteresis" => hysteresis_csv(&mut flags, &mut out)?,
+        "bench" => bench_json(&mut flags, &mut out)?,
+        _ => unreachable!("commands are checked above"),
+    }
+    out.flush()?;
+    Ok(())
+}
+
+fn main() -> ExitCode {
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    if args.iter().any(|a| a == "--help" || a == "-h") || args.is_empty() {
+        print!("{}", usage());
+        return if args.is_empty() { ExitCode::from(2) } else { ExitCode::SUCCESS };
+    }
+    match run(&args) {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(UsageError(message)) => {
+            eprintln!("error: {message}");
+            ExitCode::from(2)
+        }
+    }
+}

@@ -191,29 +191,30 @@ impl HalfCar {
         let (s2, s4, t1, t3) = self.impedances(powers);
         let s_sq = s * s;
         let (a, b) = (self.a, self.b);
-        // Axle rows: z1 = (f3 + S2 zc1)/D3, z2 = (f4 + S4 zc2)/D4.
-        let d3 = self.mass[2] * s_sq + s2 + t1;
-        let d4 = self.mass[3] * s_sq + s4 + t3;
+        // Axle rows: z1 = (f3 + S2 zc1)/D3, z2 = (f4 + S4 zc2)/D4; reciprocals are formed
+        // once because this runs for every NILT node.
+        let inv_d3 = 1.0 / (self.mass[2] * s_sq + s2 + t1);
+        let inv_d4 = 1.0 / (self.mass[3] * s_sq + s4 + t3);
         // Suspension in series with (axle + tire), seen from the body.
-        let e2 = s2 - s2 * s2 / d3;
-        let e4 = s4 - s4 * s4 / d4;
+        let e2 = s2 - s2 * s2 * inv_d3;
+        let e4 = s4 - s4 * s4 * inv_d4;
         let m11 = self.mass[0] * s_sq + e2 + e4;
         let m12 = -a * e2 + b * e4;
         let m22 = self.mass[1] * s_sq + a * a * e2 + b * b * e4;
-        let det = m11 * m22 - m12 * m12;
+        let inv_det = 1.0 / (m11 * m22 - m12 * m12);
         let solve = |g2: Complex64, g4: Complex64, f3: Complex64, f4: Complex64| {
             let r1 = g2 + g4;
             let r2 = -a * g2 + b * g4;
-            let zc = (m22 * r1 - m12 * r2) / det;
-            let theta = (m11 * r2 - m12 * r1) / det;
-            let z1 = (f3 + s2 * (zc - a * theta)) / d3;
-            let z2 = (f4 + s4 * (zc + b * theta)) / d4;
+            let zc = (m22 * r1 - m12 * r2) * inv_det;
+            let theta = (m11 * r2 - m12 * r1) * inv_det;
+            let z1 = (f3 + s2 * (zc - a * theta)) * inv_d3;
+            let z2 = (f4 + s4 * (zc + b * theta)) * inv_d4;
             Vector4::new(zc, theta, z1, z2)
         };
         let zero = Complex64::new(0.0, 0.0);
         [
-            solve(s2 * t1 / d3, zero, t1, zero),
-            solve(zero, s4 * t3 / d4, zero, t3),
+            solve(s2 * t1 * inv_d3, zero, t1, zero),
+            solve(zero, s4 * t3 * inv_d4, zero, t3),
         ]
     }
 
@@ -408,21 +409,25 @@ mod tests {
 
     #[test]
     fn asymptotics_match_the_transfer_at_large_s() {
+        // The truncation error of the expansion must fall like |s|^floor: by 10^6 per decade
+        // of |s| for floor = −6 (allowing one order for the first omitted exponent's constant).
         let car = HalfCar::new(&Params::default());
         let floor = -6.0;
         let series = car.transfer_asymptotics(floor);
-        for s in [Complex64::new(1.0, 2.0e3), Complex64::new(1.0, 2.0e4)] {
-            let exact = car.transfer(s);
-            for wheel in 0..2 {
-                for dof in 0..4 {
-                    let approx: Complex64 = series[wheel][dof]
-                        .terms()
-                        .iter()
-                        .map(|&(p, c)| c * (p * s.ln()).exp())
-                        .sum();
-                    let error = (exact[wheel][dof] - approx).norm();
-                    assert!(error < 1e3 * s.norm().powf(floor), "{wheel} {dof} {error:e}");
-                }
+        let error_at = |s: Complex64, wheel: usize, dof: usize| {
+            let exact = car.transfer(s)[wheel][dof];
+            let approx: Complex64 = series[wheel][dof]
+                .terms()
+                .iter()
+                .map(|&(p, c)| c * (p * s.ln()).exp())
+                .sum();
+            ((exact - approx).norm(), exact.norm())
+        };
+        for wheel in 0..2 {
+            for dof in 0..4 {
+                let (e1, _) = error_at(Complex64::new(1.0, 2.0e3), wheel, dof);
+                let (e2, _) = error_at(Complex64::new(1.0, 2.0e4), wheel, dof);
+                assert!(e2 < e1 * 1e-5, "{wheel} {dof}: {e1:e} → {e2:e}");
             }
         }
     }

@@ -317,7 +317,7 @@ impl RearInput {
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
 pub enum ParamError {
     /// One scalar parameter is outside its range (or NaN).
-    #[error("{key} = {value} is outside its valid range {range} {unit}")]
+    #[error("{key} = {value} is outside its valid range {range}{}", unit_suffix(.unit))]
     OutOfRange {
         /// The parameter's key.
         key: &'static str,
@@ -352,6 +352,14 @@ pub enum ParamError {
         /// Requested number of samples.
         samples: f64,
     },
+}
+
+fn unit_suffix(unit: &str) -> String {
+    if unit.is_empty() {
+        String::new()
+    } else {
+        format!(" {unit}")
+    }
 }
 
 /// The fewest samples per period of the fastest frequency that `validate` accepts.

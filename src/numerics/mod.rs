@@ -1,4 +1,5 @@
 //! Numerical building blocks with no knowledge of the vehicle.
 
+pub mod fractional;
 pub mod nilt;
 pub mod series;

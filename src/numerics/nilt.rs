@@ -34,6 +34,9 @@ pub struct NiltGrid {
     pub abscissa: f64,
     /// Relative aliasing error `Er = e^{−2cT}` the abscissa was chosen for.
     pub relative_error: f64,
+    /// Samples of the period that are output: `[0, output_len·dt)` lies within the first
+    /// `window_fraction` of the period `2T`.
+    pub output_len: usize,
 }
 
 impl NiltGrid {
@@ -43,8 +46,17 @@ impl NiltGrid {
     /// The FFT length is the smallest `2^a 3^b 5^c` with `N·dt/2 ≥ t_end`: the internal window
     /// `[0, T]` then ends at or after `t_end`, never before it.
     pub fn covering(t_end: f64, dt: f64, relative_error: f64) -> Self {
+        Self::covering_fraction(t_end, dt, relative_error, 0.5)
+    }
+
+    /// As [`Self::covering`], but `[0, t_end]` may fill the first `window_fraction` (≤ 0.8) of
+    /// the period: a smaller FFT, at the price of rounding errors amplified by up to
+    /// `e^{2cT·fraction} = Er^{−fraction}` at the window's end (1e−16·Er^{−0.65} ≈ 3e−10 for
+    /// Er = 1e−10).
+    pub fn covering_fraction(t_end: f64, dt: f64, relative_error: f64, window_fraction: f64) -> Self {
+        let fraction = window_fraction.clamp(0.05, 0.8);
         let steps = (t_end / dt).round().max(1.0) as usize;
-        let fft_len = smooth_len_at_least(2 * (steps + 1));
+        let fft_len = smooth_len_at_least(((steps + 1) as f64 / fraction).ceil() as usize);
         let half_period = fft_len as f64 * dt / 2.0;
         Self {
             fft_len,
@@ -52,6 +64,7 @@ impl NiltGrid {
             half_period,
             abscissa: (1.0 / relative_error).ln() / (2.0 * half_period),
             relative_error,
+            output_len: ((fft_len as f64 * fraction).floor() as usize).max(steps + 1),
         }
     }
 
@@ -116,7 +129,7 @@ impl Nilt {
     pub fn new(grid: NiltGrid, planner: &mut FftPlanner<f64>) -> Self {
         let fft = planner.plan_fft_forward(grid.fft_len);
         let scratch = vec![Complex64::new(0.0, 0.0); fft.get_inplace_scratch_len()];
-        let half = grid.fft_len / 2 + 1;
+        let half = grid.output_len;
         let step_angle = -2.0 * std::f64::consts::PI / grid.fft_len as f64;
         let z = (0..half)
             .map(|k| Complex64::from_polar(1.0, step_angle * k as f64))
@@ -139,8 +152,8 @@ impl Nilt {
     }
 
     /// Inverts one channel. `samples[n] = F(grid.node(n))` for `n < grid.sample_count()`; the
-    /// slice is overwritten. Returns `f` at the first `len` grid times (`len ≤ N/2 + 1`, i.e.
-    /// within `[0, T]`).
+    /// slice is overwritten. Returns `f` at the first `len` grid times
+    /// (`len ≤ grid.output_len`).
     ///
     /// At `t = 0` the series gives the mean of `f(0⁺)` and the periodic extension's value
     /// `≈ 0`; like Brančík's codes this doubles it, which is exact when `f(0⁺) = 0` or when
@@ -148,7 +161,7 @@ impl Nilt {
     pub fn invert(&mut self, samples: &mut [Complex64], len: usize) -> Inverted {
         let grid = self.grid;
         let n_fft = grid.fft_len;
-        let len = len.min(n_fft / 2 + 1);
+        let len = len.min(grid.output_len);
         debug_assert_eq!(samples.len(), grid.sample_count());
         let f0 = samples[0].re;
         let magnitude_sum: f64 = samples.iter().map(|s| s.l1_norm()).sum();
@@ -156,13 +169,22 @@ impl Nilt {
         let (head, _) = samples.split_at_mut(n_fft);
         self.fft.process_with_scratch(head, &mut self.scratch);
 
-        let mut values = Vec::with_capacity(len);
-        let mut tail_change = 0.0_f64;
-        for ((sum, &z), &growth) in head.iter().zip(&self.z).zip(&self.growth).take(len) {
-            let (tail_sum, tail_delta) = tail.eval(z);
-            values.push(growth * ((sum + tail_sum).re - 0.5 * f0));
-            tail_change = tail_change.max(growth * tail_delta);
-        }
+        // The change between the last two convergents (the tail's error estimate) varies
+        // slowly with t: it is taken on every 16th output time, the tail itself on all.
+        const ESTIMATE_STRIDE: usize = 16;
+        let tail_change = (0..len)
+            .step_by(ESTIMATE_STRIDE)
+            .chain(std::iter::once(len - 1))
+            .map(|k| self.growth[k] * tail.eval(self.z[k]).1)
+            .fold(0.0_f64, f64::max);
+        let values: Vec<f64> = head
+            .iter()
+            .zip(&self.z)
+            .zip(&self.growth)
+            .take(len)
+            .map(|((sum, &z), &growth)| growth * ((sum + tail.value(z)).re - 0.5 * f0))
+            .collect();
+        let mut values = values;
         if let Some(first) = values.first_mut() {
             *first *= 2.0;
         }
@@ -176,48 +198,67 @@ impl Nilt {
     }
 }
 
-/// The q-d continued fraction of the series tail `Σ_{m≥0} c_m z^m` from `c_0 … c_{2P}`.
+/// The q-d continued fraction of the series tail `Σ_{m≥0} c_m z^m` from `c_0 … c_{2P}`, as the
+/// ratios of polynomials in `z` of its last two convergents, `A_{2P}/B_{2P}` and
+/// `A_{2P−1}/B_{2P−1}` (from `A_n = A_{n−1} + d_n z A_{n−2}`, likewise `B`), so that each output
+/// time costs four short polynomial evaluations.
 struct QdTail {
-    /// Continued-fraction coefficients `d_0 … d_{2P}`, or `None` when the rhombus broke down
-    /// (a zero divisor), in which case the plain partial sum is used.
-    coefficients: Option<Vec<Complex64>>,
-    partial: Vec<Complex64>,
+    /// `[A_last, B_last, A_previous, B_previous]` coefficients by ascending power, or the
+    /// plain partial sum `[Σ c_m z^m, 1, …]` when the rhombus broke down (a zero divisor).
+    polynomials: [Vec<Complex64>; 4],
 }
 
 impl QdTail {
     fn new(c: &[Complex64]) -> Self {
+        let one = vec![Complex64::new(1.0, 0.0)];
+        let Some(d) = qd_coefficients(c) else {
+            // Partial sum; "previous" drops the last term, so the estimate is that term.
+            let previous = c[..c.len().saturating_sub(1)].to_vec();
+            return Self {
+                polynomials: [c.to_vec(), one.clone(), previous, one],
+            };
+        };
+        let times_z = |p: &[Complex64], factor: Complex64| -> Vec<Complex64> {
+            std::iter::once(Complex64::new(0.0, 0.0))
+                .chain(p.iter().map(|v| v * factor))
+                .collect()
+        };
+        let add = |p: &[Complex64], q: &[Complex64]| -> Vec<Complex64> {
+            (0..p.len().max(q.len()))
+                .map(|i| p.get(i).copied().unwrap_or_default() + q.get(i).copied().unwrap_or_default())
+                .collect()
+        };
+        let (mut a_prev, mut a) = (vec![Complex64::new(0.0, 0.0)], vec![d[0]]);
+        let (mut b_prev, mut b) = (one.clone(), one);
+        for &dn in &d[1..] {
+            let a_next = add(&a, &times_z(&a_prev, dn));
+            let b_next = add(&b, &times_z(&b_prev, dn));
+            a_prev = std::mem::replace(&mut a, a_next);
+            b_prev = std::mem::replace(&mut b, b_next);
+        }
         Self {
-            coefficients: qd_coefficients(c),
-            partial: c.to_vec(),
+            polynomials: [a, b, a_prev, b_prev],
+        }
+    }
+
+    /// The tail at `z` (zero if the fraction has a pole there).
+    fn value(&self, z: Complex64) -> Complex64 {
+        let horner = |p: &[Complex64]| p.iter().rev().fold(Complex64::new(0.0, 0.0), |acc, &c| acc * z + c);
+        let [a, b, _, _] = &self.polynomials;
+        let current = horner(a) / horner(b);
+        if current.is_finite() {
+            current
+        } else {
+            Complex64::new(0.0, 0.0)
         }
     }
 
     /// The tail at `z` and the change between the last two convergents.
     fn eval(&self, z: Complex64) -> (Complex64, f64) {
-        let Some(d) = &self.coefficients else {
-            let mut sum = Complex64::new(0.0, 0.0);
-            let mut power = Complex64::new(1.0, 0.0);
-            for c in &self.partial {
-                sum += c * power;
-                power *= z;
-            }
-            let last = self.partial.last().map_or(0.0, |c| c.norm());
-            return (sum, last);
-        };
-        // A_n = A_{n−1} + d_n z A_{n−2}, likewise B; the value is A_n / B_n.
-        let one = Complex64::new(1.0, 0.0);
-        let (mut a_prev, mut a) = (Complex64::new(0.0, 0.0), d[0]);
-        let (mut b_prev, mut b) = (one, one);
-        for &dn in &d[1..] {
-            let a_next = a + dn * z * a_prev;
-            let b_next = b + dn * z * b_prev;
-            a_prev = a;
-            b_prev = b;
-            a = a_next;
-            b = b_next;
-        }
-        let current = a / b;
-        let previous = a_prev / b_prev;
+        let horner = |p: &[Complex64]| p.iter().rev().fold(Complex64::new(0.0, 0.0), |acc, &c| acc * z + c);
+        let [a, b, a_prev, b_prev] = &self.polynomials;
+        let current = horner(a) / horner(b);
+        let previous = horner(a_prev) / horner(b_prev);
         if current.is_finite() && previous.is_finite() {
             (current, (current - previous).l1_norm())
         } else {

@@ -372,6 +372,11 @@ impl BasisCombination {
         self.entries.iter().map(|&(i, c)| c * values[i]).sum()
     }
 
+    /// `Σ |c_i values[i]|`: a bound on the terms' size, for cut-offs.
+    pub fn combine_abs(&self, values: &[f64]) -> f64 {
+        self.entries.iter().map(|&(i, c)| (c * values[i]).abs()).sum()
+    }
+
     /// `Σ c_i values[i]` for real values.
     pub fn combine_real(&self, values: &[f64]) -> f64 {
         self.entries.iter().map(|&(i, c)| c * values[i]).sum()

@@ -1,0 +1,88 @@
+//! The CLI as a script sees it: output formats, and exit status 2 with one line on stderr for
+//! bad input.
+
+use std::process::Command;
+
+fn cli(args: &[&str]) -> (i32, String, String) {
+    let output = Command::new(env!("CARGO_BIN_EXE_fracride-cli"))
+        .args(args)
+        .output()
+        .expect("the CLI runs");
+    (
+        output.status.code().unwrap_or(-1),
+        String::from_utf8_lossy(&output.stdout).into_owned(),
+        String::from_utf8_lossy(&output.stderr).into_owned(),
+    )
+}
+
+#[test]
+fn response_csv_has_the_documented_header_and_rows() {
+    let (code, stdout, _) = cli(&["response", "--t-end", "1", "--dt", "0.01"]);
+    assert_eq!(code, 0);
+    let mut lines = stdout.lines();
+    assert_eq!(lines.next(), Some("t,zc,theta,z1,z2,zc_v,theta_v,z1_v,z2_v,zc_a,theta_a,z1_a,z2_a"));
+    let rows: Vec<&str> = lines.collect();
+    assert_eq!(rows.len(), 101, "0 to t_end inclusive");
+    assert!(rows.last().unwrap().starts_with("1,"));
+    assert!(rows.iter().all(|row| row.split(',').all(|v| v.parse::<f64>().unwrap().is_finite())));
+}
+
+#[test]
+fn frf_modes_validate_comfort_hysteresis_run() {
+    let (code, stdout, _) = cli(&["frf", "--points", "5"]);
+    assert_eq!(code, 0);
+    assert!(stdout.starts_with("f_hz,zc/z01,zc/z02,theta/z01,theta/z02,z1/z01,z1/z02,z2/z01,z2/z02\n"));
+    assert_eq!(stdout.lines().count(), 6);
+    let (code, stdout, _) = cli(&["modes"]);
+    assert_eq!(code, 0);
+    let json: serde_json::Value = serde_json::from_str(&stdout).unwrap();
+    assert!((json["excitation_hz"].as_f64().unwrap() - 3.888_888_9).abs() < 1e-6);
+    assert_eq!(json["roots"].as_array().unwrap().len(), 4);
+    assert!(json["frf_peaks"]["zc/z01"][0]["f_hz"].as_f64().is_some());
+    let (code, stdout, stderr) = cli(&["validate", "--t-end", "5"]);
+    assert_eq!(code, 0);
+    assert!(stdout.starts_with("t,x1,x2,x3,x1_exact,x2_exact,x3_exact\n"));
+    assert!(stderr.contains("max |x - x_exact|"));
+    let (code, stdout, _) = cli(&["comfort", "--t-end", "5", "--from", "2"]);
+    assert_eq!(code, 0);
+    let json: serde_json::Value = serde_json::from_str(&stdout).unwrap();
+    assert!(json["max_av_mps2"].as_f64().unwrap() > 0.0);
+    assert_eq!(json["interval_s"][0].as_f64(), Some(2.0));
+    let (code, stdout, stderr) = cli(&["hysteresis", "--k", "1000", "--c", "100", "--order", "0.5", "--freq-hz", "1", "--amplitude", "0.01"]);
+    assert_eq!(code, 0);
+    assert!(stdout.starts_with("y,force\n") && stderr.contains("loop energy"));
+    let (code, stdout, _) = cli(&["hysteresis", "--k", "1", "--c", "1", "--order", "1", "--freq-hz", "1", "--amplitude", "1", "--json"]);
+    assert_eq!(code, 0);
+    assert!(stdout.contains("energy_closed_form_j"));
+}
+
+#[test]
+fn bad_input_exits_2_with_one_line_naming_the_parameter() {
+    for (args, needle) in [
+        (&["response", "--alpha", "1.5"][..], "alpha = 1.5 is outside its valid range (0, 1]"),
+        (&["response", "--beta", "0"], "beta = 0"),
+        (&["response", "--speed-kmh", "-3"], "speed-kmh = -3"),
+        (&["response", "--wavelength", "0"], "wavelength = 0"),
+        (&["response", "--m", "0"], "m = 0"),
+        (&["response", "--inertia", "-1"], "inertia = -1"),
+        (&["response", "--k3", "0"], "k3 = 0"),
+        (&["response", "--a", "0"], "a = 0"),
+        (&["response", "--h4", "-5"], "h4 = -5"),
+        (&["response", "--k1", "NaN"], "k1 = NaN"),
+        (&["response", "--k2", "soft"], "--k2 = 'soft' is not a number"),
+        (&["response", "--t-end", "0"], "t-end = 0"),
+        (&["response", "--dt", "0.05"], "dt = 0.05 s is too coarse"),
+        (&["response", "--speed-kmh", "200", "--wavelength", "0.5", "--dt", "0.005"], "road excitation"),
+        (&["response", "--rear-input", "late"], "--rear-input = 'late'"),
+        (&["response", "--bogus", "1"], "unknown flag --bogus"),
+        (&["hysteresis", "--k", "1", "--c", "1", "--order", "2", "--freq-hz", "1", "--amplitude", "1"], "order = 2"),
+        (&["frf", "--f-min", "10", "--f-max", "1"], "f-min = 10"),
+        (&["nonsense"], "unknown command"),
+    ] {
+        let (code, stdout, stderr) = cli(args);
+        assert_eq!(code, 2, "{args:?}");
+        assert!(stdout.is_empty(), "{args:?}");
+        assert_eq!(stderr.lines().count(), 1, "{args:?}: {stderr}");
+        assert!(stderr.contains(needle), "{args:?}: {stderr}");
+    }
+}
