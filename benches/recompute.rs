@@ -1,1 +1,34 @@
-fn main(){}
+//! The full default recompute (what the app does on every slider move) and its parts.
+//!
+//! `cargo bench --bench recompute`; `fracride-cli bench` prints the same median as JSON.
+
+use criterion::{criterion_group, criterion_main, Criterion};
+use fracride::analysis::frf;
+use fracride::analysis::recompute::Analyzer;
+use fracride::analysis::response::ResponseSolver;
+use fracride::Params;
+use std::hint::black_box;
+
+fn recompute(c: &mut Criterion) {
+    let params = Params::default();
+    let mut analyzer = Analyzer::new();
+    c.bench_function("full default recompute", |b| {
+        b.iter(|| analyzer.analyze(black_box(&params)).expect("valid"))
+    });
+    let mut solver = ResponseSolver::new();
+    c.bench_function("time response (12 channels, 0-20 s at 200 Hz)", |b| {
+        b.iter(|| solver.solve(black_box(&params)).expect("valid"))
+    });
+    let grid = frf::log_grid(
+        frf::DEFAULT_F_MIN_HZ,
+        frf::DEFAULT_F_MAX_HZ,
+        frf::DEFAULT_POINTS,
+    )
+    .expect("valid grid");
+    c.bench_function("FRF at 2000 frequencies", |b| {
+        b.iter(|| frf::frf(black_box(&params), &grid).expect("valid"))
+    });
+}
+
+criterion_group!(benches, recompute);
+criterion_main!(benches);

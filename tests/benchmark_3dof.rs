@@ -6,7 +6,10 @@ use fracride::analysis::benchmark::{modal_solution, run};
 #[test]
 fn inverse_laplace_matches_the_modal_solution_to_1e_8() {
     let result = run(50.0, 0.01);
-    println!("3-DOF benchmark: max |x − x_exact| over 0–50 s = {:.2e}", result.max_error);
+    println!(
+        "3-DOF benchmark: max |x − x_exact| over 0–50 s = {:.2e}",
+        result.max_error
+    );
     assert_eq!(result.t_s.len(), 5001);
     assert!(result.max_error <= 1e-8, "{:e}", result.max_error);
 }
@@ -22,10 +25,17 @@ fn modal_solution_has_the_published_frequencies_and_coefficients() {
         let det = 2.0 * s2.powi(3) + 9.0 * s2 * s2 + 9.0 * s2 + 1.0;
         assert!(det.abs() < 1e-12);
     }
-    let published = [[0.0585, 0.1095, 0.1467], [0.5070, 0.3688, -0.2387], [0.4346, -0.4783, 0.0920]];
+    let published = [
+        [0.0585, 0.1095, 0.1467],
+        [0.5070, 0.3688, -0.2387],
+        [0.4346, -0.4783, 0.0920],
+    ];
     for (mode, row) in published.iter().enumerate() {
         for (dof, value) in row.iter().enumerate() {
-            assert!((coefficients[mode][dof] - value).abs() < 1.5e-4, "{mode} {dof}");
+            assert!(
+                (coefficients[mode][dof] - value).abs() < 1.5e-4,
+                "{mode} {dof}"
+            );
         }
     }
     // x(0) = [1, 0, 0]: the coefficients sum to the initial displacement.

@@ -20,18 +20,25 @@ fn response_csv_has_the_documented_header_and_rows() {
     let (code, stdout, _) = cli(&["response", "--t-end", "1", "--dt", "0.01"]);
     assert_eq!(code, 0);
     let mut lines = stdout.lines();
-    assert_eq!(lines.next(), Some("t,zc,theta,z1,z2,zc_v,theta_v,z1_v,z2_v,zc_a,theta_a,z1_a,z2_a"));
+    assert_eq!(
+        lines.next(),
+        Some("t,zc,theta,z1,z2,zc_v,theta_v,z1_v,z2_v,zc_a,theta_a,z1_a,z2_a")
+    );
     let rows: Vec<&str> = lines.collect();
     assert_eq!(rows.len(), 101, "0 to t_end inclusive");
     assert!(rows.last().unwrap().starts_with("1,"));
-    assert!(rows.iter().all(|row| row.split(',').all(|v| v.parse::<f64>().unwrap().is_finite())));
+    assert!(rows.iter().all(|row| row
+        .split(',')
+        .all(|v| v.parse::<f64>().unwrap().is_finite())));
 }
 
 #[test]
 fn frf_modes_validate_comfort_hysteresis_run() {
     let (code, stdout, _) = cli(&["frf", "--points", "5"]);
     assert_eq!(code, 0);
-    assert!(stdout.starts_with("f_hz,zc/z01,zc/z02,theta/z01,theta/z02,z1/z01,z1/z02,z2/z01,z2/z02\n"));
+    assert!(
+        stdout.starts_with("f_hz,zc/z01,zc/z02,theta/z01,theta/z02,z1/z01,z1/z02,z2/z01,z2/z02\n")
+    );
     assert_eq!(stdout.lines().count(), 6);
     let (code, stdout, _) = cli(&["modes"]);
     assert_eq!(code, 0);
@@ -48,10 +55,35 @@ fn frf_modes_validate_comfort_hysteresis_run() {
     let json: serde_json::Value = serde_json::from_str(&stdout).unwrap();
     assert!(json["max_av_mps2"].as_f64().unwrap() > 0.0);
     assert_eq!(json["interval_s"][0].as_f64(), Some(2.0));
-    let (code, stdout, stderr) = cli(&["hysteresis", "--k", "1000", "--c", "100", "--order", "0.5", "--freq-hz", "1", "--amplitude", "0.01"]);
+    let (code, stdout, stderr) = cli(&[
+        "hysteresis",
+        "--k",
+        "1000",
+        "--c",
+        "100",
+        "--order",
+        "0.5",
+        "--freq-hz",
+        "1",
+        "--amplitude",
+        "0.01",
+    ]);
     assert_eq!(code, 0);
     assert!(stdout.starts_with("y,force\n") && stderr.contains("loop energy"));
-    let (code, stdout, _) = cli(&["hysteresis", "--k", "1", "--c", "1", "--order", "1", "--freq-hz", "1", "--amplitude", "1", "--json"]);
+    let (code, stdout, _) = cli(&[
+        "hysteresis",
+        "--k",
+        "1",
+        "--c",
+        "1",
+        "--order",
+        "1",
+        "--freq-hz",
+        "1",
+        "--amplitude",
+        "1",
+        "--json",
+    ]);
     assert_eq!(code, 0);
     assert!(stdout.contains("energy_closed_form_j"));
 }
@@ -59,7 +91,10 @@ fn frf_modes_validate_comfort_hysteresis_run() {
 #[test]
 fn bad_input_exits_2_with_one_line_naming_the_parameter() {
     for (args, needle) in [
-        (&["response", "--alpha", "1.5"][..], "alpha = 1.5 is outside its valid range (0, 1]"),
+        (
+            &["response", "--alpha", "1.5"][..],
+            "alpha = 1.5 is outside its valid range (0, 1]",
+        ),
         (&["response", "--beta", "0"], "beta = 0"),
         (&["response", "--speed-kmh", "-3"], "speed-kmh = -3"),
         (&["response", "--wavelength", "0"], "wavelength = 0"),
@@ -69,13 +104,45 @@ fn bad_input_exits_2_with_one_line_naming_the_parameter() {
         (&["response", "--a", "0"], "a = 0"),
         (&["response", "--h4", "-5"], "h4 = -5"),
         (&["response", "--k1", "NaN"], "k1 = NaN"),
-        (&["response", "--k2", "soft"], "--k2 = 'soft' is not a number"),
+        (
+            &["response", "--k2", "soft"],
+            "--k2 = 'soft' is not a number",
+        ),
         (&["response", "--t-end", "0"], "t-end = 0"),
         (&["response", "--dt", "0.05"], "dt = 0.05 s is too coarse"),
-        (&["response", "--speed-kmh", "200", "--wavelength", "0.5", "--dt", "0.005"], "road excitation"),
-        (&["response", "--rear-input", "late"], "--rear-input = 'late'"),
+        (
+            &[
+                "response",
+                "--speed-kmh",
+                "200",
+                "--wavelength",
+                "0.5",
+                "--dt",
+                "0.005",
+            ],
+            "road excitation",
+        ),
+        (
+            &["response", "--rear-input", "late"],
+            "--rear-input = 'late'",
+        ),
         (&["response", "--bogus", "1"], "unknown flag --bogus"),
-        (&["hysteresis", "--k", "1", "--c", "1", "--order", "2", "--freq-hz", "1", "--amplitude", "1"], "order = 2"),
+        (
+            &[
+                "hysteresis",
+                "--k",
+                "1",
+                "--c",
+                "1",
+                "--order",
+                "2",
+                "--freq-hz",
+                "1",
+                "--amplitude",
+                "1",
+            ],
+            "order = 2",
+        ),
         (&["frf", "--f-min", "10", "--f-max", "1"], "f-min = 10"),
         (&["nonsense"], "unknown command"),
     ] {

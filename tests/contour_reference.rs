@@ -9,7 +9,10 @@ use fracride::analysis::response::simulate;
 use fracride::{Params, RearInput};
 
 fn check(rear_input: RearInput) {
-    let params = Params { rear_input, ..Params::default() };
+    let params = Params {
+        rear_input,
+        ..Params::default()
+    };
     let response = simulate(&params).expect("valid parameters");
     // Every sample after t = 0 (where the paper's rear-axle acceleration is unbounded).
     let indices: Vec<usize> = (1..response.t_s.len()).collect();
@@ -24,7 +27,10 @@ fn check(rear_input: RearInput) {
             .zip(&reference)
             .map(|(&k, exact)| (series[k] - exact[dof as usize][derivative as usize]).abs())
             .fold(0.0, f64::max);
-        println!("{rear_input:?} {name}: max |NILT − contour| / peak = {:.2e}", error / peak);
+        println!(
+            "{rear_input:?} {name}: max |NILT − contour| / peak = {:.2e}",
+            error / peak
+        );
         worst = worst.max(error / peak);
     }
     assert!(worst <= 1e-6, "{worst:e}");

@@ -15,14 +15,28 @@ fn steady_amplitudes_equal_the_frf_prediction() {
     // After the transient, bounce and pitch oscillate at v/l with amplitude
     // |H_front + H_rear e^{iψ}|·A; measured on a whole number of periods (no leakage).
     for rear_input in RearInput::ALL {
-        let params = Params { rear_input, t_end_s: 60.0, ..Params::default() };
+        let params = Params {
+            rear_input,
+            t_end_s: 60.0,
+            ..Params::default()
+        };
         let response = simulate(&params).unwrap();
         let predicted = steady_state_amplitudes(&params).unwrap();
         let mut planner = FftPlanner::new();
         for dof in [Dof::Bounce, Dof::Pitch, Dof::FrontAxle, Dof::RearAxle] {
-            let spectrum = steady_spectrum(response.series(dof, Derivative::Displacement), params.dt_s, 30.0, params.excitation_hz(), &mut planner);
+            let spectrum = steady_spectrum(
+                response.series(dof, Derivative::Displacement),
+                params.dt_s,
+                30.0,
+                params.excitation_hz(),
+                &mut planner,
+            );
             assert!(spectrum.period_mismatch_samples < 1e-6);
-            let bin = spectrum.f_hz.iter().position(|&f| (f - params.excitation_hz()).abs() < 1e-9).expect("excitation on a bin");
+            let bin = spectrum
+                .f_hz
+                .iter()
+                .position(|&f| (f - params.excitation_hz()).abs() < 1e-9)
+                .expect("excitation on a bin");
             let measured = spectrum.amplitude[bin];
             let relative = (measured - predicted[dof as usize]).abs() / predicted[dof as usize];
             println!("{rear_input:?} {}: steady amplitude {measured:.6e}, FRF {:.6e}, relative difference {relative:.1e}", dof.key(), predicted[dof as usize]);
@@ -65,13 +79,19 @@ fn roots_match_the_polynomial_in_the_square_root_of_s() {
     let car = HalfCar::new(&params);
     // Entry (i, j) as polynomial in w: K0 + w Kα + w Kβ + w⁴ Mass.
     let entry = |i: usize, j: usize| -> Vec<f64> {
-        let mut p = vec![car.k0[(i, j)], car.k_alpha[(i, j)] + car.k_beta[(i, j)], 0.0, 0.0, 0.0];
+        let mut p = vec![
+            car.k0[(i, j)],
+            car.k_alpha[(i, j)] + car.k_beta[(i, j)],
+            0.0,
+            0.0,
+            0.0,
+        ];
         if i == j {
             p[4] = car.mass[i];
         }
         p
     };
-    let mut det = vec![0.0; 17];
+    let mut det = [0.0; 17];
     let permutations = permutations4();
     for (perm, sign) in permutations {
         let mut product = vec![sign];
@@ -84,7 +104,11 @@ fn roots_match_the_polynomial_in_the_square_root_of_s() {
     }
     // Scale w = σu so the coefficients are of similar size.
     let sigma = (det[0] / det[16]).abs().powf(1.0 / 16.0);
-    let scaled: Vec<f64> = det.iter().enumerate().map(|(k, c)| c * sigma.powi(k as i32)).collect();
+    let scaled: Vec<f64> = det
+        .iter()
+        .enumerate()
+        .map(|(k, c)| c * sigma.powi(k as i32))
+        .collect();
     let n = 16;
     let companion = DMatrix::from_fn(n, n, |i, j| {
         if i == 0 {
@@ -109,11 +133,21 @@ fn roots_match_the_polynomial_in_the_square_root_of_s() {
     assert_eq!(expected.len(), 4);
     for (mode, root) in modes.iter().zip(&expected) {
         let relative = (mode.root() - root).norm() / root.norm();
-        println!("{}: s = {:.6} (companion {:.6}), f_d = {:.4} Hz, ζ = {:.4}, rel. diff {relative:.1e}", fracride::analysis::modes::mode_name(mode.dominant), mode.root(), root, mode.f_d_hz, mode.zeta);
+        println!(
+            "{}: s = {:.6} (companion {:.6}), f_d = {:.4} Hz, ζ = {:.4}, rel. diff {relative:.1e}",
+            fracride::analysis::modes::mode_name(mode.dominant),
+            mode.root(),
+            root,
+            mode.f_d_hz,
+            mode.zeta
+        );
         assert!(relative < 1e-6);
     }
     let names: Vec<_> = modes.iter().map(|m| m.dominant).collect();
-    assert_eq!(names, [Dof::Pitch, Dof::Bounce, Dof::FrontAxle, Dof::RearAxle]);
+    assert_eq!(
+        names,
+        [Dof::Pitch, Dof::Bounce, Dof::FrontAxle, Dof::RearAxle]
+    );
 }
 
 fn permutations4() -> Vec<([usize; 4], f64)> {

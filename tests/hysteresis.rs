@@ -22,7 +22,10 @@ fn loop_energy_matches_the_closed_form_within_half_a_percent() {
 fn figure_2_trends() {
     let peak_force = |k, c, order| {
         let l = hysteresis_loop(k, c, order, 1.0, 0.01).unwrap();
-        (l.force.iter().fold(0.0_f64, |m, f| m.max(f.abs())), l.energy_j)
+        (
+            l.force.iter().fold(0.0_f64, |m, f| m.max(f.abs())),
+            l.energy_j,
+        )
     };
     // Larger k: larger peak force, same energy. Larger c or α: larger loop (energy).
     let (f_soft, e_soft) = peak_force(1000.0, 100.0, 0.5);
@@ -34,6 +37,9 @@ fn figure_2_trends() {
 
 #[test]
 fn bad_input_is_a_typed_error() {
-    assert!(hysteresis_loop(1.0, 1.0, 1.5, 1.0, 1.0).unwrap_err().to_string().contains("order = 1.5"));
+    assert!(hysteresis_loop(1.0, 1.0, 1.5, 1.0, 1.0)
+        .unwrap_err()
+        .to_string()
+        .contains("order = 1.5"));
     assert!(hysteresis_loop(1.0, 1.0, 0.5, f64::NAN, 1.0).is_err());
 }

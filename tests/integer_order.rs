@@ -23,7 +23,11 @@ fn check(rear_input: RearInput) {
         // Under the paper's input the rear-axle acceleration holds an impulse at t = 0.
         let first = usize::from(response.unbounded_at_zero.contains(&(dof, derivative)));
         let error = relative_max_error(numerical, exact, first);
-        println!("{:?} {name}: max error / peak = {error:.2e} at sample {}", rear_input, common::argmax_error(&numerical[first..], &exact[first..]) + first);
+        println!(
+            "{:?} {name}: max error / peak = {error:.2e} at sample {}",
+            rear_input,
+            common::argmax_error(&numerical[first..], &exact[first..]) + first
+        );
         worst = worst.max(error);
     }
     assert!(worst <= 1e-6, "worst relative error {worst:e}");

@@ -11,7 +11,11 @@ fn in_range(id: ParamId) -> BoxedStrategy<f64> {
     let spec = id.spec();
     let (lo, hi) = (spec.valid.min, spec.valid.max);
     if lo > 0.0 || !spec.logarithmic {
-        let lo = if spec.valid.min_inclusive { lo } else { lo + (hi - lo) * 1e-6 };
+        let lo = if spec.valid.min_inclusive {
+            lo
+        } else {
+            lo + (hi - lo) * 1e-6
+        };
         (lo..=hi).boxed()
     } else {
         // [0, max] or (0, max]: log-uniform over ten decades below max, and sometimes 0.
@@ -31,31 +35,50 @@ fn model_params() -> impl Strategy<Value = Params> {
         .filter(|id| !matches!(id, ParamId::TEnd | ParamId::Dt))
         .collect();
     let values: Vec<BoxedStrategy<f64>> = ids.iter().map(|&id| in_range(id)).collect();
-    (values, 0.05..2.0_f64, 0.05..1.0_f64, any::<bool>()).prop_map(move |(values, t_end, dt_fraction, delayed)| {
-        let mut params = Params::default();
-        for (&id, value) in ids.iter().zip(values) {
-            params.set(id, value);
-        }
-        // A sampling fine enough for the excitation and the wheel hop (4 samples a period at
-        // the coarsest), and at most 4000 samples, so that most sets pass validation and are
-        // actually solved; the coarse ones are tested by `any_number_anywhere_is_validated`.
-        let (front_hz, rear_hz) = params.wheel_hop_estimate_hz();
-        let fastest = params.excitation_hz().max(front_hz).max(rear_hz);
-        params.dt_s = (dt_fraction / (4.0 * fastest)).min(0.02);
-        params.t_end_s = t_end.min(4000.0 * params.dt_s);
-        params.rear_input = if delayed { RearInput::Delayed } else { RearInput::PaperPhaseLead };
-        params
-    })
+    (values, 0.05..2.0_f64, 0.05..1.0_f64, any::<bool>()).prop_map(
+        move |(values, t_end, dt_fraction, delayed)| {
+            let mut params = Params::default();
+            for (&id, value) in ids.iter().zip(values) {
+                params.set(id, value);
+            }
+            // A sampling fine enough for the excitation and the wheel hop (4 samples a period at
+            // the coarsest), and at most 4000 samples, so that most sets pass validation and are
+            // actually solved; the coarse ones are tested by `any_number_anywhere_is_validated`.
+            let (front_hz, rear_hz) = params.wheel_hop_estimate_hz();
+            let fastest = params.excitation_hz().max(front_hz).max(rear_hz);
+            params.dt_s = (dt_fraction / (4.0 * fastest)).min(0.02);
+            params.t_end_s = t_end.min(4000.0 * params.dt_s);
+            params.rear_input = if delayed {
+                RearInput::Delayed
+            } else {
+                RearInput::PaperPhaseLead
+            };
+            params
+        },
+    )
 }
 
 fn all_finite(analysis: &fracride::analysis::recompute::Analysis) -> bool {
     let r = &analysis.response;
     r.values.iter().flatten().flatten().all(|v| v.is_finite())
-        && r.error_estimate.iter().flatten().all(|v| v.is_finite() || *v == f64::INFINITY)
+        && r.error_estimate
+            .iter()
+            .flatten()
+            .all(|v| v.is_finite() || *v == f64::INFINITY)
         && analysis.frf.h.iter().flatten().all(|h| h.is_finite())
-        && analysis.modes.iter().all(|m| m.f_d_hz.is_finite() && m.zeta.is_finite())
-        && analysis.comfort.running_av_mps2.iter().all(|v| v.is_finite())
-        && analysis.spectra.iter().all(|s| s.amplitude.iter().all(|a| a.is_finite()))
+        && analysis
+            .modes
+            .iter()
+            .all(|m| m.f_d_hz.is_finite() && m.zeta.is_finite())
+        && analysis
+            .comfort
+            .running_av_mps2
+            .iter()
+            .all(|v| v.is_finite())
+        && analysis
+            .spectra
+            .iter()
+            .all(|s| s.amplitude.iter().all(|a| a.is_finite()))
 }
 
 proptest! {

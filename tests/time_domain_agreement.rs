@@ -56,8 +56,14 @@ fn agreement(rear_input: RearInput, order: i32) -> Vec<(String, [f64; 4])> {
 fn delayed_rear_input_agrees_with_the_stepper_to_second_order() {
     for (name, [e2, e4, e8, richardson]) in agreement(RearInput::Delayed, 2) {
         // Second order: each halving divides the error by about four.
-        assert!(e2 / e4 > 3.5 && e4 / e8 > 3.5, "{name}: {e2:e} {e4:e} {e8:e}");
-        assert!(richardson < e8 / 8.0, "{name}: extrapolated {richardson:e} vs {e8:e}");
+        assert!(
+            e2 / e4 > 3.5 && e4 / e8 > 3.5,
+            "{name}: {e2:e} {e4:e} {e8:e}"
+        );
+        assert!(
+            richardson < e8 / 8.0,
+            "{name}: extrapolated {richardson:e} vs {e8:e}"
+        );
     }
 }
 
@@ -66,7 +72,10 @@ fn paper_rear_input_agrees_with_the_stepper_to_first_order() {
     // The paper's rear road height jumps to A sin(B(a+b)) at t = 0: a step input lowers
     // convolution quadrature to first order (Lubich 1986), so each halving halves the error.
     for (name, [e2, e4, e8, _]) in agreement(RearInput::PaperPhaseLead, 1) {
-        assert!(e2 / e4 > 1.5 && e4 / e8 > 1.5, "{name}: {e2:e} {e4:e} {e8:e}");
+        assert!(
+            e2 / e4 > 1.5 && e4 / e8 > 1.5,
+            "{name}: {e2:e} {e4:e} {e8:e}"
+        );
         assert!(e8 < 1e-2, "{name}: {e8:e}");
     }
 }

@@ -7,7 +7,12 @@ use num_complex::Complex64;
 use rustfft::FftPlanner;
 
 /// Inverts `transform` on `[0, t_end]`, subtracting `expansion` (if any) as shifted powers.
-fn invert(transform: impl Fn(Complex64) -> Complex64, expansion: &PowerSeries, t_end: f64, dt: f64) -> Vec<f64> {
+fn invert(
+    transform: impl Fn(Complex64) -> Complex64,
+    expansion: &PowerSeries,
+    t_end: f64,
+    dt: f64,
+) -> Vec<f64> {
     let lambda = 2.0;
     let part = SingularPart::fit(expansion, lambda, -4.0);
     let grid = NiltGrid::covering(t_end, dt, 1e-10);
@@ -49,7 +54,12 @@ fn power_of_t_with_fractional_exponent() {
     for nu in [0.5, 0.3, 1.7] {
         let gamma = libm::tgamma(nu + 1.0);
         let expansion = PowerSeries::monomial(-nu - 1.0, gamma);
-        let values = invert(|s| gamma * (-(nu + 1.0) * s.ln()).exp(), &expansion, 10.0, 0.01);
+        let values = invert(
+            |s| gamma * (-(nu + 1.0) * s.ln()).exp(),
+            &expansion,
+            10.0,
+            0.01,
+        );
         let error = max_error(&values, |t| t.powf(nu), 0.01, 0) / 10f64.powf(nu);
         println!("t^{nu}: max error / peak {error:.2e}");
         assert!(error < 1e-9, "ν = {nu}: {error:e}");
@@ -60,7 +70,12 @@ fn power_of_t_with_fractional_exponent() {
 fn smooth_power_without_subtraction() {
     // ν = 2.5 decays fast enough for the plain FFT series with q-d acceleration.
     let gamma = libm::tgamma(3.5);
-    let values = invert(|s| gamma * (-3.5 * s.ln()).exp(), &PowerSeries::zero(), 5.0, 0.005);
+    let values = invert(
+        |s| gamma * (-3.5 * s.ln()).exp(),
+        &PowerSeries::zero(),
+        5.0,
+        0.005,
+    );
     let error = max_error(&values, |t| t.powf(2.5), 0.005, 0) / 5f64.powf(2.5);
     assert!(error < 1e-7, "{error:e}");
 }
@@ -80,7 +95,12 @@ fn sines_and_damped_sines() {
     let mut expansion = PowerSeries::zero();
     expansion.add_term(-2.0, omega);
     expansion.add_term(-3.0, -2.0 * a * omega);
-    let values = invert(|s| omega / ((s + a) * (s + a) + omega * omega), &expansion, 30.0, 0.01);
+    let values = invert(
+        |s| omega / ((s + a) * (s + a) + omega * omega),
+        &expansion,
+        30.0,
+        0.01,
+    );
     let error = max_error(&values, |t| (-a * t).exp() * (omega * t).sin(), 0.01, 0);
     assert!(error < 1e-8, "damped sine: {error:e}");
     // cos ωt ↔ s/(s²+ω²): a jump to 1 at t = 0.
@@ -101,10 +121,17 @@ fn fractional_relaxation_against_its_series() {
     for k in 1..8 {
         expansion.add_term(-1.0 - alpha * k as f64, if k % 2 == 1 { 1.0 } else { -1.0 });
     }
-    let values = invert(|s| 1.0 / (s * ((alpha * s.ln()).exp() + 1.0)), &expansion, 2.0, 0.002);
+    let values = invert(
+        |s| 1.0 / (s * ((alpha * s.ln()).exp() + 1.0)),
+        &expansion,
+        2.0,
+        0.002,
+    );
     let mittag_leffler = |t: f64| -> f64 {
         let z = -t.powf(alpha);
-        (0..200).map(|k| z.powi(k) / libm::tgamma(alpha * k as f64 + 1.0)).sum()
+        (0..200)
+            .map(|k| z.powi(k) / libm::tgamma(alpha * k as f64 + 1.0))
+            .sum()
     };
     let error = max_error(&values, |t| 1.0 - mittag_leffler(t), 0.002, 0);
     println!("Mittag-Leffler relaxation: max error {error:.2e}");

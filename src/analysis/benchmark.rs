@@ -91,6 +91,8 @@ pub fn run(t_end: f64, dt: f64) -> BenchmarkResult {
     let kc = k.map(|v| Complex64::new(v, 0.0));
     let x0c = x0.map(|v| Complex64::new(v, 0.0));
     let mut samples = vec![vec![Complex64::new(0.0, 0.0); grid.sample_count()]; 3];
+    // `n` is the node number (it gives s), not just an index into `samples`.
+    #[allow(clippy::needless_range_loop)]
     for n in 0..grid.sample_count() {
         let s = grid.node(n);
         let x = (mc * (s * s) + kc)
@@ -117,11 +119,20 @@ pub fn run(t_end: f64, dt: f64) -> BenchmarkResult {
     let (omegas, coefficients) = modal_solution();
     let exact: [Vec<f64>; 3] = std::array::from_fn(|i| {
         t_s.iter()
-            .map(|&t| (0..3).map(|j| coefficients[j][i] * (omegas[j] * t).cos()).sum())
+            .map(|&t| {
+                (0..3)
+                    .map(|j| coefficients[j][i] * (omegas[j] * t).cos())
+                    .sum()
+            })
             .collect()
     });
     let max_error = (0..3)
-        .flat_map(|i| numerical[i].iter().zip(&exact[i]).map(|(a, b)| (a - b).abs()))
+        .flat_map(|i| {
+            numerical[i]
+                .iter()
+                .zip(&exact[i])
+                .map(|(a, b)| (a - b).abs())
+        })
         .fold(0.0, f64::max);
     BenchmarkResult {
         t_s,

@@ -44,7 +44,12 @@ pub fn combined_acceleration_squared(response: &Response, params: &Params) -> Ve
 
 /// a_v of `response`: running RMS over `window_s`, its maximum, and the overall RMS over
 /// `interval_s` (clamped to the record; trapezoidal integration throughout).
-pub fn comfort(response: &Response, params: &Params, window_s: f64, interval_s: (f64, f64)) -> Comfort {
+pub fn comfort(
+    response: &Response,
+    params: &Params,
+    window_s: f64,
+    interval_s: (f64, f64),
+) -> Comfort {
     let squared = combined_acceleration_squared(response, params);
     let dt = params.dt_s;
     // Cumulative trapezoidal integral of the squared acceleration.
@@ -68,10 +73,11 @@ pub fn comfort(response: &Response, params: &Params, window_s: f64, interval_s: 
             }
         })
         .collect();
-    let (max_index, max_av) = running
-        .iter()
-        .enumerate()
-        .fold((0, 0.0_f64), |best, (k, &v)| if v > best.1 { (k, v) } else { best });
+    let (max_index, max_av) =
+        running.iter().enumerate().fold(
+            (0, 0.0_f64),
+            |best, (k, &v)| if v > best.1 { (k, v) } else { best },
+        );
     let last = squared.len().saturating_sub(1);
     let from = ((interval_s.0.max(0.0) / dt).round() as usize).min(last);
     let to = ((interval_s.1 / dt).round() as usize).clamp(from, last);

@@ -17,13 +17,20 @@ pub struct FrfEntry {
 impl FrfEntry {
     /// The eight entries in the CLI's column order: `zc/z01, zc/z02, theta/z01, …`.
     pub const ALL: [Self; 8] = {
-        let mut all = [Self { dof: Dof::Bounce, wheel: Wheel::Front }; 8];
+        let mut all = [Self {
+            dof: Dof::Bounce,
+            wheel: Wheel::Front,
+        }; 8];
         let dofs = Dof::ALL;
         let mut i = 0;
         while i < 8 {
             all[i] = Self {
                 dof: dofs[i / 2],
-                wheel: if i % 2 == 0 { Wheel::Front } else { Wheel::Rear },
+                wheel: if i % 2 == 0 {
+                    Wheel::Front
+                } else {
+                    Wheel::Rear
+                },
             };
             i += 1;
         }
@@ -116,7 +123,13 @@ pub const DEFAULT_POINTS: usize = 2000;
 pub fn frf_at(car: &HalfCar, f_hz: f64) -> [Complex64; 8] {
     let s = Complex64::new(0.0, 2.0 * PI * f_hz);
     let [front, rear] = car.transfer(s);
-    std::array::from_fn(|i| if i % 2 == 0 { front[i / 2] } else { rear[i / 2] })
+    std::array::from_fn(|i| {
+        if i % 2 == 0 {
+            front[i / 2]
+        } else {
+            rear[i / 2]
+        }
+    })
 }
 
 /// `H(ω)` of `params` at the frequencies `f_hz`.

@@ -38,7 +38,12 @@ pub enum HysteresisError {
     },
 }
 
-fn check(name: &'static str, value: f64, ok: bool, range: &'static str) -> Result<(), HysteresisError> {
+fn check(
+    name: &'static str,
+    value: f64,
+    ok: bool,
+    range: &'static str,
+) -> Result<(), HysteresisError> {
     if ok && value.is_finite() {
         Ok(())
     } else {
@@ -64,15 +69,27 @@ pub fn hysteresis_loop(
     freq_hz: f64,
     amplitude: f64,
 ) -> Result<HysteresisLoop, HysteresisError> {
-    check("k", k, k >= 0.0 && k <= 1e9, "[0, 1e9] N/m")?;
-    check("c", c, c >= 0.0 && c <= 1e9, "[0, 1e9] N·s^α/m")?;
+    check("k", k, (0.0..=1e9).contains(&k), "[0, 1e9] N/m")?;
+    check("c", c, (0.0..=1e9).contains(&c), "[0, 1e9] N·s^α/m")?;
     check("order", order, order > 0.0 && order <= 1.0, "(0, 1]")?;
-    check("freq-hz", freq_hz, freq_hz > 0.0 && freq_hz <= 1e4, "(0, 1e4] Hz")?;
-    check("amplitude", amplitude, amplitude > 0.0 && amplitude <= 1e3, "(0, 1e3] m")?;
+    check(
+        "freq-hz",
+        freq_hz,
+        freq_hz > 0.0 && freq_hz <= 1e4,
+        "(0, 1e4] Hz",
+    )?;
+    check(
+        "amplitude",
+        amplitude,
+        amplitude > 0.0 && amplitude <= 1e3,
+        "(0, 1e3] m",
+    )?;
     let omega = 2.0 * PI * freq_hz;
     let h = 1.0 / (freq_hz * STEPS_PER_CYCLE as f64);
     let steps = CYCLES * STEPS_PER_CYCLE;
-    let y: Vec<f64> = (0..=steps).map(|n| amplitude * (omega * n as f64 * h).sin()).collect();
+    let y: Vec<f64> = (0..=steps)
+        .map(|n| amplitude * (omega * n as f64 * h).sin())
+        .collect();
     let weights = grunwald_letnikov_weights(order, steps + 1);
     let scale = h.powf(-order);
     let first = steps - STEPS_PER_CYCLE;

@@ -81,7 +81,11 @@ pub fn refine_root(car: &HalfCar, seed: Complex64, known: &[Complex64]) -> Optio
         }
         // Damp long steps so that an iterate cannot jump across the branch cut.
         let limit = 0.5 * s.norm().max(1e-3);
-        let step = if step.norm() > limit { step * (limit / step.norm()) } else { step };
+        let step = if step.norm() > limit {
+            step * (limit / step.norm())
+        } else {
+            step
+        };
         s -= step;
         if s.im <= 0.0 || !s.is_finite() {
             return None;
@@ -125,11 +129,18 @@ pub fn natural_frequencies(params: &Params, seeds_hz: &[f64]) -> Result<Vec<Mode
         .iter()
         .map(|&w| Complex64::new(-0.05 * w, w))
         .collect();
-    seeds.extend(seeds_hz.iter().map(|&f| Complex64::new(-0.1 * 2.0 * PI * f, 2.0 * PI * f)));
+    seeds.extend(
+        seeds_hz
+            .iter()
+            .map(|&f| Complex64::new(-0.1 * 2.0 * PI * f, 2.0 * PI * f)),
+    );
     let mut roots: Vec<Complex64> = Vec::new();
     for seed in seeds {
         if let Some(root) = refine_root(&car, seed, &roots) {
-            if roots.iter().all(|known| (known - root).norm() > 1e-6 * root.norm()) {
+            if roots
+                .iter()
+                .all(|known| (known - root).norm() > 1e-6 * root.norm())
+            {
                 roots.push(root);
             }
         }

@@ -5,7 +5,7 @@
 //! frequencies and the running a_v. [`Analyzer`] keeps FFT plans between calls.
 
 use crate::analysis::comfort::{comfort, Comfort, DEFAULT_WINDOW_S};
-use crate::analysis::frf::{self, Frf, FrfPeak, FrfError};
+use crate::analysis::frf::{self, Frf, FrfError, FrfPeak};
 use crate::analysis::modes::{natural_frequencies, Mode};
 use crate::analysis::response::{Derivative, Response, ResponseSolver, SolveError};
 use crate::analysis::spectrum::{steady_spectrum, Spectrum};
@@ -73,7 +73,11 @@ impl Clock for SystemClock {
     fn now_ms(&self) -> f64 {
         use std::sync::OnceLock;
         static ORIGIN: OnceLock<std::time::Instant> = OnceLock::new();
-        ORIGIN.get_or_init(std::time::Instant::now).elapsed().as_secs_f64() * 1e3
+        ORIGIN
+            .get_or_init(std::time::Instant::now)
+            .elapsed()
+            .as_secs_f64()
+            * 1e3
     }
     #[cfg(target_arch = "wasm32")]
     fn now_ms(&self) -> f64 {
@@ -109,7 +113,11 @@ impl Analyzer {
     }
 
     /// The full recompute for `params`, timed with `clock`.
-    pub fn analyze_with_clock(&mut self, params: &Params, clock: &dyn Clock) -> Result<Analysis, AnalysisError> {
+    pub fn analyze_with_clock(
+        &mut self,
+        params: &Params,
+        clock: &dyn Clock,
+    ) -> Result<Analysis, AnalysisError> {
         let start = clock.now_ms();
         let response = self.solver.solve(params)?;
         let after_response = clock.now_ms();
@@ -128,7 +136,11 @@ impl Analyzer {
         });
         let after_spectra = clock.now_ms();
 
-        let grid = frf::log_grid(frf::DEFAULT_F_MIN_HZ, frf::DEFAULT_F_MAX_HZ, frf::DEFAULT_POINTS)?;
+        let grid = frf::log_grid(
+            frf::DEFAULT_F_MIN_HZ,
+            frf::DEFAULT_F_MAX_HZ,
+            frf::DEFAULT_POINTS,
+        )?;
         let frf = frf::frf(params, &grid)?;
         let car = HalfCar::new(params);
         let frf_peaks: Vec<Vec<FrfPeak>> = (0..8).map(|entry| frf.peaks(&car, entry)).collect();

@@ -11,7 +11,7 @@
 use crate::model::half_car::{Dof, FractionalPowers, HalfCar, Road, Wheel};
 use crate::model::params::{ParamError, Params};
 use crate::numerics::nilt::{Nilt, NiltGrid};
-use crate::numerics::series::{BasisCombination, ShiftedPowerBasis, SingularPart};
+use crate::numerics::series::{principal_ln, BasisCombination, ShiftedPowerBasis, SingularPart};
 use num_complex::Complex64;
 use rustfft::FftPlanner;
 
@@ -127,7 +127,8 @@ impl Response {
                     .skip(1)
                     .fold(0.0_f64, |acc, v| acc.max(v.abs()));
                 if peak > 0.0 {
-                    worst = worst.max(self.error_estimate[dof as usize][derivative as usize] / peak);
+                    worst =
+                        worst.max(self.error_estimate[dof as usize][derivative as usize] / peak);
                 }
             }
         }
@@ -150,7 +151,9 @@ impl Default for ResponseSolver {
 
 impl std::fmt::Debug for ResponseSolver {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.debug_struct("ResponseSolver").field("settings", &self.settings).finish()
+        f.debug_struct("ResponseSolver")
+            .field("settings", &self.settings)
+            .finish()
     }
 }
 
@@ -177,7 +180,12 @@ impl ResponseSolver {
         let car = HalfCar::new(params);
         let road = Road::new(params);
         let len = params.sample_count();
-        let grid = NiltGrid::covering_fraction(params.t_end_s, params.dt_s, settings.relative_error, settings.window_fraction);
+        let grid = NiltGrid::covering_fraction(
+            params.t_end_s,
+            params.dt_s,
+            settings.relative_error,
+            settings.window_fraction,
+        );
         let rear_delay = road.rear_delay();
 
         // Expansions at s → ∞ of every displacement, fitted down to floor − 2 so that the
@@ -191,7 +199,8 @@ impl ResponseSolver {
         let mut plans: Vec<DofPlan> = (0..4)
             .map(|dof| {
                 let displacement = [0, 1].map(|wheel| {
-                    let expansion = transfer_series[wheel][dof].mul(&road_series[wheel], floor - 1.0);
+                    let expansion =
+                        transfer_series[wheel][dof].mul(&road_series[wheel], floor - 1.0);
                     SingularPart::fit(&expansion, settings.lambda, floor)
                 });
                 let velocity = [0, 1].map(|wheel| displacement[wheel].times_s());
@@ -202,10 +211,11 @@ impl ResponseSolver {
                 }
             })
             .collect();
-        let basis = ShiftedPowerBasis::new(plans.iter().flat_map(|plan| plan.parts.iter().flatten()));
+        let basis =
+            ShiftedPowerBasis::new(plans.iter().flat_map(|plan| plan.parts.iter().flatten()));
         for plan in &mut plans {
-            plan.combinations = [0, 1, 2]
-                .map(|d| [0, 1].map(|w| BasisCombination::new(&plan.parts[d][w], &basis)));
+            plan.combinations =
+                [0, 1, 2].map(|d| [0, 1].map(|w| BasisCombination::new(&plan.parts[d][w], &basis)));
         }
 
         // Samples of the remainders at the NILT nodes: R(s) = X(s) − part(s) per degree of
@@ -213,6 +223,8 @@ impl ResponseSolver {
         let nodes = grid.sample_count();
         let mut samples = vec![vec![Complex64::new(0.0, 0.0); nodes]; 12];
         let mut powers = vec![Complex64::new(0.0, 0.0); basis.len()];
+        // `n` is the node number (it gives s), not just an index into `samples`.
+        #[allow(clippy::needless_range_loop)]
         for n in 0..nodes {
             let s = grid.node(n);
             let fractional = FractionalPowers::new(s, car.alpha, car.beta);
@@ -225,7 +237,7 @@ impl ResponseSolver {
                 Complex64::new(1.0, 0.0)
             };
             let shifted = s + settings.lambda;
-            basis.fill_laplace(shifted.ln(), 1.0 / shifted, &mut powers);
+            basis.fill_laplace(principal_ln(shifted), 1.0 / shifted, &mut powers);
             let s_squared = s * s;
             for (dof, plan) in plans.iter().enumerate() {
                 let [front_part, rear_part] = &plan.combinations[0];
@@ -296,7 +308,11 @@ impl ResponseSolver {
             }
             if series.iter().any(|v| !v.is_finite()) {
                 return Err(SolveError::NonFinite {
-                    channel: format!("{}{}", Dof::ALL[dof].key(), Derivative::ALL[derivative].suffix()),
+                    channel: format!(
+                        "{}{}",
+                        Dof::ALL[dof].key(),
+                        Derivative::ALL[derivative].suffix()
+                    ),
                 });
             }
             error_estimate[dof][derivative] = inverted.error_estimate;

@@ -1,8 +1,8 @@
 //! Single-sided amplitude spectra of sampled responses (the paper's "amplitude–frequency
 //! curves", §4.3).
 
-use rustfft::FftPlanner;
 use num_complex::Complex64;
+use rustfft::FftPlanner;
 
 /// A single-sided amplitude spectrum.
 #[derive(Clone, Debug, PartialEq)]
@@ -36,7 +36,11 @@ pub fn amplitude_spectrum(samples: &[f64], dt: f64, planner: &mut FftPlanner<f64
     let bins = n / 2 + 1;
     let amplitude = (0..bins)
         .map(|k| {
-            let scale = if k == 0 || (n % 2 == 0 && k == n / 2) { 1.0 } else { 2.0 };
+            let scale = if k == 0 || (n % 2 == 0 && k == n / 2) {
+                1.0
+            } else {
+                2.0
+            };
             scale * buffer[k].norm() / n as f64
         })
         .collect();
@@ -110,14 +114,25 @@ mod tests {
     fn a_sine_on_a_bin_has_its_amplitude() {
         let dt = 0.005;
         let f = 35.0 / 9.0; // 70 km/h over 5 m
-        let signal: Vec<f64> = (0..4001).map(|k| 0.3 + 2.0 * (2.0 * std::f64::consts::PI * f * k as f64 * dt).sin()).collect();
+        let signal: Vec<f64> = (0..4001)
+            .map(|k| 0.3 + 2.0 * (2.0 * std::f64::consts::PI * f * k as f64 * dt).sin())
+            .collect();
         let mut planner = FftPlanner::new();
         let spectrum = steady_spectrum(&signal, dt, 10.0, f, &mut planner);
         assert_eq!(spectrum.period_mismatch_samples, 0.0);
-        let k = spectrum.f_hz.iter().position(|&bin| (bin - f).abs() < 1e-9).expect("excitation on a bin");
+        let k = spectrum
+            .f_hz
+            .iter()
+            .position(|&bin| (bin - f).abs() < 1e-9)
+            .expect("excitation on a bin");
         assert!((spectrum.amplitude[k] - 2.0).abs() < 1e-12);
         assert!((spectrum.amplitude[0] - 0.3).abs() < 1e-12);
-        let leakage = spectrum.amplitude.iter().enumerate().filter(|&(i, _)| i != k && i != 0).fold(0.0_f64, |m, (_, a)| m.max(*a));
+        let leakage = spectrum
+            .amplitude
+            .iter()
+            .enumerate()
+            .filter(|&(i, _)| i != k && i != 0)
+            .fold(0.0_f64, |m, (_, a)| m.max(*a));
         assert!(leakage < 1e-12);
     }
 }

@@ -52,7 +52,11 @@ impl SteppedResponse {
 }
 
 /// Steps the half car from rest with `substeps` internal steps per output sample.
-pub fn simulate_stepped(params: &Params, substeps: usize, scheme: Scheme) -> Result<SteppedResponse, ParamError> {
+pub fn simulate_stepped(
+    params: &Params,
+    substeps: usize,
+    scheme: Scheme,
+) -> Result<SteppedResponse, ParamError> {
     params.validate()?;
     let substeps = substeps.max(1);
     let car = HalfCar::new(params);
@@ -75,17 +79,34 @@ pub fn simulate_stepped(params: &Params, substeps: usize, scheme: Scheme) -> Res
     let w_two: Vec<f64> = scheme.weights(2.0, 5).iter().map(|w| w / (h * h)).collect();
 
     let (a, b) = (params.a_m, params.b_m);
-    let (k1, k2, k3, k4) = (params.k1_n_per_m, params.k2_n_per_m, params.k3_n_per_m, params.k4_n_per_m);
+    let (k1, k2, k3, k4) = (
+        params.k1_n_per_m,
+        params.k2_n_per_m,
+        params.k3_n_per_m,
+        params.k4_n_per_m,
+    );
     let (h1, h2, h3, h4) = (params.h1, params.h2, params.h3, params.h4);
     let t1 = k1 + h1 * w_beta[0];
     let t3 = k3 + h3 * w_beta[0];
     let s2 = k2 + h2 * w_alpha[0];
     let s4 = k4 + h4 * w_alpha[0];
     let mut system = Matrix4::new(
-        s2 + s4, -a * s2 + b * s4, -s2, -s4,
-        -a * s2 + b * s4, a * a * s2 + b * b * s4, a * s2, -b * s4,
-        -s2, a * s2, s2 + t1, 0.0,
-        -s4, -b * s4, 0.0, s4 + t3,
+        s2 + s4,
+        -a * s2 + b * s4,
+        -s2,
+        -s4,
+        -a * s2 + b * s4,
+        a * a * s2 + b * b * s4,
+        a * s2,
+        -b * s4,
+        -s2,
+        a * s2,
+        s2 + t1,
+        0.0,
+        -s4,
+        -b * s4,
+        0.0,
+        s4 + t3,
     );
     for i in 0..4 {
         system[(i, i)] += car.mass[i] * w_two[0];
@@ -121,7 +142,9 @@ pub fn simulate_stepped(params: &Params, substeps: usize, scheme: Scheme) -> Res
         x.push(xn);
         if n % substeps == 0 {
             let derivative = |weights: &[f64]| -> Vector4<f64> {
-                (0..weights.len().min(n + 1)).map(|j| x[n - j] * weights[j]).sum()
+                (0..weights.len().min(n + 1))
+                    .map(|j| x[n - j] * weights[j])
+                    .sum()
             };
             let velocity = derivative(&w_one);
             let acceleration = derivative(&w_two);

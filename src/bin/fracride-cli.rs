@@ -52,7 +52,9 @@ impl Flags {
         let mut iter = args.iter();
         while let Some(arg) = iter.next() {
             let Some(name) = arg.strip_prefix("--") else {
-                return Err(UsageError(format!("unexpected argument '{arg}'; flags start with --")));
+                return Err(UsageError(format!(
+                    "unexpected argument '{arg}'; flags start with --"
+                )));
             };
             if switch_names.contains(&name) {
                 switches.push(name.to_owned());
@@ -79,7 +81,9 @@ impl Flags {
         match self.values.remove(name) {
             None => Ok(None),
             Some(text) => text.trim().parse::<f64>().map(Some).map_err(|_| {
-                UsageError(format!("--{name} = '{text}' is not a number; valid range {range}"))
+                UsageError(format!(
+                    "--{name} = '{text}' is not a number; valid range {range}"
+                ))
             }),
         }
     }
@@ -88,7 +92,9 @@ impl Flags {
         match self.values.remove(name) {
             None => Ok(None),
             Some(text) => text.trim().parse::<usize>().map(Some).map_err(|_| {
-                UsageError(format!("--{name} = '{text}' is not a whole number; valid range {range}"))
+                UsageError(format!(
+                    "--{name} = '{text}' is not a whole number; valid range {range}"
+                ))
             }),
         }
     }
@@ -111,13 +117,17 @@ impl Flags {
 fn take_params(flags: &mut Flags) -> Result<Params, UsageError> {
     let mut params = Params::default();
     for spec in PARAMS {
-        if let Some(value) = flags.take_number(spec.key, &format!("{} {}", spec.valid, spec.unit))? {
+        if let Some(value) =
+            flags.take_number(spec.key, &format!("{} {}", spec.valid, spec.unit))?
+        {
             params.set(spec.id, value);
         }
     }
     if let Some(name) = flags.values.remove("rear-input") {
         params.rear_input = RearInput::from_key(&name).ok_or_else(|| {
-            UsageError(format!("--rear-input = '{name}' is not a rear-input model; valid: paper, delayed"))
+            UsageError(format!(
+                "--rear-input = '{name}' is not a rear-input model; valid: paper, delayed"
+            ))
         })?;
     }
     params.validate()?;
@@ -158,9 +168,15 @@ fn response_csv(flags: &mut Flags, out: &mut dyn Write) -> Result<(), UsageError
 }
 
 fn frf_csv(flags: &mut Flags, out: &mut dyn Write) -> Result<(), UsageError> {
-    let f_min = flags.take_number("f-min", "(0, f-max)")?.unwrap_or(frf::DEFAULT_F_MIN_HZ);
-    let f_max = flags.take_number("f-max", "(f-min, ∞)")?.unwrap_or(frf::DEFAULT_F_MAX_HZ);
-    let points = flags.take_count("points", "[2, 1000000]")?.unwrap_or(frf::DEFAULT_POINTS);
+    let f_min = flags
+        .take_number("f-min", "(0, f-max)")?
+        .unwrap_or(frf::DEFAULT_F_MIN_HZ);
+    let f_max = flags
+        .take_number("f-max", "(f-min, ∞)")?
+        .unwrap_or(frf::DEFAULT_F_MAX_HZ);
+    let points = flags
+        .take_count("points", "[2, 1000000]")?
+        .unwrap_or(frf::DEFAULT_POINTS);
     let params = take_params(flags)?;
     let grid = frf::log_grid(f_min, f_max, points)?;
     let result = frf::frf(&params, &grid)?;
@@ -175,7 +191,11 @@ fn frf_csv(flags: &mut Flags, out: &mut dyn Write) -> Result<(), UsageError> {
 
 fn modes_json(flags: &mut Flags, out: &mut dyn Write) -> Result<(), UsageError> {
     let params = take_params(flags)?;
-    let grid = frf::log_grid(frf::DEFAULT_F_MIN_HZ, frf::DEFAULT_F_MAX_HZ, frf::DEFAULT_POINTS)?;
+    let grid = frf::log_grid(
+        frf::DEFAULT_F_MIN_HZ,
+        frf::DEFAULT_F_MAX_HZ,
+        frf::DEFAULT_POINTS,
+    )?;
     let result = frf::frf(&params, &grid)?;
     let car = HalfCar::new(&params);
     let mut peaks = serde_json::Map::new();
@@ -211,7 +231,9 @@ fn validate_csv(flags: &mut Flags, out: &mut dyn Write) -> Result<(), UsageError
     let t_end = flags.take_number("t-end", "(0, 3600] s")?.unwrap_or(50.0);
     let dt = flags.take_number("dt", "(0, 0.5] s")?.unwrap_or(0.01);
     if !(t_end > 0.0 && t_end <= 3600.0) {
-        return Err(UsageError(format!("--t-end = {t_end} is outside its valid range (0, 3600] s")));
+        return Err(UsageError(format!(
+            "--t-end = {t_end} is outside its valid range (0, 3600] s"
+        )));
     }
     if !(dt > 0.0 && dt <= 0.5) || t_end / dt > fracride::model::params::MAX_SAMPLES as f64 {
         return Err(UsageError(format!(
@@ -295,7 +317,9 @@ fn hysteresis_csv(flags: &mut Flags, out: &mut dyn Write) -> Result<(), UsageErr
 fn bench_json(flags: &mut Flags, out: &mut dyn Write) -> Result<(), UsageError> {
     let runs = flags.take_count("runs", "[1, 10000]")?.unwrap_or(50);
     if !(1..=10_000).contains(&runs) {
-        return Err(UsageError(format!("--runs = {runs} is outside its valid range [1, 10000]")));
+        return Err(UsageError(format!(
+            "--runs = {runs} is outside its valid range [1, 10000]"
+        )));
     }
     let params = take_params(flags)?;
     let mut analyzer = Analyzer::new();
@@ -306,7 +330,11 @@ fn bench_json(flags: &mut Flags, out: &mut dyn Write) -> Result<(), UsageError> 
         let analysis = analyzer.analyze(&params)?;
         total.push(start.elapsed().as_secs_f64() * 1e3);
         let t = analysis.timings;
-        for (part, value) in parts.iter_mut().zip([t.response_ms, t.spectra_ms, t.frf_ms, t.comfort_ms]) {
+        for (part, value) in
+            parts
+                .iter_mut()
+                .zip([t.response_ms, t.spectra_ms, t.frf_ms, t.comfort_ms])
+        {
             part.push(value);
         }
     }
@@ -332,13 +360,19 @@ fn bench_json(flags: &mut Flags, out: &mut dyn Write) -> Result<(), UsageError> 
 fn usage() -> String {
     let mut text = USAGE.to_owned();
     for spec in PARAMS {
-        let unit = if spec.unit.is_empty() { String::new() } else { format!(" {}", spec.unit) };
+        let unit = if spec.unit.is_empty() {
+            String::new()
+        } else {
+            format!(" {}", spec.unit)
+        };
         text.push_str(&format!(
             "  --{:<14} {} ({}), default {}{unit}, valid {}\n",
             spec.key, spec.label, spec.symbol, spec.default, spec.valid
         ));
     }
-    text.push_str("  --rear-input     paper (phase lead, eq. 28; default) or delayed (by (a+b)/v)\n");
+    text.push_str(
+        "  --rear-input     paper (phase lead, eq. 28; default) or delayed (by (a+b)/v)\n",
+    );
     text
 }
 
@@ -356,7 +390,11 @@ fn run(args: &[String]) -> Result<(), UsageError> {
         "comfort" => (true, &["from", "to"]),
         "hysteresis" => (false, &["k", "c", "order", "freq-hz", "amplitude"]),
         "bench" => (true, &["runs"]),
-        other => return Err(UsageError(format!("unknown command '{other}' (see --help)"))),
+        other => {
+            return Err(UsageError(format!(
+                "unknown command '{other}' (see --help)"
+            )))
+        }
     };
     flags.check_known(model_flags, extra)?;
     match command.as_str() {
@@ -377,7 +415,11 @@ fn main() -> ExitCode {
     let args: Vec<String> = std::env::args().skip(1).collect();
     if args.iter().any(|a| a == "--help" || a == "-h") || args.is_empty() {
         print!("{}", usage());
-        return if args.is_empty() { ExitCode::from(2) } else { ExitCode::SUCCESS };
+        return if args.is_empty() {
+            ExitCode::from(2)
+        } else {
+            ExitCode::SUCCESS
+        };
     }
     match run(&args) {
         Ok(()) => ExitCode::SUCCESS,

@@ -35,7 +35,12 @@ impl Dof {
 
     /// Human name.
     pub fn label(self) -> &'static str {
-        ["body bounce zc", "body pitch θ", "front axle z1", "rear axle z2"][self as usize]
+        [
+            "body bounce zc",
+            "body pitch θ",
+            "front axle z1",
+            "rear axle z2",
+        ][self as usize]
     }
 
     /// Unit of the displacement (`m` or `rad`).
@@ -91,15 +96,30 @@ pub struct HalfCar {
 /// `S2, S4` (suspensions) and `T1, T3` (tires): the matrix of `model.md`.
 fn stiffness_matrix<T>(s2: T, s4: T, t1: T, t3: T, a: f64, b: f64) -> Matrix4<T>
 where
-    T: nalgebra::Scalar + Copy + std::ops::Add<Output = T> + std::ops::Mul<f64, Output = T>
+    T: nalgebra::Scalar
+        + Copy
+        + std::ops::Add<Output = T>
+        + std::ops::Mul<f64, Output = T>
         + std::ops::Neg<Output = T>,
 {
     let pitch_coupling = s2 * (-a) + s4 * b;
     Matrix4::new(
-        s2 + s4,        pitch_coupling,         -s2,      -s4,
-        pitch_coupling, s2 * (a * a) + s4 * (b * b), s2 * a,   s4 * (-b),
-        -s2,            s2 * a,                 s2 + t1,  s2 * 0.0,
-        -s4,            s4 * (-b),              s2 * 0.0, s4 + t3,
+        s2 + s4,
+        pitch_coupling,
+        -s2,
+        -s4,
+        pitch_coupling,
+        s2 * (a * a) + s4 * (b * b),
+        s2 * a,
+        s4 * (-b),
+        -s2,
+        s2 * a,
+        s2 + t1,
+        s2 * 0.0,
+        -s4,
+        s4 * (-b),
+        s2 * 0.0,
+        s4 + t3,
     )
 }
 
@@ -145,7 +165,11 @@ impl HalfCar {
         self.dynamic_stiffness_with(s, &powers)
     }
 
-    fn dynamic_stiffness_with(&self, s: Complex64, powers: &FractionalPowers) -> Matrix4<Complex64> {
+    fn dynamic_stiffness_with(
+        &self,
+        s: Complex64,
+        powers: &FractionalPowers,
+    ) -> Matrix4<Complex64> {
         let (s2, s4, t1, t3) = self.impedances(powers);
         let mut m = stiffness_matrix(s2, s4, t1, t3, self.a, self.b);
         for i in 0..4 {
@@ -187,7 +211,11 @@ impl HalfCar {
     }
 
     /// [`Self::transfer`] with `s^α`, `s^β` already computed.
-    pub(crate) fn transfer_with(&self, s: Complex64, powers: &FractionalPowers) -> [Vector4<Complex64>; 2] {
+    pub(crate) fn transfer_with(
+        &self,
+        s: Complex64,
+        powers: &FractionalPowers,
+    ) -> [Vector4<Complex64>; 2] {
         let (s2, s4, t1, t3) = self.impedances(powers);
         let s_sq = s * s;
         let (a, b) = (self.a, self.b);
@@ -222,10 +250,7 @@ impl HalfCar {
     /// exponent above `floor`, from the Neumann series
     /// `M⁻¹ = Σ_k (−1)^k s^{−2(k+1)} (Mass⁻¹ K(s))^k Mass⁻¹`.
     pub fn transfer_asymptotics(&self, floor: f64) -> [[PowerSeries; 4]; 2] {
-        let tire = [
-            (2usize, self.k1, self.h1),
-            (3usize, self.k3, self.h3),
-        ];
+        let tire = [(2usize, self.k1, self.h1), (3usize, self.k3, self.h3)];
         tire.map(|(row, k, h)| {
             // v_0 = Mass⁻¹ e_row T(s) s^{−2}
             let mut term: [PowerSeries; 4] = Default::default();
@@ -274,8 +299,12 @@ pub(crate) struct FractionalPowers {
 
 impl FractionalPowers {
     pub fn new(s: Complex64, alpha: f64, beta: f64) -> Self {
-        let log_s = s.ln();
-        let s_alpha = if alpha == 1.0 { s } else { (alpha * log_s).exp() };
+        let log_s = crate::numerics::series::principal_ln(s);
+        let s_alpha = if alpha == 1.0 {
+            s
+        } else {
+            (alpha * log_s).exp()
+        };
         let s_beta = if beta == 1.0 {
             s
         } else if beta == alpha {
@@ -395,12 +424,26 @@ mod tests {
     #[test]
     fn elimination_solves_the_full_system() {
         let car = HalfCar::new(&Params::default());
-        for s in [Complex64::new(0.3, 5.0), Complex64::new(-0.5, 40.0), Complex64::new(2.0, -1.0)] {
+        for s in [
+            Complex64::new(0.3, 5.0),
+            Complex64::new(-0.5, 40.0),
+            Complex64::new(2.0, -1.0),
+        ] {
             let m = car.dynamic_stiffness(s);
             let p = FractionalPowers::new(s, car.alpha, car.beta);
             let [g_front, g_rear] = car.transfer(s);
-            let f_front = Vector4::new(0.0.into(), 0.0.into(), 220000.0 + 400.0 * p.s_beta, 0.0.into());
-            let f_rear = Vector4::new(0.0.into(), 0.0.into(), 0.0.into(), 220000.0 + 400.0 * p.s_beta);
+            let f_front = Vector4::new(
+                0.0.into(),
+                0.0.into(),
+                220000.0 + 400.0 * p.s_beta,
+                0.0.into(),
+            );
+            let f_rear = Vector4::new(
+                0.0.into(),
+                0.0.into(),
+                0.0.into(),
+                220000.0 + 400.0 * p.s_beta,
+            );
             assert!((m * g_front - f_front).norm() < 1e-9 * f_front.norm());
             assert!((m * g_rear - f_rear).norm() < 1e-9 * f_rear.norm());
             assert!((m - m.transpose()).norm() == 0.0, "M(s) is symmetric");

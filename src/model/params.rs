@@ -184,6 +184,7 @@ use ParamGroup as G;
 use ParamId as P;
 
 /// The descriptor table: one row per parameter, defaults from paper Table 1 and §4.
+#[rustfmt::skip]
 pub const PARAMS: &[ParamSpec] = &[
     spec(P::Alpha, "alpha", "Suspension order", "α", "",
         "Fractional order of the suspension dampers, F = h·D^α(Δz); α = 1 is a viscous damper.",
@@ -271,12 +272,17 @@ impl ParamId {
 
     /// Looks a parameter up by its key (`"alpha"`, `"speed-kmh"`, …).
     pub fn from_key(key: &str) -> Option<Self> {
-        PARAMS.iter().find(|spec| spec.key == key).map(|spec| spec.id)
+        PARAMS
+            .iter()
+            .find(|spec| spec.key == key)
+            .map(|spec| spec.id)
     }
 }
 
 /// How the rear wheel's road input is modelled (model.md, "Road input").
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash, serde::Serialize, serde::Deserialize)]
+#[derive(
+    Clone, Copy, Debug, Default, PartialEq, Eq, Hash, serde::Serialize, serde::Deserialize,
+)]
 pub enum RearInput {
     /// The paper's equation 28: `z02 = A sin(Bvt + B(a+b))`, a phase lead present from t = 0.
     /// The default, so that the paper's figures reproduce.
@@ -619,15 +625,23 @@ mod tests {
         for (i, spec) in PARAMS.iter().enumerate() {
             assert_eq!(p.get(spec.id), i as f64 + 0.25);
         }
-        assert_eq!(p.k3_n_per_m, PARAMS.iter().position(|s| s.id == P::K3).unwrap() as f64 + 0.25);
+        assert_eq!(
+            p.k3_n_per_m,
+            PARAMS.iter().position(|s| s.id == P::K3).unwrap() as f64 + 0.25
+        );
     }
 
     #[test]
     fn validation_names_the_parameter() {
-        let mut p = Params::default();
-        p.alpha = 1.5;
+        let mut p = Params {
+            alpha: 1.5,
+            ..Params::default()
+        };
         let message = p.validate().unwrap_err().to_string();
-        assert!(message.contains("alpha = 1.5") && message.contains("(0, 1]"), "{message}");
+        assert!(
+            message.contains("alpha = 1.5") && message.contains("(0, 1]"),
+            "{message}"
+        );
         p = Params::default();
         p.h2 = -1.0;
         assert!(p.validate().unwrap_err().to_string().contains("h2 = -1"));
@@ -636,6 +650,9 @@ mod tests {
         assert!(p.validate().unwrap_err().to_string().contains("k1 = NaN"));
         p = Params::default();
         p.dt_s = 0.05;
-        assert!(matches!(p.validate(), Err(ParamError::SamplingTooCoarse { .. })));
+        assert!(matches!(
+            p.validate(),
+            Err(ParamError::SamplingTooCoarse { .. })
+        ));
     }
 }

@@ -60,7 +60,10 @@ mod tests {
         // (w^{1/2} * w^{1/2})_n = w^{1}_n for both generating functions.
         let n = 12;
         for (half, one) in [
-            (grunwald_letnikov_weights(0.5, n), grunwald_letnikov_weights(1.0, n)),
+            (
+                grunwald_letnikov_weights(0.5, n),
+                grunwald_letnikov_weights(1.0, n),
+            ),
             (bdf2_weights(0.5, n), bdf2_weights(1.0, n)),
         ] {
             for m in 0..n {

@@ -53,7 +53,12 @@ impl NiltGrid {
     /// the period: a smaller FFT, at the price of rounding errors amplified by up to
     /// `e^{2cT·fraction} = Er^{−fraction}` at the window's end (1e−16·Er^{−0.65} ≈ 3e−10 for
     /// Er = 1e−10).
-    pub fn covering_fraction(t_end: f64, dt: f64, relative_error: f64, window_fraction: f64) -> Self {
+    pub fn covering_fraction(
+        t_end: f64,
+        dt: f64,
+        relative_error: f64,
+        window_fraction: f64,
+    ) -> Self {
         let fraction = window_fraction.clamp(0.05, 0.8);
         let steps = (t_end / dt).round().max(1.0) as usize;
         let fft_len = smooth_len_at_least(((steps + 1) as f64 / fraction).ceil() as usize);
@@ -102,8 +107,10 @@ pub struct Nilt {
     grid: NiltGrid,
     fft: Arc<dyn Fft<f64>>,
     scratch: Vec<Complex64>,
-    /// `z_k = e^{−2πik/N}` and `e^{ct_k}/T` for the output half period, shared by channels.
+    /// `z_k = e^{−2πik/N}`, its powers `[1, z_k, …, z_k⁷]` and `e^{ct_k}/T` for the output
+    /// window, shared by all channels.
     z: Vec<Complex64>,
+    z_powers: Vec<[Complex64; 8]>,
     growth: Vec<f64>,
 }
 
@@ -131,8 +138,18 @@ impl Nilt {
         let scratch = vec![Complex64::new(0.0, 0.0); fft.get_inplace_scratch_len()];
         let half = grid.output_len;
         let step_angle = -2.0 * std::f64::consts::PI / grid.fft_len as f64;
-        let z = (0..half)
+        let z: Vec<Complex64> = (0..half)
             .map(|k| Complex64::from_polar(1.0, step_angle * k as f64))
+            .collect();
+        let z_powers = z
+            .iter()
+            .map(|&zk| {
+                let mut powers = [Complex64::new(1.0, 0.0); 8];
+                for i in 1..8 {
+                    powers[i] = powers[i - 1] * zk;
+                }
+                powers
+            })
             .collect();
         let growth = (0..half)
             .map(|k| (grid.abscissa * k as f64 * grid.dt).exp() / grid.half_period)
@@ -142,6 +159,7 @@ impl Nilt {
             fft,
             scratch,
             z,
+            z_powers,
             growth,
         }
     }
@@ -179,10 +197,10 @@ impl Nilt {
             .fold(0.0_f64, f64::max);
         let values: Vec<f64> = head
             .iter()
-            .zip(&self.z)
+            .zip(&self.z_powers)
             .zip(&self.growth)
             .take(len)
-            .map(|((sum, &z), &growth)| growth * ((sum + tail.value(z)).re - 0.5 * f0))
+            .map(|((sum, powers), &growth)| growth * ((sum + tail.value(powers)).re - 0.5 * f0))
             .collect();
         let mut values = values;
         if let Some(first) = values.first_mut() {
@@ -203,36 +221,89 @@ impl Nilt {
 /// `A_{2P−1}/B_{2P−1}` (from `A_n = A_{n−1} + d_n z A_{n−2}`, likewise `B`), so that each output
 /// time costs four short polynomial evaluations.
 struct QdTail {
-    /// `[A_last, B_last, A_previous, B_previous]` coefficients by ascending power, or the
-    /// plain partial sum `[Σ c_m z^m, 1, …]` when the rhombus broke down (a zero divisor).
-    polynomials: [Vec<Complex64>; 4],
+    /// `[A_last, B_last, A_previous, B_previous]`, or the plain partial sum
+    /// `[Σ c_m z^m, 1, …]` when the rhombus broke down (a zero divisor).
+    polynomials: [Polynomial; 4],
+}
+
+/// A complex polynomial of degree < 8, coefficients by ascending power, in a fixed array so
+/// that its evaluation (once per output time and channel) does not chase heap pointers.
+#[derive(Clone, Copy, Default)]
+struct Polynomial {
+    coefficients: [Complex64; 8],
+    len: usize,
+}
+
+impl Polynomial {
+    fn from_slice(values: &[Complex64]) -> Self {
+        let mut p = Self::default();
+        for (slot, &v) in p.coefficients.iter_mut().zip(values) {
+            *slot = v;
+        }
+        p.len = values.len().min(8);
+        p
+    }
+
+    /// `self + factor · z · other`.
+    fn plus_shifted(&self, other: &Self, factor: Complex64) -> Self {
+        let mut out = *self;
+        for i in 0..other.len.min(7) {
+            out.coefficients[i + 1] += factor * other.coefficients[i];
+        }
+        out.len = self.len.max(other.len + 1).min(8);
+        out
+    }
+
+    #[inline]
+    fn eval(&self, z: Complex64) -> Complex64 {
+        let mut acc = Complex64::new(0.0, 0.0);
+        for c in self.coefficients[..self.len].iter().rev() {
+            acc = acc * z + c;
+        }
+        acc
+    }
+
+    /// The value from precomputed powers `[1, z, z², …]`: independent products, which
+    /// pipeline better than Horner's chain.
+    #[inline]
+    fn eval_powers(&self, powers: &[Complex64; 8]) -> Complex64 {
+        self.coefficients[..self.len]
+            .iter()
+            .zip(powers)
+            .map(|(c, p)| c * p)
+            .sum()
+    }
+}
+
+/// `a / b` with one real division (num-complex's `/` takes two).
+#[inline]
+fn divide(a: Complex64, b: Complex64) -> Complex64 {
+    let inverse_norm = 1.0 / b.norm_sqr();
+    Complex64::new(
+        (a.re * b.re + a.im * b.im) * inverse_norm,
+        (a.im * b.re - a.re * b.im) * inverse_norm,
+    )
 }
 
 impl QdTail {
     fn new(c: &[Complex64]) -> Self {
-        let one = vec![Complex64::new(1.0, 0.0)];
+        let one = Polynomial::from_slice(&[Complex64::new(1.0, 0.0)]);
         let Some(d) = qd_coefficients(c) else {
             // Partial sum; "previous" drops the last term, so the estimate is that term.
-            let previous = c[..c.len().saturating_sub(1)].to_vec();
+            let previous = Polynomial::from_slice(&c[..c.len().saturating_sub(1)]);
             return Self {
-                polynomials: [c.to_vec(), one.clone(), previous, one],
+                polynomials: [Polynomial::from_slice(c), one, previous, one],
             };
         };
-        let times_z = |p: &[Complex64], factor: Complex64| -> Vec<Complex64> {
-            std::iter::once(Complex64::new(0.0, 0.0))
-                .chain(p.iter().map(|v| v * factor))
-                .collect()
-        };
-        let add = |p: &[Complex64], q: &[Complex64]| -> Vec<Complex64> {
-            (0..p.len().max(q.len()))
-                .map(|i| p.get(i).copied().unwrap_or_default() + q.get(i).copied().unwrap_or_default())
-                .collect()
-        };
-        let (mut a_prev, mut a) = (vec![Complex64::new(0.0, 0.0)], vec![d[0]]);
-        let (mut b_prev, mut b) = (one.clone(), one);
+        let (mut a_prev, mut a) = (
+            Polynomial::from_slice(&[Complex64::new(0.0, 0.0)]),
+            Polynomial::from_slice(&d[..1]),
+        );
+        let (mut b_prev, mut b) = (one, one);
+        // A_n = A_{n−1} + d_n z A_{n−2}, likewise B.
         for &dn in &d[1..] {
-            let a_next = add(&a, &times_z(&a_prev, dn));
-            let b_next = add(&b, &times_z(&b_prev, dn));
+            let a_next = a.plus_shifted(&a_prev, dn);
+            let b_next = b.plus_shifted(&b_prev, dn);
             a_prev = std::mem::replace(&mut a, a_next);
             b_prev = std::mem::replace(&mut b, b_next);
         }
@@ -241,11 +312,10 @@ impl QdTail {
         }
     }
 
-    /// The tail at `z` (zero if the fraction has a pole there).
-    fn value(&self, z: Complex64) -> Complex64 {
-        let horner = |p: &[Complex64]| p.iter().rev().fold(Complex64::new(0.0, 0.0), |acc, &c| acc * z + c);
+    /// The tail at `z`, given `[1, z, z², …]` (zero if the fraction has a pole there).
+    fn value(&self, z_powers: &[Complex64; 8]) -> Complex64 {
         let [a, b, _, _] = &self.polynomials;
-        let current = horner(a) / horner(b);
+        let current = divide(a.eval_powers(z_powers), b.eval_powers(z_powers));
         if current.is_finite() {
             current
         } else {
@@ -255,10 +325,9 @@ impl QdTail {
 
     /// The tail at `z` and the change between the last two convergents.
     fn eval(&self, z: Complex64) -> (Complex64, f64) {
-        let horner = |p: &[Complex64]| p.iter().rev().fold(Complex64::new(0.0, 0.0), |acc, &c| acc * z + c);
         let [a, b, a_prev, b_prev] = &self.polynomials;
-        let current = horner(a) / horner(b);
-        let previous = horner(a_prev) / horner(b_prev);
+        let current = divide(a.eval(z), b.eval(z));
+        let previous = divide(a_prev.eval(z), b_prev.eval(z));
         if current.is_finite() && previous.is_finite() {
             (current, (current - previous).l1_norm())
         } else {

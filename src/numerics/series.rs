@@ -241,6 +241,13 @@ impl SingularPart {
     }
 }
 
+/// The principal logarithm `ln|z| + i arg z`, with `ln|z| = ½ ln(re² + im²)`: cheaper than
+/// `Complex::ln` (no `hypot`) and exact enough for the arguments here (|z| between 1e−150 and
+/// 1e150).
+pub fn principal_ln(z: Complex64) -> Complex64 {
+    Complex64::new(0.5 * (z.re * z.re + z.im * z.im).ln(), z.im.atan2(z.re))
+}
+
 /// The distinct exponents of several [`SingularPart`]s with a common λ, grouped so that all
 /// powers `(s+λ)^p` (or `t^{−p−1}/Γ(−p)`) cost one exponential per group: exponents that differ
 /// by whole numbers follow from each other by multiplying with `(s+λ)^{−1}` (or `t`).
@@ -319,10 +326,20 @@ impl ShiftedPowerBasis {
     }
 
     /// `out[i] = (s+λ)^{p_i}` given `ln(s+λ)` and `(s+λ)^{−1}`.
-    pub fn fill_laplace(&self, log_shifted: Complex64, inverse_shifted: Complex64, out: &mut [Complex64]) {
+    pub fn fill_laplace(
+        &self,
+        log_shifted: Complex64,
+        inverse_shifted: Complex64,
+        out: &mut [Complex64],
+    ) {
         let mut offset = 0;
         for &(top, count) in &self.groups {
-            let mut value = (top * log_shifted).exp();
+            // Integer exponents need no exponential (this runs for every NILT node).
+            let mut value = if top == top.round() && top.abs() < 64.0 {
+                inverse_shifted.powi(-(top as i32))
+            } else {
+                (top * log_shifted).exp()
+            };
             for slot in &mut out[offset..offset + count] {
                 *slot = value;
                 value *= inverse_shifted;
@@ -374,7 +391,10 @@ impl BasisCombination {
 
     /// `Σ |c_i values[i]|`: a bound on the terms' size, for cut-offs.
     pub fn combine_abs(&self, values: &[f64]) -> f64 {
-        self.entries.iter().map(|&(i, c)| (c * values[i]).abs()).sum()
+        self.entries
+            .iter()
+            .map(|&(i, c)| (c * values[i]).abs())
+            .sum()
     }
 
     /// `Σ c_i values[i]` for real values.
@@ -412,7 +432,10 @@ mod tests {
             let exact = 1.0 / (s.sqrt() * (s + 3.0));
             let difference = (exact - part.eval_with_log((s + 2.0).ln())).norm();
             // The remainder is O(|s|^-4.5): it falls by 10^4.5 per decade.
-            assert!(difference < 5.0 * s.norm().powf(-4.5), "{difference:e} at {s}");
+            assert!(
+                difference < 5.0 * s.norm().powf(-4.5),
+                "{difference:e} at {s}"
+            );
         }
     }
 }

@@ -34,7 +34,11 @@ pub fn integer_order_reference(params: &Params, substeps: usize) -> [[Vec<f64>; 
     // ends exactly there.
     let road_rate = |t: f64, from_left: bool| -> (f64, f64, f64, f64) {
         let front = road.front(t);
-        let front_rate = if t >= 0.0 { amplitude * w * (w * t).cos() } else { 0.0 };
+        let front_rate = if t >= 0.0 {
+            amplitude * w * (w * t).cos()
+        } else {
+            0.0
+        };
         let (rear, rear_rate) = match params.rear_input {
             RearInput::PaperPhaseLead => (
                 road.rear(t),
@@ -51,16 +55,17 @@ pub fn integer_order_reference(params: &Params, substeps: usize) -> [[Vec<f64>; 
         };
         (front, front_rate, rear, rear_rate)
     };
-    let acceleration = |t: f64, x: &Vector4<f64>, v: &Vector4<f64>, from_left: bool| -> Vector4<f64> {
-        let (z01, z01_rate, z02, z02_rate) = road_rate(t, from_left);
-        let forcing = Vector4::new(
-            0.0,
-            0.0,
-            params.k1_n_per_m * z01 + params.h1 * z01_rate,
-            params.k3_n_per_m * z02 + params.h3 * z02_rate,
-        );
-        (forcing - car.k0 * x - damping * v).component_div(&car.mass)
-    };
+    let acceleration =
+        |t: f64, x: &Vector4<f64>, v: &Vector4<f64>, from_left: bool| -> Vector4<f64> {
+            let (z01, z01_rate, z02, z02_rate) = road_rate(t, from_left);
+            let forcing = Vector4::new(
+                0.0,
+                0.0,
+                params.k1_n_per_m * z01 + params.h1 * z01_rate,
+                params.k3_n_per_m * z02 + params.h3 * z02_rate,
+            );
+            (forcing - car.k0 * x - damping * v).component_div(&car.mass)
+        };
     let rk4 = |t: f64, h: f64, x: &mut Vector4<f64>, v: &mut Vector4<f64>, end_from_left: bool| {
         let a1 = acceleration(t, x, v, false);
         let (x1, v1) = (*v, a1);
@@ -149,10 +154,12 @@ pub fn contour_reference(params: &Params, times: &[f64]) -> Vec<[[f64; 3]; 4]> {
         let [g_front, g_rear] = car.transfer(s);
         let z = [road.front_transform(s), road.rear_transform_undelayed(s)];
         let g = [g_front, g_rear];
-        std::array::from_fn(|w| std::array::from_fn(|dof| {
-            let x = g[w][dof] * z[w];
-            [x, s * x, s * s * x]
-        }))
+        std::array::from_fn(|w| {
+            std::array::from_fn(|dof| {
+                let x = g[w][dof] * z[w];
+                [x, s * x, s * s * x]
+            })
+        })
     };
     let roots: Vec<Complex64> = natural_frequencies(params, &[])
         .expect("valid parameters")
@@ -171,7 +178,10 @@ pub fn contour_reference(params: &Params, times: &[f64]) -> Vec<[[f64; 3]; 4]> {
             let points = 64;
             let mut sum = [[[Complex64::new(0.0, 0.0); 3]; 4]; 2];
             for j in 0..points {
-                let offset = Complex64::from_polar(radius, 2.0 * std::f64::consts::PI * j as f64 / points as f64);
+                let offset = Complex64::from_polar(
+                    radius,
+                    2.0 * std::f64::consts::PI * j as f64 / points as f64,
+                );
                 let values = channels(pole + offset);
                 for w in 0..2 {
                     for dof in 0..4 {
@@ -192,7 +202,12 @@ pub fn contour_reference(params: &Params, times: &[f64]) -> Vec<[[f64; 3]; 4]> {
         .map(|u| {
             let r = f64::exp(u);
             let values = channels(Complex64::new(-r, 0.0));
-            (r, std::array::from_fn(|w| std::array::from_fn(|dof| std::array::from_fn(|d| values[w][dof][d].im))))
+            (
+                r,
+                std::array::from_fn(|w| {
+                    std::array::from_fn(|dof| std::array::from_fn(|d| values[w][dof][d].im))
+                }),
+            )
         })
         .collect();
     times
@@ -201,7 +216,9 @@ pub fn contour_reference(params: &Params, times: &[f64]) -> Vec<[[f64; 3]; 4]> {
             let local = [t, t - tau];
             // e^{−rt} r du, shared by the 12 channels.
             let weights: [Vec<f64>; 2] = std::array::from_fn(|w| {
-                cut.iter().map(|(r, _)| (-r * local[w]).exp() * r * step).collect()
+                cut.iter()
+                    .map(|(r, _)| (-r * local[w]).exp() * r * step)
+                    .collect()
             });
             std::array::from_fn(|dof| {
                 std::array::from_fn(|d| {
