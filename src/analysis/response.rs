@@ -11,7 +11,7 @@
 use crate::model::half_car::{Dof, FractionalPowers, HalfCar, Road, Wheel};
 use crate::model::params::{ParamError, Params};
 use crate::numerics::nilt::{Nilt, NiltGrid};
-use crate::numerics::series::{principal_ln, BasisCombination, ShiftedPowerBasis, SingularPart};
+use crate::numerics::series::{BasisCombination, ShiftedPowerBasis, SingularPart};
 use num_complex::Complex64;
 use rustfft::FftPlanner;
 
@@ -237,7 +237,7 @@ impl ResponseSolver {
                 Complex64::new(1.0, 0.0)
             };
             let shifted = s + settings.lambda;
-            basis.fill_laplace(principal_ln(shifted), 1.0 / shifted, &mut powers);
+            basis.fill_laplace(shifted, &mut powers);
             let s_squared = s * s;
             for (dof, plan) in plans.iter().enumerate() {
                 let [front_part, rear_part] = &plan.combinations[0];

@@ -248,6 +248,23 @@ pub fn principal_ln(z: Complex64) -> Complex64 {
     Complex64::new(0.5 * (z.re * z.re + z.im * z.im).ln(), z.im.atan2(z.re))
 }
 
+/// The principal square root, from `|z| = sqrt(re² + im²)` and two real square roots (no
+/// logarithm, no trigonometry); the cut is the negative real axis, whose upper side
+/// (`im = +0`) maps to the positive imaginary axis, as [`principal_ln`] has it.
+pub fn principal_sqrt(z: Complex64) -> Complex64 {
+    let modulus = (z.re * z.re + z.im * z.im).sqrt();
+    if z.re >= 0.0 {
+        let t = (0.5 * (modulus + z.re)).sqrt();
+        if t == 0.0 {
+            return Complex64::new(0.0, 0.0);
+        }
+        Complex64::new(t, z.im / (2.0 * t))
+    } else {
+        let t = (0.5 * (modulus - z.re)).sqrt();
+        Complex64::new(z.im.abs() / (2.0 * t), t.copysign(z.im))
+    }
+}
+
 /// The distinct exponents of several [`SingularPart`]s with a common λ, grouped so that all
 /// powers `(s+λ)^p` (or `t^{−p−1}/Γ(−p)`) cost one exponential per group: exponents that differ
 /// by whole numbers follow from each other by multiplying with `(s+λ)^{−1}` (or `t`).
@@ -325,24 +342,29 @@ impl ShiftedPowerBasis {
         None
     }
 
-    /// `out[i] = (s+λ)^{p_i}` given `ln(s+λ)` and `(s+λ)^{−1}`.
-    pub fn fill_laplace(
-        &self,
-        log_shifted: Complex64,
-        inverse_shifted: Complex64,
-        out: &mut [Complex64],
-    ) {
+    /// `out[i] = (s+λ)^{p_i}` for `shifted = s+λ` (principal branch). Integer and
+    /// half-integer exponents (all of them when α, β ∈ {½, 1}) take no logarithm.
+    pub fn fill_laplace(&self, shifted: Complex64, out: &mut [Complex64]) {
+        let inverse = 1.0 / shifted;
+        let mut log = None;
+        let mut sqrt = None;
         let mut offset = 0;
         for &(top, count) in &self.groups {
-            // Integer exponents need no exponential (this runs for every NILT node).
-            let mut value = if top == top.round() && top.abs() < 64.0 {
-                inverse_shifted.powi(-(top as i32))
+            let doubled = 2.0 * top;
+            let mut value = if doubled == doubled.round() && top.abs() < 64.0 {
+                let whole = top.floor();
+                let base = inverse.powi(-(whole as i32));
+                if doubled.round() as i64 % 2 == 0 {
+                    base
+                } else {
+                    base * *sqrt.get_or_insert_with(|| principal_sqrt(shifted))
+                }
             } else {
-                (top * log_shifted).exp()
+                (top * *log.get_or_insert_with(|| principal_ln(shifted))).exp()
             };
             for slot in &mut out[offset..offset + count] {
                 *slot = value;
-                value *= inverse_shifted;
+                value *= inverse;
             }
             offset += count;
         }
@@ -406,6 +428,49 @@ impl BasisCombination {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn fast_roots_and_logs_agree_with_the_generic_ones() {
+        for z in [
+            Complex64::new(0.3, 5.0),
+            Complex64::new(-2.0, 0.5),
+            Complex64::new(-2.0, -0.5),
+            Complex64::new(-3.0, 0.0),
+            Complex64::new(7.0, -1e-3),
+        ] {
+            assert!((principal_sqrt(z) - z.sqrt()).norm() < 1e-15 * z.norm().sqrt());
+            assert!((principal_ln(z) - z.ln()).norm() < 1e-15 * z.ln().norm());
+        }
+        // The shifted-power basis with mixed exponents against direct powers.
+        let part = SingularPart {
+            lambda: 1.0,
+            terms: vec![
+                ShiftedPower {
+                    exponent: -0.5,
+                    coefficient: 1.0,
+                },
+                ShiftedPower {
+                    exponent: -2.0,
+                    coefficient: 2.0,
+                },
+                ShiftedPower {
+                    exponent: -1.3,
+                    coefficient: 3.0,
+                },
+                ShiftedPower {
+                    exponent: -2.3,
+                    coefficient: 4.0,
+                },
+            ],
+        };
+        let basis = ShiftedPowerBasis::new([&part]);
+        let combination = BasisCombination::new(&part, &basis);
+        let shifted = Complex64::new(1.5, -40.0);
+        let mut values = vec![Complex64::new(0.0, 0.0); basis.len()];
+        basis.fill_laplace(shifted, &mut values);
+        let direct = part.eval_with_log(shifted.ln());
+        assert!((combination.combine_complex(&values) - direct).norm() < 1e-14 * direct.norm());
+    }
 
     #[test]
     fn terms_merge_and_stay_sorted() {
