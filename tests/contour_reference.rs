@@ -27,9 +27,16 @@ fn check(rear_input: RearInput) {
             .zip(&reference)
             .map(|(&k, exact)| (series[k] - exact[dof as usize][derivative as usize]).abs())
             .fold(0.0, f64::max);
+        let estimate = response.error_estimate[dof as usize][derivative as usize];
         println!(
-            "{rear_input:?} {name}: max |NILT − contour| / peak = {:.2e}",
-            error / peak
+            "{rear_input:?} {name}: max |NILT − contour| / peak = {:.2e} (solver's estimate {:.2e})",
+            error / peak,
+            estimate / peak
+        );
+        // The solver's own error estimate must not promise more than it delivers.
+        assert!(
+            error <= 10.0 * estimate,
+            "{name}: error {error:e} > 10 × estimate {estimate:e}"
         );
         worst = worst.max(error / peak);
     }

@@ -68,7 +68,7 @@ impl Default for NiltSettings {
         Self {
             relative_error: 1e-10,
             lambda: 10.0,
-            floor: -4.0,
+            floor: -5.0,
             window_fraction: 0.65,
         }
     }

@@ -1,5 +1,5 @@
 //! FFT-based numerical inverse Laplace transform (Durbin/Crump series, Brančík's form, with
-//! q-d acceleration of the tail), as the paper uses (its ref. [31]).
+//! q-d acceleration of the tail), as the paper uses (its ref. 31).
 //!
 //! With period `2T`, `Ω = π/T` and abscissa `c`,
 //!
