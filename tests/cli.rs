@@ -33,6 +33,40 @@ fn response_csv_has_the_documented_header_and_rows() {
 }
 
 #[test]
+fn the_stepper_is_a_cross_check_from_the_cli() {
+    let (code, laplace, _) = cli(&["response", "--t-end", "2", "--rear-input", "delayed"]);
+    assert_eq!(code, 0);
+    let (code, stepper, _) = cli(&[
+        "response",
+        "--t-end",
+        "2",
+        "--rear-input",
+        "delayed",
+        "--method",
+        "stepper",
+        "--substeps",
+        "8",
+    ]);
+    assert_eq!(code, 0);
+    let last = |csv: &str| -> Vec<f64> {
+        csv.lines()
+            .last()
+            .unwrap()
+            .split(',')
+            .map(|v| v.parse().unwrap())
+            .collect()
+    };
+    let (a, b) = (last(&laplace), last(&stepper));
+    // Bounce displacement at t = 2 s: the two methods agree to the stepper's accuracy.
+    assert!(
+        (a[1] - b[1]).abs() < 1e-2 * a[1].abs().max(1e-3),
+        "{} vs {}",
+        a[1],
+        b[1]
+    );
+}
+
+#[test]
 fn frf_modes_validate_comfort_hysteresis_run() {
     let (code, stdout, _) = cli(&["frf", "--points", "5"]);
     assert_eq!(code, 0);
@@ -127,6 +161,7 @@ fn bad_input_exits_2_with_one_line_naming_the_parameter() {
             "--rear-input = 'late'",
         ),
         (&["response", "--bogus", "1"], "unknown flag --bogus"),
+        (&["response", "--method", "magic"], "--method = 'magic'"),
         (
             &[
                 "hysteresis",

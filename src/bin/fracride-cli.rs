@@ -5,7 +5,7 @@
 //! status 2 and one line on stderr naming the parameter, its value and the valid range.
 
 use fracride::analysis::recompute::Analyzer;
-use fracride::analysis::{benchmark, comfort, frf, hysteresis, modes, response};
+use fracride::analysis::{benchmark, comfort, frf, hysteresis, modes, response, time_domain};
 use fracride::model::half_car::{Dof, HalfCar};
 use fracride::model::params::PARAMS;
 use fracride::{Derivative, Params, RearInput};
@@ -20,6 +20,8 @@ USAGE: fracride-cli COMMAND [FLAGS]
 
 COMMANDS
   response    CSV t,zc,theta,z1,z2 and their velocities (_v) and accelerations (_a), SI units
+              [--method laplace|stepper] [--substeps N]: stepper is the independent BDF2
+              convolution-quadrature solution with N internal steps per sample (default 4)
   frf         CSV f_hz and |H| of the eight FRF entries            [--f-min HZ --f-max HZ --points N]
   modes       JSON: excitation frequency, FRF peaks, complex natural frequencies
   validate    CSV of the 3-DOF benchmark, numerical and exact      [--t-end S --dt S] (50 s, 0.01 s)
@@ -135,8 +137,36 @@ fn take_params(flags: &mut Flags) -> Result<Params, UsageError> {
 }
 
 fn response_csv(flags: &mut Flags, out: &mut dyn Write) -> Result<(), UsageError> {
+    let method = flags
+        .values
+        .remove("method")
+        .unwrap_or_else(|| "laplace".to_owned());
+    let substeps = flags.take_count("substeps", "[1, 64]")?;
     let params = take_params(flags)?;
-    let result = response::simulate(&params)?;
+    let (t_s, values, unbounded): (Vec<f64>, [[Vec<f64>; 3]; 4], Vec<String>) = match method.as_str() {
+        "laplace" => {
+            let result = response::simulate(&params)?;
+            let unbounded = result
+                .unbounded_at_zero
+                .iter()
+                .map(|(dof, d)| format!("{}{}", dof.key(), d.suffix()))
+                .collect();
+            (result.t_s, result.values, unbounded)
+        }
+        "stepper" => {
+            let substeps = substeps.unwrap_or(4);
+            if !(1..=64).contains(&substeps) {
+                return Err(UsageError(format!("--substeps = {substeps} is outside its valid range [1, 64]")));
+            }
+            let result = time_domain::simulate_stepped(&params, substeps, time_domain::Scheme::Bdf2)?;
+            (result.t_s, result.values, Vec::new())
+        }
+        other => {
+            return Err(UsageError(format!(
+                "--method = '{other}' is not a method; valid: laplace (inverse Laplace, default), stepper (BDF2 convolution quadrature)"
+            )))
+        }
+    };
     let mut header = vec!["t".to_owned()];
     for derivative in Derivative::ALL {
         for dof in Dof::ALL {
@@ -144,24 +174,19 @@ fn response_csv(flags: &mut Flags, out: &mut dyn Write) -> Result<(), UsageError
         }
     }
     writeln!(out, "{}", header.join(","))?;
-    for (k, t) in result.t_s.iter().enumerate() {
+    for (k, t) in t_s.iter().enumerate() {
         let mut row = vec![t.to_string()];
         for derivative in Derivative::ALL {
             for dof in Dof::ALL {
-                row.push(result.series(dof, derivative)[k].to_string());
+                row.push(values[dof as usize][derivative as usize][k].to_string());
             }
         }
         writeln!(out, "{}", row.join(","))?;
     }
-    if !result.unbounded_at_zero.is_empty() {
-        let names: Vec<String> = result
-            .unbounded_at_zero
-            .iter()
-            .map(|(dof, d)| format!("{}{}", dof.key(), d.suffix()))
-            .collect();
+    if !unbounded.is_empty() {
         eprintln!(
             "note: {} unbounded at t = 0+ (the paper's rear road input jumps at t = 0); the t = 0 row holds the bounded part",
-            names.join(", ")
+            unbounded.join(", ")
         );
     }
     Ok(())
@@ -384,7 +409,8 @@ fn run(args: &[String]) -> Result<(), UsageError> {
     let mut out = std::io::BufWriter::new(stdout.lock());
     let mut flags = Flags::parse(&args[1..], &["json"])?;
     let (model_flags, extra): (bool, &[&str]) = match command.as_str() {
-        "response" | "modes" => (true, &[]),
+        "response" => (true, &["method", "substeps"]),
+        "modes" => (true, &[]),
         "frf" => (true, &["f-min", "f-max", "points"]),
         "validate" => (false, &["t-end", "dt"]),
         "comfort" => (true, &["from", "to"]),
