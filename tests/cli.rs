@@ -123,6 +123,52 @@ fn frf_modes_validate_comfort_hysteresis_run() {
 }
 
 #[test]
+fn studies_export_their_data() {
+    let (code, stdout, _) = cli(&["study", "--list"]);
+    assert_eq!(code, 0);
+    for name in [
+        "alpha",
+        "suspension-stiffness",
+        "suspension-damping",
+        "beta",
+        "tire-stiffness",
+        "tire-damping",
+        "speed",
+        "amplitude",
+        "wavelength",
+        "validation",
+        "hysteresis",
+    ] {
+        assert!(stdout.lines().any(|l| l.starts_with(name)), "{name}");
+    }
+    let dir = std::env::temp_dir().join(format!("fracride-study-{}", std::process::id()));
+    let (code, _, stderr) = cli(&["study", "wavelength", "--out", dir.to_str().unwrap()]);
+    assert_eq!(code, 0, "{stderr}");
+    for suffix in ["time", "av", "spectra", "frf", "maxima"] {
+        let text = std::fs::read_to_string(dir.join(format!("wavelength_{suffix}.csv"))).unwrap();
+        assert!(text.lines().count() > 4, "{suffix}");
+    }
+    let maxima = std::fs::read_to_string(dir.join("wavelength_maxima.csv")).unwrap();
+    // Four runs, excitation v/l at 70 km/h for l = 1, 3, 5, 10 m.
+    let f: Vec<f64> = maxima
+        .lines()
+        .skip(1)
+        .map(|l| l.split(',').nth(1).unwrap().parse().unwrap())
+        .collect();
+    let expected = [19.444, 6.481, 3.889, 1.944];
+    assert!(
+        f.iter().zip(expected).all(|(a, b)| (a - b).abs() < 1e-3),
+        "{f:?}"
+    );
+    let (code, _, _) = cli(&["study", "hysteresis", "--out", dir.to_str().unwrap()]);
+    assert_eq!(code, 0);
+    std::fs::remove_dir_all(&dir).ok();
+    let (code, stdout, _) = cli(&["reproduce"]);
+    assert_eq!(code, 0);
+    assert!(stdout.starts_with("| claim |") && stdout.contains("`frf-natural-frequencies`"));
+}
+
+#[test]
 fn bad_input_exits_2_with_one_line_naming_the_parameter() {
     for (args, needle) in [
         (
@@ -180,6 +226,7 @@ fn bad_input_exits_2_with_one_line_naming_the_parameter() {
         ),
         (&["frf", "--f-min", "10", "--f-max", "1"], "f-min = 10"),
         (&["nonsense"], "unknown command"),
+        (&["study", "nonsense"], "unknown study 'nonsense'"),
     ] {
         let (code, stdout, stderr) = cli(args);
         assert_eq!(code, 2, "{args:?}");

@@ -10,6 +10,23 @@ const CYCLES: usize = 10;
 /// Steps per cycle.
 const STEPS_PER_CYCLE: usize = 400;
 
+/// The loops exported for the paper's Figure 2 (whose values the paper does not print):
+/// `(varied, k N/m, c N·s^α/m, α)` around `k = 1000, c = 100, α = 0.5`, at 1 Hz and 0.01 m.
+pub const FIGURE_2_CASES: [(&str, f64, f64, f64); 12] = [
+    ("k", 500.0, 100.0, 0.5),
+    ("k", 1000.0, 100.0, 0.5),
+    ("k", 2000.0, 100.0, 0.5),
+    ("k", 4000.0, 100.0, 0.5),
+    ("c", 1000.0, 50.0, 0.5),
+    ("c", 1000.0, 100.0, 0.5),
+    ("c", 1000.0, 200.0, 0.5),
+    ("c", 1000.0, 400.0, 0.5),
+    ("alpha", 1000.0, 100.0, 0.25),
+    ("alpha", 1000.0, 100.0, 0.5),
+    ("alpha", 1000.0, 100.0, 0.75),
+    ("alpha", 1000.0, 100.0, 1.0),
+];
+
 /// One steady force–displacement loop.
 #[derive(Clone, Debug, PartialEq, serde::Serialize)]
 pub struct HysteresisLoop {

@@ -6,6 +6,8 @@ pub mod frf;
 pub mod hysteresis;
 pub mod modes;
 pub mod recompute;
+pub mod reproduction;
 pub mod response;
 pub mod spectrum;
+pub mod studies;
 pub mod time_domain;

@@ -5,7 +5,9 @@
 //! status 2 and one line on stderr naming the parameter, its value and the valid range.
 
 use fracride::analysis::recompute::Analyzer;
-use fracride::analysis::{benchmark, comfort, frf, hysteresis, modes, response, time_domain};
+use fracride::analysis::{
+    benchmark, comfort, frf, hysteresis, modes, reproduction, response, studies, time_domain,
+};
 use fracride::model::half_car::{Dof, HalfCar};
 use fracride::model::params::PARAMS;
 use fracride::{Derivative, Params, RearInput};
@@ -28,6 +30,9 @@ COMMANDS
   comfort     JSON: maximum running a_v, overall RMS, interval     [--from S --to S]
   hysteresis  CSV y,force of one steady FK loop, energy on stderr  --k --c --order --freq-hz --amplitude [--json]
   bench       JSON: median wall time of a full default recompute  [--runs N]
+  study NAME  CSV files of one of the paper's studies into --out DIR [--rear-input paper|delayed]
+              (time responses, a_v, spectra, FRF, maxima); `study --list` names them
+  reproduce   Markdown table: each of the paper's claims against this model (REPRODUCTION.md)
 
 MODEL FLAGS (all optional; defaults: the paper's Table 1)
 ";
@@ -382,6 +387,274 @@ fn bench_json(flags: &mut Flags, out: &mut dyn Write) -> Result<(), UsageError> 
     Ok(())
 }
 
+/// Writes one CSV file into `dir`.
+fn write_csv(
+    dir: &std::path::Path,
+    name: &str,
+    header: &str,
+    rows: &[String],
+) -> Result<(), UsageError> {
+    let path = dir.join(name);
+    let mut file = std::io::BufWriter::new(
+        std::fs::File::create(&path)
+            .map_err(|e| UsageError(format!("cannot write {}: {e}", path.display())))?,
+    );
+    writeln!(file, "{header}")?;
+    for row in rows {
+        writeln!(file, "{row}")?;
+    }
+    file.flush()?;
+    eprintln!("wrote {}", path.display());
+    Ok(())
+}
+
+fn study_csv(args: &[String], flags: &mut Flags) -> Result<(), UsageError> {
+    let list = flags.switches.iter().any(|s| s == "list");
+    let names: Vec<&str> = studies::STUDIES
+        .iter()
+        .map(|s| s.key)
+        .chain(["validation", "hysteresis"])
+        .collect();
+    if list {
+        for s in studies::STUDIES {
+            println!(
+                "{:22} {} ({}): {} = {}",
+                s.key,
+                s.title,
+                s.figures,
+                s.swept_label(),
+                list_values(&s.values)
+            );
+        }
+        println!(
+            "{:22} 3-DOF benchmark, numerical against analytic (Fig. 8)",
+            "validation"
+        );
+        println!(
+            "{:22} fractional Kelvin loops for varied k, c and α (Fig. 2)",
+            "hysteresis"
+        );
+        return Ok(());
+    }
+    let name = args
+        .first()
+        .filter(|a| !a.starts_with("--"))
+        .ok_or_else(|| UsageError(format!("study needs a name; one of: {}", names.join(", "))))?;
+    let dir =
+        std::path::PathBuf::from(flags.values.remove("out").unwrap_or_else(|| ".".to_owned()));
+    let rear_input = match flags.values.remove("rear-input") {
+        None => RearInput::PaperPhaseLead,
+        Some(key) => RearInput::from_key(&key).ok_or_else(|| {
+            UsageError(format!(
+                "--rear-input = '{key}' is not a rear-input model; valid: paper, delayed"
+            ))
+        })?,
+    };
+    std::fs::create_dir_all(&dir)
+        .map_err(|e| UsageError(format!("cannot create {}: {e}", dir.display())))?;
+    match name.as_str() {
+        "validation" => {
+            let result = benchmark::run(50.0, 0.01);
+            let rows: Vec<String> = (0..result.t_s.len())
+                .map(|k| {
+                    format!(
+                        "{},{},{},{},{},{},{}",
+                        result.t_s[k],
+                        result.numerical[0][k],
+                        result.numerical[1][k],
+                        result.numerical[2][k],
+                        result.exact[0][k],
+                        result.exact[1][k],
+                        result.exact[2][k]
+                    )
+                })
+                .collect();
+            write_csv(
+                &dir,
+                "validation.csv",
+                "t,x1,x2,x3,x1_exact,x2_exact,x3_exact",
+                &rows,
+            )?;
+            eprintln!("max |x - x_exact| = {:.3e}", result.max_error);
+        }
+        "hysteresis" => {
+            let mut rows = Vec::new();
+            let mut energies = Vec::new();
+            for (varied, k, c, order) in hysteresis::FIGURE_2_CASES {
+                let result = hysteresis::hysteresis_loop(k, c, order, 1.0, 0.01)?;
+                for (y, f) in result.displacement.iter().zip(&result.force) {
+                    rows.push(format!("{varied},{k},{c},{order},{y},{f}"));
+                }
+                energies.push(format!(
+                    "{varied},{k},{c},{order},{},{}",
+                    result.energy_j, result.energy_closed_form_j
+                ));
+            }
+            write_csv(
+                &dir,
+                "hysteresis_loops.csv",
+                "varied,k,c,order,y,force",
+                &rows,
+            )?;
+            write_csv(
+                &dir,
+                "hysteresis_energy.csv",
+                "varied,k,c,order,energy_j,energy_closed_form_j",
+                &energies,
+            )?;
+        }
+        key => {
+            let study = studies::study(key).ok_or_else(|| {
+                UsageError(format!(
+                    "unknown study '{key}'; one of: {}",
+                    names.join(", ")
+                ))
+            })?;
+            let result = studies::run_study(study, rear_input, &mut Analyzer::new())?;
+            export_study(&dir, &result)?;
+        }
+    }
+    Ok(())
+}
+
+fn list_values(values: &[f64]) -> String {
+    values
+        .iter()
+        .map(|v| v.to_string())
+        .collect::<Vec<_>>()
+        .join(", ")
+}
+
+fn export_study(dir: &std::path::Path, result: &studies::StudyResult) -> Result<(), UsageError> {
+    let key = result.study.key;
+    let runs = &result.runs;
+    let mut header = vec!["t".to_owned()];
+    for (run, value) in runs.iter().zip(&result.study.values) {
+        let _ = run;
+        for derivative in [Derivative::Displacement, Derivative::Velocity] {
+            for dof in Dof::ALL {
+                header.push(format!("{}{}@{value}", dof.key(), derivative.suffix()));
+            }
+        }
+    }
+    let t_s = &runs[0].response.t_s;
+    let rows: Vec<String> = (0..t_s.len())
+        .map(|k| {
+            let mut row = vec![t_s[k].to_string()];
+            for run in runs {
+                for derivative in [Derivative::Displacement, Derivative::Velocity] {
+                    for dof in Dof::ALL {
+                        row.push(run.response.series(dof, derivative)[k].to_string());
+                    }
+                }
+            }
+            row.join(",")
+        })
+        .collect();
+    write_csv(dir, &format!("{key}_time.csv"), &header.join(","), &rows)?;
+
+    let av_header = std::iter::once("t".to_owned())
+        .chain(result.study.values.iter().map(|v| format!("av@{v}")))
+        .collect::<Vec<_>>()
+        .join(",");
+    let rows: Vec<String> = (0..t_s.len())
+        .map(|k| {
+            std::iter::once(t_s[k].to_string())
+                .chain(
+                    runs.iter()
+                        .map(|run| run.comfort.running_av_mps2[k].to_string()),
+                )
+                .collect::<Vec<_>>()
+                .join(",")
+        })
+        .collect();
+    write_csv(dir, &format!("{key}_av.csv"), &av_header, &rows)?;
+
+    let mut rows = Vec::new();
+    for (run, value) in runs.iter().zip(&result.study.values) {
+        let [bounce, pitch] = &run.spectra;
+        for (k, f) in bounce.f_hz.iter().enumerate() {
+            rows.push(format!(
+                "{value},{f},{},{}",
+                bounce.amplitude[k],
+                pitch.amplitude.get(k).copied().unwrap_or(0.0)
+            ));
+        }
+    }
+    write_csv(
+        dir,
+        &format!("{key}_spectra.csv"),
+        "value,f_hz,zc_amplitude_m,theta_amplitude_rad",
+        &rows,
+    )?;
+
+    let entries: Vec<String> = frf::FrfEntry::ALL.iter().map(|e| e.key()).collect();
+    let mut rows = Vec::new();
+    for (run, value) in runs.iter().zip(&result.study.values) {
+        for (f, h) in run.frf.f_hz.iter().zip(&run.frf.h) {
+            let amplitudes: Vec<String> = h.iter().map(|v| v.norm().to_string()).collect();
+            rows.push(format!("{value},{f},{}", amplitudes.join(",")));
+        }
+    }
+    write_csv(
+        dir,
+        &format!("{key}_frf.csv"),
+        &format!("value,f_hz,{}", entries.join(",")),
+        &rows,
+    )?;
+
+    let rows: Vec<String> = result
+        .metrics
+        .iter()
+        .map(|m| {
+            format!(
+                "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}",
+                m.value,
+                m.excitation_hz,
+                m.max_av_mps2,
+                m.steady_av_mps2,
+                m.steady_amplitude[0],
+                m.steady_amplitude[1],
+                m.steady_amplitude[2],
+                m.steady_amplitude[3],
+                m.transient_peak[0],
+                m.transient_peak[1],
+                m.transient_peak[2],
+                m.transient_peak[3],
+                m.settling_s[0],
+                m.settling_s[1],
+                m.settling_s[2],
+                m.settling_s[3],
+                result.rear_input.key()
+            )
+        })
+        .collect();
+    write_csv(
+        dir,
+        &format!("{key}_maxima.csv"),
+        "value,excitation_hz,max_av_mps2,steady_av_mps2,zc_steady_m,theta_steady_rad,z1_steady_m,z2_steady_m,\
+         zc_transient_peak_m,theta_transient_peak_rad,z1_transient_peak_m,z2_transient_peak_m,\
+         zc_settling_s,theta_settling_s,z1_settling_s,z2_settling_s,rear_input",
+        &rows,
+    )?;
+    Ok(())
+}
+
+fn reproduce_markdown(out: &mut dyn Write) -> Result<(), UsageError> {
+    let paper = reproduction::StudySet::compute(RearInput::PaperPhaseLead)?;
+    let delayed = reproduction::StudySet::compute(RearInput::Delayed)?;
+    let (paper_checks, delayed_checks) = (
+        reproduction::check_claims(&paper),
+        reproduction::check_claims(&delayed),
+    );
+    write!(
+        out,
+        "{}",
+        reproduction::report(&paper_checks, &delayed_checks)
+    )?;
+    Ok(())
+}
+
 fn usage() -> String {
     let mut text = USAGE.to_owned();
     for spec in PARAMS {
@@ -407,7 +680,17 @@ fn run(args: &[String]) -> Result<(), UsageError> {
     };
     let stdout = std::io::stdout();
     let mut out = std::io::BufWriter::new(stdout.lock());
-    let mut flags = Flags::parse(&args[1..], &["json"])?;
+    // `study NAME --out DIR`: the study's name comes before the flags.
+    let flag_args: Vec<String> = if command == "study" {
+        args[1..]
+            .iter()
+            .skip_while(|a| !a.starts_with("--"))
+            .cloned()
+            .collect()
+    } else {
+        args[1..].to_vec()
+    };
+    let mut flags = Flags::parse(&flag_args, &["json", "list"])?;
     let (model_flags, extra): (bool, &[&str]) = match command.as_str() {
         "response" => (true, &["method", "substeps"]),
         "modes" => (true, &[]),
@@ -416,6 +699,8 @@ fn run(args: &[String]) -> Result<(), UsageError> {
         "comfort" => (true, &["from", "to"]),
         "hysteresis" => (false, &["k", "c", "order", "freq-hz", "amplitude"]),
         "bench" => (true, &["runs"]),
+        "study" => (false, &["out", "rear-input"]),
+        "reproduce" => (false, &[]),
         other => {
             return Err(UsageError(format!(
                 "unknown command '{other}' (see --help)"
@@ -431,6 +716,8 @@ fn run(args: &[String]) -> Result<(), UsageError> {
         "comfort" => comfort_json(&mut flags, &mut out)?,
         "hysteresis" => hysteresis_csv(&mut flags, &mut out)?,
         "bench" => bench_json(&mut flags, &mut out)?,
+        "study" => study_csv(&args[1..], &mut flags)?,
+        "reproduce" => reproduce_markdown(&mut out)?,
         _ => unreachable!("commands are checked above"),
     }
     out.flush()?;
