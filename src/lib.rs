@@ -24,6 +24,8 @@
 //! ```
 
 pub mod analysis;
+#[cfg(feature = "app")]
+pub mod app;
 pub mod model;
 pub mod numerics;
 

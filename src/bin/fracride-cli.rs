@@ -258,11 +258,11 @@ fn modes_json(flags: &mut Flags, out: &mut dyn Write) -> Result<(), UsageError> 
 }
 
 fn validate_csv(flags: &mut Flags, out: &mut dyn Write) -> Result<(), UsageError> {
-    let t_end = flags.take_number("t-end", "(0, 3600] s")?.unwrap_or(50.0);
+    let t_end = flags.take_number("t-end", "(0, 600] s")?.unwrap_or(50.0);
     let dt = flags.take_number("dt", "(0, 0.5] s")?.unwrap_or(0.01);
-    if !(t_end > 0.0 && t_end <= 3600.0) {
+    if !(t_end > 0.0 && t_end <= 600.0) {
         return Err(UsageError(format!(
-            "--t-end = {t_end} is outside its valid range (0, 3600] s"
+            "--t-end = {t_end} is outside its valid range (0, 600] s"
         )));
     }
     if !(dt > 0.0 && dt <= 0.5) || t_end / dt > fracride::model::params::MAX_SAMPLES as f64 {

@@ -245,7 +245,7 @@ pub const PARAMS: &[ParamSpec] = &[
         0.1, open_above_zero(10.0), (0.005, 0.3), true, G::Road),
     spec(P::TEnd, "t-end", "Time window", "t_end", "s",
         "End of the simulated time window (the response is computed from 0 to t_end).",
-        20.0, ValidRange { min: 0.0, min_inclusive: false, max: 3600.0 }, (2.0, 60.0), false, G::Simulation),
+        20.0, ValidRange { min: 0.0, min_inclusive: false, max: 600.0 }, (2.0, 60.0), false, G::Simulation),
     spec(P::Dt, "dt", "Sampling interval", "Δt", "s",
         "Spacing of the output samples; it must resolve the excitation and the wheel-hop mode.",
         0.005, ValidRange { min: 0.0, min_inclusive: false, max: 1.0 }, (0.001, 0.02), true, G::Simulation),
@@ -371,8 +371,9 @@ fn unit_suffix(unit: &str) -> String {
 /// The fewest samples per period of the fastest frequency that `validate` accepts.
 pub const SAMPLES_PER_PERIOD_MIN: f64 = 4.0;
 
-/// The most output samples one time-domain run computes (about 17 min at 1 kHz).
-pub const MAX_SAMPLES: usize = 1 << 20;
+/// The most output samples one time-domain run computes: 2^18, 22 min at 200 Hz. It bounds a
+/// run to about half a second in the browser, so that no input can freeze the page.
+pub const MAX_SAMPLES: usize = 1 << 18;
 
 /// All parameters of one run. SI units except [`Params::speed_kmh`].
 ///
