@@ -113,3 +113,25 @@ fn road_amplitude_is_exactly_linear_and_wavelength_resonances_hold() {
     assert!(claim("wavelength-excitation").holds);
     assert!(claim("wavelength-comfort").holds);
 }
+
+#[test]
+fn one_study_alone_gives_its_own_claims() {
+    // The app computes one study at a time and shows that study's claims.
+    use fracride::analysis::recompute::Analyzer;
+    use fracride::analysis::studies::run_study;
+    let mut analyzer = Analyzer::new();
+    let speed = study("speed").unwrap();
+    let result = run_study(speed, RearInput::PaperPhaseLead, &mut analyzer).unwrap();
+    let default = analyzer.analyze(&fracride::Params::default()).unwrap();
+    let set = StudySet::from_results(RearInput::PaperPhaseLead, [result], &default);
+    let own = check_claims(&set);
+    assert!(own.iter().all(|c| c.study == "speed" || c.study == "frf"));
+    let from_all: Vec<_> = checks()
+        .iter()
+        .filter(|c| c.study == "speed" || c.study == "frf")
+        .collect();
+    assert_eq!(own.len(), from_all.len());
+    for (a, b) in own.iter().zip(from_all) {
+        assert_eq!((a.id, a.holds, &a.model), (b.id, b.holds, &b.model));
+    }
+}
