@@ -1,0 +1,23 @@
+#!/usr/bin/env bash
+# The browser test: build the web app (trunk build --release), serve dist/ on 127.0.0.1, open
+# it in headless Chromium through playwright-core, fail on any console error or panic, drag a
+# slider and check that the plots changed, run the #bench mode, and save
+# target/screenshot.png and target/bench.json.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+scripts/install-web-tools.sh --browser
+export PATH="$PWD/web/node_modules/.bin:$PATH"
+trunk build --release
+
+port="${PORT:-8093}"
+python3 -m http.server "$port" --bind 127.0.0.1 --directory dist >target/browser-test-server.log 2>&1 &
+server=$!
+trap 'kill "$server" 2>/dev/null || true' EXIT
+for _ in $(seq 50); do
+    if python3 -c "import urllib.request; urllib.request.urlopen('http://127.0.0.1:$port/index.html')" 2>/dev/null; then
+        break
+    fi
+    sleep 0.2
+done
+
+node tests/browser/app-test.mjs "http://127.0.0.1:$port/index.html" target

@@ -1,0 +1,129 @@
+//! Bench mode (`#bench` in the URL, `--bench` natively): the app drags the front suspension
+//! stiffness k2 through a fixed sequence, one value per frame, with a four-value α sweep shown
+//! (the heaviest case: every frame invalidates all four sweep runs), and then logs one JSON
+//! line with the median and 95th percentile of the frame and recompute times.
+
+use crate::Params;
+
+/// Frames measured after the warm-up.
+pub const FRAMES: usize = 120;
+
+/// Frames left out at the start (font atlas, first layout, FFT plans).
+const WARMUP: usize = 10;
+
+/// Frames per back-and-forth cycle of the driven slider.
+const CYCLE_FRAMES: f64 = 40.0;
+
+/// The marker the browser test looks for in the console.
+pub const MARKER: &str = "fracride_bench";
+
+/// The running benchmark.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Bench {
+    frame: usize,
+    /// eframe's CPU time of each frame (logic, tessellation, painting), ms.
+    frame_ms: Vec<f64>,
+    /// Time spent in the app's own `ui` (recompute and layout), ms.
+    ui_ms: Vec<f64>,
+    /// Wall time between frame starts, ms.
+    interval_ms: Vec<f64>,
+    /// Wall time of each full recompute, ms.
+    recompute_ms: Vec<f64>,
+    last_start_ms: Option<f64>,
+    finished: bool,
+}
+
+impl Bench {
+    /// Whether the JSON line has been logged.
+    pub fn finished(&self) -> bool {
+        self.finished
+    }
+
+    /// Moves the driven slider to this frame's value: k2 swings between 0.6 and 1.6 times the
+    /// paper's 22741 N/m.
+    pub fn drive(&self, params: &mut Params) {
+        let phase = self.frame as f64 / CYCLE_FRAMES * std::f64::consts::TAU;
+        params.k2_n_per_m = 22741.0 * 1.6_f64.powf(phase.sin());
+    }
+
+    /// Records one frame; returns the JSON line once the last frame is in.
+    ///
+    /// `frame_cpu_ms` is eframe's measurement of the previous frame (absent in headless tests),
+    /// `start_ms`/`ui_ms` when this frame's `ui` began and how long it took, `recomputes_ms`
+    /// the recomputes it ran.
+    pub fn record(
+        &mut self,
+        frame_cpu_ms: Option<f64>,
+        start_ms: f64,
+        ui_ms: f64,
+        recomputes_ms: &[f64],
+    ) -> Option<String> {
+        if self.finished {
+            return None;
+        }
+        if self.frame >= WARMUP {
+            self.frame_ms.extend(frame_cpu_ms);
+            self.ui_ms.push(ui_ms);
+            if let Some(last) = self.last_start_ms {
+                self.interval_ms.push(start_ms - last);
+            }
+            self.recompute_ms.extend_from_slice(recomputes_ms);
+        }
+        self.last_start_ms = Some(start_ms);
+        self.frame += 1;
+        if self.frame < WARMUP + FRAMES {
+            return None;
+        }
+        self.finished = true;
+        let stats = |values: &[f64]| {
+            serde_json::json!({
+                "median": percentile(values, 0.5),
+                "p95": percentile(values, 0.95),
+                "count": values.len(),
+            })
+        };
+        let line = serde_json::json!({
+            MARKER: {
+                "frames": FRAMES,
+                "driven": "k2 (0.6…1.6 × 22741 N/m), α sweep of 4 values shown, time view",
+                "frame_ms": stats(&self.frame_ms),
+                "ui_ms": stats(&self.ui_ms),
+                "frame_interval_ms": stats(&self.interval_ms),
+                "recompute_ms": stats(&self.recompute_ms),
+            }
+        });
+        Some(line.to_string())
+    }
+}
+
+/// The `q` quantile of `values` by the nearest-rank method (`null` in the JSON when empty).
+fn percentile(values: &[f64], q: f64) -> Option<f64> {
+    if values.is_empty() {
+        return None;
+    }
+    let mut sorted = values.to_vec();
+    sorted.sort_by(f64::total_cmp);
+    let rank = ((q * sorted.len() as f64).ceil() as usize).clamp(1, sorted.len());
+    Some(sorted[rank - 1])
+}
+
+/// Writes the line where a reader of this build looks: the browser console or stdout.
+pub fn emit(line: &str) {
+    #[cfg(target_arch = "wasm32")]
+    web_sys::console::log_1(&line.into());
+    #[cfg(not(target_arch = "wasm32"))]
+    println!("{line}");
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn nearest_rank_percentiles() {
+        let values: Vec<f64> = (1..=20).map(f64::from).collect();
+        assert_eq!(percentile(&values, 0.5), Some(10.0));
+        assert_eq!(percentile(&values, 0.95), Some(19.0));
+        assert_eq!(percentile(&[], 0.5), None);
+    }
+}

@@ -1,0 +1,171 @@
+//! The fractional Kelvin element on its own (paper §2.2, Figure 2): the steady force–
+//! displacement loop of `F = k y + c D^α y` under `y = Y sin ωt`, with its own k, c, α.
+
+use super::plot_util::{format_value, hover_label, plot, RUN_COLORS};
+use crate::analysis::hysteresis::{hysteresis_loop, HysteresisError, HysteresisLoop};
+use egui::{RichText, Slider, Ui};
+use egui_plot::Line;
+
+/// The element and its excitation.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct HysteresisSettings {
+    /// Spring stiffness k, N/m.
+    pub k_n_per_m: f64,
+    /// Damping coefficient c, N·s^α/m.
+    pub c: f64,
+    /// Fractional order α.
+    pub order: f64,
+    /// Excitation frequency, Hz.
+    pub freq_hz: f64,
+    /// Displacement amplitude Y, m.
+    pub amplitude_m: f64,
+    /// Overlay the loops of α = 0.25, 0.5, 0.75, 1 (paper Figure 2c).
+    pub compare_orders: bool,
+}
+
+impl Default for HysteresisSettings {
+    /// The front suspension of Table 1 (k2, h2, α) at 1 Hz and 5 cm.
+    fn default() -> Self {
+        Self {
+            k_n_per_m: 22741.0,
+            c: 3800.0,
+            order: 0.5,
+            freq_hz: 1.0,
+            amplitude_m: 0.05,
+            compare_orders: false,
+        }
+    }
+}
+
+/// The orders of the comparison, as in the paper's Figure 2c.
+const COMPARED_ORDERS: [f64; 4] = [0.25, 0.5, 0.75, 1.0];
+
+/// One computed loop and its legend name.
+#[derive(Clone, Debug, PartialEq)]
+struct NamedLoop {
+    name: String,
+    result: Result<HysteresisLoop, HysteresisError>,
+}
+
+/// The view's settings and the loops computed for them (recomputed only when they change:
+/// each loop is a Grünwald–Letnikov sum over ten cycles).
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct HysteresisView {
+    /// What the user set.
+    pub settings: HysteresisSettings,
+    computed: Option<(HysteresisSettings, Vec<NamedLoop>)>,
+}
+
+impl HysteresisView {
+    fn loops(&mut self) -> &[NamedLoop] {
+        let settings = self.settings;
+        if self.computed.as_ref().map(|(key, _)| key) != Some(&settings) {
+            let orders: Vec<f64> = if settings.compare_orders {
+                COMPARED_ORDERS.to_vec()
+            } else {
+                vec![settings.order]
+            };
+            let loops = orders
+                .into_iter()
+                .map(|order| NamedLoop {
+                    name: format!("α = {}", format_value(order)),
+                    result: hysteresis_loop(
+                        settings.k_n_per_m,
+                        settings.c,
+                        order,
+                        settings.freq_hz,
+                        settings.amplitude_m,
+                    ),
+                })
+                .collect();
+            self.computed = Some((settings, loops));
+        }
+        self.computed
+            .as_ref()
+            .map_or(&[], |(_, loops)| loops.as_slice())
+    }
+
+    /// Controls, the loop plot and the loop energies.
+    pub fn ui(&mut self, ui: &mut Ui) {
+        ui.label(
+            "F = k y + c D^α y under y = Y sin(2πf t), computed from rest with the Grünwald–Letnikov \
+             derivative (as the paper does); the last of ten cycles is drawn.",
+        );
+        let settings = &mut self.settings;
+        // Two rows: a slider with its number and label is too wide to wrap as one item.
+        ui.horizontal(|ui| {
+            ui.add(
+                Slider::new(&mut settings.k_n_per_m, 0.0..=100_000.0)
+                    .suffix(" N/m")
+                    .text("Stiffness k"),
+            )
+            .on_hover_text("Spring stiffness of the element");
+            ui.add(
+                Slider::new(&mut settings.c, 0.0..=20_000.0)
+                    .suffix(" N·s^α/m")
+                    .text("Damping c"),
+            )
+            .on_hover_text("Coefficient of the fractional damper");
+            ui.add_enabled(
+                !settings.compare_orders,
+                Slider::new(&mut settings.order, 0.05..=1.0).text("Order α"),
+            )
+            .on_hover_text("Fractional order; α = 1 is a viscous damper");
+        });
+        ui.horizontal(|ui| {
+            ui.add(
+                Slider::new(&mut settings.freq_hz, 0.1..=20.0)
+                    .logarithmic(true)
+                    .suffix(" Hz")
+                    .text("Frequency f"),
+            )
+            .on_hover_text("Frequency of the imposed displacement");
+            ui.add(
+                Slider::new(&mut settings.amplitude_m, 0.001..=0.2)
+                    .logarithmic(true)
+                    .suffix(" m")
+                    .text("Amplitude Y"),
+            )
+            .on_hover_text("Amplitude of the imposed displacement");
+            ui.checkbox(
+                &mut settings.compare_orders,
+                "Compare α = 0.25, 0.5, 0.75, 1",
+            );
+        });
+        let loops = self.loops();
+        for (named, color) in loops.iter().zip(RUN_COLORS.iter().cycle()) {
+            let text = match &named.result {
+                Ok(found) => format!(
+                    "{}: energy per cycle (loop area) = {} J (closed form π c ω^α sin(απ/2) Y² = {} J)",
+                    named.name,
+                    format_value(found.energy_j),
+                    format_value(found.energy_closed_form_j)
+                ),
+                Err(error) => format!("{}: {error}", named.name),
+            };
+            ui.label(RichText::new(text).color(*color));
+        }
+        plot("hysteresis", true)
+            .height(ui.available_height().max(200.0))
+            .x_axis_label("y (m)")
+            .y_axis_label("F (N)")
+            .label_formatter(hover_label("y", "m", "F".to_owned(), "N", false))
+            .show(ui, |plot_ui| {
+                for (named, color) in loops.iter().zip(RUN_COLORS.iter().cycle()) {
+                    if let Ok(found) = &named.result {
+                        let points: Vec<[f64; 2]> = found
+                            .displacement
+                            .iter()
+                            .zip(&found.force)
+                            .map(|(&y, &f)| [y, f])
+                            .collect();
+                        plot_ui.line(
+                            Line::new(named.name.clone(), points)
+                                .color(*color)
+                                .width(1.6),
+                        );
+                    }
+                }
+            });
+    }
+}

@@ -1,0 +1,441 @@
+//! The egui front end: every parameter on a slider, every view recomputed live.
+//!
+//! The app is one plain struct, [`FracrideApp`]. Each frame it
+//! 1. shows the side panel, where the sliders edit a [`Params`] value;
+//! 2. asks the results cache (`engine::Engine`) for the results of the current parameters
+//!    (and of the sweep values), which recomputes only what it has not cached: a frame without
+//!    an edit costs no solver call;
+//! 3. draws the status line and the selected view from those results.
+//!
+//! The same struct runs natively (`eframe::run_native`), in the browser (`eframe::WebRunner`)
+//! and headless in the `egui_kittest` tests, which call [`FracrideApp::ui`].
+
+mod bench;
+mod controls;
+mod engine;
+mod hysteresis_view;
+mod plot_util;
+mod status;
+mod sweep;
+mod views;
+
+pub use sweep::SweepSettings;
+pub use views::View;
+
+use crate::analysis::recompute::{Analysis, Clock as _};
+use crate::{ParamId, Params};
+use engine::{AppClock, Engine, Outcome};
+use plot_util::{GHOST_COLOR, RUN_COLORS};
+use std::sync::Arc;
+use views::{Run, SweepPoint, ViewSettings};
+
+/// How the app was started.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct StartOptions {
+    /// Run the benchmark (`#bench` in the URL, `--bench` natively).
+    pub bench: bool,
+}
+
+/// Time a frame may spend on recomputes before it leaves the rest to the next frames, ms. One
+/// recompute always runs; a full recompute takes about 9 ms in the browser, so this keeps a
+/// frame with four sweep curves near 16 ms while a slider is dragged (the older curves stay on
+/// screen until their turn comes). Natively a recompute takes about 5 ms.
+const RECOMPUTE_BUDGET_MS: f64 = 5.0;
+
+/// What one sweep value shows.
+#[derive(Clone, Debug, Default)]
+struct SweepSlot {
+    /// The swept parameter's value of the shown result.
+    value: f64,
+    /// The latest result for this slot (possibly for slightly older parameters while a drag is
+    /// being caught up with).
+    shown: Option<Arc<Analysis>>,
+    /// Why the latest parameters of this slot could not be computed.
+    error: Option<String>,
+}
+
+impl SweepSlot {
+    /// Takes the outcome for `target`, one of `sweep`'s parameter sets.
+    fn update(&mut self, outcome: Outcome, sweep: &SweepSettings, target: &Params) {
+        let value = target.get(sweep.param);
+        match outcome {
+            Ok(analysis) => {
+                self.value = value;
+                self.shown = Some(analysis);
+                self.error = None;
+            }
+            Err(error) => {
+                self.shown = None;
+                self.error = Some(format!("{}: {error}", sweep.label(value)));
+            }
+        }
+    }
+}
+
+/// The whole app state.
+#[derive(Debug)]
+pub struct FracrideApp {
+    params: Params,
+    view: View,
+    views: ViewSettings,
+    sweep: SweepSettings,
+    /// The pinned run, drawn grey behind the others.
+    ghost: Option<Arc<Analysis>>,
+    engine: Engine,
+    /// The latest valid result for the current parameters (or the last valid one before them).
+    current: Option<Arc<Analysis>>,
+    /// Why the current parameters could not be computed.
+    current_error: Option<String>,
+    sweep_slots: Vec<SweepSlot>,
+    /// Whether some runs still wait for their recompute.
+    pending: bool,
+    /// Where the next frame starts looking for missing runs (see [`FracrideApp::refresh`]).
+    next_job: usize,
+    /// The message of the latest refused typed value.
+    refused: Option<String>,
+    bench: Option<bench::Bench>,
+}
+
+impl Default for FracrideApp {
+    fn default() -> Self {
+        Self::new(StartOptions::default())
+    }
+}
+
+impl FracrideApp {
+    /// The app with the paper's default case.
+    pub fn new(options: StartOptions) -> Self {
+        let mut sweep = SweepSettings::default();
+        let mut bench = None;
+        if options.bench {
+            sweep.enabled = true;
+            bench = Some(bench::Bench::default());
+        }
+        Self {
+            params: Params::default(),
+            view: View::default(),
+            views: ViewSettings::default(),
+            sweep,
+            ghost: None,
+            engine: Engine::default(),
+            current: None,
+            current_error: None,
+            sweep_slots: Vec::new(),
+            pending: false,
+            next_job: 0,
+            refused: None,
+            bench,
+        }
+    }
+
+    /// The parameters the sliders show.
+    pub fn params(&self) -> &Params {
+        &self.params
+    }
+
+    /// The result shown for the current parameters.
+    pub fn analysis(&self) -> Option<&Analysis> {
+        self.current.as_deref()
+    }
+
+    /// The message of the latest refused typed value, if any.
+    pub fn refused_message(&self) -> Option<&str> {
+        self.refused.as_deref()
+    }
+
+    /// Switches the central view.
+    pub fn set_view(&mut self, view: View) {
+        self.view = view;
+    }
+
+    /// How many sweep curves the views draw (0 when the sweep is off).
+    pub fn sweep_curve_count(&self) -> usize {
+        if self.sweep.enabled {
+            self.sweep_slots
+                .iter()
+                .filter(|slot| slot.shown.is_some())
+                .count()
+        } else {
+            0
+        }
+    }
+
+    /// Whether every run shows the result for the current parameters.
+    pub fn settled(&self) -> bool {
+        !self.pending
+    }
+
+    /// The whole app in `ui` (what the eframe integration and the headless tests call).
+    pub fn ui(&mut self, ui: &mut egui::Ui) {
+        self.frame_ui(ui, None);
+    }
+
+    /// One frame; `frame_cpu_ms` is eframe's measurement of the previous frame, for the bench.
+    fn frame_ui(&mut self, ui: &mut egui::Ui, frame_cpu_ms: Option<f64>) {
+        let clock = AppClock;
+        let start_ms = clock.now_ms();
+        if let Some(bench) = self.bench.as_ref().filter(|bench| !bench.finished()) {
+            bench.drive(&mut self.params);
+            self.view = View::Time;
+        }
+        self.engine.begin_frame();
+
+        egui::Panel::left("controls")
+            .resizable(true)
+            .default_size(390.0)
+            .show(ui, |ui| self.side_panel_ui(ui));
+        // After the controls, so that this frame already draws what they changed.
+        self.refresh(ui.ctx(), start_ms);
+        egui::Panel::bottom("status").show(ui, |ui| self.status_ui(ui));
+        egui::CentralPanel::default().show(ui, |ui| self.central_ui(ui));
+
+        if let Some(bench) = &mut self.bench {
+            let ui_ms = clock.now_ms() - start_ms;
+            if let Some(line) = bench.record(
+                frame_cpu_ms,
+                start_ms,
+                ui_ms,
+                self.engine.frame_recompute_ms(),
+            ) {
+                bench::emit(&line);
+                // Natively the bench is a command (`fracride --bench`): it ends once it has
+                // reported. In the browser the page stays, for a look at the final state.
+                #[cfg(not(target_arch = "wasm32"))]
+                ui.ctx().send_viewport_cmd(egui::ViewportCommand::Close);
+            }
+            if !bench.finished() {
+                ui.ctx().request_repaint();
+            }
+        }
+    }
+
+    /// Brings the current result and the sweep results up to date with the parameters.
+    ///
+    /// Every run that is not cached is a job; a frame runs the first missing job and then more
+    /// only while the frame is younger than [`RECOMPUTE_BUDGET_MS`]. The first job looked at
+    /// rotates from frame to frame, so that while a slider is dragged (every job missing in
+    /// every frame) the four sweep curves take turns instead of the first one starving the
+    /// others. In sweep mode the current run is drawn only in the status line, so it is one
+    /// job among the others; without a sweep it is the only one.
+    fn refresh(&mut self, ctx: &egui::Context, start_ms: f64) {
+        let targets = if self.sweep.enabled {
+            self.sweep.targets(&self.params)
+        } else {
+            Vec::new()
+        };
+        self.sweep_slots
+            .resize_with(targets.len(), SweepSlot::default);
+        let jobs = targets.len() + 1;
+        let mut computed = false;
+        let mut pending = false;
+        for step in 0..jobs {
+            let job = (self.next_job + step) % jobs;
+            let target = targets.get(job).copied().unwrap_or(self.params);
+            let outcome = match self.engine.cached(&target) {
+                Some(outcome) => outcome,
+                None if !computed || AppClock.now_ms() - start_ms < RECOMPUTE_BUDGET_MS => {
+                    computed = true;
+                    self.engine.get_or_compute(&target)
+                }
+                None => {
+                    pending = true;
+                    continue;
+                }
+            };
+            match self.sweep_slots.get_mut(job) {
+                Some(slot) => slot.update(outcome, &self.sweep, &target),
+                None => match outcome {
+                    Ok(analysis) => {
+                        self.current = Some(analysis);
+                        self.current_error = None;
+                    }
+                    Err(error) => self.current_error = Some(error.to_string()),
+                },
+            }
+        }
+        self.next_job = (self.next_job + 1) % jobs;
+        self.pending = pending;
+        if pending {
+            ctx.request_repaint();
+        }
+    }
+
+    fn side_panel_ui(&mut self, ui: &mut egui::Ui) {
+        egui::ScrollArea::vertical().show(ui, |ui| {
+            ui.heading("fracride");
+            ui.label("Half car with fractional damping in suspensions (α) and tires (β).");
+            ui.separator();
+            let request =
+                controls::compare_ui(ui, &mut self.sweep, self.ghost.is_some(), &mut self.refused);
+            if request.pin {
+                self.ghost.clone_from(&self.current);
+            }
+            if request.unpin {
+                self.ghost = None;
+            }
+            ui.separator();
+            controls::params_ui(ui, &mut self.params, &mut self.refused);
+        });
+    }
+
+    fn status_ui(&self, ui: &mut egui::Ui) {
+        let error_color = ui.visuals().error_fg_color;
+        let warn_color = ui.visuals().warn_fg_color;
+        if let Some(error) = &self.current_error {
+            ui.colored_label(
+                error_color,
+                format!("Not recomputed: {error}. The views show the last valid result."),
+            );
+        }
+        if let Some(analysis) = &self.current {
+            ui.label(status::summary(analysis));
+        }
+        // The warnings of what the views draw: the sweep values, or the current run.
+        let runs = collect_runs(
+            self.ghost.as_deref(),
+            &self.sweep,
+            &self.sweep_slots,
+            self.current.as_deref(),
+        );
+        for run in runs.iter().filter(|run| !run.ghost) {
+            let warnings = status::warnings(run.analysis);
+            if !warnings.is_empty() {
+                let whose = if self.sweep.enabled {
+                    format!(" ({})", run.name)
+                } else {
+                    String::new()
+                };
+                ui.colored_label(
+                    warn_color,
+                    format!("Warning{whose}: {}", warnings.join(" ")),
+                );
+            }
+        }
+        if self.sweep.enabled {
+            for error in self
+                .sweep_slots
+                .iter()
+                .filter_map(|slot| slot.error.as_ref())
+            {
+                ui.colored_label(error_color, format!("Sweep value not computed: {error}"));
+            }
+            if self.pending {
+                ui.label("Catching up: some curves still show the previous parameters…");
+            }
+        }
+    }
+
+    /// The sweep summary for the comfort view: axis title and (value, max a_v) points.
+    fn sweep_points(&self) -> Option<(String, Vec<SweepPoint>)> {
+        if !self.sweep.enabled {
+            return None;
+        }
+        let spec = self.sweep.param.spec();
+        let axis = if spec.id == ParamId::Dt {
+            "Δt (s)".to_owned()
+        } else if spec.unit.is_empty() {
+            format!("{} {}", spec.label, spec.symbol)
+        } else {
+            format!("{} {} ({})", spec.label, spec.symbol, spec.unit)
+        };
+        let points = self
+            .sweep_slots
+            .iter()
+            .filter_map(|slot| {
+                slot.shown.as_ref().map(|analysis| SweepPoint {
+                    value: slot.value,
+                    max_av_mps2: analysis.comfort.max_av_mps2,
+                })
+            })
+            .collect();
+        Some((axis, points))
+    }
+
+    fn central_ui(&mut self, ui: &mut egui::Ui) {
+        ui.horizontal_wrapped(|ui| {
+            for view in View::ALL {
+                ui.selectable_value(&mut self.view, view, view.label());
+            }
+        });
+        if self.sweep.enabled {
+            ui.label(format!(
+                "Sweep: {} takes the values below; its slider is overridden.",
+                controls::slider_label(self.sweep.param.spec())
+            ));
+        }
+        ui.separator();
+        let sweep_points = self.sweep_points();
+        // Split the borrow: the runs borrow the results while the view settings are edited.
+        let Self {
+            view,
+            views,
+            ghost,
+            sweep,
+            sweep_slots,
+            current,
+            ..
+        } = self;
+        let runs = collect_runs(ghost.as_deref(), sweep, sweep_slots, current.as_deref());
+        if runs.is_empty() && *view != View::Hysteresis {
+            ui.label("No valid result yet: see the status line.");
+            return;
+        }
+        match view {
+            View::Time => views::time_ui(ui, &mut views.time, &runs),
+            View::Phase => views::phase_ui(ui, &mut views.phase, &runs),
+            View::Spectra => views::spectra_ui(ui, &mut views.spectra, &runs),
+            View::Frf => views::frf_ui(ui, &mut views.frf, &runs),
+            View::Comfort => views::comfort_ui(ui, &runs, sweep_points),
+            View::Hysteresis => views.hysteresis.ui(ui),
+        }
+    }
+}
+
+/// The runs the views draw: the ghost first (behind), then the sweep values or, without a
+/// sweep, the current run.
+fn collect_runs<'a>(
+    ghost: Option<&'a Analysis>,
+    sweep: &SweepSettings,
+    sweep_slots: &'a [SweepSlot],
+    current: Option<&'a Analysis>,
+) -> Vec<Run<'a>> {
+    let mut runs = Vec::new();
+    if let Some(analysis) = ghost {
+        runs.push(Run {
+            name: "pinned".to_owned(),
+            analysis,
+            color: GHOST_COLOR,
+            ghost: true,
+        });
+    }
+    if sweep.enabled {
+        for (slot, color) in sweep_slots.iter().zip(RUN_COLORS) {
+            if let Some(analysis) = slot.shown.as_deref() {
+                runs.push(Run {
+                    name: sweep.label(slot.value),
+                    analysis,
+                    color,
+                    ghost: false,
+                });
+            }
+        }
+    } else if let Some(analysis) = current {
+        runs.push(Run {
+            name: "current".to_owned(),
+            analysis,
+            color: RUN_COLORS[0],
+            ghost: false,
+        });
+    }
+    runs
+}
+
+impl eframe::App for FracrideApp {
+    fn ui(&mut self, ui: &mut egui::Ui, frame: &mut eframe::Frame) {
+        let frame_cpu_ms = frame
+            .info()
+            .cpu_usage
+            .map(|seconds| f64::from(seconds) * 1e3);
+        self.frame_ui(ui, frame_cpu_ms);
+    }
+}

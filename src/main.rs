@@ -1,0 +1,85 @@
+//! The fracride app: a native window (`cargo run --release`, `--bench` to benchmark) or, built
+//! with Trunk, the web page (`#bench` in the URL to benchmark).
+
+#[cfg(not(target_arch = "wasm32"))]
+fn main() -> eframe::Result {
+    let options = fracride::app::StartOptions {
+        bench: std::env::args().any(|arg| arg == "--bench"),
+    };
+    let native_options = eframe::NativeOptions {
+        viewport: egui::ViewportBuilder::default()
+            .with_title("fracride: fractional half car")
+            .with_inner_size([1280.0, 800.0])
+            .with_min_inner_size([800.0, 500.0]),
+        ..Default::default()
+    };
+    eframe::run_native(
+        "fracride",
+        native_options,
+        Box::new(move |_cc| Ok(Box::new(fracride::app::FracrideApp::new(options)))),
+    )
+}
+
+#[cfg(target_arch = "wasm32")]
+fn main() {
+    use wasm_bindgen::JsCast as _;
+
+    // Installed before eframe's own handler, which logs the panic with `console.error` and then
+    // calls this one: the page says what happened instead of showing a frozen canvas.
+    std::panic::set_hook(Box::new(|info| {
+        show_message(&format!(
+            "fracride crashed: {info}. See the browser console for the stack; reload to restart."
+        ));
+    }));
+
+    let hash = web_sys::window()
+        .and_then(|window| window.location().hash().ok())
+        .unwrap_or_default();
+    let options = fracride::app::StartOptions {
+        bench: hash.split(['#', '&']).any(|flag| flag == "bench"),
+    };
+
+    wasm_bindgen_futures::spawn_local(async move {
+        let Some(canvas) = web_sys::window()
+            .and_then(|window| window.document())
+            .and_then(|document| document.get_element_by_id("the_canvas_id"))
+            .and_then(|element| element.dyn_into::<web_sys::HtmlCanvasElement>().ok())
+        else {
+            show_message("fracride: the page has no canvas with id \"the_canvas_id\".");
+            return;
+        };
+        let started = eframe::WebRunner::new()
+            .start(
+                canvas,
+                eframe::WebOptions::default(),
+                Box::new(move |_cc| Ok(Box::new(fracride::app::FracrideApp::new(options)))),
+            )
+            .await;
+        match started {
+            Ok(()) => hide_message(),
+            Err(error) => show_message(&format!("fracride could not start: {error:?}")),
+        }
+    });
+}
+
+/// Shows `text` in the page's message box (the "Loading…" element of index.html).
+#[cfg(target_arch = "wasm32")]
+fn show_message(text: &str) {
+    if let Some(element) = message_element() {
+        element.set_text_content(Some(text));
+        element.set_class_name("message error");
+    }
+}
+
+/// Hides the message box once the app runs.
+#[cfg(target_arch = "wasm32")]
+fn hide_message() {
+    if let Some(element) = message_element() {
+        element.set_class_name("message hidden");
+    }
+}
+
+#[cfg(target_arch = "wasm32")]
+fn message_element() -> Option<web_sys::Element> {
+    web_sys::window()?.document()?.get_element_by_id("message")
+}

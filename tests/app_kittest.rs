@@ -1,0 +1,142 @@
+//! The app, headless (egui_kittest without a GPU): it starts on the paper's default case,
+//! reacts to its sliders, refuses out-of-range values, renders every view and sweeps.
+
+#![cfg(feature = "app")]
+
+use egui::accesskit::Role;
+use egui_kittest::kittest::Queryable as _;
+use egui_kittest::Harness;
+use fracride::app::{FracrideApp, View};
+use fracride::model::half_car::Dof;
+use fracride::{Derivative, Params};
+
+/// The app in a laptop-sized window. A sweep computes its four runs over a few frames, so the
+/// harness may step more often than its default of four.
+fn harness() -> Harness<'static, FracrideApp> {
+    let mut harness = Harness::builder()
+        .with_size(egui::vec2(1400.0, 900.0))
+        .with_max_steps(40)
+        .build_ui_state(
+            |ui, app: &mut FracrideApp| app.ui(ui),
+            FracrideApp::default(),
+        );
+    harness.run();
+    harness
+}
+
+fn bounce(app: &FracrideApp) -> Vec<f64> {
+    app.analysis()
+        .expect("a valid result")
+        .response
+        .series(Dof::Bounce, Derivative::Displacement)
+        .to_vec()
+}
+
+#[test]
+fn starts_with_the_paper_defaults() {
+    let harness = harness();
+    let app = harness.state();
+    assert_eq!(*app.params(), Params::default());
+    let analysis = app.analysis().expect("the default case computes");
+    // 70 km/h over a 5 m wavelength: 3.89 Hz (paper §4.3.1).
+    assert!((analysis.params.excitation_hz() - 3.889).abs() < 1e-3);
+    // The paper reads the bounce resonance off the FRF at 0.93 Hz (its Figure 28).
+    let bounce_peak = analysis.frf_peaks[0].first().expect("zc/z01 has a peak");
+    assert!(
+        (bounce_peak.f_hz - 0.93).abs() < 0.1,
+        "{}",
+        bounce_peak.f_hz
+    );
+    assert!(harness.query_by_label_contains("recompute").is_some());
+}
+
+#[test]
+fn moving_the_alpha_slider_changes_the_response() {
+    let mut harness = harness();
+    let before = bounce(harness.state());
+    harness
+        .get_by_role_and_label(Role::Slider, "Suspension order α")
+        .set_value_accesskit(0.9);
+    harness.run();
+    let app = harness.state();
+    assert!((app.params().alpha - 0.9).abs() < 1e-9);
+    let after = bounce(app);
+    let largest_change = before
+        .iter()
+        .zip(&after)
+        .fold(0.0_f64, |m, (a, b)| m.max((a - b).abs()));
+    assert!(
+        largest_change > 1e-3,
+        "bounce changed by only {largest_change} m"
+    );
+}
+
+#[test]
+fn an_out_of_range_typed_value_is_refused_with_a_message() {
+    let mut harness = harness();
+    harness
+        .get_by_role_and_label(Role::SpinButton, "Suspension order α")
+        .set_value_accesskit(1.5);
+    harness.run();
+    let app = harness.state();
+    assert_eq!(app.params().alpha, 0.5);
+    let message = app.refused_message().expect("a refusal message");
+    assert!(
+        message.contains("1.5") && message.contains("(0, 1]"),
+        "{message}"
+    );
+    assert!(harness.query_by_label_contains("Refused: ").is_some());
+}
+
+#[test]
+fn every_view_renders_with_a_ghost_and_the_road() {
+    let mut harness = harness();
+    harness.get_by_label("Pin current run").click();
+    harness.run();
+    harness.get_by_label("Road input overlay").click();
+    harness.run();
+    // A text that only the view itself shows.
+    let marks = [
+        (View::Time, "body bounce zc · transient"),
+        (View::Phase, "zc' against zc"),
+        (View::Spectra, "amplitude spectrum"),
+        (View::Frf, "Complex natural frequencies"),
+        (View::Comfort, "current: max a_v"),
+        (View::Hysteresis, "energy per cycle"),
+    ];
+    for (view, mark) in marks {
+        harness.state_mut().set_view(view);
+        harness.run();
+        assert!(
+            harness.query_all_by_label_contains(mark).next().is_some(),
+            "{view:?} shows no {mark:?}"
+        );
+    }
+}
+
+#[test]
+fn sweep_mode_draws_four_curves() {
+    let mut harness = harness();
+    harness.get_by_label("Sweep one parameter").click();
+    for _ in 0..10 {
+        harness.run();
+        if harness.state().settled() {
+            break;
+        }
+    }
+    assert_eq!(harness.state().sweep_curve_count(), 4);
+    // At α = 0.3 the pitch mode is so lightly damped that 20 s do not settle it.
+    assert!(harness
+        .query_by_label_contains("Warning (α = 0.3): The window t_end = 20 s")
+        .is_some());
+    harness.state_mut().set_view(View::Comfort);
+    harness.run();
+    for value in ["α = 0.3", "α = 0.5", "α = 0.7", "α = 1"] {
+        assert!(
+            harness
+                .query_by_label_contains(&format!("{value}: max a_v"))
+                .is_some(),
+            "{value}"
+        );
+    }
+}
