@@ -65,8 +65,10 @@ pub fn whole_period_segment(
 ) -> (std::ops::Range<usize>, f64) {
     let available = sample_count.saturating_sub((t_start / dt).ceil() as usize);
     let samples_per_period = 1.0 / (excitation_hz * dt);
+    // Compared in floating point: a very slow excitation has more samples per period than a
+    // usize holds.
     if !(samples_per_period.is_finite() && samples_per_period > 0.0)
-        || available < samples_per_period as usize + 1
+        || (available as f64) < samples_per_period + 1.0
     {
         return (sample_count - available..sample_count, f64::NAN);
     }
@@ -109,6 +111,14 @@ pub fn steady_spectrum(
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn an_excitation_slower_than_the_record_takes_the_whole_steady_part() {
+        // 9.4e−81 km/h over 5 m: the period is far longer than any record.
+        let (range, mismatch) = whole_period_segment(4001, 0.005, 10.0, 5.2e-82);
+        assert_eq!(range, 2000..4001);
+        assert!(mismatch.is_nan());
+    }
 
     #[test]
     fn a_sine_on_a_bin_has_its_amplitude() {
