@@ -1,10 +1,17 @@
-//! The fracride app: a native window (`cargo run --release`, `--bench` to benchmark) or, built
-//! with Trunk, the web page (`#bench` in the URL to benchmark).
+//! The fracride app: a native window (`cargo run --release`, `--bench` to benchmark,
+//! `--study NAME` to open one of the paper's studies) or, built with Trunk, the web page
+//! (`#bench` in the URL to benchmark, `#study=NAME` to open a study).
 
 #[cfg(not(target_arch = "wasm32"))]
 fn main() -> eframe::Result {
+    let args: Vec<String> = std::env::args().collect();
     let options = fracride::app::StartOptions {
-        bench: std::env::args().any(|arg| arg == "--bench"),
+        bench: args.iter().any(|arg| arg == "--bench"),
+        study: args
+            .iter()
+            .position(|arg| arg == "--study")
+            .and_then(|index| args.get(index + 1))
+            .cloned(),
     };
     let native_options = eframe::NativeOptions {
         viewport: egui::ViewportBuilder::default()
@@ -37,6 +44,10 @@ fn main() {
         .unwrap_or_default();
     let options = fracride::app::StartOptions {
         bench: hash.split(['#', '&']).any(|flag| flag == "bench"),
+        study: hash
+            .split(['#', '&'])
+            .find_map(|flag| flag.strip_prefix("study="))
+            .map(str::to_owned),
     };
 
     wasm_bindgen_futures::spawn_local(async move {

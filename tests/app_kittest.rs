@@ -140,3 +140,61 @@ fn sweep_mode_draws_four_curves() {
         );
     }
 }
+
+#[test]
+fn a_study_loads_in_one_click_with_its_caption() {
+    let mut harness = harness();
+    harness.get_by_label("Paper studies").click();
+    harness.run();
+    harness.get_by_label("Speed v (Figs. 27–30)").click();
+    for _ in 0..10 {
+        harness.run();
+        if harness.state().settled() {
+            break;
+        }
+    }
+    let app = harness.state();
+    let sweep = app.sweep();
+    assert!(sweep.enabled);
+    assert_eq!(sweep.param, fracride::ParamId::SpeedKmh);
+    assert_eq!(sweep.values, [50.0, 70.0, 100.0, 120.0]);
+    assert_eq!(app.params().amplitude_m, 0.1);
+    assert_eq!(app.sweep_curve_count(), 4);
+    assert!(harness.query_by_label("The paper:").is_some());
+    assert!(harness
+        .query_all_by_label_contains("first decreases, then increases with speed")
+        .next()
+        .is_some());
+    // The model's side: the excitation frequencies v/l hold exactly.
+    assert!(harness
+        .query_by_label_contains("Model: v/l = 2.78, 3.89, 5.56, 6.67 Hz")
+        .is_some());
+    assert!(harness.query_all_by_label("holds").next().is_some());
+    assert!(harness.query_by_label("zc settles").is_some());
+}
+
+#[test]
+fn the_validation_and_fractional_element_views_render() {
+    let mut harness = harness();
+    harness.get_by_label("Validation").click();
+    harness.run();
+    let printed = harness
+        .query_by_label_contains("max |x − x_exact| = ")
+        .expect("the maximum error is printed")
+        .value()
+        .unwrap_or_default();
+    let error: f64 = printed
+        .split_once("= ")
+        .and_then(|(_, rest)| rest.split_once(' '))
+        .and_then(|(number, _)| number.parse().ok())
+        .unwrap_or_else(|| panic!("no number in {printed:?}"));
+    assert!(error < 1e-6, "{printed}");
+    harness.get_by_label("Paper studies").click();
+    harness.run();
+    harness.get_by_label("Fractional element (Fig. 2)").click();
+    harness.run();
+    assert!(harness
+        .query_by_label_contains("(c) varied order α")
+        .is_some());
+    assert!(harness.query_by_label("relative difference").is_some());
+}

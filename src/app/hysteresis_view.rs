@@ -1,8 +1,11 @@
 //! The fractional Kelvin element on its own (paper §2.2, Figure 2): the steady force–
-//! displacement loop of `F = k y + c D^α y` under `y = Y sin ωt`, with its own k, c, α.
+//! displacement loop of `F = k y + c D^α y` under `y = Y sin ωt`, with its own k, c, α; and
+//! the paper's Figure 2: the loops for varied k, c and α with their energies.
 
 use super::plot_util::{format_value, hover_label, plot, RUN_COLORS};
-use crate::analysis::hysteresis::{hysteresis_loop, HysteresisError, HysteresisLoop};
+use crate::analysis::hysteresis::{
+    hysteresis_loop, HysteresisError, HysteresisLoop, FIGURE_2_CASES,
+};
 use egui::{RichText, Slider, Ui};
 use egui_plot::Line;
 
@@ -54,7 +57,44 @@ pub struct HysteresisView {
     /// What the user set.
     pub settings: HysteresisSettings,
     computed: Option<(HysteresisSettings, Vec<NamedLoop>)>,
+    /// Show the paper's Figure 2 (varied k, c and α) instead of the element set by hand.
+    pub figure_2: bool,
+    /// The twelve loops of Figure 2, computed the first time they are shown.
+    figure_2_loops: Option<Vec<Figure2Loop>>,
 }
+
+/// One loop of Figure 2: which quantity it varies, the element, and the loop.
+#[derive(Clone, Debug, PartialEq)]
+struct Figure2Loop {
+    /// `k`, `c` or `alpha`.
+    varied: &'static str,
+    k: f64,
+    c: f64,
+    order: f64,
+    result: Result<HysteresisLoop, HysteresisError>,
+}
+
+impl Figure2Loop {
+    /// The legend name: the varied quantity's value with its unit.
+    fn name(&self) -> String {
+        match self.varied {
+            "k" => format!("k = {} N/m", format_value(self.k)),
+            "c" => format!("c = {} N·s^α/m", format_value(self.c)),
+            _ => format!("α = {}", format_value(self.order)),
+        }
+    }
+}
+
+/// Figure 2's excitation: frequency, Hz, and amplitude, m.
+const FIGURE_2_FREQ_HZ: f64 = 1.0;
+const FIGURE_2_AMPLITUDE_M: f64 = 0.01;
+
+/// The three panels of Figure 2: the varied quantity's key and the panel title.
+const FIGURE_2_PANELS: [(&str, &str); 3] = [
+    ("k", "(a) varied stiffness k"),
+    ("c", "(b) varied damping c"),
+    ("alpha", "(c) varied order α"),
+];
 
 impl HysteresisView {
     fn loops(&mut self) -> &[NamedLoop] {
@@ -85,8 +125,112 @@ impl HysteresisView {
             .map_or(&[], |(_, loops)| loops.as_slice())
     }
 
-    /// Controls, the loop plot and the loop energies.
+    /// The Figure 2 switch, then Figure 2 or the element set by hand.
     pub fn ui(&mut self, ui: &mut Ui) {
+        ui.checkbox(
+            &mut self.figure_2,
+            "The paper's Figure 2: loops for varied k, c and α",
+        );
+        if self.figure_2 {
+            self.figure_2_ui(ui);
+        } else {
+            self.single_ui(ui);
+        }
+    }
+
+    /// The three panels of Figure 2 and the table of loop energies against the closed form.
+    fn figure_2_ui(&mut self, ui: &mut Ui) {
+        let loops = self.figure_2_loops.get_or_insert_with(|| {
+            FIGURE_2_CASES
+                .iter()
+                .map(|&(varied, k, c, order)| Figure2Loop {
+                    varied,
+                    k,
+                    c,
+                    order,
+                    result: hysteresis_loop(k, c, order, FIGURE_2_FREQ_HZ, FIGURE_2_AMPLITUDE_M),
+                })
+                .collect()
+        });
+        ui.label(format!(
+            "F = k y + c D^α y under y = Y sin(2πf t), f = {} Hz, Y = {} m; k = 1000 N/m, c = 100 N·s^α/m and α = 0.5 unless varied (the paper prints no values for its Figure 2).",
+            format_value(FIGURE_2_FREQ_HZ),
+            format_value(FIGURE_2_AMPLITUDE_M)
+        ));
+        // Room below the plots for the table's 13 rows.
+        let height = (ui.available_height() - 340.0).max(180.0);
+        ui.columns(3, |columns| {
+            for (column, (varied, title)) in columns.iter_mut().zip(FIGURE_2_PANELS) {
+                column.label(title);
+                plot(("figure 2", varied), true)
+                    .height(height)
+                    .x_axis_label("y (m)")
+                    .y_axis_label("F (N)")
+                    .label_formatter(hover_label("y", "m", "F".to_owned(), "N", false))
+                    .show(column, |plot_ui| {
+                        for (case, color) in loops
+                            .iter()
+                            .filter(|case| case.varied == varied)
+                            .zip(RUN_COLORS)
+                        {
+                            if let Ok(found) = &case.result {
+                                let points: Vec<[f64; 2]> = found
+                                    .displacement
+                                    .iter()
+                                    .zip(&found.force)
+                                    .map(|(&y, &f)| [y, f])
+                                    .collect();
+                                plot_ui
+                                    .line(Line::new(case.name(), points).color(color).width(1.6));
+                            }
+                        }
+                    });
+            }
+        });
+        ui.label(RichText::new("Energy dissipated per cycle: loop area against the closed form π c ω^α sin(απ/2) Y²").strong());
+        egui::ScrollArea::vertical()
+            .id_salt("figure 2 table")
+            .show(ui, |ui| {
+                egui::Grid::new("figure 2 energies")
+                    .striped(true)
+                    .show(ui, |ui| {
+                        for heading in [
+                            "k (N/m)",
+                            "c (N·s^α/m)",
+                            "α",
+                            "loop area (J)",
+                            "closed form (J)",
+                            "relative difference",
+                        ] {
+                            ui.label(RichText::new(heading).strong());
+                        }
+                        ui.end_row();
+                        for case in loops.iter() {
+                            ui.label(format_value(case.k));
+                            ui.label(format_value(case.c));
+                            ui.label(format_value(case.order));
+                            match &case.result {
+                                Ok(found) => {
+                                    ui.label(format_value(found.energy_j));
+                                    ui.label(format_value(found.energy_closed_form_j));
+                                    ui.label(format!(
+                                        "{:.1e}",
+                                        (found.energy_j - found.energy_closed_form_j).abs()
+                                            / found.energy_closed_form_j.abs()
+                                    ));
+                                }
+                                Err(error) => {
+                                    ui.label(error.to_string());
+                                }
+                            }
+                            ui.end_row();
+                        }
+                    });
+            });
+    }
+
+    /// Controls, the loop plot and the loop energies of the element set by hand.
+    fn single_ui(&mut self, ui: &mut Ui) {
         ui.label(
             "F = k y + c D^α y under y = Y sin(2πf t), computed from rest with the Grünwald–Letnikov \
              derivative (as the paper does); the last of ten cycles is drawn.",

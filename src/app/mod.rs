@@ -16,7 +16,9 @@ mod engine;
 mod hysteresis_view;
 mod plot_util;
 mod status;
+mod studies_view;
 mod sweep;
+mod validation_view;
 mod views;
 
 pub use sweep::SweepSettings;
@@ -27,13 +29,17 @@ use crate::{ParamId, Params};
 use engine::{AppClock, Engine, Outcome};
 use plot_util::{GHOST_COLOR, RUN_COLORS};
 use std::sync::Arc;
+use studies_view::{LoadedStudy, StudyRequest};
 use views::{Run, SweepPoint, ViewSettings};
 
 /// How the app was started.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+#[derive(Clone, Debug, Default, PartialEq, Eq)]
 pub struct StartOptions {
     /// Run the benchmark (`#bench` in the URL, `--bench` natively).
     pub bench: bool,
+    /// Load one of the paper's studies by its stable name (`#study=speed` in the URL,
+    /// `--study speed` natively; see [`FracrideApp::load_study`]).
+    pub study: Option<String>,
 }
 
 /// Time a frame may spend on recomputes before it leaves the rest to the next frames, ms. One
@@ -94,6 +100,8 @@ pub struct FracrideApp {
     /// The message of the latest refused typed value.
     refused: Option<String>,
     bench: Option<bench::Bench>,
+    /// The study loaded from the Studies menu, while the sweep is still the study's.
+    study: Option<LoadedStudy>,
 }
 
 impl Default for FracrideApp {
@@ -111,7 +119,7 @@ impl FracrideApp {
             sweep.enabled = true;
             bench = Some(bench::Bench::default());
         }
-        Self {
+        let mut app = Self {
             params: Params::default(),
             view: View::default(),
             views: ViewSettings::default(),
@@ -125,7 +133,99 @@ impl FracrideApp {
             next_job: 0,
             refused: None,
             bench,
+            study: None,
+        };
+        if let Some(key) = &options.study {
+            app.load_study(key);
         }
+        app
+    }
+
+    /// Loads one of the paper's studies by its stable name (`alpha`, `suspension-stiffness`,
+    /// …, `speed`, `amplitude`, `wavelength`, or `validation` and `hysteresis`); returns whether
+    /// the name is known. A parameter study sets the study's baseline parameters (with the
+    /// current rear-input model), sweeps its four values and shows the paper's first view.
+    pub fn load_study(&mut self, key: &str) -> bool {
+        match StudyRequest::from_key(key) {
+            Some(request) => {
+                self.apply_study(request);
+                true
+            }
+            None => false,
+        }
+    }
+
+    fn apply_study(&mut self, request: StudyRequest) {
+        match request {
+            StudyRequest::Study(study) => {
+                self.params = study.params(0, self.params.rear_input);
+                self.sweep.enabled = true;
+                self.sweep.param = study.swept[0];
+                self.sweep.values = study.values;
+                self.sweep.count = sweep::MAX_VALUES;
+                self.sweep.both_axles =
+                    study.swept.len() > 1 || sweep::partner(study.swept[0]).is_none();
+                self.view = study
+                    .views
+                    .first()
+                    .map_or(View::Time, |&first| studies_view::view_of(first));
+                self.refused = None;
+                self.study = Some(LoadedStudy::new(study));
+            }
+            StudyRequest::Validation => self.view = View::Validation,
+            StudyRequest::FractionalElement => {
+                self.views.hysteresis.figure_2 = true;
+                self.view = View::Hysteresis;
+            }
+        }
+    }
+
+    /// The sweep settings (the swept parameter and its values).
+    pub fn sweep(&self) -> &SweepSettings {
+        &self.sweep
+    }
+
+    /// Keeps the loaded study's caption in step with the sweep: drops the study once the sweep
+    /// is no longer its, and computes its findings once all four runs show the current
+    /// parameters (once per parameter change, not every frame).
+    fn update_study(&mut self) {
+        let Some(loaded) = &mut self.study else {
+            return;
+        };
+        let study = loaded.study;
+        if !self.sweep.enabled
+            || self.sweep.param != study.swept[0]
+            || self.sweep.count != sweep::MAX_VALUES
+        {
+            self.study = None;
+            return;
+        }
+        let targets = self.sweep.targets(&self.params);
+        if loaded.is_current(&targets) {
+            return;
+        }
+        let runs: Vec<&Analysis> = self
+            .sweep_slots
+            .iter()
+            .zip(&targets)
+            .filter_map(|(slot, target)| {
+                slot.shown
+                    .as_deref()
+                    .filter(|analysis| analysis.params == *target)
+            })
+            .collect();
+        if runs.len() != targets.len() {
+            return;
+        }
+        let default = self.engine.get_or_compute(&Params {
+            rear_input: self.params.rear_input,
+            ..Params::default()
+        });
+        let default = match &default {
+            Ok(analysis) => Ok(analysis.as_ref()),
+            Err(error) => Err(error.to_string()),
+        };
+        loaded.update(targets, &runs, default);
     }
 
     /// The parameters the sliders show.
@@ -186,6 +286,7 @@ impl FracrideApp {
             .show(ui, |ui| self.side_panel_ui(ui));
         // After the controls, so that this frame already draws what they changed.
         self.refresh(ui.ctx(), start_ms);
+        self.update_study();
         egui::Panel::bottom("status").show(ui, |ui| self.status_ui(ui));
         egui::CentralPanel::default().show(ui, |ui| self.central_ui(ui));
 
@@ -352,11 +453,27 @@ impl FracrideApp {
     }
 
     fn central_ui(&mut self, ui: &mut egui::Ui) {
-        ui.horizontal_wrapped(|ui| {
-            for view in View::ALL {
-                ui.selectable_value(&mut self.view, view, view.label());
+        let request = ui
+            .horizontal_wrapped(|ui| {
+                for view in View::ALL {
+                    ui.selectable_value(&mut self.view, view, view.label());
+                }
+                ui.separator();
+                studies_view::menu_ui(ui)
+            })
+            .inner;
+        if let Some(request) = request {
+            self.apply_study(request);
+            ui.ctx().request_repaint();
+        }
+        if let Some(loaded) = &self.study {
+            if self.view.draws_runs() {
+                let edited = loaded.study.params(0, self.params.rear_input) != self.params
+                    || self.sweep.values != loaded.study.values;
+                let stale = !loaded.is_current(&self.sweep.targets(&self.params));
+                loaded.ui(ui, &mut self.view, edited, stale);
             }
-        });
+        }
         if self.sweep.enabled {
             ui.label(format!(
                 "Sweep: {} takes the values below; its slider is overridden.",
@@ -376,7 +493,7 @@ impl FracrideApp {
             ..
         } = self;
         let runs = collect_runs(ghost.as_deref(), sweep, sweep_slots, current.as_deref());
-        if runs.is_empty() && *view != View::Hysteresis {
+        if runs.is_empty() && view.draws_runs() {
             ui.label("No valid result yet: see the status line.");
             return;
         }
@@ -387,6 +504,7 @@ impl FracrideApp {
             View::Frf => views::frf_ui(ui, &mut views.frf, &runs),
             View::Comfort => views::comfort_ui(ui, &runs, sweep_points),
             View::Hysteresis => views.hysteresis.ui(ui),
+            View::Validation => views.validation.ui(ui),
         }
     }
 }

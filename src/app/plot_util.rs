@@ -263,9 +263,11 @@ pub fn plot<'a>(id_salt: impl egui::AsIdSalt, with_legend: bool) -> Plot<'a> {
     }
 }
 
-/// The legend every plot uses.
+/// The legend every plot uses, its entries in the order the curves are drawn (the sweep
+/// values ascending, not sorted as text).
 pub fn legend() -> Legend {
     Legend::default()
+        .follow_insertion_order(true)
         .background_alpha(0.6)
         .text_style(egui::TextStyle::Small)
 }

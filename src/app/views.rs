@@ -6,6 +6,7 @@ use super::plot_util::{
     decimal_grid, decimal_tick_label, envelope, format_value, hover_label, legend, log10_grid,
     log10_tick_label, plot, thinned_pairs, ENTRY_COLORS, EXCITATION_COLOR, GHOST_COLOR,
 };
+use super::validation_view::ValidationView;
 use crate::analysis::frf::FrfEntry;
 use crate::analysis::modes::mode_name;
 use crate::analysis::recompute::Analysis;
@@ -53,18 +54,27 @@ pub enum View {
     Comfort,
     /// The fractional Kelvin element's force–displacement loop.
     Hysteresis,
+    /// The 3-DOF validation benchmark (Figure 8).
+    Validation,
 }
 
 impl View {
     /// All views, in tab order.
-    pub const ALL: [Self; 6] = [
+    pub const ALL: [Self; 7] = [
         Self::Time,
         Self::Phase,
         Self::Spectra,
         Self::Frf,
         Self::Comfort,
         Self::Hysteresis,
+        Self::Validation,
     ];
+
+    /// Whether the view draws the half car's runs (the hysteresis and validation views stand
+    /// on their own).
+    pub fn draws_runs(self) -> bool {
+        !matches!(self, Self::Hysteresis | Self::Validation)
+    }
 
     /// The tab's text.
     pub fn label(self) -> &'static str {
@@ -75,6 +85,7 @@ impl View {
             Self::Frf => "FRF and modes",
             Self::Comfort => "Ride comfort",
             Self::Hysteresis => "Hysteresis loop",
+            Self::Validation => "Validation",
         }
     }
 }
@@ -92,6 +103,8 @@ pub struct ViewSettings {
     pub frf: FrfSettings,
     /// Hysteresis view.
     pub hysteresis: HysteresisView,
+    /// Validation view.
+    pub validation: ValidationView,
 }
 
 /// Short symbol of a degree of freedom for axis titles.

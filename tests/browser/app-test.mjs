@@ -2,7 +2,8 @@
 //
 // Opens the app in Debian's headless Chromium (playwright-core, no downloaded browser), fails on
 // any console error or uncaught exception (a Rust panic logs one), drags the α slider and checks
-// that the plots changed, saves a screenshot, then runs the #bench mode and saves its JSON line.
+// that the plots changed, saves a screenshot, opens three of the paper's studies by URL
+// (#study=NAME) and saves a screenshot of each, then runs the #bench mode and saves its JSON line.
 
 import { chromium } from 'playwright-core';
 import { mkdtempSync, rmSync, writeFileSync } from 'node:fs';
@@ -28,6 +29,7 @@ const TABS = {
   frf: { x: 766, y: 18 },
   comfort: { x: 872, y: 18 },
   hysteresis: { x: 978, y: 18 },
+  validation: { x: 1075, y: 18 },
 };
 
 const errors = [];
@@ -109,6 +111,18 @@ try {
     await page.mouse.click(tab.x, tab.y);
     await page.waitForTimeout(700);
     await page.screenshot({ path: join(outDir, `screenshot-${name}.png`) });
+  }
+
+  // Studies by URL: the speed study (sweep, caption with the claims), the validation benchmark
+  // and the fractional element's Figure 2. Each must render within a second of the app starting.
+  for (const name of ['speed', 'validation', 'hysteresis']) {
+    const study = await context.newPage();
+    watch(study, `study ${name}`);
+    await study.goto(`${url}#study=${name}`);
+    await waitForApp(study);
+    await study.waitForTimeout(1000);
+    await study.screenshot({ path: join(outDir, `screenshot-study-${name}.png`) });
+    await study.close();
   }
 
   const bench = await context.newPage();

@@ -1,0 +1,82 @@
+//! The paper's validation benchmark (§3.5, Figure 8): the 3-DOF free vibration through the same
+//! numerical inverse Laplace transform as the half car, against its analytic modal solution.
+
+use super::plot_util::{envelope, hover_label, plot, RUN_COLORS};
+use crate::analysis::benchmark::{self, BenchmarkResult};
+use egui::{RichText, Ui};
+use egui_plot::{Line, MarkerShape, Points};
+
+/// The benchmark's window, s (as in the paper's Figure 8).
+const T_END_S: f64 = 50.0;
+/// Its sampling interval, s.
+const DT_S: f64 = 0.01;
+/// Every how many samples the exact solution gets a marker (0.25 s apart).
+const MARKER_STRIDE: usize = 25;
+
+/// The benchmark, computed the first time the view is shown (about 5 ms).
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct ValidationView {
+    result: Option<BenchmarkResult>,
+}
+
+impl ValidationView {
+    /// The three coordinates, numerical (lines) against exact (markers), and the maximum error.
+    pub fn ui(&mut self, ui: &mut Ui) {
+        let result = self
+            .result
+            .get_or_insert_with(|| benchmark::run(T_END_S, DT_S));
+        ui.label(
+            "Free vibration of M x'' + K x = 0 with M = diag(1, 1, 2), K = [[2, −1, 0], [−1, 2, −1], \
+             [0, −1, 1]], x(0) = (1, 0, 0) m, x'(0) = 0: the numerical inverse Laplace transform the \
+             half car uses, against the analytic modal sum.",
+        );
+        ui.label(
+            RichText::new(format!(
+                "max |x − x_exact| = {:.1e} m over 0–{} s (Δt = {} s, all three coordinates)",
+                result.max_error, T_END_S, DT_S
+            ))
+            .strong(),
+        );
+        let height = ((ui.available_height() - 3.0 * 22.0) / 3.0).max(130.0);
+        for (index, (numerical, exact)) in result.numerical.iter().zip(&result.exact).enumerate() {
+            let name = format!("x{}", index + 1);
+            let color = RUN_COLORS[index];
+            ui.label(format!("Coordinate {name}"));
+            plot(("validation", index), true)
+                .height(height)
+                .x_axis_label("t (s)")
+                .y_axis_label(format!("{name} (m)"))
+                .label_formatter(hover_label("t", "s", name.clone(), "m", false))
+                .show(ui, |plot_ui| {
+                    plot_ui.line(
+                        Line::new(
+                            format!("{name} numerical (inverse Laplace)"),
+                            envelope(&result.t_s, numerical, 0.0, T_END_S, 0),
+                        )
+                        .color(color)
+                        .width(1.6),
+                    );
+                    let markers: Vec<[f64; 2]> = result
+                        .t_s
+                        .iter()
+                        .zip(exact)
+                        .step_by(MARKER_STRIDE)
+                        .map(|(&t, &x)| [t, x])
+                        .collect();
+                    plot_ui.points(
+                        Points::new(format!("{name} exact (modal sum)"), markers)
+                            .shape(MarkerShape::Circle)
+                            .radius(2.0)
+                            .filled(false)
+                            .color(marker_color(color)),
+                    );
+                });
+        }
+    }
+}
+
+/// The exact solution's marker colour: the coordinate's colour, darker, so that the markers
+/// stay visible on top of the line they coincide with.
+fn marker_color(color: egui::Color32) -> egui::Color32 {
+    egui::Color32::from_rgb(color.r() / 2, color.g() / 2, color.b() / 2)
+}
