@@ -135,7 +135,20 @@ pub fn natural_frequencies(params: &Params, seeds_hz: &[f64]) -> Result<Vec<Mode
             .map(|&f| Complex64::new(-0.1 * 2.0 * PI * f, 2.0 * PI * f)),
     );
     let mut roots: Vec<Complex64> = Vec::new();
-    for seed in seeds {
+    let undamped_seeds = 4;
+    for (i, &seed) in seeds.iter().enumerate() {
+        // The same peak shows in several FRF entries: one Newton run per distinct FRF seed,
+        // and none from an FRF seed whose damped frequency a found root already has (within
+        // 0.5 %). The undamped seeds all run: deflation separates close roots (the two wheel
+        // hops lie 0.25 % apart).
+        let repeated = i >= undamped_seeds
+            && seeds[..i]
+                .iter()
+                .chain(&roots)
+                .any(|other| (other.im - seed.im).abs() < 0.005 * seed.im);
+        if repeated {
+            continue;
+        }
         if let Some(root) = refine_root(&car, seed, &roots) {
             if roots
                 .iter()

@@ -139,6 +139,11 @@ impl Response {
 /// Computes time responses, keeping FFT plans between calls (the app's recompute loop).
 pub struct ResponseSolver {
     planner: FftPlanner<f64>,
+    /// The inverter of the last grid (its FFT plan and `z_k`, `e^{ct_k}` tables), reused while
+    /// the grid stays the same, as it does while a slider moves.
+    nilt: Option<Nilt>,
+    /// Transform samples, one buffer per channel, reused between solves.
+    samples: Vec<Vec<Complex64>>,
     /// Inversion settings.
     pub settings: NiltSettings,
 }
@@ -169,6 +174,8 @@ impl ResponseSolver {
     pub fn new() -> Self {
         Self {
             planner: FftPlanner::new(),
+            nilt: None,
+            samples: Vec::new(),
             settings: NiltSettings::default(),
         }
     }
@@ -221,7 +228,11 @@ impl ResponseSolver {
         // Samples of the remainders at the NILT nodes: R(s) = X(s) − part(s) per degree of
         // freedom, then s R and s² R for velocity and acceleration.
         let nodes = grid.sample_count();
-        let mut samples = vec![vec![Complex64::new(0.0, 0.0); nodes]; 12];
+        let mut samples = std::mem::take(&mut self.samples);
+        samples.resize_with(12, Vec::new);
+        for channel in &mut samples {
+            channel.resize(nodes, Complex64::new(0.0, 0.0));
+        }
         let mut powers = vec![Complex64::new(0.0, 0.0); basis.len()];
         // `n` is the node number (it gives s), not just an index into `samples`.
         #[allow(clippy::needless_range_loop)]
@@ -250,7 +261,10 @@ impl ResponseSolver {
         }
 
         // Invert, then add the closed-form parts back.
-        let mut nilt = Nilt::new(grid, &mut self.planner);
+        let mut nilt = match self.nilt.take() {
+            Some(nilt) if *nilt.grid() == grid => nilt,
+            _ => Nilt::new(grid, &mut self.planner),
+        };
         let t_s: Vec<f64> = (0..len).map(|k| k as f64 * params.dt_s).collect();
         let mut values: [[Vec<f64>; 3]; 4] = Default::default();
         let mut error_estimate = [[0.0; 3]; 4];
@@ -318,6 +332,8 @@ impl ResponseSolver {
             error_estimate[dof][derivative] = inverted.error_estimate;
             values[dof][derivative] = series;
         }
+        self.nilt = Some(nilt);
+        self.samples = samples;
         Ok(Response {
             road_front_m: t_s.iter().map(|&t| road.front(t)).collect(),
             road_rear_m: t_s.iter().map(|&t| road.rear(t)).collect(),

@@ -141,16 +141,7 @@ impl Nilt {
         let z: Vec<Complex64> = (0..half)
             .map(|k| Complex64::from_polar(1.0, step_angle * k as f64))
             .collect();
-        let z_powers = z
-            .iter()
-            .map(|&zk| {
-                let mut powers = [Complex64::new(1.0, 0.0); 8];
-                for i in 1..8 {
-                    powers[i] = powers[i - 1] * zk;
-                }
-                powers
-            })
-            .collect();
+        let z_powers = z.iter().map(|&zk| powers_of(zk)).collect();
         let growth = (0..half)
             .map(|k| (grid.abscissa * k as f64 * grid.dt).exp() / grid.half_period)
             .collect();
@@ -218,61 +209,23 @@ impl Nilt {
 
 /// The q-d continued fraction of the series tail `Σ_{m≥0} c_m z^m` from `c_0 … c_{2P}`, as the
 /// ratios of polynomials in `z` of its last two convergents, `A_{2P}/B_{2P}` and
-/// `A_{2P−1}/B_{2P−1}` (from `A_n = A_{n−1} + d_n z A_{n−2}`, likewise `B`), so that each output
-/// time costs four short polynomial evaluations.
-struct QdTail {
-    /// `[A_last, B_last, A_previous, B_previous]`, or the plain partial sum
-    /// `[Σ c_m z^m, 1, …]` when the rhombus broke down (a zero divisor).
-    polynomials: [Polynomial; 4],
+/// `A_{2P−1}/B_{2P−1}` (from `A_n = A_{n−1} + d_n z A_{n−2}`, likewise `B`; for P = 3 all four
+/// have degree ≤ 3), so that each output time costs a few fixed-size dot products.
+enum QdTail {
+    /// `[A_last, B_last, A_previous, B_previous]`, coefficients by ascending power.
+    Fraction([[Complex64; 4]; 4]),
+    /// The plain partial sum `Σ c_m z^m`, when the rhombus broke down (a zero divisor).
+    PartialSum([Complex64; 2 * QD_ORDER + 1]),
 }
 
-/// A complex polynomial of degree < 8, coefficients by ascending power, in a fixed array so
-/// that its evaluation (once per output time and channel) does not chase heap pointers.
-#[derive(Clone, Copy, Default)]
-struct Polynomial {
-    coefficients: [Complex64; 8],
-    len: usize,
-}
-
-impl Polynomial {
-    fn from_slice(values: &[Complex64]) -> Self {
-        let mut p = Self::default();
-        for (slot, &v) in p.coefficients.iter_mut().zip(values) {
-            *slot = v;
-        }
-        p.len = values.len().min(8);
-        p
+/// `Σ c_i z^i` from precomputed powers `[1, z, z², …]`.
+#[inline]
+fn dot<const N: usize>(coefficients: &[Complex64; N], powers: &[Complex64; 8]) -> Complex64 {
+    let mut sum = Complex64::new(0.0, 0.0);
+    for i in 0..N {
+        sum += coefficients[i] * powers[i];
     }
-
-    /// `self + factor · z · other`.
-    fn plus_shifted(&self, other: &Self, factor: Complex64) -> Self {
-        let mut out = *self;
-        for i in 0..other.len.min(7) {
-            out.coefficients[i + 1] += factor * other.coefficients[i];
-        }
-        out.len = self.len.max(other.len + 1).min(8);
-        out
-    }
-
-    #[inline]
-    fn eval(&self, z: Complex64) -> Complex64 {
-        let mut acc = Complex64::new(0.0, 0.0);
-        for c in self.coefficients[..self.len].iter().rev() {
-            acc = acc * z + c;
-        }
-        acc
-    }
-
-    /// The value from precomputed powers `[1, z, z², …]`: independent products, which
-    /// pipeline better than Horner's chain.
-    #[inline]
-    fn eval_powers(&self, powers: &[Complex64; 8]) -> Complex64 {
-        self.coefficients[..self.len]
-            .iter()
-            .zip(powers)
-            .map(|(c, p)| c * p)
-            .sum()
-    }
+    sum
 }
 
 /// `a / b` with one real division (num-complex's `/` takes two).
@@ -285,37 +238,55 @@ fn divide(a: Complex64, b: Complex64) -> Complex64 {
     )
 }
 
+fn powers_of(z: Complex64) -> [Complex64; 8] {
+    let mut powers = [Complex64::new(1.0, 0.0); 8];
+    for i in 1..8 {
+        powers[i] = powers[i - 1] * z;
+    }
+    powers
+}
+
 impl QdTail {
     fn new(c: &[Complex64]) -> Self {
-        let one = Polynomial::from_slice(&[Complex64::new(1.0, 0.0)]);
-        let Some(d) = qd_coefficients(c) else {
-            // Partial sum; "previous" drops the last term, so the estimate is that term.
-            let previous = Polynomial::from_slice(&c[..c.len().saturating_sub(1)]);
-            return Self {
-                polynomials: [Polynomial::from_slice(c), one, previous, one],
-            };
+        let partial_sum = || {
+            let mut sum = [Complex64::new(0.0, 0.0); 2 * QD_ORDER + 1];
+            for (slot, &v) in sum.iter_mut().zip(c) {
+                *slot = v;
+            }
+            Self::PartialSum(sum)
         };
-        let (mut a_prev, mut a) = (
-            Polynomial::from_slice(&[Complex64::new(0.0, 0.0)]),
-            Polynomial::from_slice(&d[..1]),
-        );
-        let (mut b_prev, mut b) = (one, one);
-        // A_n = A_{n−1} + d_n z A_{n−2}, likewise B.
+        let Some(d) = qd_coefficients(c) else {
+            return partial_sum();
+        };
+        let zero = Complex64::new(0.0, 0.0);
+        let one = Complex64::new(1.0, 0.0);
+        // A_{−1} = 0, A_0 = d_0; B_{−1} = 1, B_0 = 1.
+        let (mut a_prev, mut a) = ([zero; 4], [d[0], zero, zero, zero]);
+        let (mut b_prev, mut b) = ([one, zero, zero, zero], [one, zero, zero, zero]);
         for &dn in &d[1..] {
-            let a_next = a.plus_shifted(&a_prev, dn);
-            let b_next = b.plus_shifted(&b_prev, dn);
+            let mut a_next = a;
+            let mut b_next = b;
+            for i in 0..3 {
+                a_next[i + 1] += dn * a_prev[i];
+                b_next[i + 1] += dn * b_prev[i];
+            }
+            // Degrees stay ≤ 3 for P = 3; a higher term would mean a longer fraction.
+            if a_prev[3] != zero || b_prev[3] != zero {
+                return partial_sum();
+            }
             a_prev = std::mem::replace(&mut a, a_next);
             b_prev = std::mem::replace(&mut b, b_next);
         }
-        Self {
-            polynomials: [a, b, a_prev, b_prev],
-        }
+        Self::Fraction([a, b, a_prev, b_prev])
     }
 
     /// The tail at `z`, given `[1, z, z², …]` (zero if the fraction has a pole there).
+    #[inline]
     fn value(&self, z_powers: &[Complex64; 8]) -> Complex64 {
-        let [a, b, _, _] = &self.polynomials;
-        let current = divide(a.eval_powers(z_powers), b.eval_powers(z_powers));
+        let current = match self {
+            Self::Fraction([a, b, _, _]) => divide(dot(a, z_powers), dot(b, z_powers)),
+            Self::PartialSum(c) => dot(c, z_powers),
+        };
         if current.is_finite() {
             current
         } else {
@@ -325,9 +296,18 @@ impl QdTail {
 
     /// The tail at `z` and the change between the last two convergents.
     fn eval(&self, z: Complex64) -> (Complex64, f64) {
-        let [a, b, a_prev, b_prev] = &self.polynomials;
-        let current = divide(a.eval(z), b.eval(z));
-        let previous = divide(a_prev.eval(z), b_prev.eval(z));
+        let powers = powers_of(z);
+        let (current, previous) = match self {
+            Self::Fraction([a, b, a_prev, b_prev]) => (
+                divide(dot(a, &powers), dot(b, &powers)),
+                divide(dot(a_prev, &powers), dot(b_prev, &powers)),
+            ),
+            // The estimate of a partial sum is its last term.
+            Self::PartialSum(c) => {
+                let sum = dot(c, &powers);
+                (sum, sum - c[2 * QD_ORDER] * powers[2 * QD_ORDER])
+            }
+        };
         if current.is_finite() && previous.is_finite() {
             (current, (current - previous).l1_norm())
         } else {
