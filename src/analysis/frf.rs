@@ -151,15 +151,17 @@ impl Frf {
     /// The local maxima of `|H_entry|` on the grid, each refined by golden-section search on
     /// the exact `|H(f)|` between its neighbours; strongest first.
     pub fn peaks(&self, car: &HalfCar, entry: usize) -> Vec<FrfPeak> {
-        let amplitude = self.amplitude(entry);
-        let mut peaks: Vec<FrfPeak> = (1..amplitude.len().saturating_sub(1))
-            .filter(|&k| amplitude[k] > amplitude[k - 1] && amplitude[k] >= amplitude[k + 1])
+        // |H|² has the same maxima as |H| and needs no square root (this runs on every
+        // recompute, for all eight entries).
+        let power: Vec<f64> = self.h.iter().map(|row| row[entry].norm_sqr()).collect();
+        let mut peaks: Vec<FrfPeak> = (1..power.len().saturating_sub(1))
+            .filter(|&k| power[k] > power[k - 1] && power[k] >= power[k + 1])
             .map(|k| {
-                let objective = |f: f64| frf_at(car, f)[entry].norm();
+                let objective = |f: f64| frf_at(car, f)[entry].norm_sqr();
                 let (f_hz, value) = golden_max(objective, self.f_hz[k - 1], self.f_hz[k + 1]);
                 FrfPeak {
                     f_hz,
-                    amplitude: value,
+                    amplitude: value.sqrt(),
                 }
             })
             .collect();
@@ -168,14 +170,15 @@ impl Frf {
     }
 }
 
-/// Maximises a unimodal `f` on `[lo, hi]` by golden-section search (to 1e−10 relative).
+/// Maximises a unimodal `f` on `[lo, hi]` by golden-section search (to 1e−9 relative in the
+/// abscissa, far below the 4 digits a peak frequency is shown with).
 fn golden_max(f: impl Fn(f64) -> f64, mut lo: f64, mut hi: f64) -> (f64, f64) {
     let ratio = (5.0_f64.sqrt() - 1.0) / 2.0;
     let mut x1 = hi - ratio * (hi - lo);
     let mut x2 = lo + ratio * (hi - lo);
     let (mut f1, mut f2) = (f(x1), f(x2));
     for _ in 0..200 {
-        if hi - lo <= 1e-10 * hi {
+        if hi - lo <= 1e-9 * hi {
             break;
         }
         if f1 < f2 {

@@ -240,8 +240,7 @@ impl ResponseSolver {
             let s = grid.node(n);
             let fractional = FractionalPowers::new(s, car.alpha, car.beta);
             let [g_front, g_rear] = car.transfer_with(s, &fractional);
-            let z_front = road.front_transform(s);
-            let z_rear = road.rear_transform_undelayed(s);
+            let (z_front, z_rear) = road.transforms(s);
             let delay = if rear_delay > 0.0 {
                 (-s * rear_delay).exp()
             } else {

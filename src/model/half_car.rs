@@ -7,7 +7,7 @@
 //! dynamic-stiffness matrix of [`HalfCar::dynamic_stiffness`].
 
 use crate::model::params::{Params, RearInput};
-use crate::numerics::series::PowerSeries;
+use crate::numerics::series::{reciprocal, PowerSeries};
 use nalgebra::{Matrix4, Vector4};
 use num_complex::Complex64;
 
@@ -221,15 +221,15 @@ impl HalfCar {
         let (a, b) = (self.a, self.b);
         // Axle rows: z1 = (f3 + S2 zc1)/D3, z2 = (f4 + S4 zc2)/D4; reciprocals are formed
         // once because this runs for every NILT node.
-        let inv_d3 = 1.0 / (self.mass[2] * s_sq + s2 + t1);
-        let inv_d4 = 1.0 / (self.mass[3] * s_sq + s4 + t3);
+        let inv_d3 = reciprocal(self.mass[2] * s_sq + s2 + t1);
+        let inv_d4 = reciprocal(self.mass[3] * s_sq + s4 + t3);
         // Suspension in series with (axle + tire), seen from the body.
         let e2 = s2 - s2 * s2 * inv_d3;
         let e4 = s4 - s4 * s4 * inv_d4;
         let m11 = self.mass[0] * s_sq + e2 + e4;
         let m12 = -a * e2 + b * e4;
         let m22 = self.mass[1] * s_sq + a * a * e2 + b * b * e4;
-        let inv_det = 1.0 / (m11 * m22 - m12 * m12);
+        let inv_det = reciprocal(m11 * m22 - m12 * m12);
         let solve = |g2: Complex64, g4: Complex64, f3: Complex64, f4: Complex64| {
             let r1 = g2 + g4;
             let r2 = -a * g2 + b * g4;
@@ -329,6 +329,8 @@ pub struct Road {
     pub rear_delay_s: f64,
     /// Which rear-input model.
     pub rear_input: RearInput,
+    /// `(sin φ, cos φ)`, formed once: the transforms need them at every NILT node.
+    rear_phase_sin_cos: (f64, f64),
 }
 
 impl Road {
@@ -340,6 +342,7 @@ impl Road {
             rear_phase_rad: params.rear_phase_rad(),
             rear_delay_s: params.rear_delay_s(),
             rear_input: params.rear_input,
+            rear_phase_sin_cos: params.rear_phase_rad().sin_cos(),
         }
     }
 
@@ -368,6 +371,22 @@ impl Road {
     pub fn front_transform(&self, s: Complex64) -> Complex64 {
         let w = self.omega_rad_s;
         self.amplitude_m * w / (s * s + w * w)
+    }
+
+    /// Both inputs' transforms, `(Z01, Z02 without its delay factor)`, sharing one reciprocal
+    /// of `s² + ω²` (this runs for every NILT node).
+    pub fn transforms(&self, s: Complex64) -> (Complex64, Complex64) {
+        let w = self.omega_rad_s;
+        let inverse = crate::numerics::series::reciprocal(s * s + w * w);
+        let front = self.amplitude_m * w * inverse;
+        let rear = match self.rear_input {
+            RearInput::PaperPhaseLead => {
+                let (sin, cos) = self.rear_phase_sin_cos;
+                self.amplitude_m * (s * sin + w * cos) * inverse
+            }
+            RearInput::Delayed => front,
+        };
+        (front, rear)
     }
 
     /// The rear input's transform without the delay factor: the paper's

@@ -248,6 +248,13 @@ pub fn principal_ln(z: Complex64) -> Complex64 {
     Complex64::new(0.5 * (z.re * z.re + z.im * z.im).ln(), z.im.atan2(z.re))
 }
 
+/// `1/z` with one real division (num-complex's takes two).
+#[inline]
+pub fn reciprocal(z: Complex64) -> Complex64 {
+    let scale = 1.0 / z.norm_sqr();
+    Complex64::new(z.re * scale, -z.im * scale)
+}
+
 /// The principal square root, from `|z| = sqrt(re² + im²)` and two real square roots (no
 /// logarithm, no trigonometry); the cut is the negative real axis, whose upper side
 /// (`im = +0`) maps to the positive imaginary axis, as [`principal_ln`] has it.
@@ -345,7 +352,7 @@ impl ShiftedPowerBasis {
     /// `out[i] = (s+λ)^{p_i}` for `shifted = s+λ` (principal branch). Integer and
     /// half-integer exponents (all of them when α, β ∈ {½, 1}) take no logarithm.
     pub fn fill_laplace(&self, shifted: Complex64, out: &mut [Complex64]) {
-        let inverse = 1.0 / shifted;
+        let inverse = reciprocal(shifted);
         let mut log = None;
         let mut sqrt = None;
         let mut offset = 0;
