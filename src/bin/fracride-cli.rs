@@ -257,6 +257,20 @@ fn modes_json(flags: &mut Flags, out: &mut dyn Write) -> Result<(), UsageError> 
     Ok(())
 }
 
+const BENCHMARK_HEADER: &str = "t,x1,x2,x3,x1_exact,x2_exact,x3_exact";
+
+/// The benchmark's CSV rows, numerical then exact.
+fn benchmark_rows(result: &benchmark::BenchmarkResult) -> Vec<String> {
+    (0..result.t_s.len())
+        .map(|k| {
+            let mut row = vec![result.t_s[k].to_string()];
+            row.extend(result.numerical.iter().map(|x| x[k].to_string()));
+            row.extend(result.exact.iter().map(|x| x[k].to_string()));
+            row.join(",")
+        })
+        .collect()
+}
+
 fn validate_csv(flags: &mut Flags, out: &mut dyn Write) -> Result<(), UsageError> {
     let t_end = flags.take_number("t-end", "(0, 600] s")?.unwrap_or(50.0);
     let dt = flags.take_number("dt", "(0, 0.5] s")?.unwrap_or(0.01);
@@ -272,19 +286,9 @@ fn validate_csv(flags: &mut Flags, out: &mut dyn Write) -> Result<(), UsageError
         )));
     }
     let result = benchmark::run(t_end, dt);
-    writeln!(out, "t,x1,x2,x3,x1_exact,x2_exact,x3_exact")?;
-    for k in 0..result.t_s.len() {
-        writeln!(
-            out,
-            "{},{},{},{},{},{},{}",
-            result.t_s[k],
-            result.numerical[0][k],
-            result.numerical[1][k],
-            result.numerical[2][k],
-            result.exact[0][k],
-            result.exact[1][k],
-            result.exact[2][k]
-        )?;
+    writeln!(out, "{BENCHMARK_HEADER}")?;
+    for row in benchmark_rows(&result) {
+        writeln!(out, "{row}")?;
     }
     eprintln!("max |x - x_exact| = {:.3e}", result.max_error);
     Ok(())
@@ -455,26 +459,8 @@ fn study_csv(args: &[String], flags: &mut Flags) -> Result<(), UsageError> {
     match name.as_str() {
         "validation" => {
             let result = benchmark::run(50.0, 0.01);
-            let rows: Vec<String> = (0..result.t_s.len())
-                .map(|k| {
-                    format!(
-                        "{},{},{},{},{},{},{}",
-                        result.t_s[k],
-                        result.numerical[0][k],
-                        result.numerical[1][k],
-                        result.numerical[2][k],
-                        result.exact[0][k],
-                        result.exact[1][k],
-                        result.exact[2][k]
-                    )
-                })
-                .collect();
-            write_csv(
-                &dir,
-                "validation.csv",
-                "t,x1,x2,x3,x1_exact,x2_exact,x3_exact",
-                &rows,
-            )?;
+            let rows = benchmark_rows(&result);
+            write_csv(&dir, "validation.csv", BENCHMARK_HEADER, &rows)?;
             eprintln!("max |x - x_exact| = {:.3e}", result.max_error);
         }
         "hysteresis" => {
