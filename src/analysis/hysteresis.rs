@@ -40,6 +40,17 @@ pub struct HysteresisLoop {
     pub energy_closed_form_j: f64,
 }
 
+impl HysteresisLoop {
+    /// The loop as `[y, F]` points, for plotting.
+    pub fn points(&self) -> Vec<[f64; 2]> {
+        self.displacement
+            .iter()
+            .zip(&self.force)
+            .map(|(&y, &f)| [y, f])
+            .collect()
+    }
+}
+
 /// Invalid element or excitation parameters.
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
 pub enum HysteresisError {

@@ -174,12 +174,7 @@ impl HysteresisView {
                             .zip(RUN_COLORS)
                         {
                             if let Ok(found) = &case.result {
-                                let points: Vec<[f64; 2]> = found
-                                    .displacement
-                                    .iter()
-                                    .zip(&found.force)
-                                    .map(|(&y, &f)| [y, f])
-                                    .collect();
+                                let points = found.points();
                                 plot_ui
                                     .line(Line::new(case.name(), points).color(color).width(1.6));
                             }
@@ -297,12 +292,7 @@ impl HysteresisView {
             .show(ui, |plot_ui| {
                 for (named, color) in loops.iter().zip(RUN_COLORS.iter().cycle()) {
                     if let Ok(found) = &named.result {
-                        let points: Vec<[f64; 2]> = found
-                            .displacement
-                            .iter()
-                            .zip(&found.force)
-                            .map(|(&y, &f)| [y, f])
-                            .collect();
+                        let points = found.points();
                         plot_ui.line(
                             Line::new(named.name.clone(), points)
                                 .color(*color)
