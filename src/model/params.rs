@@ -471,46 +471,6 @@ impl Default for Params {
 }
 
 impl Params {
-    /// The value of one parameter.
-    pub fn get(&self, id: ParamId) -> f64 {
-        let mut copy = *self;
-        *copy.field_mut(id)
-    }
-
-    /// Sets one parameter (without validation: call [`Params::validate`]).
-    pub fn set(&mut self, id: ParamId, value: f64) {
-        *self.field_mut(id) = value;
-    }
-
-    fn field_mut(&mut self, id: ParamId) -> &mut f64 {
-        match id {
-            P::Alpha => &mut self.alpha,
-            P::Beta => &mut self.beta,
-            P::BodyMass => &mut self.body_mass_kg,
-            P::Inertia => &mut self.inertia_kgm2,
-            P::FrontAxleMass => &mut self.front_axle_mass_kg,
-            P::RearAxleMass => &mut self.rear_axle_mass_kg,
-            P::K1 => &mut self.k1_n_per_m,
-            P::K2 => &mut self.k2_n_per_m,
-            P::K3 => &mut self.k3_n_per_m,
-            P::K4 => &mut self.k4_n_per_m,
-            P::H1 => &mut self.h1,
-            P::H2 => &mut self.h2,
-            P::H3 => &mut self.h3,
-            P::H4 => &mut self.h4,
-            P::A => &mut self.a_m,
-            P::B => &mut self.b_m,
-            P::Amplitude => &mut self.amplitude_m,
-            P::Wavelength => &mut self.wavelength_m,
-            P::SpeedKmh => &mut self.speed_kmh,
-            P::TEnd => &mut self.t_end_s,
-            P::Dt => &mut self.dt_s,
-            P::ComfortKx => &mut self.comfort_kx,
-            P::ComfortKz => &mut self.comfort_kz,
-            P::ComfortLength => &mut self.comfort_length_m,
-        }
-    }
-
     /// Speed v in m/s.
     pub fn speed_mps(&self) -> f64 {
         self.speed_kmh / 3.6
@@ -587,6 +547,54 @@ impl Params {
         }
         Ok(())
     }
+}
+
+/// `Params::get` and `Params::set` from one list of which field each [`ParamId`] names.
+macro_rules! param_accessors {
+    ($($id:ident => $field:ident),* $(,)?) => {
+        impl Params {
+            /// The value of one parameter.
+            pub fn get(&self, id: ParamId) -> f64 {
+                match id {
+                    $(P::$id => self.$field,)*
+                }
+            }
+
+            /// Sets one parameter (without validation: call [`Params::validate`]).
+            pub fn set(&mut self, id: ParamId, value: f64) {
+                match id {
+                    $(P::$id => self.$field = value,)*
+                }
+            }
+        }
+    };
+}
+
+param_accessors! {
+    Alpha => alpha,
+    Beta => beta,
+    BodyMass => body_mass_kg,
+    Inertia => inertia_kgm2,
+    FrontAxleMass => front_axle_mass_kg,
+    RearAxleMass => rear_axle_mass_kg,
+    K1 => k1_n_per_m,
+    K2 => k2_n_per_m,
+    K3 => k3_n_per_m,
+    K4 => k4_n_per_m,
+    H1 => h1,
+    H2 => h2,
+    H3 => h3,
+    H4 => h4,
+    A => a_m,
+    B => b_m,
+    Amplitude => amplitude_m,
+    Wavelength => wavelength_m,
+    SpeedKmh => speed_kmh,
+    TEnd => t_end_s,
+    Dt => dt_s,
+    ComfortKx => comfort_kx,
+    ComfortKz => comfort_kz,
+    ComfortLength => comfort_length_m,
 }
 
 #[cfg(test)]
