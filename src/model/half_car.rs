@@ -367,14 +367,10 @@ impl Road {
         }
     }
 
-    /// `Z01(s) = Aω/(s² + ω²)` (paper eq. 27).
-    pub fn front_transform(&self, s: Complex64) -> Complex64 {
-        let w = self.omega_rad_s;
-        self.amplitude_m * w / (s * s + w * w)
-    }
-
-    /// Both inputs' transforms, `(Z01, Z02 without its delay factor)`, sharing one reciprocal
-    /// of `s² + ω²` (this runs for every NILT node).
+    /// Both inputs' transforms `(Z01, Z02 without its delay factor)`: `Z01 = Aω/(s² + ω²)`
+    /// (paper eq. 27); `Z02` is the paper's `A(s sin φ + ω cos φ)/(s² + ω²)` (eq. 28), or `Z01`
+    /// for the delayed model, whose full transform is `e^{−sτ} Z01`. One reciprocal of
+    /// `s² + ω²` serves both (this runs for every NILT node).
     pub fn transforms(&self, s: Complex64) -> (Complex64, Complex64) {
         let w = self.omega_rad_s;
         let inverse = crate::numerics::series::reciprocal(s * s + w * w);
@@ -387,19 +383,6 @@ impl Road {
             RearInput::Delayed => front,
         };
         (front, rear)
-    }
-
-    /// The rear input's transform without the delay factor: the paper's
-    /// `A(s sin φ + ω cos φ)/(s² + ω²)` (eq. 28), or `Z01(s)` for the delayed model, whose full
-    /// transform is `e^{−sτ} Z01(s)`.
-    pub fn rear_transform_undelayed(&self, s: Complex64) -> Complex64 {
-        match self.rear_input {
-            RearInput::PaperPhaseLead => {
-                let (w, phi) = (self.omega_rad_s, self.rear_phase_rad);
-                self.amplitude_m * (s * phi.sin() + w * phi.cos()) / (s * s + w * w)
-            }
-            RearInput::Delayed => self.front_transform(s),
-        }
     }
 
     /// The delay of the rear input's original, s (0 for the paper's model).

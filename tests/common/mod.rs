@@ -152,7 +152,8 @@ pub fn contour_reference(params: &Params, times: &[f64]) -> Vec<[[f64; 3]; 4]> {
     // Transform of every channel, split by wheel so that the delay factor stays separate.
     let channels = |s: Complex64| -> [[[Complex64; 3]; 4]; 2] {
         let [g_front, g_rear] = car.transfer(s);
-        let z = [road.front_transform(s), road.rear_transform_undelayed(s)];
+        let (z_front, z_rear) = road.transforms(s);
+        let z = [z_front, z_rear];
         let g = [g_front, g_rear];
         std::array::from_fn(|w| {
             std::array::from_fn(|dof| {
