@@ -311,7 +311,8 @@ impl ResponseSolver {
             for (value, closed) in series.iter_mut().zip(closed) {
                 *value += closed;
             }
-            // At t = 0 (and at t = τ for a delayed rear input) only the bounded terms count.
+            // At t = 0 only the bounded terms count (their right limit). A delayed rear
+            // input's terms start at τ, where a sample on τ takes the left limit, zero.
             series[0] += parts[0].value_at_zero();
             if rear_delay == 0.0 {
                 series[0] += parts[1].value_at_zero();
