@@ -202,13 +202,12 @@ fn golden_max(f: impl Fn(f64) -> f64, mut lo: f64, mut hi: f64) -> (f64, f64) {
     }
 }
 
-/// The steady-state amplitudes at the excitation frequency `ω = Bv`: each degree of freedom
-/// responds as `|H_front(iω) + H_rear(iω) e^{iψ}|·A`, where `ψ` is the rear input's phase
-/// relative to the front one (`+B(a+b)` for the paper's model, `−ωτ` for the delayed one).
-pub fn steady_state_amplitudes(params: &Params) -> Result<[f64; 4], ParamError> {
-    params.validate()?;
-    let car = HalfCar::new(params);
-    let h = frf_at(&car, params.excitation_hz());
+/// The complex steady-state gains at the excitation frequency `ω = Bv`: in the steady state
+/// each degree of freedom is `Im[g e^{iωt}]` with `g = A (H_front(iω) + H_rear(iω) e^{iψ})`,
+/// where `ψ` is the rear input's phase relative to the front one (`+B(a+b)` for the paper's
+/// model, `−ωτ` for the delayed one).
+pub fn steady_state_gains(car: &HalfCar, params: &Params) -> [Complex64; 4] {
+    let h = frf_at(car, params.excitation_hz());
     let phase = match params.rear_input {
         crate::model::params::RearInput::PaperPhaseLead => params.rear_phase_rad(),
         crate::model::params::RearInput::Delayed => {
@@ -216,7 +215,11 @@ pub fn steady_state_amplitudes(params: &Params) -> Result<[f64; 4], ParamError> 
         }
     };
     let rear_factor = Complex64::from_polar(1.0, phase);
-    Ok(std::array::from_fn(|dof| {
-        (h[2 * dof] + h[2 * dof + 1] * rear_factor).norm() * params.amplitude_m
-    }))
+    std::array::from_fn(|dof| (h[2 * dof] + h[2 * dof + 1] * rear_factor) * params.amplitude_m)
+}
+
+/// The steady-state amplitudes `|g|` of [`steady_state_gains`] (m, rad).
+pub fn steady_state_amplitudes(params: &Params) -> Result<[f64; 4], ParamError> {
+    params.validate()?;
+    Ok(steady_state_gains(&HalfCar::new(params), params).map(|gain| gain.norm()))
 }

@@ -2,7 +2,7 @@
 //! recompute with one parameter (or a front/rear pair) swept, and the figures of merit the
 //! paper reads off them.
 
-use crate::analysis::frf::frf_at;
+use crate::analysis::frf::steady_state_gains;
 use crate::analysis::recompute::{Analysis, AnalysisError, Analyzer};
 use crate::model::half_car::{Dof, HalfCar};
 use crate::model::params::{ParamId, Params, RearInput};
@@ -225,23 +225,12 @@ pub struct RunMetrics {
     pub steady_av_mps2: f64,
 }
 
-/// The exact steady-state response of each DOF at time `t`:
-/// `A Im[(H_front + H_rear e^{iψ}) e^{iωt}]` (see [`crate::analysis::frf::steady_state_amplitudes`]).
-pub fn steady_state_at(params: &Params, t: f64) -> [f64; 4] {
-    let car = HalfCar::new(params);
-    steady_state_series(params, &car, &[t]).map(|series| series[0])
-}
-
+/// The exact steady-state response of each DOF at the times `t_s`,
+/// `Im[g e^{iωt}]` with the gains of [`steady_state_gains`].
 fn steady_state_series(params: &Params, car: &HalfCar, t_s: &[f64]) -> [Vec<f64>; 4] {
-    let h = frf_at(car, params.excitation_hz());
-    let phase = match params.rear_input {
-        RearInput::PaperPhaseLead => params.rear_phase_rad(),
-        RearInput::Delayed => -params.excitation_omega_rad_s() * params.rear_delay_s(),
-    };
-    let rear = Complex64::from_polar(1.0, phase);
+    let gains = steady_state_gains(car, params);
     let omega = params.excitation_omega_rad_s();
-    std::array::from_fn(|dof| {
-        let gain = (h[2 * dof] + h[2 * dof + 1] * rear) * params.amplitude_m;
+    gains.map(|gain| {
         t_s.iter()
             .map(|&t| (gain * Complex64::from_polar(1.0, omega * t)).im)
             .collect()
