@@ -96,11 +96,6 @@ impl PowerSeries {
         }
         out
     }
-
-    /// The largest exponent, if any term is left.
-    pub fn leading_exponent(&self) -> Option<f64> {
-        self.terms.first().map(|&(p, _)| p)
-    }
 }
 
 /// One subtracted term `c (s+λ)^p`, whose original is `c t^{−p−1} e^{−λt} / Γ(−p)`.
@@ -488,7 +483,7 @@ mod tests {
         s.add_term(-2.0, 0.5);
         assert_eq!(s.terms(), &[(-1.5, 2.0), (-2.0, 1.5), (-3.0, 3.0)]);
         s.add_term(-1.5, -2.0);
-        assert_eq!(s.leading_exponent(), Some(-2.0));
+        assert_eq!(s.terms()[0].0, -2.0);
     }
 
     #[test]
