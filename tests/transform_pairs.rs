@@ -89,6 +89,7 @@ fn sines_and_damped_sines() {
     expansion.add_term(-4.0, -omega.powi(3));
     let values = invert(|s| omega / (s * s + omega * omega), &expansion, 30.0, 0.01);
     let error = max_error(&values, |t| (omega * t).sin(), 0.01, 0);
+    println!("sin: max error {error:.2e}");
     assert!(error < 1e-8, "sin: {error:e}");
     // e^{−at} sin ωt ↔ ω/((s+a)²+ω²) ~ ω s⁻² − 2aω s⁻³ + …
     let a = 0.4;
@@ -102,6 +103,7 @@ fn sines_and_damped_sines() {
         0.01,
     );
     let error = max_error(&values, |t| (-a * t).exp() * (omega * t).sin(), 0.01, 0);
+    println!("damped sine: max error {error:.2e}");
     assert!(error < 1e-8, "damped sine: {error:e}");
     // cos ωt ↔ s/(s²+ω²): a jump to 1 at t = 0.
     let mut expansion = PowerSeries::zero();
@@ -109,6 +111,7 @@ fn sines_and_damped_sines() {
     expansion.add_term(-3.0, -omega * omega);
     let values = invert(|s| s / (s * s + omega * omega), &expansion, 30.0, 0.01);
     let error = max_error(&values, |t| (omega * t).cos(), 0.01, 0);
+    println!("cos: max error {error:.2e}");
     assert!(error < 1e-8, "cos: {error:e}");
 }
 
