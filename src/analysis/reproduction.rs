@@ -356,7 +356,7 @@ pub fn check_claims(set: &StudySet) -> Vec<ClaimCheck> {
             ),
             holds: (bounce - 0.93).abs() < 0.01 && (hop - 7.5).abs() < 0.1,
             why: "0.93 Hz is reproduced. Wheel hop comes out at 7.2 Hz: √((k1+k2)/m1)/2π = 6.93 Hz plus the \
-                  dynamic stiffness of the fractional dampers, h ω^α cos(απ/2); 7.5 Hz would need ≈ 10 % \
+                  dynamic stiffness of the fractional dampers, h ω^α cos(απ/2); 7.5 Hz would need ≈ 8 % \
                   more stiffness than Table 1 has.",
         });
         checks.push(ClaimCheck {
