@@ -30,4 +30,6 @@ pub mod model;
 pub mod numerics;
 
 pub use analysis::response::{Derivative, Response};
-pub use model::params::{ParamError, ParamId, Params, RearInput};
+pub use model::params::{
+    ChoiceId, ParamError, ParamId, Params, RearInput, RoadClass, RoadProfile, CHOICES, PARAMS,
+};

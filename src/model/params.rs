@@ -59,6 +59,14 @@ pub enum ParamId {
     ComfortKz,
     /// Longitudinal distance L from the centre of mass to the passenger.
     ComfortLength,
+    /// Seat position d ahead of the centre of mass, for the ISO 2631 vertical acceleration.
+    SeatOffset,
+    /// Seed of the random road's realization.
+    RoadSeed,
+    /// Height of the cosine bump (negative: a pothole).
+    BumpHeight,
+    /// Length of the cosine bump along the road.
+    BumpLength,
 }
 
 /// Which kind of parameter a descriptor describes; used to group controls.
@@ -70,7 +78,7 @@ pub enum ParamGroup {
     Tires,
     /// Masses, inertia and geometry.
     BodyAndAxles,
-    /// Speed, wavelength, amplitude (and the rear-input model, which is not a number).
+    /// Speed, the road's profile and its numbers (and the rear-input model).
     Road,
     /// Time window and sampling.
     Simulation,
@@ -258,6 +266,18 @@ pub const PARAMS: &[ParamSpec] = &[
     spec(P::ComfortLength, "seat-distance", "Passenger distance L", "L", "m",
         "Longitudinal distance from the centre of mass to the passenger; a_wx = L·θ''.",
         1.0, from_zero(20.0), (0.0, 3.0), false, G::Comfort),
+    spec(P::SeatOffset, "seat-offset", "Seat position", "d", "m",
+        "Distance of the seat ahead of the centre of mass (negative: behind it); ISO 2631 weighs its vertical acceleration zc'' − d·θ''.",
+        0.0, ValidRange { min: -20.0, min_inclusive: true, max: 20.0 }, (-2.0, 2.0), false, G::Comfort),
+    spec(P::RoadSeed, "seed", "Random road seed", "seed", "",
+        "Seed of the random road's phases: the same seed gives the same road (ISO 8608 profile only).",
+        1.0, from_zero(4.0e9), (0.0, 100.0), false, G::Road),
+    spec(P::BumpHeight, "bump-height", "Bump height", "h", "m",
+        "Height of the cosine bump; negative for a pothole (bump profile only).",
+        0.05, ValidRange { min: -1.0, min_inclusive: true, max: 1.0 }, (-0.15, 0.15), false, G::Road),
+    spec(P::BumpLength, "bump-length", "Bump length", "L_b", "m",
+        "Length of the cosine bump along the road (bump profile only).",
+        2.0, open_above_zero(100.0), (0.2, 10.0), true, G::Road),
 ];
 
 impl ParamId {
@@ -319,6 +339,220 @@ impl RearInput {
     }
 }
 
+/// The road profile the car drives over.
+#[derive(
+    Clone, Copy, Debug, Default, PartialEq, Eq, Hash, serde::Serialize, serde::Deserialize,
+)]
+pub enum RoadProfile {
+    /// The paper's sinusoid `A sin(2πx/l)` (eq. 10).
+    #[default]
+    Sine,
+    /// A stationary random road of an ISO 8608 class, by harmonic superposition.
+    Random,
+    /// One cosine bump (or pothole, for a negative height) met by both wheels.
+    Bump,
+}
+
+impl RoadProfile {
+    /// All profiles, in display order.
+    pub const ALL: [Self; 3] = [Self::Sine, Self::Random, Self::Bump];
+
+    /// The stable name used by the CLI (`--road`) and the URL.
+    pub fn key(self) -> &'static str {
+        match self {
+            Self::Sine => "sine",
+            Self::Random => "random",
+            Self::Bump => "bump",
+        }
+    }
+
+    /// Parses a stable name.
+    pub fn from_key(key: &str) -> Option<Self> {
+        Self::ALL.into_iter().find(|profile| profile.key() == key)
+    }
+
+    /// A label for the UI.
+    pub fn label(self) -> &'static str {
+        match self {
+            Self::Sine => "sinusoid (paper)",
+            Self::Random => "random (ISO 8608)",
+            Self::Bump => "bump or pothole",
+        }
+    }
+}
+
+/// A road roughness class of ISO 8608 (A: very good … H: very poor).
+#[derive(
+    Clone, Copy, Debug, Default, PartialEq, Eq, Hash, PartialOrd, Ord, serde::Serialize,
+    serde::Deserialize,
+)]
+pub enum RoadClass {
+    /// Very good.
+    A,
+    /// Good.
+    B,
+    /// Average.
+    #[default]
+    C,
+    /// Poor.
+    D,
+    /// Very poor.
+    E,
+    /// F.
+    F,
+    /// G.
+    G,
+    /// H.
+    H,
+}
+
+impl RoadClass {
+    /// All classes, smoothest first.
+    pub const ALL: [Self; 8] = [
+        Self::A,
+        Self::B,
+        Self::C,
+        Self::D,
+        Self::E,
+        Self::F,
+        Self::G,
+        Self::H,
+    ];
+
+    /// The stable name: the class letter.
+    pub fn key(self) -> &'static str {
+        ["A", "B", "C", "D", "E", "F", "G", "H"][self as usize]
+    }
+
+    /// Parses a class letter (either case).
+    pub fn from_key(key: &str) -> Option<Self> {
+        Self::ALL
+            .into_iter()
+            .find(|class| class.key().eq_ignore_ascii_case(key))
+    }
+
+    /// A label for the UI.
+    pub fn label(self) -> &'static str {
+        [
+            "A (very good)",
+            "B (good)",
+            "C (average)",
+            "D (poor)",
+            "E (very poor)",
+            "F",
+            "G",
+            "H",
+        ][self as usize]
+    }
+
+    /// The class's geometric-mean displacement PSD `Gd(n0)` at `n0 = 0.1` cycles/m, m³
+    /// (ISO 8608 Table 1: 16·10⁻⁶ m³ for A, four times more for each next class).
+    pub fn mean_gd_m3(self) -> f64 {
+        16.0e-6 * 4.0_f64.powi(self as i32)
+    }
+
+    /// The class's span of `Gd(n0)`, m³: half to double its mean.
+    pub fn gd_range_m3(self) -> (f64, f64) {
+        (0.5 * self.mean_gd_m3(), 2.0 * self.mean_gd_m3())
+    }
+}
+
+/// A parameter that picks one of a few named options rather than a number.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum ChoiceId {
+    /// The rear-input model ([`RearInput`]).
+    RearInput,
+    /// The road profile ([`RoadProfile`]).
+    RoadProfile,
+    /// The ISO 8608 class ([`RoadClass`]).
+    RoadClass,
+}
+
+/// Everything known about one choice parameter; the counterpart of [`ParamSpec`].
+#[derive(Clone, Copy, Debug)]
+pub struct ChoiceSpec {
+    /// Which choice.
+    pub id: ChoiceId,
+    /// Stable machine name: the CLI flag is `--{key}`, the URL entry `{key}=…`.
+    pub key: &'static str,
+    /// Human label.
+    pub label: &'static str,
+    /// One-sentence explanation for tooltips and `--help`.
+    pub help: &'static str,
+    /// Grouping for the UI.
+    pub group: ParamGroup,
+}
+
+/// The choice parameters, as [`PARAMS`] lists the numbers.
+pub const CHOICES: &[ChoiceSpec] = &[
+    ChoiceSpec {
+        id: ChoiceId::RoadProfile,
+        key: "road",
+        label: "Road profile",
+        help: "What the car drives over: the paper's sinusoid, an ISO 8608 random road, or one bump or pothole.",
+        group: ParamGroup::Road,
+    },
+    ChoiceSpec {
+        id: ChoiceId::RoadClass,
+        key: "road-class",
+        label: "ISO 8608 class",
+        help: "Roughness class of the random road, A (very good) to H; each is four times rougher than the one before.",
+        group: ParamGroup::Road,
+    },
+    ChoiceSpec {
+        id: ChoiceId::RearInput,
+        key: "rear-input",
+        label: "Rear input",
+        help: "The paper's phase-lead rear input (eq. 28), or the physical delay (a+b)/v.",
+        group: ParamGroup::Road,
+    },
+];
+
+impl ChoiceId {
+    /// The descriptor of this choice.
+    pub fn spec(self) -> &'static ChoiceSpec {
+        CHOICES
+            .iter()
+            .find(|spec| spec.id == self)
+            .unwrap_or(&CHOICES[0])
+    }
+
+    /// Looks a choice up by its key (`"road"`, `"rear-input"`, …).
+    pub fn from_key(key: &str) -> Option<Self> {
+        CHOICES.iter().find(|spec| spec.key == key).map(|spec| spec.id)
+    }
+
+    /// Every option as `(key, label)`, in display order.
+    pub fn options(self) -> Vec<(&'static str, &'static str)> {
+        match self {
+            Self::RearInput => RearInput::ALL.map(|o| (o.key(), o.label())).to_vec(),
+            Self::RoadProfile => RoadProfile::ALL.map(|o| (o.key(), o.label())).to_vec(),
+            Self::RoadClass => RoadClass::ALL.map(|o| (o.key(), o.label())).to_vec(),
+        }
+    }
+}
+
+impl Params {
+    /// The key of the selected option of a choice.
+    pub fn choice(&self, id: ChoiceId) -> &'static str {
+        match id {
+            ChoiceId::RearInput => self.rear_input.key(),
+            ChoiceId::RoadProfile => self.road_profile.key(),
+            ChoiceId::RoadClass => self.road_class.key(),
+        }
+    }
+
+    /// Selects an option by its key; returns `false` (changing nothing) for an unknown key.
+    pub fn set_choice(&mut self, id: ChoiceId, key: &str) -> bool {
+        match id {
+            ChoiceId::RearInput => RearInput::from_key(key).map(|o| self.rear_input = o),
+            ChoiceId::RoadProfile => RoadProfile::from_key(key).map(|o| self.road_profile = o),
+            ChoiceId::RoadClass => RoadClass::from_key(key).map(|o| self.road_class = o),
+        }
+        .is_some()
+    }
+}
+
 /// A parameter outside its valid range, or a combination the solver cannot honour.
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
 pub enum ParamError {
@@ -347,6 +581,16 @@ pub enum ParamError {
         /// The frequency that limits it, Hz.
         freq_hz: f64,
         /// Which frequency ("excitation", "front wheel-hop mode", …).
+        what: &'static str,
+    },
+    /// The time window ends before something the run needs has happened.
+    #[error("t-end = {t_end} s is too short: {what} needs t-end ≥ {needed:.3} s")]
+    WindowTooShort {
+        /// The requested window, s.
+        t_end: f64,
+        /// The shortest acceptable window, s.
+        needed: f64,
+        /// What needs the time.
         what: &'static str,
     },
     /// The window holds more samples than the solver will compute in one run.
@@ -432,6 +676,18 @@ pub struct Params {
     pub comfort_kz: f64,
     /// Passenger distance L from the centre of mass, m.
     pub comfort_length_m: f64,
+    /// Seat position d ahead of the centre of mass, m (ISO 2631 vertical acceleration).
+    pub seat_offset_m: f64,
+    /// Which road profile the car drives over.
+    pub road_profile: RoadProfile,
+    /// ISO 8608 class of the random road.
+    pub road_class: RoadClass,
+    /// Seed of the random road's phases (a whole number).
+    pub road_seed: f64,
+    /// Height of the cosine bump, m (negative: pothole).
+    pub bump_height_m: f64,
+    /// Length of the cosine bump, m.
+    pub bump_length_m: f64,
 }
 
 impl Default for Params {
@@ -462,6 +718,12 @@ impl Default for Params {
             comfort_kx: 0.0,
             comfort_kz: 0.0,
             comfort_length_m: 0.0,
+            seat_offset_m: 0.0,
+            road_profile: RoadProfile::default(),
+            road_class: RoadClass::default(),
+            road_seed: 0.0,
+            bump_height_m: 0.0,
+            bump_length_m: 0.0,
         };
         for spec in PARAMS {
             params.set(spec.id, spec.default);
@@ -506,6 +768,11 @@ impl Params {
         )
     }
 
+    /// Time the bump takes to pass under one wheel, `L_b / v`, s.
+    pub fn bump_duration_s(&self) -> f64 {
+        self.bump_length_m / self.speed_mps()
+    }
+
     /// Number of output samples on `[0, t_end]`, both ends included.
     pub fn sample_count(&self) -> usize {
         (self.t_end_s / self.dt_s).round() as usize + 1
@@ -530,11 +797,28 @@ impl Params {
             return Err(ParamError::TooManySamples { samples });
         }
         let (front_hop_hz, rear_hop_hz) = self.wheel_hop_estimate_hz();
-        for (freq_hz, what) in [
-            (self.excitation_hz(), "road excitation"),
+        // The road's own fastest content: the sinusoid's frequency, or for the bump the
+        // frequency of its cosine, v/L_b. (A random road's realization leaves out what dt
+        // cannot resolve and says so; see `analysis::random_road`.)
+        let road = match self.road_profile {
+            RoadProfile::Sine => Some((self.excitation_hz(), "road excitation")),
+            RoadProfile::Bump => Some((1.0 / self.bump_duration_s(), "bump (v / bump length)")),
+            RoadProfile::Random => None,
+        };
+        if self.road_profile == RoadProfile::Bump {
+            let needed = self.rear_delay_s() + self.bump_duration_s();
+            if self.t_end_s < needed {
+                return Err(ParamError::WindowTooShort {
+                    t_end: self.t_end_s,
+                    needed,
+                    what: "the rear wheel to cross the bump ((a+b)/v + L_b/v)",
+                });
+            }
+        }
+        for (freq_hz, what) in road.into_iter().chain([
             (front_hop_hz, "front wheel-hop mode"),
             (rear_hop_hz, "rear wheel-hop mode"),
-        ] {
+        ]) {
             let max_dt = 1.0 / (SAMPLES_PER_PERIOD_MIN * freq_hz);
             if self.dt_s > max_dt {
                 return Err(ParamError::SamplingTooCoarse {
@@ -595,6 +879,10 @@ param_accessors! {
     ComfortKx => comfort_kx,
     ComfortKz => comfort_kz,
     ComfortLength => comfort_length_m,
+    SeatOffset => seat_offset_m,
+    RoadSeed => road_seed,
+    BumpHeight => bump_height_m,
+    BumpLength => bump_length_m,
 }
 
 #[cfg(test)]
@@ -610,7 +898,7 @@ mod tests {
             assert!(spec.valid.contains(spec.default), "{}", spec.key);
             assert!(spec.valid.contains(spec.slider.0) && spec.valid.contains(spec.slider.1));
         }
-        assert_eq!(PARAMS.len(), 24);
+        assert_eq!(PARAMS.len(), 28);
     }
 
     #[test]
