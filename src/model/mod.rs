@@ -2,3 +2,4 @@
 
 pub mod half_car;
 pub mod params;
+pub mod road;
