@@ -52,27 +52,8 @@ pub fn comfort(
 ) -> Comfort {
     let squared = combined_acceleration_squared(response, params);
     let dt = params.dt_s;
-    // Cumulative trapezoidal integral of the squared acceleration.
-    let mut cumulative = Vec::with_capacity(squared.len());
-    let mut total = 0.0;
-    for (k, value) in squared.iter().enumerate() {
-        if k > 0 {
-            total += 0.5 * (squared[k - 1] + value) * dt;
-        }
-        cumulative.push(total);
-    }
-    let window_steps = ((window_s / dt).round() as usize).max(1);
-    let running: Vec<f64> = (0..squared.len())
-        .map(|k| {
-            let first = k.saturating_sub(window_steps);
-            let span = (k - first) as f64 * dt;
-            if span > 0.0 {
-                ((cumulative[k] - cumulative[first]) / span).max(0.0).sqrt()
-            } else {
-                squared[k].sqrt()
-            }
-        })
-        .collect();
+    let cumulative = cumulative_integral(&squared, dt);
+    let running = running_rms(&squared, dt, window_s);
     let (max_index, max_av) =
         running.iter().enumerate().fold(
             (0, 0.0_f64),
@@ -94,4 +75,36 @@ pub fn comfort(
         interval_s: (from as f64 * dt, to as f64 * dt),
         window_s,
     }
+}
+
+/// The cumulative trapezoidal integral of `values` sampled every `dt`, starting at 0.
+fn cumulative_integral(values: &[f64], dt: f64) -> Vec<f64> {
+    let mut cumulative = Vec::with_capacity(values.len());
+    let mut total = 0.0;
+    for (k, value) in values.iter().enumerate() {
+        if k > 0 {
+            total += 0.5 * (values[k - 1] + value) * dt;
+        }
+        cumulative.push(total);
+    }
+    cumulative
+}
+
+/// The running RMS of a signal given by its squares, sampled every `dt`: at each sample, the
+/// root of the mean square over the preceding `window_s` (over `[0, t]` while `t` is shorter;
+/// ISO 2631-1's running RMS with linear integration, eq. 2).
+pub fn running_rms(squared: &[f64], dt: f64, window_s: f64) -> Vec<f64> {
+    let cumulative = cumulative_integral(squared, dt);
+    let window_steps = ((window_s / dt).round() as usize).max(1);
+    (0..squared.len())
+        .map(|k| {
+            let first = k.saturating_sub(window_steps);
+            let span = (k - first) as f64 * dt;
+            if span > 0.0 {
+                ((cumulative[k] - cumulative[first]) / span).max(0.0).sqrt()
+            } else {
+                squared[k].sqrt()
+            }
+        })
+        .collect()
 }

@@ -7,7 +7,7 @@
 //! kinetic energy `m_i |φ_i|²`.
 
 use crate::model::half_car::{Dof, HalfCar};
-use crate::model::params::{ParamError, Params};
+use crate::model::params::{ParamError, ParamId, Params};
 use nalgebra::{Matrix4, SymmetricEigen, Vector4};
 use num_complex::Complex64;
 use std::f64::consts::PI;
@@ -125,20 +125,49 @@ fn mode_shape(car: &HalfCar, root: Complex64) -> Vector4<Complex64> {
 pub fn natural_frequencies(params: &Params, seeds_hz: &[f64]) -> Result<Vec<Mode>, ParamError> {
     params.validate()?;
     let car = HalfCar::new(params);
-    let mut seeds: Vec<Complex64> = undamped_omegas(&car)
+    let extra: Vec<Complex64> = seeds_hz
+        .iter()
+        .map(|&f| Complex64::new(-0.1 * 2.0 * PI * f, 2.0 * PI * f))
+        .collect();
+    Ok(modes_of(&car, roots_from(&car, &extra)))
+}
+
+/// How the roots move as one parameter (α, β, or any other of [`ParamId`]) steps through
+/// `values`: a root locus. Every step seeds Newton with the previous step's roots as well as
+/// the undamped modes, so that each root is followed continuously.
+pub fn root_locus(
+    params: &Params,
+    id: ParamId,
+    values: &[f64],
+) -> Result<Vec<(f64, Vec<Mode>)>, ParamError> {
+    let mut previous: Vec<Complex64> = Vec::new();
+    values
+        .iter()
+        .map(|&value| {
+            let mut stepped = *params;
+            stepped.set(id, value);
+            stepped.validate()?;
+            let car = HalfCar::new(&stepped);
+            let roots = roots_from(&car, &previous);
+            previous = roots.clone();
+            Ok((value, modes_of(&car, roots)))
+        })
+        .collect()
+}
+
+/// The distinct roots found from the undamped modes' seeds and then from `extra` seeds,
+/// ascending in damped frequency.
+fn roots_from(car: &HalfCar, extra: &[Complex64]) -> Vec<Complex64> {
+    let mut seeds: Vec<Complex64> = undamped_omegas(car)
         .iter()
         .map(|&w| Complex64::new(-0.05 * w, w))
         .collect();
-    seeds.extend(
-        seeds_hz
-            .iter()
-            .map(|&f| Complex64::new(-0.1 * 2.0 * PI * f, 2.0 * PI * f)),
-    );
+    let undamped_seeds = seeds.len();
+    seeds.extend_from_slice(extra);
     let mut roots: Vec<Complex64> = Vec::new();
-    let undamped_seeds = 4;
     for (i, &seed) in seeds.iter().enumerate() {
-        // The same peak shows in several FRF entries: one Newton run per distinct FRF seed,
-        // and none from an FRF seed whose damped frequency a found root already has (within
+        // The same peak shows in several FRF entries: one Newton run per distinct extra seed,
+        // and none from an extra seed whose damped frequency a found root already has (within
         // 0.5 %). The undamped seeds all run: deflation separates close roots (the two wheel
         // hops lie 0.25 % apart).
         let repeated = i >= undamped_seeds
@@ -149,7 +178,7 @@ pub fn natural_frequencies(params: &Params, seeds_hz: &[f64]) -> Result<Vec<Mode
         if repeated {
             continue;
         }
-        if let Some(root) = refine_root(&car, seed, &roots) {
+        if let Some(root) = refine_root(car, seed, &roots) {
             if roots
                 .iter()
                 .all(|known| (known - root).norm() > 1e-6 * root.norm())
@@ -159,10 +188,15 @@ pub fn natural_frequencies(params: &Params, seeds_hz: &[f64]) -> Result<Vec<Mode
         }
     }
     roots.sort_by(|x, y| x.im.total_cmp(&y.im));
-    Ok(roots
+    roots
+}
+
+/// Each root with its frequency, damping, shape and dominant degree of freedom.
+fn modes_of(car: &HalfCar, roots: Vec<Complex64>) -> Vec<Mode> {
+    roots
         .into_iter()
         .map(|root| {
-            let shape = mode_shape(&car, root);
+            let shape = mode_shape(car, root);
             let dominant = Dof::ALL
                 .into_iter()
                 .max_by(|&i, &j| {
@@ -179,5 +213,5 @@ pub fn natural_frequencies(params: &Params, seeds_hz: &[f64]) -> Result<Vec<Mode
                 dominant,
             }
         })
-        .collect())
+        .collect()
 }

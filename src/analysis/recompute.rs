@@ -1,16 +1,22 @@
 //! Everything the app shows for one parameter set, from one call: the *full recompute*.
 //!
-//! Time response of the 4 DOF (displacement, velocity, acceleration), the steady-state spectra
-//! of bounce and pitch, the FRF on the default 2000-point grid with its peaks, the natural
-//! frequencies and the running a_v. [`Analyzer`] keeps FFT plans between calls.
+//! Time response of the 4 DOF (displacement, velocity, acceleration) with the suspension
+//! travels and tire loads, the spectra of bounce and pitch, the FRF on the default 2000-point
+//! grid with its peaks, the natural frequencies, the paper's running a_v and the ISO 2631
+//! comfort; on the random road also its exact statistics. [`Analyzer`] keeps FFT plans
+//! between calls.
 
 use crate::analysis::comfort::{comfort, Comfort, DEFAULT_WINDOW_S};
 use crate::analysis::frf::{self, Frf, FrfError, FrfPeak};
+use crate::analysis::iso2631::{IsoComfort, WeightedChannel};
 use crate::analysis::modes::{natural_frequencies, Mode};
+use crate::analysis::outputs::{derived_series, static_tire_load_n, Derived};
+use crate::analysis::random_road::{random_statistics, realization_response, RandomStatistics};
 use crate::analysis::response::{Derivative, Response, ResponseSolver, SolveError};
-use crate::analysis::spectrum::{steady_spectrum, Spectrum};
+use crate::analysis::spectrum::{amplitude_spectrum, steady_spectrum, Spectrum};
 use crate::model::half_car::{Dof, HalfCar};
-use crate::model::params::Params;
+use crate::model::iso8608::RandomRoad;
+use crate::model::params::{Params, RoadProfile};
 use rustfft::FftPlanner;
 
 /// How long each part of a recompute took, ms (wall clock; zero where no clock exists).
@@ -41,8 +47,17 @@ pub struct Analysis {
     pub frf_peaks: Vec<Vec<FrfPeak>>,
     /// The complex natural frequencies.
     pub modes: Vec<Mode>,
+    /// Suspension travels and dynamic tire loads at every sample, in [`Derived::ALL`] order.
+    pub derived: [Vec<f64>; 4],
     /// The paper's ride comfort over the whole record.
     pub comfort: Comfort,
+    /// ISO 2631-1 comfort over the whole record.
+    pub iso_comfort: IsoComfort,
+    /// The exact stationary statistics, on the random road.
+    pub random: Option<RandomStatistics>,
+    /// What the user should know about this result (a truncated realization, a wheel that
+    /// would lift off, a response that has not settled, shocks the RMS underrates).
+    pub notes: Vec<String>,
     /// Time spent on each part.
     pub timings: Timings,
 }
@@ -119,20 +134,36 @@ impl Analyzer {
         clock: &dyn Clock,
     ) -> Result<Analysis, AnalysisError> {
         let start = clock.now_ms();
-        let response = self.solver.solve(params)?;
+        let mut notes = Vec::new();
+        let (response, random) = match params.road_profile {
+            RoadProfile::Random => {
+                let road = RandomRoad::new(params);
+                notes.extend(road.truncation.clone());
+                let response = realization_response(params, &road).map_err(SolveError::from)?;
+                (response, Some(random_statistics(params).map_err(SolveError::from)?))
+            }
+            RoadProfile::Sine | RoadProfile::Bump => (self.solver.solve(params)?, None),
+        };
+        let derived = derived_series(&response, params);
         let after_response = clock.now_ms();
 
         let planner = self.planner.0.get_or_insert_with(FftPlanner::new);
-        let excitation_hz = params.excitation_hz();
-        let t_start = 0.5 * params.t_end_s;
         let spectra = [Dof::Bounce, Dof::Pitch].map(|dof| {
-            steady_spectrum(
-                response.series(dof, Derivative::Displacement),
-                params.dt_s,
-                t_start,
-                excitation_hz,
-                planner,
-            )
+            let samples = response.series(dof, Derivative::Displacement);
+            match params.road_profile {
+                // The steady part: whole excitation periods of the second half.
+                RoadProfile::Sine => steady_spectrum(
+                    samples,
+                    params.dt_s,
+                    0.5 * params.t_end_s,
+                    params.excitation_hz(),
+                    planner,
+                ),
+                // Stationary from the start, or one transient: the whole record.
+                RoadProfile::Random | RoadProfile::Bump => {
+                    amplitude_spectrum(samples, params.dt_s, planner)
+                }
+            }
         });
         let after_spectra = clock.now_ms();
 
@@ -149,6 +180,14 @@ impl Analyzer {
         let after_frf = clock.now_ms();
 
         let comfort = comfort(&response, params, DEFAULT_WINDOW_S, (0.0, params.t_end_s));
+        let iso_comfort = IsoComfort::evaluate(
+            &response.weighted,
+            params.dt_s,
+            (0.0, params.t_end_s),
+            params.comfort_kx,
+            params.comfort_kz,
+        );
+        notes.extend(result_notes(params, &response, &derived, &iso_comfort));
         let end = clock.now_ms();
         Ok(Analysis {
             params: *params,
@@ -157,7 +196,11 @@ impl Analyzer {
             frf,
             frf_peaks,
             modes,
+            derived,
             comfort,
+            iso_comfort,
+            random,
+            notes,
             timings: Timings {
                 response_ms: after_response - start,
                 spectra_ms: after_spectra - after_response,
@@ -166,4 +209,60 @@ impl Analyzer {
             },
         })
     }
+}
+
+/// The notes on a result that its numbers alone do not say.
+fn result_notes(
+    params: &Params,
+    response: &Response,
+    derived: &[Vec<f64>; 4],
+    iso: &IsoComfort,
+) -> Vec<String> {
+    let mut notes = Vec::new();
+    for output in Derived::ALL.into_iter().filter(|output| output.is_tire_load()) {
+        let static_load = static_tire_load_n(params, output.wheel());
+        // A tire cannot pull the road: a dynamic load below −(static load) means lift-off.
+        let (k, lowest) = derived[output as usize]
+            .iter()
+            .enumerate()
+            .skip(1)
+            .fold((0, f64::INFINITY), |best, (k, &v)| if v < best.1 { (k, v) } else { best });
+        if lowest < -static_load {
+            notes.push(format!(
+                "the {} tire would leave the road at t = {:.2} s: its dynamic load falls to \
+                 {:.0} N against a static load of {:.0} N, which this linear model does not \
+                 capture",
+                if output.wheel() == crate::model::half_car::Wheel::Front { "front" } else { "rear" },
+                response.t_s[k],
+                lowest,
+                static_load
+            ));
+        }
+    }
+    if params.road_profile == RoadProfile::Bump {
+        let bounce = response.series(Dof::Bounce, Derivative::Displacement);
+        let peak = bounce.iter().fold(0.0_f64, |m, v| m.max(v.abs()));
+        let last_second = ((1.0 / params.dt_s).round() as usize).min(bounce.len());
+        let tail = bounce[bounce.len() - last_second..]
+            .iter()
+            .fold(0.0_f64, |m, v| m.max(v.abs()));
+        if peak > 0.0 && tail > 0.05 * peak {
+            notes.push(format!(
+                "the body has not settled by t-end = {} s (its last second still moves {:.0} % \
+                 of the peak bounce): lengthen the time window to see the whole transient",
+                params.t_end_s,
+                100.0 * tail / peak
+            ));
+        }
+    }
+    let vertical = iso.channels[WeightedChannel::SeatVertical as usize];
+    if vertical.shocks_matter(iso.interval_s.1 - iso.interval_s.0) {
+        notes.push(format!(
+            "ISO 2631-1 §6.3.3: the seat's vertical vibration holds shocks (crest factor {:.1}, \
+             MTVV/a_w {:.2}); judge it by MTVV and VDV as well as the RMS",
+            vertical.crest_factor,
+            vertical.mtvv / vertical.rms
+        ));
+    }
+    notes
 }

@@ -8,7 +8,9 @@
 //! before the FFT and added back in closed form, `c t^{−p−1} e^{−λt}/Γ(−p)`. The remainder
 //! decays at least like `s^{floor}` and inverts to near machine precision.
 
-use crate::model::half_car::{Dof, FractionalPowers, HalfCar, Road, Wheel};
+use crate::analysis::iso2631::{Weighting, WeightedChannel};
+use crate::model::half_car::{Dof, FractionalPowers, HalfCar, Wheel};
+use crate::model::road::LaplaceRoad;
 use crate::model::params::{ParamError, Params};
 use crate::numerics::nilt::{Nilt, NiltGrid};
 use crate::numerics::series::{BasisCombination, ShiftedPowerBasis, SingularPart};
@@ -80,6 +82,10 @@ pub enum SolveError {
     /// A parameter is out of range.
     #[error(transparent)]
     InvalidParams(#[from] ParamError),
+    /// The road has no closed-form Laplace transform (the random road: its response is a
+    /// harmonic superposition, `analysis::random_road`).
+    #[error("the random road is solved by harmonic superposition, not by the inverse Laplace transform")]
+    NotLaplaceRoad,
     /// The inversion produced a non-finite value (it should not for validated parameters).
     #[error("the inverse Laplace transform of {channel} is not finite")]
     NonFinite {
@@ -101,12 +107,18 @@ pub struct Response {
     pub road_rear_m: Vec<f64>,
     /// Estimated absolute error of each channel, `[dof][derivative]`.
     pub error_estimate: [[f64; 3]; 4],
+    /// The ISO 2631-1 weighted accelerations of the passenger, in
+    /// [`WeightedChannel::ALL`] order (seat vertical with Wk, fore-aft with Wd, pitch with We).
+    pub weighted: [Vec<f64>; 3],
+    /// Estimated absolute error of each weighted acceleration.
+    pub weighted_error_estimate: [f64; 3],
     /// Channels whose original is unbounded (or an impulse) at `t = 0⁺`: their first sample
     /// holds only the bounded part. This happens under the paper's rear input, whose road
     /// height jumps from 0 to `A sin(B(a+b))` at `t = 0`.
     pub unbounded_at_zero: Vec<(Dof, Derivative)>,
-    /// The inversion grid that was used (its window `[0, T]` covers `[0, t_end]`).
-    pub grid: NiltGrid,
+    /// The inversion grid that was used (its window `[0, T]` covers `[0, t_end]`); `None`
+    /// for the random road's harmonic superposition, which needs no inversion.
+    pub grid: Option<NiltGrid>,
 }
 
 impl Response {
@@ -162,11 +174,11 @@ impl std::fmt::Debug for ResponseSolver {
     }
 }
 
-/// The subtracted parts of one degree of freedom: `parts[derivative][wheel]`, each
-/// `s^d` times the displacement's part, and their sparse forms over the common basis.
+/// The subtracted parts of one degree of freedom: `parts[derivative][piece]`, each `s^d`
+/// times the displacement's part, and their sparse forms over the common basis.
 struct DofPlan {
-    parts: [[SingularPart; 2]; 3],
-    combinations: [[BasisCombination; 2]; 3],
+    parts: [Vec<SingularPart>; 3],
+    combinations: [Vec<BasisCombination>; 3],
 }
 
 impl ResponseSolver {
@@ -180,12 +192,14 @@ impl ResponseSolver {
         }
     }
 
-    /// The time response for `params` (validated first).
+    /// The time response for `params` (validated first) over a sinusoid or bump road; the
+    /// random road's stationary response comes from `analysis::random_road`.
     pub fn solve(&mut self, params: &Params) -> Result<Response, SolveError> {
         params.validate()?;
+        let road = LaplaceRoad::new(params).ok_or(SolveError::NotLaplaceRoad)?;
         let settings = self.settings;
         let car = HalfCar::new(params);
-        let road = Road::new(params);
+        let pieces = road.pieces();
         let len = params.sample_count();
         let grid = NiltGrid::covering_fraction(
             params.t_end_s,
@@ -193,25 +207,28 @@ impl ResponseSolver {
             settings.relative_error,
             settings.window_fraction,
         );
-        let rear_delay = road.rear_delay();
 
         // Expansions at s → ∞ of every displacement, fitted down to floor − 2 so that the
         // velocity and acceleration remainders, s and s² times it, still fall like s^floor.
         let floor = settings.floor - 2.0;
         let transfer_series = car.transfer_asymptotics(floor - 1.0);
-        let road_series = [
-            road.transform_asymptotics(Wheel::Front, floor - 3.0),
-            road.transform_asymptotics(Wheel::Rear, floor - 3.0),
-        ];
+        let road_series: Vec<_> = (0..pieces.len())
+            .map(|piece| road.asymptotics(piece, floor - 3.0))
+            .collect();
         let mut plans: Vec<DofPlan> = (0..4)
             .map(|dof| {
-                let displacement = [0, 1].map(|wheel| {
-                    let expansion =
-                        transfer_series[wheel][dof].mul(&road_series[wheel], floor - 1.0);
-                    SingularPart::fit(&expansion, settings.lambda, floor)
-                });
-                let velocity = [0, 1].map(|wheel| displacement[wheel].times_s());
-                let acceleration = [0, 1].map(|wheel| velocity[wheel].times_s());
+                let displacement: Vec<SingularPart> = pieces
+                    .iter()
+                    .zip(&road_series)
+                    .map(|(piece, series)| {
+                        let expansion =
+                            transfer_series[piece.wheel as usize][dof].mul(series, floor - 1.0);
+                        SingularPart::fit(&expansion, settings.lambda, floor)
+                    })
+                    .collect();
+                let velocity: Vec<SingularPart> =
+                    displacement.iter().map(SingularPart::times_s).collect();
+                let acceleration = velocity.iter().map(SingularPart::times_s).collect();
                 DofPlan {
                     parts: [displacement, velocity, acceleration],
                     combinations: Default::default(),
@@ -221,42 +238,66 @@ impl ResponseSolver {
         let basis =
             ShiftedPowerBasis::new(plans.iter().flat_map(|plan| plan.parts.iter().flatten()));
         for plan in &mut plans {
-            plan.combinations =
-                [0, 1, 2].map(|d| [0, 1].map(|w| BasisCombination::new(&plan.parts[d][w], &basis)));
+            plan.combinations = [0, 1, 2].map(|d| {
+                plan.parts[d]
+                    .iter()
+                    .map(|part| BasisCombination::new(part, &basis))
+                    .collect()
+            });
         }
 
         // Samples of the remainders at the NILT nodes: R(s) = X(s) − part(s) per degree of
-        // freedom, then s R and s² R for velocity and acceleration.
+        // freedom, then s R and s² R for velocity and acceleration. The ISO-weighted
+        // accelerations W(s) s² X(s) fall like s^{−3} faster than the accelerations and are
+        // inverted whole.
         let nodes = grid.sample_count();
         let mut samples = std::mem::take(&mut self.samples);
-        samples.resize_with(12, Vec::new);
+        samples.resize_with(CHANNELS, Vec::new);
         for channel in &mut samples {
             channel.resize(nodes, Complex64::new(0.0, 0.0));
         }
         let mut powers = vec![Complex64::new(0.0, 0.0); basis.len()];
+        let mut inputs = vec![Complex64::new(0.0, 0.0); pieces.len()];
+        let (seat, passenger) = (params.seat_offset_m, params.comfort_length_m);
         // `n` is the node number (it gives s), not just an index into `samples`.
         #[allow(clippy::needless_range_loop)]
         for n in 0..nodes {
             let s = grid.node(n);
             let fractional = FractionalPowers::new(s, car.alpha, car.beta);
-            let [g_front, g_rear] = car.transfer_with(s, &fractional);
-            let (z_front, z_rear) = road.transforms(s);
-            let delay = if rear_delay > 0.0 {
-                (-s * rear_delay).exp()
-            } else {
-                Complex64::new(1.0, 0.0)
-            };
+            let transfer = car.transfer_with(s, &fractional);
+            road.transforms(s, &mut inputs);
+            let delays: Vec<Complex64> = pieces
+                .iter()
+                .map(|piece| {
+                    if piece.delay_s > 0.0 {
+                        (-s * piece.delay_s).exp()
+                    } else {
+                        Complex64::new(1.0, 0.0)
+                    }
+                })
+                .collect();
             let shifted = s + settings.lambda;
             basis.fill_laplace(shifted, &mut powers);
             let s_squared = s * s;
+            let mut accelerations = [Complex64::new(0.0, 0.0); 4];
             for (dof, plan) in plans.iter().enumerate() {
-                let [front_part, rear_part] = &plan.combinations[0];
-                let remainder = g_front[dof] * z_front - front_part.combine_complex(&powers)
-                    + delay * (g_rear[dof] * z_rear - rear_part.combine_complex(&powers));
+                let mut remainder = Complex64::new(0.0, 0.0);
+                let mut whole = Complex64::new(0.0, 0.0);
+                for (p, piece) in pieces.iter().enumerate() {
+                    let response = transfer[piece.wheel as usize][dof] * inputs[p];
+                    remainder +=
+                        delays[p] * (response - plan.combinations[0][p].combine_complex(&powers));
+                    whole += delays[p] * response;
+                }
                 samples[3 * dof][n] = remainder;
                 samples[3 * dof + 1][n] = s * remainder;
                 samples[3 * dof + 2][n] = s_squared * remainder;
+                accelerations[dof] = s_squared * whole;
             }
+            let [bounce, pitch, _, _] = accelerations;
+            samples[12][n] = Weighting::Wk.at(s) * (bounce - seat * pitch);
+            samples[13][n] = Weighting::Wd.at(s) * (passenger * pitch);
+            samples[14][n] = Weighting::We.at(s) * pitch;
         }
 
         // Invert, then add the closed-form parts back.
@@ -275,10 +316,10 @@ impl ResponseSolver {
         // They are summed until their size (Σ|c_i b_i(t)|) has fallen below 1e−17 of the
         // largest it took, far below the inversion's own rounding: past the first 1/λ seconds
         // e^{−λt} decays faster than any t^q grows.
-        for (wheel, shift) in [(0usize, 0.0), (1usize, rear_delay)] {
+        for (p, piece) in pieces.iter().enumerate() {
             let mut largest = 0.0_f64;
             for (k, &t) in t_s.iter().enumerate() {
-                let local = t - shift;
+                let local = t - piece.delay_s;
                 if local <= 0.0 {
                     continue;
                 }
@@ -286,7 +327,7 @@ impl ResponseSolver {
                 let size = plans
                     .iter()
                     .flat_map(|plan| plan.combinations.iter())
-                    .map(|combination| combination[wheel].combine_abs(&basis_values))
+                    .map(|combination| combination[p].combine_abs(&basis_values))
                     .fold(0.0_f64, f64::max);
                 largest = largest.max(size);
                 if size < 1e-17 * largest && settings.lambda * local > 1.0 {
@@ -295,15 +336,16 @@ impl ResponseSolver {
                 for (dof, plan) in plans.iter().enumerate() {
                     for derivative in 0..3 {
                         closed_form[3 * dof + derivative][k] +=
-                            plan.combinations[derivative][wheel].combine_real(&basis_values);
+                            plan.combinations[derivative][p].combine_real(&basis_values);
                     }
                 }
             }
         }
-        for (channel, (transform, closed)) in samples.iter_mut().zip(&closed_form).enumerate() {
+        let non_finite = |name: String| SolveError::NonFinite { channel: name };
+        for (channel, closed) in closed_form.iter().enumerate() {
             let (dof, derivative) = (channel / 3, channel % 3);
             let parts = &plans[dof].parts[derivative];
-            let inverted = nilt.invert(transform, len);
+            let inverted = nilt.invert(&mut samples[channel], len);
             let mut series = inverted.values;
             // The remainder decays at least like s^floor (floor < −1), so by the initial-value
             // theorem its original vanishes at t = 0; the FFT sum there is only noise.
@@ -311,40 +353,59 @@ impl ResponseSolver {
             for (value, closed) in series.iter_mut().zip(closed) {
                 *value += closed;
             }
-            // At t = 0 only the bounded terms count (their right limit). A delayed rear
-            // input's terms start at τ, where a sample on τ takes the left limit, zero.
-            series[0] += parts[0].value_at_zero();
-            if rear_delay == 0.0 {
-                series[0] += parts[1].value_at_zero();
+            // At t = 0 only the bounded terms of the undelayed pieces count (their right
+            // limit). A delayed piece starts at its delay, where a sample takes the left
+            // limit, zero.
+            for (part, piece) in parts.iter().zip(&pieces) {
+                if piece.delay_s == 0.0 {
+                    series[0] += part.value_at_zero();
+                }
             }
             if parts.iter().any(|part| part.is_unbounded_at_zero()) {
                 unbounded_at_zero.push((Dof::ALL[dof], Derivative::ALL[derivative]));
             }
             if series.iter().any(|v| !v.is_finite()) {
-                return Err(SolveError::NonFinite {
-                    channel: format!(
-                        "{}{}",
-                        Dof::ALL[dof].key(),
-                        Derivative::ALL[derivative].suffix()
-                    ),
-                });
+                return Err(non_finite(format!(
+                    "{}{}",
+                    Dof::ALL[dof].key(),
+                    Derivative::ALL[derivative].suffix()
+                )));
             }
             error_estimate[dof][derivative] = inverted.error_estimate;
             values[dof][derivative] = series;
         }
+        let mut weighted: [Vec<f64>; 3] = Default::default();
+        let mut weighted_error_estimate = [0.0; 3];
+        for (index, channel) in WeightedChannel::ALL.into_iter().enumerate() {
+            let inverted = nilt.invert(&mut samples[12 + index], len);
+            let mut series = inverted.values;
+            // W(s) s² X(s) falls at least like s^{β−4}: its original vanishes at t = 0.
+            series[0] = 0.0;
+            if series.iter().any(|v| !v.is_finite()) {
+                return Err(non_finite(channel.key().to_owned()));
+            }
+            weighted[index] = series;
+            weighted_error_estimate[index] = inverted.error_estimate;
+        }
         self.nilt = Some(nilt);
         self.samples = samples;
         Ok(Response {
-            road_front_m: t_s.iter().map(|&t| road.front(t)).collect(),
-            road_rear_m: t_s.iter().map(|&t| road.rear(t)).collect(),
+            road_front_m: t_s.iter().map(|&t| road.height(Wheel::Front, t)).collect(),
+            road_rear_m: t_s.iter().map(|&t| road.height(Wheel::Rear, t)).collect(),
             t_s,
             values,
             error_estimate,
+            weighted,
+            weighted_error_estimate,
             unbounded_at_zero,
-            grid,
+            grid: Some(grid),
         })
     }
 }
+
+/// Transform channels per solve: 4 DOF × 3 derivatives, then the three ISO-weighted
+/// accelerations.
+const CHANNELS: usize = 15;
 
 /// The time response for `params` with default settings (plans a fresh FFT).
 pub fn simulate(params: &Params) -> Result<Response, SolveError> {

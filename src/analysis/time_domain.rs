@@ -10,7 +10,8 @@
 //! per step, `O(N²)` in all.
 
 use crate::analysis::response::Derivative;
-use crate::model::half_car::{Dof, HalfCar, Road};
+use crate::model::half_car::{Dof, HalfCar, Wheel};
+use crate::model::road::WheelInputs;
 use crate::model::params::{ParamError, Params};
 use crate::numerics::fractional::{bdf2_weights, grunwald_letnikov_weights};
 use nalgebra::{Matrix4, Vector4};
@@ -60,7 +61,7 @@ pub fn simulate_stepped(
     params.validate()?;
     let substeps = substeps.max(1);
     let car = HalfCar::new(params);
-    let road = Road::new(params);
+    let road = WheelInputs::new(params);
     let h = params.dt_s / substeps as f64;
     let outputs = params.sample_count();
     let steps = (outputs - 1) * substeps;
@@ -119,8 +120,8 @@ pub fn simulate_stepped(
     let mut values: [[Vec<f64>; 3]; 4] = Default::default();
     for n in 0..=steps {
         let t = n as f64 * h;
-        let z01 = road.front(t);
-        let z02 = road.rear(t);
+        let z01 = road.height(Wheel::Front, t);
+        let z02 = road.height(Wheel::Rear, t);
         let history = |weights: &[f64], series: &[f64]| -> f64 {
             (1..=n).map(|j| weights[j] * series[n - j]).sum()
         };

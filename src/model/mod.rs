@@ -1,5 +1,6 @@
 //! The half car: parameters, the Laplace-domain model and the road.
 
 pub mod half_car;
+pub mod iso8608;
 pub mod params;
 pub mod road;

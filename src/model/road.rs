@@ -3,7 +3,11 @@
 //! The car's front wheel is at `x = v t` at time `t` (it reaches `x = 0` at `t = 0`), the rear
 //! wheel `a + b` behind it.
 
+use crate::model::half_car::{Road, Wheel};
+use crate::model::iso8608::RandomRoad;
 use crate::model::params::{Params, RoadProfile};
+use crate::numerics::series::{reciprocal, PowerSeries};
+use num_complex::Complex64;
 
 /// The height of the road along its length.
 #[derive(Clone, Debug, PartialEq)]
@@ -13,6 +17,7 @@ pub struct RoadSurface {
     wavelength_m: f64,
     bump_height_m: f64,
     bump_length_m: f64,
+    random: Option<RandomRoad>,
 }
 
 impl RoadSurface {
@@ -24,13 +29,14 @@ impl RoadSurface {
             wavelength_m: params.wavelength_m,
             bump_height_m: params.bump_height_m,
             bump_length_m: params.bump_length_m,
+            random: (params.road_profile == RoadProfile::Random).then(|| RandomRoad::new(params)),
         }
     }
 
     /// Height of the road at distance `x_m` from where the front wheel starts, m.
     ///
     /// The sinusoid `A sin(2πx/l)` (paper eq. 10) and the bump `h(1 − cos(2πx/L_b))/2` start at
-    /// `x = 0`; the road before it is flat.
+    /// `x = 0`, the road before them is flat; the random road (ISO 8608) runs on both sides.
     pub fn height_m(&self, x_m: f64) -> f64 {
         use std::f64::consts::TAU;
         match self.profile {
@@ -40,8 +46,210 @@ impl RoadSurface {
             RoadProfile::Bump if (0.0..=self.bump_length_m).contains(&x_m) => {
                 0.5 * self.bump_height_m * (1.0 - (TAU * x_m / self.bump_length_m).cos())
             }
-            // The random road follows in `random_road`; flat until then.
+            RoadProfile::Random => self.random.as_ref().map_or(0.0, |road| road.height_m(x_m)),
             _ => 0.0,
+        }
+    }
+}
+
+/// One term of a road input whose Laplace transform is known in closed form: it enters at
+/// `wheel`, its original starts `delay_s` after `t = 0`, and its undelayed transform is
+/// `sign` times the input's shape (see [`LaplaceRoad::transforms`]).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct InputPiece {
+    /// The wheel it enters at.
+    pub wheel: Wheel,
+    /// When its original starts, s.
+    pub delay_s: f64,
+}
+
+/// A road input as a sum of delayed pieces with closed-form transforms: what the
+/// inverse-Laplace solver needs. The sinusoid has one piece per wheel (the rear one delayed
+/// under the physical rear-input model); the bump has two per wheel, the raised cosine
+/// `U(t) = h(1 − cos ω_b t)/2` starting as the wheel reaches the bump and subtracted again
+/// `L_b/v` later, where it leaves it.
+#[derive(Clone, Debug, PartialEq)]
+pub enum LaplaceRoad {
+    /// The paper's sinusoid (eqs. 27–28).
+    Sine(Road),
+    /// A cosine bump of height `h` and duration `T = L_b/v` under each wheel.
+    Bump {
+        /// Height h, m (negative: pothole).
+        height_m: f64,
+        /// `ω_b = 2π v / L_b`, rad/s.
+        omega_rad_s: f64,
+        /// Time the bump takes under one wheel, s.
+        duration_s: f64,
+        /// Delay of the rear wheel, `(a+b)/v`, s.
+        rear_delay_s: f64,
+    },
+}
+
+impl LaplaceRoad {
+    /// The input of `params`, or `None` for the random road (whose stationary response is
+    /// computed harmonic by harmonic instead, see `analysis::random_road`).
+    pub fn new(params: &Params) -> Option<Self> {
+        match params.road_profile {
+            RoadProfile::Sine => Some(Self::Sine(Road::new(params))),
+            RoadProfile::Bump => Some(Self::Bump {
+                height_m: params.bump_height_m,
+                omega_rad_s: std::f64::consts::TAU / params.bump_duration_s(),
+                duration_s: params.bump_duration_s(),
+                rear_delay_s: params.rear_delay_s(),
+            }),
+            RoadProfile::Random => None,
+        }
+    }
+
+    /// The pieces, in the order of [`Self::transforms`].
+    pub fn pieces(&self) -> Vec<InputPiece> {
+        match self {
+            Self::Sine(road) => vec![
+                InputPiece {
+                    wheel: Wheel::Front,
+                    delay_s: 0.0,
+                },
+                InputPiece {
+                    wheel: Wheel::Rear,
+                    delay_s: road.rear_delay(),
+                },
+            ],
+            Self::Bump {
+                duration_s,
+                rear_delay_s,
+                ..
+            } => [
+                (Wheel::Front, 0.0),
+                (Wheel::Front, *duration_s),
+                (Wheel::Rear, *rear_delay_s),
+                (Wheel::Rear, rear_delay_s + duration_s),
+            ]
+            .map(|(wheel, delay_s)| InputPiece { wheel, delay_s })
+            .to_vec(),
+        }
+    }
+
+    /// The undelayed transform of every piece at `s`, into `out` (one per piece). The bump's
+    /// is `±U(s)`, `U(s) = (h/2) ω_b² / (s (s² + ω_b²))`.
+    pub fn transforms(&self, s: Complex64, out: &mut [Complex64]) {
+        match self {
+            Self::Sine(road) => {
+                let (front, rear) = road.transforms(s);
+                out[0] = front;
+                out[1] = rear;
+            }
+            Self::Bump {
+                height_m,
+                omega_rad_s,
+                ..
+            } => {
+                let w2 = omega_rad_s * omega_rad_s;
+                let shape = 0.5 * height_m * w2 * reciprocal(s * (s * s + w2));
+                out[0] = shape;
+                out[1] = -shape;
+                out[2] = shape;
+                out[3] = -shape;
+            }
+        }
+    }
+
+    /// Expansion at `s → ∞` of piece `index`'s undelayed transform, above `floor`.
+    pub fn asymptotics(&self, index: usize, floor: f64) -> PowerSeries {
+        match self {
+            Self::Sine(road) => {
+                let wheel = if index == 0 { Wheel::Front } else { Wheel::Rear };
+                road.transform_asymptotics(wheel, floor)
+            }
+            Self::Bump {
+                height_m,
+                omega_rad_s,
+                ..
+            } => {
+                // U(s) = (h/2) ω² s⁻³ / (1 + ω²/s²) = (h/2) ω² Σ_j (−ω²)^j s^{−3−2j}.
+                let sign = if index % 2 == 0 { 1.0 } else { -1.0 };
+                let w2 = omega_rad_s * omega_rad_s;
+                let mut series = PowerSeries::zero();
+                let mut coefficient = sign * 0.5 * height_m * w2;
+                let mut exponent = -3.0;
+                while exponent > floor {
+                    series.add_term(exponent, coefficient);
+                    coefficient *= -w2;
+                    exponent -= 2.0;
+                }
+                series
+            }
+        }
+    }
+
+    /// The road height under `wheel` at time `t`, m.
+    pub fn height(&self, wheel: Wheel, t: f64) -> f64 {
+        match self {
+            Self::Sine(road) => match wheel {
+                Wheel::Front => road.front(t),
+                Wheel::Rear => road.rear(t),
+            },
+            Self::Bump {
+                height_m,
+                omega_rad_s,
+                duration_s,
+                rear_delay_s,
+            } => {
+                let local = match wheel {
+                    Wheel::Front => t,
+                    Wheel::Rear => t - rear_delay_s,
+                };
+                if (0.0..=*duration_s).contains(&local) {
+                    0.5 * height_m * (1.0 - (omega_rad_s * local).cos())
+                } else {
+                    0.0
+                }
+            }
+        }
+    }
+}
+
+/// The road height under each wheel against time, for every profile: what a time stepper
+/// needs.
+#[derive(Clone, Debug, PartialEq)]
+pub enum WheelInputs {
+    /// A road with a closed-form transform.
+    Laplace(LaplaceRoad),
+    /// The random road's realization, the rear wheel `(a+b)/v` behind the front.
+    Random {
+        /// The realization.
+        road: RandomRoad,
+        /// Speed, m/s.
+        speed_mps: f64,
+        /// Wheelbase a + b, m.
+        wheelbase_m: f64,
+    },
+}
+
+impl WheelInputs {
+    /// The inputs of `params`.
+    pub fn new(params: &Params) -> Self {
+        match LaplaceRoad::new(params) {
+            Some(road) => Self::Laplace(road),
+            None => Self::Random {
+                road: RandomRoad::new(params),
+                speed_mps: params.speed_mps(),
+                wheelbase_m: params.a_m + params.b_m,
+            },
+        }
+    }
+
+    /// The road height under `wheel` at time `t`, m.
+    pub fn height(&self, wheel: Wheel, t: f64) -> f64 {
+        match self {
+            Self::Laplace(road) => road.height(wheel, t),
+            Self::Random {
+                road,
+                speed_mps,
+                wheelbase_m,
+            } => match wheel {
+                Wheel::Front => road.height_m(speed_mps * t),
+                Wheel::Rear => road.height_m(speed_mps * t - wheelbase_m),
+            },
         }
     }
 }

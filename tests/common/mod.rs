@@ -24,10 +24,7 @@ pub fn relative_max_error(a: &[f64], b: &[f64], first: usize) -> f64 {
 /// is an impulse `h3 A sin φ`, so the rear axle starts with velocity `h3 A sin φ / m2`. The
 /// delayed input is continuous but its slope jumps at `τ`: the step containing `τ` is split.
 pub fn integer_order_reference(params: &Params, substeps: usize) -> [[Vec<f64>; 3]; 4] {
-    assert!(params.alpha == 1.0 && params.beta == 1.0);
-    let car = HalfCar::new(params);
     let road = Road::new(params);
-    let damping: Matrix4<f64> = car.k_alpha + car.k_beta;
     let w = params.excitation_omega_rad_s();
     let amplitude = params.amplitude_m;
     // `from_left` takes the left limit at the delayed input's kink, for an RK4 stage that
@@ -55,6 +52,31 @@ pub fn integer_order_reference(params: &Params, substeps: usize) -> [[Vec<f64>; 
         };
         (front, front_rate, rear, rear_rate)
     };
+    let mut initial_velocity = Vector4::zeros();
+    if params.rear_input == RearInput::PaperPhaseLead {
+        initial_velocity[3] = params.h3 * road.rear(0.0) / params.rear_axle_mass_kg;
+    }
+    let kinks: Vec<f64> = match params.rear_input {
+        RearInput::Delayed => vec![params.rear_delay_s()],
+        RearInput::PaperPhaseLead => Vec::new(),
+    };
+    viscous_reference(params, substeps, &road_rate, initial_velocity, &kinks)
+}
+
+/// RK4 on the viscous half car (α = β = 1) driven by `road_rate(t, from_left)` =
+/// `(z01, z01', z02, z02')`, from rest with `initial_velocity`, `substeps` steps per output
+/// sample; a step containing one of the `kinks` (where the road's slope or curvature jumps)
+/// is split there, and the stage that ends on it takes the road's left limit.
+pub fn viscous_reference(
+    params: &Params,
+    substeps: usize,
+    road_rate: &dyn Fn(f64, bool) -> (f64, f64, f64, f64),
+    initial_velocity: Vector4<f64>,
+    kinks: &[f64],
+) -> [[Vec<f64>; 3]; 4] {
+    assert!(params.alpha == 1.0 && params.beta == 1.0);
+    let car = HalfCar::new(params);
+    let damping: Matrix4<f64> = car.k_alpha + car.k_beta;
     let acceleration =
         |t: f64, x: &Vector4<f64>, v: &Vector4<f64>, from_left: bool| -> Vector4<f64> {
             let (z01, z01_rate, z02, z02_rate) = road_rate(t, from_left);
@@ -81,15 +103,8 @@ pub fn integer_order_reference(params: &Params, substeps: usize) -> [[Vec<f64>; 
         *v += (v1 + v2 * 2.0 + v3 * 2.0 + a4) * (h / 6.0);
     };
     let mut x = Vector4::zeros();
-    let mut v = Vector4::zeros();
-    if params.rear_input == RearInput::PaperPhaseLead {
-        v[3] = params.h3 * road.rear(0.0) / params.rear_axle_mass_kg;
-    }
+    let mut v = initial_velocity;
     let h = params.dt_s / substeps as f64;
-    let tau = match params.rear_input {
-        RearInput::Delayed => params.rear_delay_s(),
-        RearInput::PaperPhaseLead => -1.0,
-    };
     let mut out: [[Vec<f64>; 3]; 4] = Default::default();
     let record = |t: f64, x: &Vector4<f64>, v: &Vector4<f64>, out: &mut [[Vec<f64>; 3]; 4]| {
         let a = acceleration(t, x, v, false);
@@ -104,11 +119,12 @@ pub fn integer_order_reference(params: &Params, substeps: usize) -> [[Vec<f64>; 
     for k in 1..params.sample_count() {
         for j in 0..substeps {
             let t = (k - 1) as f64 * params.dt_s + j as f64 * h;
-            if t < tau && tau < t + h {
-                rk4(t, tau - t, &mut x, &mut v, true);
-                rk4(tau, t + h - tau, &mut x, &mut v, false);
-            } else {
-                rk4(t, h, &mut x, &mut v, false);
+            match kinks.iter().find(|&&kink| t < kink && kink < t + h) {
+                Some(&kink) => {
+                    rk4(t, kink - t, &mut x, &mut v, true);
+                    rk4(kink, t + h - kink, &mut x, &mut v, false);
+                }
+                None => rk4(t, h, &mut x, &mut v, false),
             }
         }
         record(k as f64 * params.dt_s, &x, &v, &mut out);

@@ -1,0 +1,367 @@
+//! Ride comfort after ISO 2631-1:1997: the frequency weightings Wk, Wd and We as the
+//! standard's rational filters (its Annex A), the basic and additional evaluation values
+//! (weighted RMS, running RMS with 1 s integration and its maximum MTVV, the vibration dose
+//! value VDV, the crest factor) and the comfort scale of its Annex C.
+//!
+//! This is the *other* comfort figure beside the paper's unweighted a_v
+//! ([`crate::analysis::comfort`]): the weightings model the body's sensitivity, which peaks
+//! between 4 and 8 Hz for vertical vibration and below 2 Hz for horizontal and rotational.
+//!
+//! The weightings are applied exactly: to the Laplace transforms of the accelerations before
+//! the inverse transform (sinusoid and bump roads), or to each harmonic of the random road.
+
+use crate::analysis::comfort::running_rms;
+use num_complex::Complex64;
+use std::f64::consts::{FRAC_1_SQRT_2, TAU};
+
+/// One of the standard's frequency weightings.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Weighting {
+    /// Vertical (z) acceleration of a seated person (Table 3).
+    Wk,
+    /// Horizontal (x, y) acceleration of a seated person (Table 3).
+    Wd,
+    /// Rotational (roll, pitch, yaw) acceleration of a seated person (Table 4).
+    We,
+}
+
+/// The corner frequencies (Hz) and quality factors of one weighting (ISO 2631-1 Table A.2).
+/// `None` for the upward step means the weighting has none.
+struct Corners {
+    f3: f64,
+    f4: f64,
+    q4: f64,
+    step: Option<(f64, f64, f64, f64)>,
+}
+
+/// Band limits of every weighting: a second-order Butterworth high pass at 0.4 Hz and low pass
+/// at 100 Hz.
+const F1_HZ: f64 = 0.4;
+const F2_HZ: f64 = 100.0;
+
+impl Weighting {
+    /// All three, in the order of [`WeightedChannel::ALL`].
+    pub const ALL: [Self; 3] = [Self::Wk, Self::Wd, Self::We];
+
+    /// Its name, e.g. `"Wk"`.
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::Wk => "Wk",
+            Self::Wd => "Wd",
+            Self::We => "We",
+        }
+    }
+
+    fn corners(self) -> Corners {
+        match self {
+            Self::Wk => Corners {
+                f3: 12.5,
+                f4: 12.5,
+                q4: 0.63,
+                step: Some((2.37, 0.91, 3.35, 0.91)),
+            },
+            Self::Wd => Corners {
+                f3: 2.0,
+                f4: 2.0,
+                q4: 0.63,
+                step: None,
+            },
+            Self::We => Corners {
+                f3: 1.0,
+                f4: 1.0,
+                q4: 0.63,
+                step: None,
+            },
+        }
+    }
+
+    /// The weighting's transfer function `W(s) = Hl(s) Hh(s) Ht(s) Hs(s)` (ISO 2631-1 A.2):
+    /// band limiting `Hl = s²/(s² + ω1 s/Q1 + ω1²)`, `Hh = ω2²/(s² + ω2 s/Q1 + ω2²)` with
+    /// `Q1 = 1/√2`; the acceleration–velocity transition `Ht = (1 + s/ω3)/(1 + s/(Q4 ω4) +
+    /// s²/ω4²)`; the upward step `Hs = (1 + s/(Q5 ω5) + s²/ω5²)/(1 + s/(Q6 ω6) + s²/ω6²)·ω5²/ω6²`
+    /// (Wk only).
+    pub fn at(self, s: Complex64) -> Complex64 {
+        let corners = self.corners();
+        let w1 = TAU * F1_HZ;
+        let w2 = TAU * F2_HZ;
+        let q1 = FRAC_1_SQRT_2;
+        let s2 = s * s;
+        let high_pass = s2 / (s2 + s * (w1 / q1) + w1 * w1);
+        let low_pass = w2 * w2 / (s2 + s * (w2 / q1) + w2 * w2);
+        let w3 = TAU * corners.f3;
+        let w4 = TAU * corners.f4;
+        let transition =
+            (1.0 + s / w3) / (1.0 + s / (corners.q4 * w4) + s2 / (w4 * w4));
+        let step = match corners.step {
+            Some((f5, q5, f6, q6)) => {
+                let (w5, w6) = (TAU * f5, TAU * f6);
+                (1.0 + s / (q5 * w5) + s2 / (w5 * w5)) / (1.0 + s / (q6 * w6) + s2 / (w6 * w6))
+                    * (w5 * w5 / (w6 * w6))
+            }
+            None => Complex64::new(1.0, 0.0),
+        };
+        high_pass * low_pass * transition * step
+    }
+
+    /// `|W(i 2π f)|`, the weighting factor at frequency `f_hz`.
+    pub fn gain(self, f_hz: f64) -> f64 {
+        self.at(Complex64::new(0.0, TAU * f_hz)).norm()
+    }
+}
+
+/// A weighted acceleration of the seated passenger that the model provides.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum WeightedChannel {
+    /// Vertical acceleration of the seat, `zc'' − d θ''`, weighted by Wk (axis factor kz).
+    SeatVertical,
+    /// Fore-and-aft acceleration from pitch, `L θ''` as the paper takes it, weighted by Wd
+    /// (axis factor kx).
+    ForeAft,
+    /// Pitch acceleration `θ''`, weighted by We (axis factor 0.4 m/rad for comfort).
+    Pitch,
+}
+
+/// The axis factor of the rotational (pitch, `r_y`) channel for comfort, m/rad
+/// (ISO 2631-1 §8.2.3).
+pub const PITCH_AXIS_FACTOR_M_PER_RAD: f64 = 0.4;
+
+impl WeightedChannel {
+    /// All three, as stored in [`IsoComfort::channels`].
+    pub const ALL: [Self; 3] = [Self::SeatVertical, Self::ForeAft, Self::Pitch];
+
+    /// The weighting applied.
+    pub fn weighting(self) -> Weighting {
+        Weighting::ALL[self as usize]
+    }
+
+    /// Short label for tables and legends.
+    pub fn label(self) -> &'static str {
+        match self {
+            Self::SeatVertical => "seat vertical a_wz (Wk)",
+            Self::ForeAft => "fore-aft a_wx (Wd)",
+            Self::Pitch => "pitch a_wry (We)",
+        }
+    }
+
+    /// Stable column name for CSV files.
+    pub fn key(self) -> &'static str {
+        match self {
+            Self::SeatVertical => "awz",
+            Self::ForeAft => "awx",
+            Self::Pitch => "awry",
+        }
+    }
+
+    /// Unit of the weighted acceleration.
+    pub fn unit(self) -> &'static str {
+        match self {
+            Self::Pitch => "rad/s²",
+            _ => "m/s²",
+        }
+    }
+}
+
+/// The evaluation values of one weighted signal over an interval.
+#[derive(Clone, Copy, Debug, Default, PartialEq, serde::Serialize)]
+pub struct Evaluation {
+    /// Weighted RMS `a_w` (basic method, §6.1).
+    pub rms: f64,
+    /// Maximum transient vibration value: the largest running RMS with 1 s integration
+    /// (§6.3.1).
+    pub mtvv: f64,
+    /// Vibration dose value `(∫ a_w⁴ dt)^{1/4}`, in m/s^1.75 for a translational channel
+    /// (§6.3.2).
+    pub vdv: f64,
+    /// Largest `|a_w|`.
+    pub peak: f64,
+    /// Crest factor `peak / a_w` (§6.2.1; the basic method suffices up to 9).
+    pub crest_factor: f64,
+}
+
+impl Evaluation {
+    /// The evaluation values of `signal`, sampled every `dt_s`, over the samples
+    /// `from..=to` (trapezoidal integration; the running RMS looks back 1 s).
+    pub fn of(signal: &[f64], dt_s: f64, from: usize, to: usize) -> Self {
+        let to = to.min(signal.len().saturating_sub(1));
+        if signal.is_empty() || to <= from {
+            return Self::default();
+        }
+        let part = &signal[from..=to];
+        let duration = (to - from) as f64 * dt_s;
+        let trapezoid = |power: i32| {
+            part.windows(2)
+                .map(|pair| 0.5 * (pair[0].abs().powi(power) + pair[1].abs().powi(power)))
+                .sum::<f64>()
+                * dt_s
+        };
+        let rms = (trapezoid(2) / duration).sqrt();
+        let peak = part.iter().fold(0.0_f64, |acc, v| acc.max(v.abs()));
+        let squared: Vec<f64> = part.iter().map(|v| v * v).collect();
+        let mtvv = running_rms(&squared, dt_s, 1.0)
+            .into_iter()
+            .fold(0.0_f64, f64::max);
+        Self {
+            rms,
+            mtvv,
+            vdv: trapezoid(4).powf(0.25),
+            peak,
+            crest_factor: if rms > 0.0 { peak / rms } else { 0.0 },
+        }
+    }
+
+    /// Whether the basic (RMS) method may underestimate the effect of shocks, by the
+    /// standard's three ratios (§6.3.3): crest factor above 9, MTVV/a_w above 1.5, or
+    /// VDV/(a_w T^{1/4}) above 1.75 over a duration `duration_s`.
+    pub fn shocks_matter(&self, duration_s: f64) -> bool {
+        self.rms > 0.0
+            && (self.crest_factor > 9.0
+                || self.mtvv / self.rms > 1.5
+                || self.vdv / (self.rms * duration_s.powf(0.25)) > 1.75)
+    }
+}
+
+/// One band of the comfort scale of ISO 2631-1 Annex C (public transport). The bands overlap:
+/// the standard gives them as ranges of the overall vibration total value.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ComfortBand {
+    /// The reaction, e.g. "a little uncomfortable".
+    pub reaction: &'static str,
+    /// Lower end, m/s² (inclusive).
+    pub from_mps2: f64,
+    /// Upper end, m/s² (exclusive; infinite for the last band).
+    pub to_mps2: f64,
+}
+
+/// The comfort scale of ISO 2631-1 Annex C.
+pub const COMFORT_SCALE: [ComfortBand; 6] = [
+    ComfortBand {
+        reaction: "not uncomfortable",
+        from_mps2: 0.0,
+        to_mps2: 0.315,
+    },
+    ComfortBand {
+        reaction: "a little uncomfortable",
+        from_mps2: 0.315,
+        to_mps2: 0.63,
+    },
+    ComfortBand {
+        reaction: "fairly uncomfortable",
+        from_mps2: 0.5,
+        to_mps2: 1.0,
+    },
+    ComfortBand {
+        reaction: "uncomfortable",
+        from_mps2: 0.8,
+        to_mps2: 1.6,
+    },
+    ComfortBand {
+        reaction: "very uncomfortable",
+        from_mps2: 1.25,
+        to_mps2: 2.5,
+    },
+    ComfortBand {
+        reaction: "extremely uncomfortable",
+        from_mps2: 2.0,
+        to_mps2: f64::INFINITY,
+    },
+];
+
+/// The verdict for an overall vibration total value: the reactions of every band that holds
+/// it, joined by " / " where two overlap (e.g. "a little uncomfortable / fairly
+/// uncomfortable" at 0.55 m/s²).
+pub fn verdict(total_mps2: f64) -> String {
+    let reactions: Vec<&str> = COMFORT_SCALE
+        .iter()
+        .filter(|band| (band.from_mps2..band.to_mps2).contains(&total_mps2))
+        .map(|band| band.reaction)
+        .collect();
+    if reactions.is_empty() {
+        "not a finite value".to_owned()
+    } else {
+        reactions.join(" / ")
+    }
+}
+
+/// ISO 2631-1 comfort of one run.
+#[derive(Clone, Debug, PartialEq, serde::Serialize)]
+pub struct IsoComfort {
+    /// The evaluation values of each [`WeightedChannel`], in [`WeightedChannel::ALL`] order.
+    pub channels: [Evaluation; 3],
+    /// Overall vibration total value of the translational channels,
+    /// `a_v = sqrt(kx² a_wx² + kz² a_wz²)` (§8.2.3, eq. 9), m/s².
+    pub total_mps2: f64,
+    /// The same with the pitch channel added, `0.4 m/rad · a_wry`, m/s².
+    pub total_with_pitch_mps2: f64,
+    /// The comfort scale's reaction to `total_mps2`.
+    pub verdict: String,
+    /// The interval evaluated, s.
+    pub interval_s: (f64, f64),
+    /// Running RMS (1 s) of the translational total at every sample, m/s².
+    pub running_total_mps2: Vec<f64>,
+}
+
+impl IsoComfort {
+    /// Evaluates the weighted signals `weighted` (in [`WeightedChannel::ALL`] order, sampled
+    /// every `dt_s`) over `interval_s`, with axis factors `kx` and `kz`.
+    pub fn evaluate(
+        weighted: &[Vec<f64>; 3],
+        dt_s: f64,
+        interval_s: (f64, f64),
+        kx: f64,
+        kz: f64,
+    ) -> Self {
+        let last = weighted[0].len().saturating_sub(1);
+        let from = ((interval_s.0.max(0.0) / dt_s).round() as usize).min(last);
+        let to = ((interval_s.1 / dt_s).round() as usize).clamp(from, last);
+        let channels = weighted
+            .each_ref()
+            .map(|signal| Evaluation::of(signal, dt_s, from, to));
+        let [vertical, fore_aft, pitch] = channels;
+        let total = ((kx * fore_aft.rms).powi(2) + (kz * vertical.rms).powi(2)).sqrt();
+        let total_with_pitch =
+            (total * total + (PITCH_AXIS_FACTOR_M_PER_RAD * pitch.rms).powi(2)).sqrt();
+        let combined: Vec<f64> = weighted[0]
+            .iter()
+            .zip(&weighted[1])
+            .map(|(z, x)| (kz * z).powi(2) + (kx * x).powi(2))
+            .collect();
+        Self {
+            channels,
+            total_mps2: total,
+            total_with_pitch_mps2: total_with_pitch,
+            verdict: verdict(total),
+            interval_s: (from as f64 * dt_s, to as f64 * dt_s),
+            running_total_mps2: running_rms(&combined, dt_s, 1.0),
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn verdict_reports_overlapping_bands() {
+        assert_eq!(verdict(0.2), "not uncomfortable");
+        assert_eq!(verdict(0.55), "a little uncomfortable / fairly uncomfortable");
+        assert_eq!(verdict(3.0), "extremely uncomfortable");
+        assert_eq!(verdict(f64::NAN), "not a finite value");
+    }
+
+    #[test]
+    fn evaluation_of_a_sine_matches_closed_forms() {
+        // a(t) = A sin(2π t) over whole periods: RMS A/√2, peak A, crest √2,
+        // VDV⁴ = ∫A⁴ sin⁴ = 3A⁴T/8.
+        let dt = 1e-3;
+        let amplitude = 2.0;
+        let signal: Vec<f64> = (0..=10_000)
+            .map(|k| amplitude * (TAU * k as f64 * dt).sin())
+            .collect();
+        let e = Evaluation::of(&signal, dt, 0, 10_000);
+        assert!((e.rms - amplitude / 2f64.sqrt()).abs() < 1e-6);
+        assert!((e.peak - amplitude).abs() < 1e-9);
+        assert!((e.vdv - (3.0 * amplitude.powi(4) * 10.0 / 8.0).powf(0.25)).abs() < 1e-6);
+        assert!((e.mtvv - e.rms).abs() < 1e-3, "a stationary sine: MTVV = RMS");
+        assert!(!e.shocks_matter(10.0));
+    }
+}

@@ -1,0 +1,62 @@
+//! ISO 2631-1 weightings against the standard's own tables (Table 3: Wk, Wd; Table 4: We),
+//! which list the band-limited weighting factors ×1000 at the one-third-octave frequencies.
+
+use fracride::analysis::iso2631::Weighting;
+
+/// `(nominal frequency Hz, factor × 1000)` from ISO 2631-1:1997 Tables 3 and 4.
+const WK: [(f64, f64); 30] = [
+    (0.1, 31.2), (0.125, 48.6), (0.16, 79.0), (0.2, 121.0), (0.25, 182.0), (0.315, 263.0),
+    (0.4, 352.0), (0.5, 418.0), (0.63, 459.0), (0.8, 477.0), (1.0, 482.0), (1.25, 484.0),
+    (1.6, 494.0), (2.0, 531.0), (2.5, 631.0), (3.15, 804.0), (4.0, 967.0), (5.0, 1039.0),
+    (6.3, 1054.0), (8.0, 1036.0), (10.0, 988.0), (12.5, 902.0), (16.0, 768.0), (20.0, 636.0),
+    (25.0, 513.0), (31.5, 405.0), (40.0, 314.0), (50.0, 246.0), (63.0, 186.0), (80.0, 132.0),
+];
+/// Wd at 10 Hz is 202: a transcription circulating on the web prints 212, which breaks the
+/// table's own 1/f fall above 2 Hz (253 at 8 Hz and 161 at 12.5 Hz give 202 at 10 Hz).
+const WD: [(f64, f64); 30] = [
+    (0.1, 62.4), (0.125, 97.3), (0.16, 158.0), (0.2, 243.0), (0.25, 365.0), (0.315, 530.0),
+    (0.4, 713.0), (0.5, 853.0), (0.63, 944.0), (0.8, 992.0), (1.0, 1011.0), (1.25, 1008.0),
+    (1.6, 968.0), (2.0, 890.0), (2.5, 776.0), (3.15, 642.0), (4.0, 512.0), (5.0, 409.0),
+    (6.3, 323.0), (8.0, 253.0), (10.0, 202.0), (12.5, 161.0), (16.0, 125.0), (20.0, 100.0),
+    (25.0, 80.0), (31.5, 63.2), (40.0, 49.4), (50.0, 38.8), (63.0, 29.5), (80.0, 21.1),
+];
+const WE: [(f64, f64); 30] = [
+    (0.1, 62.5), (0.125, 97.5), (0.16, 159.0), (0.2, 245.0), (0.25, 368.0), (0.315, 536.0),
+    (0.4, 723.0), (0.5, 862.0), (0.63, 939.0), (0.8, 941.0), (1.0, 880.0), (1.25, 772.0),
+    (1.6, 632.0), (2.0, 512.0), (2.5, 409.0), (3.15, 323.0), (4.0, 253.0), (5.0, 202.0),
+    (6.3, 160.0), (8.0, 125.0), (10.0, 100.0), (12.5, 80.1), (16.0, 62.5), (20.0, 50.0),
+    (25.0, 39.9), (31.5, 31.6), (40.0, 24.7), (50.0, 19.4), (63.0, 14.8), (80.0, 10.5),
+];
+
+#[test]
+fn weightings_match_the_standards_tables() {
+    for (weighting, table) in [(Weighting::Wk, WK), (Weighting::Wd, WD), (Weighting::We, WE)] {
+        let mut worst_in_digits = 0.0_f64;
+        for &(f_hz, factor) in &table {
+            let gain = weighting.gain(f_hz) * 1000.0;
+            // The tables print three significant digits, computed from the same filters with
+            // their parameters as printed (f5 = 2.37 Hz, Q = 0.91, …): an entry may be off
+            // by its rounding (half a unit of the last digit) and a little more from how the
+            // standard's authors evaluated it; one unit of the last digit is the bound.
+            let last_digit = 10f64.powf(factor.log10().floor() - 2.0);
+            let deviation = (gain - factor).abs() / last_digit;
+            worst_in_digits = worst_in_digits.max(deviation);
+            assert!(
+                deviation <= 1.0,
+                "{} at {f_hz} Hz: {gain:.2} against the table's {factor}",
+                weighting.name()
+            );
+        }
+        println!(
+            "{}: largest deviation {worst_in_digits:.2} units of the table's last digit (30 bands)",
+            weighting.name()
+        );
+    }
+}
+
+#[test]
+fn issue_spot_values() {
+    assert!((Weighting::Wk.gain(1.0) - 0.482).abs() < 2e-3);
+    assert!((Weighting::Wk.gain(6.3) - 1.054).abs() < 5e-3);
+    assert!((Weighting::Wd.gain(2.0) - 0.890).abs() < 5e-3);
+}
