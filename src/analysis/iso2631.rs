@@ -90,8 +90,7 @@ impl Weighting {
         let low_pass = w2 * w2 / (s2 + s * (w2 / q1) + w2 * w2);
         let w3 = TAU * corners.f3;
         let w4 = TAU * corners.f4;
-        let transition =
-            (1.0 + s / w3) / (1.0 + s / (corners.q4 * w4) + s2 / (w4 * w4));
+        let transition = (1.0 + s / w3) / (1.0 + s / (corners.q4 * w4) + s2 / (w4 * w4));
         let step = match corners.step {
             Some((f5, q5, f6, q6)) => {
                 let (w5, w6) = (TAU * f5, TAU * f6);
@@ -343,7 +342,10 @@ mod tests {
     #[test]
     fn verdict_reports_overlapping_bands() {
         assert_eq!(verdict(0.2), "not uncomfortable");
-        assert_eq!(verdict(0.55), "a little uncomfortable / fairly uncomfortable");
+        assert_eq!(
+            verdict(0.55),
+            "a little uncomfortable / fairly uncomfortable"
+        );
         assert_eq!(verdict(3.0), "extremely uncomfortable");
         assert_eq!(verdict(f64::NAN), "not a finite value");
     }
@@ -361,7 +363,10 @@ mod tests {
         assert!((e.rms - amplitude / 2f64.sqrt()).abs() < 1e-6);
         assert!((e.peak - amplitude).abs() < 1e-9);
         assert!((e.vdv - (3.0 * amplitude.powi(4) * 10.0 / 8.0).powf(0.25)).abs() < 1e-6);
-        assert!((e.mtvv - e.rms).abs() < 1e-3, "a stationary sine: MTVV = RMS");
+        assert!(
+            (e.mtvv - e.rms).abs() < 1e-3,
+            "a stationary sine: MTVV = RMS"
+        );
         assert!(!e.shocks_matter(10.0));
     }
 }

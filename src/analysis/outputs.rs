@@ -104,12 +104,18 @@ pub fn derived_series(response: &Response, params: &Params) -> [Vec<f64>; 4] {
     let acceleration = Derivative::Acceleration;
     let (a, b) = (params.a_m, params.b_m);
     let (m, inertia) = (params.body_mass_kg, params.inertia_kgm2);
-    let (zc, theta) = (series(Dof::Bounce, displacement), series(Dof::Pitch, displacement));
+    let (zc, theta) = (
+        series(Dof::Bounce, displacement),
+        series(Dof::Pitch, displacement),
+    );
     let (z1, z2) = (
         series(Dof::FrontAxle, displacement),
         series(Dof::RearAxle, displacement),
     );
-    let (zc_acc, theta_acc) = (series(Dof::Bounce, acceleration), series(Dof::Pitch, acceleration));
+    let (zc_acc, theta_acc) = (
+        series(Dof::Bounce, acceleration),
+        series(Dof::Pitch, acceleration),
+    );
     let (z1_acc, z2_acc) = (
         series(Dof::FrontAxle, acceleration),
         series(Dof::RearAxle, acceleration),

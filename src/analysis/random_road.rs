@@ -39,7 +39,10 @@ pub struct RandomStatistics {
 
 /// The exact stationary statistics of `params` on its random road class, integrated with
 /// `nodes` Simpson nodes (odd) in `ln n`.
-pub fn random_statistics_with(params: &Params, nodes: usize) -> Result<RandomStatistics, ParamError> {
+pub fn random_statistics_with(
+    params: &Params,
+    nodes: usize,
+) -> Result<RandomStatistics, ParamError> {
     params.validate()?;
     let car = HalfCar::new(params);
     let v = params.speed_mps();
@@ -167,19 +170,43 @@ pub fn statistics_rows(stats: &RandomStatistics) -> Vec<(String, String, &'stati
         for derivative in Derivative::ALL {
             rows.push((
                 format!("{}{}", dof.key(), derivative.suffix()),
-                format!("{} {}", dof.label(), ["", "velocity", "acceleration"][derivative as usize]),
+                format!(
+                    "{} {}",
+                    dof.label(),
+                    ["", "velocity", "acceleration"][derivative as usize]
+                ),
                 derivative.unit(dof),
                 stats.dof[dof as usize][derivative as usize],
             ));
         }
     }
     for (channel, value) in WeightedChannel::ALL.into_iter().zip(stats.weighted) {
-        rows.push((channel.key().into(), channel.label().into(), channel.unit(), value));
+        rows.push((
+            channel.key().into(),
+            channel.label().into(),
+            channel.unit(),
+            value,
+        ));
     }
     for (output, value) in Derived::ALL.into_iter().zip(stats.derived) {
-        rows.push((output.key().into(), output.label().into(), output.unit(), value));
+        rows.push((
+            output.key().into(),
+            output.label().into(),
+            output.unit(),
+            value,
+        ));
     }
-    rows.push(("av_paper".into(), "paper's a_v (unweighted)".into(), "m/s²", stats.paper_av_mps2));
-    rows.push(("av_iso".into(), "ISO 2631 total a_v".into(), "m/s²", stats.iso_total_mps2));
+    rows.push((
+        "av_paper".into(),
+        "paper's a_v (unweighted)".into(),
+        "m/s²",
+        stats.paper_av_mps2,
+    ));
+    rows.push((
+        "av_iso".into(),
+        "ISO 2631 total a_v".into(),
+        "m/s²",
+        stats.iso_total_mps2,
+    ));
     rows
 }

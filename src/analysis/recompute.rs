@@ -140,7 +140,10 @@ impl Analyzer {
                 let road = RandomRoad::new(params);
                 notes.extend(road.truncation.clone());
                 let response = realization_response(params, &road).map_err(SolveError::from)?;
-                (response, Some(random_statistics(params).map_err(SolveError::from)?))
+                (
+                    response,
+                    Some(random_statistics(params).map_err(SolveError::from)?),
+                )
             }
             RoadProfile::Sine | RoadProfile::Bump => (self.solver.solve(params)?, None),
         };
@@ -219,20 +222,26 @@ fn result_notes(
     iso: &IsoComfort,
 ) -> Vec<String> {
     let mut notes = Vec::new();
-    for output in Derived::ALL.into_iter().filter(|output| output.is_tire_load()) {
+    for output in Derived::ALL
+        .into_iter()
+        .filter(|output| output.is_tire_load())
+    {
         let static_load = static_tire_load_n(params, output.wheel());
         // A tire cannot pull the road: a dynamic load below −(static load) means lift-off.
-        let (k, lowest) = derived[output as usize]
-            .iter()
-            .enumerate()
-            .skip(1)
-            .fold((0, f64::INFINITY), |best, (k, &v)| if v < best.1 { (k, v) } else { best });
+        let (k, lowest) = derived[output as usize].iter().enumerate().skip(1).fold(
+            (0, f64::INFINITY),
+            |best, (k, &v)| if v < best.1 { (k, v) } else { best },
+        );
         if lowest < -static_load {
             notes.push(format!(
                 "the {} tire would leave the road at t = {:.2} s: its dynamic load falls to \
                  {:.0} N against a static load of {:.0} N, which this linear model does not \
                  capture",
-                if output.wheel() == crate::model::half_car::Wheel::Front { "front" } else { "rear" },
+                if output.wheel() == crate::model::half_car::Wheel::Front {
+                    "front"
+                } else {
+                    "rear"
+                },
                 response.t_s[k],
                 lowest,
                 static_load

@@ -8,10 +8,10 @@
 //! before the FFT and added back in closed form, `c t^{−p−1} e^{−λt}/Γ(−p)`. The remainder
 //! decays at least like `s^{floor}` and inverts to near machine precision.
 
-use crate::analysis::iso2631::{Weighting, WeightedChannel};
+use crate::analysis::iso2631::{WeightedChannel, Weighting};
 use crate::model::half_car::{Dof, FractionalPowers, HalfCar, Wheel};
-use crate::model::road::LaplaceRoad;
 use crate::model::params::{ParamError, Params};
+use crate::model::road::LaplaceRoad;
 use crate::numerics::nilt::{Nilt, NiltGrid};
 use crate::numerics::series::{BasisCombination, ShiftedPowerBasis, SingularPart};
 use num_complex::Complex64;
@@ -84,7 +84,9 @@ pub enum SolveError {
     InvalidParams(#[from] ParamError),
     /// The road has no closed-form Laplace transform (the random road: its response is a
     /// harmonic superposition, `analysis::random_road`).
-    #[error("the random road is solved by harmonic superposition, not by the inverse Laplace transform")]
+    #[error(
+        "the random road is solved by harmonic superposition, not by the inverse Laplace transform"
+    )]
     NotLaplaceRoad,
     /// The inversion produced a non-finite value (it should not for validated parameters).
     #[error("the inverse Laplace transform of {channel} is not finite")]

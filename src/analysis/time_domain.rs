@@ -11,8 +11,8 @@
 
 use crate::analysis::response::Derivative;
 use crate::model::half_car::{Dof, HalfCar, Wheel};
-use crate::model::road::WheelInputs;
 use crate::model::params::{ParamError, Params};
+use crate::model::road::WheelInputs;
 use crate::numerics::fractional::{bdf2_weights, grunwald_letnikov_weights};
 use nalgebra::{Matrix4, Vector4};
 

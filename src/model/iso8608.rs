@@ -148,11 +148,18 @@ mod tests {
         };
         let road = RandomRoad::new(&params);
         assert!(road.truncation.is_none());
-        let mean_square: f64 = road.harmonics.iter().map(|h| h.amplitude_m.powi(2) / 2.0).sum();
+        let mean_square: f64 = road
+            .harmonics
+            .iter()
+            .map(|h| h.amplitude_m.powi(2) / 2.0)
+            .sum();
         let exact = band_rms_m(params.road_class, BAND_CYCLES_PER_M).powi(2);
         // For w = 2, Gd at each band's geometric centre times its width is the band's exact
         // integral c (1/n_from − 1/n_to): the sum is exact up to rounding.
-        assert!((mean_square / exact - 1.0).abs() < 1e-12, "{mean_square} {exact}");
+        assert!(
+            (mean_square / exact - 1.0).abs() < 1e-12,
+            "{mean_square} {exact}"
+        );
         // The same seed gives the same road; another seed another.
         assert_eq!(road, RandomRoad::new(&params));
         let other = RandomRoad::new(&Params {

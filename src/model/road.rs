@@ -157,7 +157,11 @@ impl LaplaceRoad {
     pub fn asymptotics(&self, index: usize, floor: f64) -> PowerSeries {
         match self {
             Self::Sine(road) => {
-                let wheel = if index == 0 { Wheel::Front } else { Wheel::Rear };
+                let wheel = if index == 0 {
+                    Wheel::Front
+                } else {
+                    Wheel::Rear
+                };
                 road.transform_asymptotics(wheel, floor)
             }
             Self::Bump {
