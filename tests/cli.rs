@@ -22,7 +22,7 @@ fn response_csv_has_the_documented_header_and_rows() {
     let mut lines = stdout.lines();
     assert_eq!(
         lines.next(),
-        Some("t,zc,theta,z1,z2,zc_v,theta_v,z1_v,z2_v,zc_a,theta_a,z1_a,z2_a")
+        Some("t,zc,theta,z1,z2,zc_v,theta_v,z1_v,z2_v,zc_a,theta_a,z1_a,z2_a,travel1,travel2,tire_load1,tire_load2,awz,awx,awry")
     );
     let rows: Vec<&str> = lines.collect();
     assert_eq!(rows.len(), 101, "0 to t_end inclusive");
@@ -226,6 +226,9 @@ fn bad_input_exits_2_with_one_line_naming_the_parameter() {
         ),
         (&["frf", "--f-min", "10", "--f-max", "1"], "f-min = 10"),
         (&["nonsense"], "unknown command"),
+        (&["road", "--class", "Z"], "--road-class = 'Z' is not a valid ISO 8608 class"),
+        (&["bump", "--t-end", "0.1"], "needs t-end ≥"),
+        (&["modes", "--locus", "gamma"], "--locus = 'gamma'"),
         (&["study", "nonsense"], "unknown study 'nonsense'"),
     ] {
         let (code, stdout, stderr) = cli(args);
@@ -234,4 +237,36 @@ fn bad_input_exits_2_with_one_line_naming_the_parameter() {
         assert_eq!(stderr.lines().count(), 1, "{args:?}: {stderr}");
         assert!(stderr.contains(needle), "{args:?}: {stderr}");
     }
+}
+
+#[test]
+fn issue_5_commands_run() {
+    let (code, stdout, _) = cli(&["comfort", "--iso", "--t-end", "5"]);
+    assert_eq!(code, 0);
+    let json: serde_json::Value = serde_json::from_str(&stdout).unwrap();
+    assert!(json["channels"]["awz"]["rms"].as_f64().unwrap() > 0.0);
+    assert!(json["verdict"].as_str().unwrap().contains("uncomfortable"));
+
+    let (code, stdout, _) = cli(&["road", "--class", "B", "--t-end", "10"]);
+    assert_eq!(code, 0);
+    let json: serde_json::Value = serde_json::from_str(&stdout).unwrap();
+    assert_eq!(json["class"], "B");
+    let outputs = json["outputs"].as_array().unwrap();
+    assert!(outputs.iter().any(|row| row["output"] == "tire_load1"));
+    assert!(outputs.iter().all(|row| row["exact_rms"].as_f64().unwrap() > 0.0));
+
+    let (code, stdout, stderr) = cli(&["bump", "--speed-kmh", "30", "--t-end", "4"]);
+    assert_eq!(code, 0, "{stderr}");
+    assert!(stdout.starts_with("t,zc,"));
+    assert!(stderr.contains("peak front dynamic tire load"));
+
+    let (code, stdout, _) = cli(&["modes", "--shapes"]);
+    assert_eq!(code, 0);
+    let json: serde_json::Value = serde_json::from_str(&stdout).unwrap();
+    assert!(json["roots"][0]["shape"]["zc"]["magnitude"].as_f64().is_some());
+
+    let (code, stdout, _) = cli(&["modes", "--locus", "alpha", "--steps", "4"]);
+    assert_eq!(code, 0);
+    let json: serde_json::Value = serde_json::from_str(&stdout).unwrap();
+    assert_eq!(json["locus"].as_array().unwrap().len(), 4);
 }

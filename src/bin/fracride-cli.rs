@@ -5,12 +5,16 @@
 //! status 2 and one line on stderr naming the parameter, its value and the valid range.
 
 use fracride::analysis::recompute::Analyzer;
+use fracride::analysis::iso2631::{IsoComfort, WeightedChannel, COMFORT_SCALE};
+use fracride::analysis::outputs::{derived_series, static_tire_load_n, Derived};
+use fracride::analysis::random_road::{random_statistics, realization_response, statistics_rows};
 use fracride::analysis::{
     benchmark, comfort, frf, hysteresis, modes, reproduction, response, studies, time_domain,
 };
 use fracride::model::half_car::{Dof, HalfCar};
-use fracride::model::params::PARAMS;
-use fracride::{Derivative, Params, RearInput};
+use fracride::model::iso8608::{self, RandomRoad};
+use fracride::model::params::{CHOICES, PARAMS};
+use fracride::{Derivative, ParamId, Params, RearInput, RoadProfile};
 use std::collections::BTreeMap;
 use std::io::Write;
 use std::process::ExitCode;
@@ -21,13 +25,23 @@ fracride-cli: the fractional half car (Su, Xie & Li 2025) by inverse Laplace tra
 USAGE: fracride-cli COMMAND [FLAGS]
 
 COMMANDS
-  response    CSV t,zc,theta,z1,z2 and their velocities (_v) and accelerations (_a), SI units
+  response    CSV t,zc,theta,z1,z2 and their velocities (_v) and accelerations (_a), then the
+              suspension travels (travel1,2, m), dynamic tire loads (tire_load1,2, N) and the
+              ISO 2631 weighted accelerations (awz, awx, awry), SI units; any --road
               [--method laplace|stepper] [--substeps N]: stepper is the independent BDF2
               convolution-quadrature solution with N internal steps per sample (default 4)
+  bump        the response CSV over one cosine bump (--bump-height M, negative: pothole;
+              --bump-length M); peaks of tire load and travel on stderr
+  road        JSON: exact RMS of every output on an ISO 8608 random road, and the RMS of the
+              seeded realization over the window                  [--class A..H] [--seed N]
   frf         CSV f_hz and |H| of the eight FRF entries            [--f-min HZ --f-max HZ --points N]
   modes       JSON: excitation frequency, FRF peaks, complex natural frequencies
+              [--shapes]: each mode's shape (|phi|, phase in degrees per DOF)
+              [--locus alpha|beta --from X --to X --steps N]: the roots as the order varies
   validate    CSV of the 3-DOF benchmark, numerical and exact      [--t-end S --dt S] (50 s, 0.01 s)
   comfort     JSON: maximum running a_v, overall RMS, interval     [--from S --to S]
+              [--iso]: ISO 2631-1 instead: weighted RMS, MTVV, VDV, crest factor per axis,
+              the overall total and the comfort scale's verdict
   hysteresis  CSV y,force of one steady FK loop, energy on stderr  --k --c --order --freq-hz --amplitude [--json]
   bench       JSON: median wall time of a full default recompute  [--runs N]
   study NAME  CSV files of one of the paper's studies into --out DIR [--rear-input paper|delayed]
@@ -111,7 +125,8 @@ impl Flags {
         let known = |name: &str| {
             extra.contains(&name)
                 || (model_flags
-                    && (name == "rear-input" || PARAMS.iter().any(|spec| spec.key == name)))
+                    && (CHOICES.iter().any(|spec| spec.key == name)
+                        || PARAMS.iter().any(|spec| spec.key == name)))
         };
         match self.values.keys().find(|name| !known(name)) {
             Some(name) => Err(UsageError(format!("unknown flag --{name} (see --help)"))),
@@ -120,8 +135,15 @@ impl Flags {
     }
 }
 
-/// Reads the model flags (every row of the parameter table, and `--rear-input`) and validates.
+/// Reads the model flags (every row of the parameter table and of the choices) and
+/// validates.
 fn take_params(flags: &mut Flags) -> Result<Params, UsageError> {
+    let params = take_unvalidated_params(flags)?;
+    params.validate()?;
+    Ok(params)
+}
+
+fn take_unvalidated_params(flags: &mut Flags) -> Result<Params, UsageError> {
     let mut params = Params::default();
     for spec in PARAMS {
         if let Some(value) =
@@ -130,15 +152,41 @@ fn take_params(flags: &mut Flags) -> Result<Params, UsageError> {
             params.set(spec.id, value);
         }
     }
-    if let Some(name) = flags.values.remove("rear-input") {
-        params.rear_input = RearInput::from_key(&name).ok_or_else(|| {
-            UsageError(format!(
-                "--rear-input = '{name}' is not a rear-input model; valid: paper, delayed"
-            ))
-        })?;
+    for spec in CHOICES {
+        if let Some(name) = flags.values.remove(spec.key) {
+            if !params.set_choice(spec.id, &name) {
+                let valid: Vec<&str> = spec.id.options().iter().map(|(key, _)| *key).collect();
+                return Err(UsageError(format!(
+                    "--{} = '{name}' is not a valid {} (valid: {})",
+                    spec.key,
+                    spec.label,
+                    valid.join(", ")
+                )));
+            }
+        }
     }
-    params.validate()?;
     Ok(params)
+}
+
+/// The time response of any road profile with its derived outputs.
+struct FullResponse {
+    response: response::Response,
+    derived: [Vec<f64>; 4],
+}
+
+fn full_response(params: &Params) -> Result<FullResponse, UsageError> {
+    let response = match params.road_profile {
+        RoadProfile::Random => {
+            let road = RandomRoad::new(params);
+            if let Some(note) = &road.truncation {
+                eprintln!("note: {note}");
+            }
+            realization_response(params, &road)?
+        }
+        RoadProfile::Sine | RoadProfile::Bump => response::simulate(params)?,
+    };
+    let derived = derived_series(&response, params);
+    Ok(FullResponse { response, derived })
 }
 
 fn response_csv(flags: &mut Flags, out: &mut dyn Write) -> Result<(), UsageError> {
@@ -148,36 +196,62 @@ fn response_csv(flags: &mut Flags, out: &mut dyn Write) -> Result<(), UsageError
         .unwrap_or_else(|| "laplace".to_owned());
     let substeps = flags.take_count("substeps", "[1, 64]")?;
     let params = take_params(flags)?;
-    let (t_s, values, unbounded): (Vec<f64>, [[Vec<f64>; 3]; 4], Vec<String>) = match method.as_str() {
-        "laplace" => {
-            let result = response::simulate(&params)?;
-            let unbounded = result
-                .unbounded_at_zero
-                .iter()
-                .map(|(dof, d)| format!("{}{}", dof.key(), d.suffix()))
-                .collect();
-            (result.t_s, result.values, unbounded)
-        }
-        "stepper" => {
-            let substeps = substeps.unwrap_or(4);
-            if !(1..=64).contains(&substeps) {
-                return Err(UsageError(format!("--substeps = {substeps} is outside its valid range [1, 64]")));
+    write_response(&params, &method, substeps, out)
+}
+
+/// The response CSV of `params` by `method`; the stepper gives the four coordinates only.
+fn write_response(
+    params: &Params,
+    method: &str,
+    substeps: Option<usize>,
+    out: &mut dyn Write,
+) -> Result<(), UsageError> {
+    let (t_s, values, extra, unbounded): (Vec<f64>, [[Vec<f64>; 3]; 4], Vec<(String, Vec<f64>)>, Vec<String>) =
+        match method {
+            "laplace" => {
+                let FullResponse { response, derived } = full_response(params)?;
+                let unbounded = response
+                    .unbounded_at_zero
+                    .iter()
+                    .map(|(dof, d)| format!("{}{}", dof.key(), d.suffix()))
+                    .collect();
+                let extra = Derived::ALL
+                    .iter()
+                    .map(|output| output.key().to_owned())
+                    .zip(derived)
+                    .chain(
+                        WeightedChannel::ALL
+                            .iter()
+                            .map(|channel| channel.key().to_owned())
+                            .zip(response.weighted),
+                    )
+                    .collect();
+                (response.t_s, response.values, extra, unbounded)
             }
-            let result = time_domain::simulate_stepped(&params, substeps, time_domain::Scheme::Bdf2)?;
-            (result.t_s, result.values, Vec::new())
-        }
-        other => {
-            return Err(UsageError(format!(
-                "--method = '{other}' is not a method; valid: laplace (inverse Laplace, default), stepper (BDF2 convolution quadrature)"
-            )))
-        }
-    };
+            "stepper" => {
+                let substeps = substeps.unwrap_or(4);
+                if !(1..=64).contains(&substeps) {
+                    return Err(UsageError(format!(
+                        "--substeps = {substeps} is outside its valid range [1, 64]"
+                    )));
+                }
+                let result =
+                    time_domain::simulate_stepped(params, substeps, time_domain::Scheme::Bdf2)?;
+                (result.t_s, result.values, Vec::new(), Vec::new())
+            }
+            other => {
+                return Err(UsageError(format!(
+                    "--method = '{other}' is not a method; valid: laplace (inverse Laplace, default), stepper (BDF2 convolution quadrature)"
+                )))
+            }
+        };
     let mut header = vec!["t".to_owned()];
     for derivative in Derivative::ALL {
         for dof in Dof::ALL {
             header.push(format!("{}{}", dof.key(), derivative.suffix()));
         }
     }
+    header.extend(extra.iter().map(|(name, _)| name.clone()));
     writeln!(out, "{}", header.join(","))?;
     for (k, t) in t_s.iter().enumerate() {
         let mut row = vec![t.to_string()];
@@ -186,6 +260,7 @@ fn response_csv(flags: &mut Flags, out: &mut dyn Write) -> Result<(), UsageError
                 row.push(values[dof as usize][derivative as usize][k].to_string());
             }
         }
+        row.extend(extra.iter().map(|(_, series)| series[k].to_string()));
         writeln!(out, "{}", row.join(","))?;
     }
     if !unbounded.is_empty() {
@@ -194,6 +269,92 @@ fn response_csv(flags: &mut Flags, out: &mut dyn Write) -> Result<(), UsageError
             unbounded.join(", ")
         );
     }
+    Ok(())
+}
+
+/// `bump`: the response over one bump, with its peaks on stderr.
+fn bump_csv(flags: &mut Flags, out: &mut dyn Write) -> Result<(), UsageError> {
+    let mut params = take_unvalidated_params(flags)?;
+    params.road_profile = RoadProfile::Bump;
+    params.validate()?;
+    let FullResponse { response, derived } = full_response(&params)?;
+    write_response(&params, "laplace", None, out)?;
+    for output in Derived::ALL {
+        let peak = derived[output as usize]
+            .iter()
+            .fold(0.0_f64, |m, v| m.max(v.abs()));
+        let reference = if output.is_tire_load() {
+            format!(
+                " ({:.0} % of the static load {:.0} N)",
+                100.0 * peak / static_tire_load_n(&params, output.wheel()),
+                static_tire_load_n(&params, output.wheel())
+            )
+        } else {
+            String::new()
+        };
+        eprintln!("peak {}: {peak:.4e} {}{reference}", output.label(), output.unit());
+    }
+    let bounce = response.series(Dof::Bounce, Derivative::Acceleration);
+    let peak = bounce.iter().fold(0.0_f64, |m, v| m.max(v.abs()));
+    eprintln!("peak body acceleration zc'': {peak:.4e} m/s²");
+    Ok(())
+}
+
+/// `road`: the random road's exact statistics and the realization's.
+fn road_json(flags: &mut Flags, out: &mut dyn Write) -> Result<(), UsageError> {
+    if let Some(class) = flags.values.remove("class") {
+        flags.values.insert("road-class".to_owned(), class);
+    }
+    let mut params = take_unvalidated_params(flags)?;
+    params.road_profile = RoadProfile::Random;
+    params.validate()?;
+    let exact = random_statistics(&params)?;
+    let FullResponse { response, derived } = full_response(&params)?;
+    let rms = |x: &[f64]| (x.iter().map(|v| v * v).sum::<f64>() / x.len().max(1) as f64).sqrt();
+    let mut realized: Vec<f64> = Vec::new();
+    for dof in Dof::ALL {
+        for derivative in Derivative::ALL {
+            realized.push(rms(response.series(dof, derivative)));
+        }
+    }
+    realized.extend(response.weighted.iter().map(|x| rms(x)));
+    realized.extend(derived.iter().map(|x| rms(x)));
+    let iso = IsoComfort::evaluate(
+        &response.weighted,
+        params.dt_s,
+        (0.0, params.t_end_s),
+        params.comfort_kx,
+        params.comfort_kz,
+    );
+    let paper = comfort::comfort(&response, &params, comfort::DEFAULT_WINDOW_S, (0.0, params.t_end_s));
+    realized.push(paper.overall_rms_mps2);
+    realized.push(iso.total_mps2);
+    let rows: Vec<serde_json::Value> = statistics_rows(&exact)
+        .into_iter()
+        .zip(realized)
+        .map(|((key, label, unit, value), realization)| {
+            serde_json::json!({
+                "output": key, "label": label, "unit": unit,
+                "exact_rms": value, "realization_rms": realization,
+            })
+        })
+        .collect();
+    let (low, high) = iso8608::BAND_CYCLES_PER_M;
+    let json = serde_json::json!({
+        "class": params.road_class.key(),
+        "gd_n0_m3": params.road_class.mean_gd_m3(),
+        "gd_n0_range_m3": params.road_class.gd_range_m3(),
+        "n0_cycles_per_m": iso8608::N0_CYCLES_PER_M,
+        "waviness": iso8608::WAVINESS,
+        "band_cycles_per_m": [low, high],
+        "speed_kmh": params.speed_kmh,
+        "road_rms_m": exact.road_rms_m,
+        "seed": params.road_seed,
+        "realization_window_s": params.t_end_s,
+        "iso_verdict": fracride::analysis::iso2631::verdict(exact.iso_total_mps2),
+        "outputs": rows,
+    });
+    writeln!(out, "{}", serde_json::to_string_pretty(&json)?)?;
     Ok(())
 }
 
@@ -220,7 +381,66 @@ fn frf_csv(flags: &mut Flags, out: &mut dyn Write) -> Result<(), UsageError> {
 }
 
 fn modes_json(flags: &mut Flags, out: &mut dyn Write) -> Result<(), UsageError> {
+    let shapes = flags.switches.iter().any(|s| s == "shapes");
+    let locus = flags.values.remove("locus");
+    let from = flags.take_number("from", "(0, 1]")?;
+    let to = flags.take_number("to", "(0, 1]")?;
+    let steps = flags.take_count("steps", "[2, 1000]")?;
     let params = take_params(flags)?;
+    let mode_json = |mode: &modes::Mode| {
+        let mut value = serde_json::json!({
+            "mode": modes::mode_name(mode.dominant),
+            "s": mode.s,
+            "f_d_hz": mode.f_d_hz,
+            "f_n_hz": mode.f_n_hz,
+            "zeta": mode.zeta,
+        });
+        if shapes {
+            let shape: serde_json::Map<String, serde_json::Value> = Dof::ALL
+                .iter()
+                .zip(mode.shape)
+                .map(|(dof, [re, im])| {
+                    (
+                        dof.key().to_owned(),
+                        serde_json::json!({
+                            "magnitude": re.hypot(im),
+                            "phase_deg": im.atan2(re).to_degrees(),
+                        }),
+                    )
+                })
+                .collect();
+            value["shape"] = serde_json::Value::Object(shape);
+        }
+        value
+    };
+    if let Some(order) = locus {
+        let id = match order.as_str() {
+            "alpha" => ParamId::Alpha,
+            "beta" => ParamId::Beta,
+            other => {
+                return Err(UsageError(format!(
+                    "--locus = '{other}' is not an order; valid: alpha, beta"
+                )))
+            }
+        };
+        let (from, to, steps) = (from.unwrap_or(0.1), to.unwrap_or(1.0), steps.unwrap_or(19));
+        if !(from > 0.0 && to <= 1.0 && from < to && (2..=1000).contains(&steps)) {
+            return Err(UsageError(format!(
+                "--from = {from}, --to = {to}, --steps = {steps}: need 0 < from < to ≤ 1 and 2 ≤ steps ≤ 1000"
+            )));
+        }
+        let values: Vec<f64> = (0..steps)
+            .map(|k| from + (to - from) * k as f64 / (steps - 1) as f64)
+            .collect();
+        let points: Vec<serde_json::Value> = modes::root_locus(&params, id, &values)?
+            .iter()
+            .map(|(value, modes)| {
+                serde_json::json!({ order.as_str(): value, "roots": modes.iter().map(mode_json).collect::<Vec<_>>() })
+            })
+            .collect();
+        writeln!(out, "{}", serde_json::to_string_pretty(&serde_json::json!({ "locus": points }))?)?;
+        return Ok(());
+    }
     let grid = frf::log_grid(
         frf::DEFAULT_F_MIN_HZ,
         frf::DEFAULT_F_MAX_HZ,
@@ -236,18 +456,7 @@ fn modes_json(flags: &mut Flags, out: &mut dyn Write) -> Result<(), UsageError> 
         peaks.insert(name.key(), serde_json::to_value(entry_peaks)?);
     }
     let roots = modes::natural_frequencies(&params, &seeds)?;
-    let roots: Vec<serde_json::Value> = roots
-        .iter()
-        .map(|mode| {
-            serde_json::json!({
-                "mode": modes::mode_name(mode.dominant),
-                "s": mode.s,
-                "f_d_hz": mode.f_d_hz,
-                "f_n_hz": mode.f_n_hz,
-                "zeta": mode.zeta,
-            })
-        })
-        .collect();
+    let roots: Vec<serde_json::Value> = roots.iter().map(mode_json).collect();
     let json = serde_json::json!({
         "excitation_hz": params.excitation_hz(),
         "frf_peaks": peaks,
@@ -306,7 +515,50 @@ fn comfort_json(flags: &mut Flags, out: &mut dyn Write) -> Result<(), UsageError
             params.t_end_s
         )));
     }
-    let result = response::simulate(&params)?;
+    let FullResponse { response: result, .. } = full_response(&params)?;
+    if flags.switches.iter().any(|s| s == "iso") {
+        let iso = IsoComfort::evaluate(
+            &result.weighted,
+            params.dt_s,
+            (from, to),
+            params.comfort_kx,
+            params.comfort_kz,
+        );
+        let channels: serde_json::Map<String, serde_json::Value> = WeightedChannel::ALL
+            .iter()
+            .zip(&iso.channels)
+            .map(|(channel, evaluation)| {
+                (
+                    channel.key().to_owned(),
+                    serde_json::json!({
+                        "label": channel.label(),
+                        "unit": channel.unit(),
+                        "rms": evaluation.rms,
+                        "mtvv": evaluation.mtvv,
+                        "vdv": evaluation.vdv,
+                        "peak": evaluation.peak,
+                        "crest_factor": evaluation.crest_factor,
+                    }),
+                )
+            })
+            .collect();
+        let scale: Vec<serde_json::Value> = COMFORT_SCALE
+            .iter()
+            .map(|band| serde_json::json!({"reaction": band.reaction, "from_mps2": band.from_mps2, "to_mps2": if band.to_mps2.is_finite() { serde_json::json!(band.to_mps2) } else { serde_json::Value::Null }}))
+            .collect();
+        let json = serde_json::json!({
+            "standard": "ISO 2631-1:1997, seated, comfort (Wk vertical at the seat, Wd fore-aft, We pitch)",
+            "seat_offset_m": params.seat_offset_m,
+            "channels": channels,
+            "total_mps2": iso.total_mps2,
+            "total_with_pitch_mps2": iso.total_with_pitch_mps2,
+            "verdict": iso.verdict,
+            "interval_s": [iso.interval_s.0, iso.interval_s.1],
+            "comfort_scale": scale,
+        });
+        writeln!(out, "{}", serde_json::to_string_pretty(&json)?)?;
+        return Ok(());
+    }
     let value = comfort::comfort(&result, &params, comfort::DEFAULT_WINDOW_S, (from, to));
     let json = serde_json::json!({
         "max_av_mps2": value.max_av_mps2,
@@ -654,9 +906,21 @@ fn usage() -> String {
             spec.key, spec.label, spec.symbol, spec.default, spec.valid
         ));
     }
-    text.push_str(
-        "  --rear-input     paper (phase lead, eq. 28; default) or delayed (by (a+b)/v)\n",
-    );
+    for spec in CHOICES {
+        let options: Vec<String> = spec
+            .id
+            .options()
+            .iter()
+            .map(|(key, label)| format!("{key} ({label})"))
+            .collect();
+        text.push_str(&format!(
+            "  --{:<14} {}: {}; default {}\n",
+            spec.key,
+            spec.label,
+            options.join(", "),
+            Params::default().choice(spec.id)
+        ));
+    }
     text
 }
 
@@ -676,10 +940,12 @@ fn run(args: &[String]) -> Result<(), UsageError> {
     } else {
         args[1..].to_vec()
     };
-    let mut flags = Flags::parse(&flag_args, &["json", "list"])?;
+    let mut flags = Flags::parse(&flag_args, &["json", "list", "iso", "shapes"])?;
     let (model_flags, extra): (bool, &[&str]) = match command.as_str() {
         "response" => (true, &["method", "substeps"]),
-        "modes" => (true, &[]),
+        "modes" => (true, &["locus", "from", "to", "steps"]),
+        "bump" => (true, &[]),
+        "road" => (true, &["class"]),
         "frf" => (true, &["f-min", "f-max", "points"]),
         "validate" => (false, &["t-end", "dt"]),
         "comfort" => (true, &["from", "to"]),
@@ -698,6 +964,8 @@ fn run(args: &[String]) -> Result<(), UsageError> {
         "response" => response_csv(&mut flags, &mut out)?,
         "frf" => frf_csv(&mut flags, &mut out)?,
         "modes" => modes_json(&mut flags, &mut out)?,
+        "bump" => bump_csv(&mut flags, &mut out)?,
+        "road" => road_json(&mut flags, &mut out)?,
         "validate" => validate_csv(&mut flags, &mut out)?,
         "comfort" => comfort_json(&mut flags, &mut out)?,
         "hysteresis" => hysteresis_csv(&mut flags, &mut out)?,
