@@ -4,7 +4,7 @@
 #![cfg(feature = "app")]
 
 use egui::accesskit::Role;
-use egui_kittest::kittest::Queryable as _;
+use egui_kittest::kittest::{NodeT as _, Queryable as _};
 use egui_kittest::Harness;
 use fracride::app::{FracrideApp, View};
 use fracride::model::half_car::Dof;
@@ -197,4 +197,73 @@ fn the_validation_and_fractional_element_views_render() {
         .query_by_label_contains("(c) varied order α")
         .is_some());
     assert!(harness.query_by_label("relative difference").is_some());
+}
+
+#[test]
+fn each_road_profile_computes_and_the_new_views_render() {
+    let mut harness = harness();
+    for (profile, label, status) in [
+        (
+            fracride::RoadProfile::Random,
+            "random (ISO 8608)",
+            "ISO 8608 class C",
+        ),
+        (
+            fracride::RoadProfile::Bump,
+            "bump or pothole",
+            "bump of 0.05 m",
+        ),
+        (fracride::RoadProfile::Sine, "sinusoid (paper)", "sinusoid"),
+    ] {
+        // As a person would: open the combo box and pick the profile.
+        harness.get_by_label("Road profile").click();
+        harness.run();
+        harness.get_by_label(label).click();
+        harness.run();
+        let app = harness.state();
+        assert_eq!(app.params().road_profile, profile);
+        let analysis = app
+            .analysis()
+            .expect("every profile computes at the defaults");
+        assert_eq!(
+            analysis.random.is_some(),
+            profile == fracride::RoadProfile::Random
+        );
+        assert!(
+            harness.query_by_label_contains(status).is_some(),
+            "{profile:?}: the status line names the road"
+        );
+        let marks = [
+            (View::Iso, "ISO 2631-1 Annex C comfort scale"),
+            (View::Iso, "total a_v ="),
+            (View::Loads, "front dynamic tire load −F1"),
+            (View::Modes, "Root locus against"),
+            (View::Time, "body bounce zc · transient"),
+        ];
+        for (view, mark) in marks {
+            harness.state_mut().set_view(view);
+            if view == View::Modes {
+                // The mode shape is animated: it repaints every frame and never settles.
+                harness.run_steps(4);
+            } else {
+                harness.run();
+            }
+            assert!(
+                harness.query_all_by_label_contains(mark).next().is_some(),
+                "{profile:?} {view:?} shows no {mark:?}"
+            );
+        }
+        harness.state_mut().set_view(View::Time);
+        harness.run();
+    }
+}
+
+#[test]
+fn sliders_that_a_profile_does_not_use_are_disabled() {
+    let harness = harness();
+    // On the sinusoid the bump's height does not matter: its slider is there but disabled.
+    let slider = harness.get_by_role_and_label(Role::Slider, "Bump height h");
+    assert!(slider.accesskit_node().is_disabled());
+    let amplitude = harness.get_by_role_and_label(Role::Slider, "Road amplitude A");
+    assert!(!amplitude.accesskit_node().is_disabled());
 }

@@ -419,9 +419,9 @@ fn mode_shapes_are_null_vectors_and_the_locus_is_continuous() {
     assert_eq!(*values.last().unwrap(), 1.0);
     let locus = root_locus(&params, ParamId::Alpha, &values).unwrap();
     for step in locus.windows(2) {
-        let (before, after) = (&step[0].1, &step[1].1);
-        assert_eq!(before.len(), 4, "four modes at α = {}", step[0].0);
-        assert_eq!(after.len(), 4, "four modes at α = {}", step[1].0);
+        let (before, after) = (&step[0].modes, &step[1].modes);
+        assert_eq!(before.len(), 4, "four modes at α = {}", step[0].value);
+        assert_eq!(after.len(), 4, "four modes at α = {}", step[1].value);
         // A step of 0.035 in α moves no root by more than 10 % of its size. (The two
         // wheel hops lie within 0.3 % of each other and may swap places in the sorted list,
         // so each root is matched to its nearest predecessor.)
@@ -433,13 +433,13 @@ fn mode_shapes_are_null_vectors_and_the_locus_is_continuous() {
             assert!(
                 nearest < 0.1 * a.root().norm(),
                 "α = {}: jump {nearest}",
-                step[1].0
+                step[1].value
             );
         }
     }
     // At its end, α = β = 1, the locus must land on the viscous half car's eigenvalues, those
     // of the 8×8 state matrix [[0, I], [−M⁻¹K, −M⁻¹C]] (nalgebra's real Schur form).
-    let end = &locus.last().unwrap().1;
+    let end = &locus.last().unwrap().modes;
     let viscous = HalfCar::new(&Params {
         alpha: 1.0,
         ..params

@@ -226,8 +226,11 @@ fn bad_input_exits_2_with_one_line_naming_the_parameter() {
         ),
         (&["frf", "--f-min", "10", "--f-max", "1"], "f-min = 10"),
         (&["nonsense"], "unknown command"),
-        (&["road", "--class", "Z"], "--road-class = 'Z' is not a valid ISO 8608 class"),
-        (&["bump", "--t-end", "0.1"], "needs t-end ≥"),
+        (
+            &["road", "--class", "Z"],
+            "--road-class = 'Z' is not a valid ISO 8608 class",
+        ),
+        (&["bump", "--t-end", "0.1"], "needs t-end of at least"),
         (&["modes", "--locus", "gamma"], "--locus = 'gamma'"),
         (&["study", "nonsense"], "unknown study 'nonsense'"),
     ] {
@@ -253,7 +256,9 @@ fn issue_5_commands_run() {
     assert_eq!(json["class"], "B");
     let outputs = json["outputs"].as_array().unwrap();
     assert!(outputs.iter().any(|row| row["output"] == "tire_load1"));
-    assert!(outputs.iter().all(|row| row["exact_rms"].as_f64().unwrap() > 0.0));
+    assert!(outputs
+        .iter()
+        .all(|row| row["exact_rms"].as_f64().unwrap() > 0.0));
 
     let (code, stdout, stderr) = cli(&["bump", "--speed-kmh", "30", "--t-end", "4"]);
     assert_eq!(code, 0, "{stderr}");
@@ -263,7 +268,9 @@ fn issue_5_commands_run() {
     let (code, stdout, _) = cli(&["modes", "--shapes"]);
     assert_eq!(code, 0);
     let json: serde_json::Value = serde_json::from_str(&stdout).unwrap();
-    assert!(json["roots"][0]["shape"]["zc"]["magnitude"].as_f64().is_some());
+    assert!(json["roots"][0]["shape"]["zc"]["magnitude"]
+        .as_f64()
+        .is_some());
 
     let (code, stdout, _) = cli(&["modes", "--locus", "alpha", "--steps", "4"]);
     assert_eq!(code, 0);

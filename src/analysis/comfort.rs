@@ -53,7 +53,7 @@ pub fn comfort(
     let squared = combined_acceleration_squared(response, params);
     let dt = params.dt_s;
     let cumulative = cumulative_integral(&squared, dt);
-    let running = running_rms(&squared, dt, window_s);
+    let running = running_rms(&squared, dt, window_s, RecordStart::AverageSoFar);
     let (max_index, max_av) =
         running.iter().enumerate().fold(
             (0, 0.0_f64),
@@ -90,20 +90,36 @@ fn cumulative_integral(values: &[f64], dt: f64) -> Vec<f64> {
     cumulative
 }
 
+/// How a running RMS treats its first `window` seconds, where the window reaches back before
+/// the record.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum RecordStart {
+    /// The mean over `[0, t]` (the paper's time-dependent a_v, as read here).
+    AverageSoFar,
+    /// The signal is zero before `t = 0` and the mean is over the whole window (ISO 2631-1
+    /// eq. 2 taken literally: a running RMS never exceeds the largest one of a stationary
+    /// signal).
+    ZeroBefore,
+}
+
 /// The running RMS of a signal given by its squares, sampled every `dt`: at each sample, the
-/// root of the mean square over the preceding `window_s` (over `[0, t]` while `t` is shorter;
-/// ISO 2631-1's running RMS with linear integration, eq. 2).
-pub fn running_rms(squared: &[f64], dt: f64, window_s: f64) -> Vec<f64> {
+/// root of the mean square over the preceding `window_s` (ISO 2631-1's running RMS with
+/// linear integration, eq. 2); `start` says what it is while `t` is shorter than the window.
+pub fn running_rms(squared: &[f64], dt: f64, window_s: f64, start: RecordStart) -> Vec<f64> {
     let cumulative = cumulative_integral(squared, dt);
     let window_steps = ((window_s / dt).round() as usize).max(1);
     (0..squared.len())
         .map(|k| {
             let first = k.saturating_sub(window_steps);
-            let span = (k - first) as f64 * dt;
-            if span > 0.0 {
-                ((cumulative[k] - cumulative[first]) / span).max(0.0).sqrt()
-            } else {
-                squared[k].sqrt()
+            let span = match start {
+                RecordStart::AverageSoFar => (k - first) as f64 * dt,
+                RecordStart::ZeroBefore => window_steps as f64 * dt,
+            };
+            match (k > first, start) {
+                (true, _) => ((cumulative[k] - cumulative[first]) / span).max(0.0).sqrt(),
+                // At t = 0 the mean so far is the value itself; over a whole window, nothing.
+                (false, RecordStart::AverageSoFar) => squared[k].sqrt(),
+                (false, RecordStart::ZeroBefore) => 0.0,
             }
         })
         .collect()

@@ -10,7 +10,7 @@
 //! The weightings are applied exactly: to the Laplace transforms of the accelerations before
 //! the inverse transform (sinusoid and bump roads), or to each harmonic of the random road.
 
-use crate::analysis::comfort::running_rms;
+use crate::analysis::comfort::{running_rms, RecordStart};
 use num_complex::Complex64;
 use std::f64::consts::{FRAC_1_SQRT_2, TAU};
 
@@ -196,7 +196,7 @@ impl Evaluation {
         let rms = (trapezoid(2) / duration).sqrt();
         let peak = part.iter().fold(0.0_f64, |acc, v| acc.max(v.abs()));
         let squared: Vec<f64> = part.iter().map(|v| v * v).collect();
-        let mtvv = running_rms(&squared, dt_s, 1.0)
+        let mtvv = running_rms(&squared, dt_s, 1.0, RecordStart::ZeroBefore)
             .into_iter()
             .fold(0.0_f64, f64::max);
         Self {
@@ -330,7 +330,7 @@ impl IsoComfort {
             total_with_pitch_mps2: total_with_pitch,
             verdict: verdict(total),
             interval_s: (from as f64 * dt_s, to as f64 * dt_s),
-            running_total_mps2: running_rms(&combined, dt_s, 1.0),
+            running_total_mps2: running_rms(&combined, dt_s, 1.0, RecordStart::ZeroBefore),
         }
     }
 }

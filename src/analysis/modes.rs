@@ -132,6 +132,15 @@ pub fn natural_frequencies(params: &Params, seeds_hz: &[f64]) -> Result<Vec<Mode
     Ok(modes_of(&car, roots_from(&car, &extra)))
 }
 
+/// The roots at one value of a root locus.
+#[derive(Clone, Debug, PartialEq, serde::Serialize)]
+pub struct LocusPoint {
+    /// The varied parameter's value.
+    pub value: f64,
+    /// The roots there, ascending in damped frequency.
+    pub modes: Vec<Mode>,
+}
+
 /// How the roots move as one parameter (α, β, or any other of [`ParamId`]) steps through
 /// `values`: a root locus. Every step seeds Newton with the previous step's roots as well as
 /// the undamped modes, so that each root is followed continuously.
@@ -139,7 +148,7 @@ pub fn root_locus(
     params: &Params,
     id: ParamId,
     values: &[f64],
-) -> Result<Vec<(f64, Vec<Mode>)>, ParamError> {
+) -> Result<Vec<LocusPoint>, ParamError> {
     let mut previous: Vec<Complex64> = Vec::new();
     values
         .iter()
@@ -150,7 +159,10 @@ pub fn root_locus(
             let car = HalfCar::new(&stepped);
             let roots = roots_from(&car, &previous);
             previous = roots.clone();
-            Ok((value, modes_of(&car, roots)))
+            Ok(LocusPoint {
+                value,
+                modes: modes_of(&car, roots),
+            })
         })
         .collect()
 }

@@ -6,8 +6,8 @@
 //! refused with a message naming the range.
 
 use super::sweep::{self, SweepSettings, MAX_VALUES};
-use crate::model::params::{ParamGroup, ParamSpec, PARAMS};
-use crate::{ParamId, Params, RearInput};
+use crate::model::params::{ChoiceSpec, ParamGroup, ParamSpec, CHOICES, PARAMS};
+use crate::{ParamId, Params};
 use egui::{RichText, Slider, SliderClamping, Ui};
 
 /// The groups in display order, with their headings.
@@ -43,11 +43,18 @@ pub fn params_ui(ui: &mut Ui, params: &mut Params, refused: &mut Option<String>)
         egui::CollapsingHeader::new(heading)
             .default_open(group != ParamGroup::Comfort)
             .show(ui, |ui| {
-                for spec in PARAMS.iter().filter(|spec| spec.group == group) {
-                    param_slider(ui, params, spec, refused);
+                for spec in CHOICES.iter().filter(|spec| spec.group == group) {
+                    choice_ui(ui, params, spec);
                 }
-                if group == ParamGroup::Road {
-                    rear_input_ui(ui, &mut params.rear_input);
+                for spec in PARAMS.iter().filter(|spec| spec.group == group) {
+                    let used = params.is_used(spec.id);
+                    ui.add_enabled_ui(used, |ui| param_slider(ui, params, spec, refused))
+                        .response
+                        .on_disabled_hover_text(format!(
+                            "{}: not used by the {} road profile",
+                            spec.label,
+                            params.road_profile.label()
+                        ));
                 }
                 if ui
                     .button(format!("Reset {}", heading.to_lowercase()))
@@ -64,8 +71,9 @@ fn reset_group(params: &mut Params, group: ParamGroup) {
     for spec in PARAMS.iter().filter(|spec| spec.group == group) {
         params.set(spec.id, spec.default);
     }
-    if group == ParamGroup::Road {
-        params.rear_input = RearInput::default();
+    let defaults = Params::default();
+    for spec in CHOICES.iter().filter(|spec| spec.group == group) {
+        params.set_choice(spec.id, defaults.choice(spec.id));
     }
 }
 
@@ -135,19 +143,34 @@ fn refusal(spec: &ParamSpec, value: f64) -> String {
     }
 }
 
-fn rear_input_ui(ui: &mut Ui, rear_input: &mut RearInput) {
-    egui::ComboBox::from_label("Rear road input")
-        .selected_text(rear_input.label())
-        .show_ui(ui, |ui| {
-            for model in RearInput::ALL {
-                ui.selectable_value(rear_input, model, model.label());
-            }
-        })
-        .response
-        .on_hover_text(
-            "How the rear wheel meets the road: the paper's eq. 28 (a phase lead present from \
-             t = 0) or the physical delay (a+b)/v.",
-        );
+/// A choice parameter as a combo box, disabled where the road profile does not use it.
+fn choice_ui(ui: &mut Ui, params: &mut Params, spec: &ChoiceSpec) {
+    let options = spec.id.options();
+    let selected = params.choice(spec.id);
+    let selected_label = options
+        .iter()
+        .find(|(key, _)| *key == selected)
+        .map_or(selected, |(_, label)| label);
+    let used = params.choice_is_used(spec.id);
+    ui.add_enabled_ui(used, |ui| {
+        egui::ComboBox::from_label(spec.label)
+            .selected_text(selected_label)
+            .show_ui(ui, |ui| {
+                for (key, label) in &options {
+                    if ui.selectable_label(*key == selected, *label).clicked() {
+                        params.set_choice(spec.id, key);
+                    }
+                }
+            })
+            .response
+            .on_hover_text(spec.help)
+    })
+    .response
+    .on_disabled_hover_text(format!(
+        "{}: not used by the {} road profile",
+        spec.label,
+        params.road_profile.label()
+    ));
 }
 
 /// What the compare section asks the app to do this frame.

@@ -14,6 +14,9 @@ mod bench;
 mod controls;
 mod engine;
 mod hysteresis_view;
+mod iso_view;
+mod loads_view;
+mod modes_view;
 mod plot_util;
 mod status;
 mod studies_view;
@@ -503,6 +506,9 @@ impl FracrideApp {
             View::Spectra => views::spectra_ui(ui, &mut views.spectra, &runs),
             View::Frf => views::frf_ui(ui, &mut views.frf, &runs),
             View::Comfort => views::comfort_ui(ui, &runs, sweep_points),
+            View::Iso => iso_view::iso_ui(ui, &runs),
+            View::Loads => loads_view::loads_ui(ui, &runs),
+            View::Modes => views.modes.ui(ui, &runs),
             View::Hysteresis => views.hysteresis.ui(ui),
             View::Validation => views.validation.ui(ui),
         }

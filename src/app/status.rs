@@ -34,7 +34,7 @@ pub fn summary(analysis: &Analysis) -> String {
     let total_ms = timings.response_ms + timings.spectra_ms + timings.frf_ms + timings.comfort_ms;
     format!(
         "recompute {:.1} ms (response {:.1}, spectra {:.1}, FRF and modes {:.1}, comfort {:.1}) · \
-         error estimate {} (relative, worst channel) · {} samples · rear input: {}",
+         error estimate {} (relative, worst channel) · {} samples · road: {}",
         total_ms,
         timings.response_ms,
         timings.spectra_ms,
@@ -42,8 +42,31 @@ pub fn summary(analysis: &Analysis) -> String {
         timings.comfort_ms,
         format_value(analysis.response.worst_relative_error()),
         analysis.response.t_s.len(),
-        analysis.params.rear_input.label()
+        road_description(&analysis.params)
     )
+}
+
+/// The road profile in a few words, with what its response depends on.
+fn road_description(params: &crate::Params) -> String {
+    use crate::RoadProfile;
+    match params.road_profile {
+        RoadProfile::Sine => format!("sinusoid, rear input {}", params.rear_input.label()),
+        RoadProfile::Random => format!(
+            "ISO 8608 class {}, seed {} (stationary realization)",
+            params.road_class.key(),
+            params.road_seed
+        ),
+        RoadProfile::Bump => format!(
+            "{} of {} m over {} m",
+            if params.bump_height_m < 0.0 {
+                "pothole"
+            } else {
+                "bump"
+            },
+            format_value(params.bump_height_m.abs()),
+            format_value(params.bump_length_m)
+        ),
+    }
 }
 
 /// Why the result may not be trustworthy, one sentence per reason.
@@ -60,7 +83,9 @@ pub fn warnings(analysis: &Analysis) -> Vec<String> {
     }
     let excitation_hz = params.excitation_hz();
     let samples_per_period = 1.0 / (params.dt_s * excitation_hz);
-    if samples_per_period < MIN_SAMPLES_PER_PERIOD {
+    if params.road_profile == crate::RoadProfile::Sine
+        && samples_per_period < MIN_SAMPLES_PER_PERIOD
+    {
         found.push(format!(
             "Sampling is coarse: {} samples per excitation period (v/l = {} Hz); raise the sample \
              rate to at least {} Hz.",
@@ -70,7 +95,8 @@ pub fn warnings(analysis: &Analysis) -> Vec<String> {
         ));
     }
     if let Some((settle_s, name)) = slowest_settle(analysis) {
-        if params.t_end_s < settle_s {
+        // The random road's realization is stationary from the start: no transient.
+        if params.road_profile != crate::RoadProfile::Random && params.t_end_s < settle_s {
             found.push(format!(
                 "The window t_end = {} s is shorter than three time constants of the slowest mode \
                  ({name}: {} s): the transient has not settled, so the spectra and the overall RMS \
@@ -80,5 +106,12 @@ pub fn warnings(analysis: &Analysis) -> Vec<String> {
             ));
         }
     }
+    found.extend(analysis.notes.iter().map(|note| {
+        let mut sentence = note.clone();
+        if let Some(first) = sentence.get(..1) {
+            sentence.replace_range(..1, &first.to_uppercase());
+        }
+        format!("{sentence}.")
+    }));
     found
 }

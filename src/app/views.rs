@@ -2,6 +2,7 @@
 //! the pinned ghost) and never computes a response itself.
 
 use super::hysteresis_view::HysteresisView;
+use super::modes_view::ModesView;
 use super::plot_util::{
     decimal_grid, decimal_tick_label, envelope, format_value, hover_label, legend, log10_grid,
     log10_tick_label, plot, thinned_pairs, ENTRY_COLORS, EXCITATION_COLOR, GHOST_COLOR,
@@ -29,7 +30,8 @@ pub struct Run<'a> {
 }
 
 impl Run<'_> {
-    fn width(&self) -> f32 {
+    /// Line width: thin for the ghost.
+    pub fn width(&self) -> f32 {
         if self.ghost {
             1.0
         } else {
@@ -52,6 +54,12 @@ pub enum View {
     Frf,
     /// Running a_v.
     Comfort,
+    /// ISO 2631-1 weighted comfort.
+    Iso,
+    /// Suspension travel and tire load.
+    Loads,
+    /// Complex roots, root locus, mode shapes.
+    Modes,
     /// The fractional Kelvin element's force–displacement loop.
     Hysteresis,
     /// The 3-DOF validation benchmark (Figure 8).
@@ -60,12 +68,15 @@ pub enum View {
 
 impl View {
     /// All views, in tab order.
-    pub const ALL: [Self; 7] = [
+    pub const ALL: [Self; 10] = [
         Self::Time,
         Self::Phase,
         Self::Spectra,
         Self::Frf,
         Self::Comfort,
+        Self::Iso,
+        Self::Loads,
+        Self::Modes,
         Self::Hysteresis,
         Self::Validation,
     ];
@@ -84,6 +95,9 @@ impl View {
             Self::Spectra => "Spectra",
             Self::Frf => "FRF and modes",
             Self::Comfort => "Ride comfort",
+            Self::Iso => "ISO 2631 comfort",
+            Self::Loads => "Tire load & travel",
+            Self::Modes => "Modes & locus",
             Self::Hysteresis => "Hysteresis loop",
             Self::Validation => "Validation",
         }
@@ -105,6 +119,8 @@ pub struct ViewSettings {
     pub hysteresis: HysteresisView,
     /// Validation view.
     pub validation: ValidationView,
+    /// Modal view.
+    pub modes: ModesView,
 }
 
 /// Short symbol of a degree of freedom for axis titles.

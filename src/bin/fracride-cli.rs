@@ -4,10 +4,10 @@
 //! CLI, the app and the URL state accept the same names and ranges. Bad input exits with
 //! status 2 and one line on stderr naming the parameter, its value and the valid range.
 
-use fracride::analysis::recompute::Analyzer;
 use fracride::analysis::iso2631::{IsoComfort, WeightedChannel, COMFORT_SCALE};
 use fracride::analysis::outputs::{derived_series, static_tire_load_n, Derived};
 use fracride::analysis::random_road::{random_statistics, realization_response, statistics_rows};
+use fracride::analysis::recompute::Analyzer;
 use fracride::analysis::{
     benchmark, comfort, frf, hysteresis, modes, reproduction, response, studies, time_domain,
 };
@@ -199,6 +199,16 @@ fn response_csv(flags: &mut Flags, out: &mut dyn Write) -> Result<(), UsageError
     write_response(&params, &method, substeps, out)
 }
 
+/// The columns of a response CSV.
+struct ResponseTable {
+    t_s: Vec<f64>,
+    values: [[Vec<f64>; 3]; 4],
+    /// Further named columns (derived outputs, weighted accelerations).
+    extra: Vec<(String, Vec<f64>)>,
+    /// Channels unbounded at t = 0, for the note on stderr.
+    unbounded: Vec<String>,
+}
+
 /// The response CSV of `params` by `method`; the stepper gives the four coordinates only.
 fn write_response(
     params: &Params,
@@ -206,8 +216,12 @@ fn write_response(
     substeps: Option<usize>,
     out: &mut dyn Write,
 ) -> Result<(), UsageError> {
-    let (t_s, values, extra, unbounded): (Vec<f64>, [[Vec<f64>; 3]; 4], Vec<(String, Vec<f64>)>, Vec<String>) =
-        match method {
+    let ResponseTable {
+        t_s,
+        values,
+        extra,
+        unbounded,
+    } = match method {
             "laplace" => {
                 let FullResponse { response, derived } = full_response(params)?;
                 let unbounded = response
@@ -226,7 +240,12 @@ fn write_response(
                             .zip(response.weighted),
                     )
                     .collect();
-                (response.t_s, response.values, extra, unbounded)
+                ResponseTable {
+                    t_s: response.t_s,
+                    values: response.values,
+                    extra,
+                    unbounded,
+                }
             }
             "stepper" => {
                 let substeps = substeps.unwrap_or(4);
@@ -237,7 +256,12 @@ fn write_response(
                 }
                 let result =
                     time_domain::simulate_stepped(params, substeps, time_domain::Scheme::Bdf2)?;
-                (result.t_s, result.values, Vec::new(), Vec::new())
+                ResponseTable {
+                    t_s: result.t_s,
+                    values: result.values,
+                    extra: Vec::new(),
+                    unbounded: Vec::new(),
+                }
             }
             other => {
                 return Err(UsageError(format!(
@@ -292,7 +316,11 @@ fn bump_csv(flags: &mut Flags, out: &mut dyn Write) -> Result<(), UsageError> {
         } else {
             String::new()
         };
-        eprintln!("peak {}: {peak:.4e} {}{reference}", output.label(), output.unit());
+        eprintln!(
+            "peak {}: {peak:.4e} {}{reference}",
+            output.label(),
+            output.unit()
+        );
     }
     let bounce = response.series(Dof::Bounce, Derivative::Acceleration);
     let peak = bounce.iter().fold(0.0_f64, |m, v| m.max(v.abs()));
@@ -326,7 +354,12 @@ fn road_json(flags: &mut Flags, out: &mut dyn Write) -> Result<(), UsageError> {
         params.comfort_kx,
         params.comfort_kz,
     );
-    let paper = comfort::comfort(&response, &params, comfort::DEFAULT_WINDOW_S, (0.0, params.t_end_s));
+    let paper = comfort::comfort(
+        &response,
+        &params,
+        comfort::DEFAULT_WINDOW_S,
+        (0.0, params.t_end_s),
+    );
     realized.push(paper.overall_rms_mps2);
     realized.push(iso.total_mps2);
     let rows: Vec<serde_json::Value> = statistics_rows(&exact)
@@ -434,11 +467,15 @@ fn modes_json(flags: &mut Flags, out: &mut dyn Write) -> Result<(), UsageError> 
             .collect();
         let points: Vec<serde_json::Value> = modes::root_locus(&params, id, &values)?
             .iter()
-            .map(|(value, modes)| {
-                serde_json::json!({ order.as_str(): value, "roots": modes.iter().map(mode_json).collect::<Vec<_>>() })
+            .map(|point| {
+                serde_json::json!({ order.as_str(): point.value, "roots": point.modes.iter().map(mode_json).collect::<Vec<_>>() })
             })
             .collect();
-        writeln!(out, "{}", serde_json::to_string_pretty(&serde_json::json!({ "locus": points }))?)?;
+        writeln!(
+            out,
+            "{}",
+            serde_json::to_string_pretty(&serde_json::json!({ "locus": points }))?
+        )?;
         return Ok(());
     }
     let grid = frf::log_grid(
@@ -515,7 +552,9 @@ fn comfort_json(flags: &mut Flags, out: &mut dyn Write) -> Result<(), UsageError
             params.t_end_s
         )));
     }
-    let FullResponse { response: result, .. } = full_response(&params)?;
+    let FullResponse {
+        response: result, ..
+    } = full_response(&params)?;
     if flags.switches.iter().any(|s| s == "iso") {
         let iso = IsoComfort::evaluate(
             &result.weighted,

@@ -596,7 +596,7 @@ pub enum ParamError {
         what: &'static str,
     },
     /// The time window ends before something the run needs has happened.
-    #[error("t-end = {t_end} s is too short: {what} needs t-end ≥ {needed:.3} s")]
+    #[error("t-end = {t_end} s is too short: {what} needs t-end of at least {needed:.3} s")]
     WindowTooShort {
         /// The requested window, s.
         t_end: f64,
@@ -783,6 +783,29 @@ impl Params {
     /// Time the bump takes to pass under one wheel, `L_b / v`, s.
     pub fn bump_duration_s(&self) -> f64 {
         self.bump_length_m / self.speed_mps()
+    }
+
+    /// Whether a parameter affects the result under the selected road profile: the
+    /// sinusoid's amplitude and wavelength, the random road's seed and the bump's size each
+    /// matter only for their own profile.
+    pub fn is_used(&self, id: ParamId) -> bool {
+        match id {
+            ParamId::Amplitude | ParamId::Wavelength => self.road_profile == RoadProfile::Sine,
+            ParamId::RoadSeed => self.road_profile == RoadProfile::Random,
+            ParamId::BumpHeight | ParamId::BumpLength => self.road_profile == RoadProfile::Bump,
+            _ => true,
+        }
+    }
+
+    /// Whether a choice affects the result: the class only on the random road, and the
+    /// rear-input model only on the sinusoid (the random road and the bump always reach the
+    /// rear wheel `(a+b)/v` later).
+    pub fn choice_is_used(&self, id: ChoiceId) -> bool {
+        match id {
+            ChoiceId::RoadProfile => true,
+            ChoiceId::RoadClass => self.road_profile == RoadProfile::Random,
+            ChoiceId::RearInput => self.road_profile == RoadProfile::Sine,
+        }
     }
 
     /// Number of output samples on `[0, t_end]`, both ends included.

@@ -1,0 +1,193 @@
+//! The ISO 2631-1 comfort view: the weighted accelerations, their evaluation values, the
+//! overall total with the comfort scale's verdict, and the weighting curves themselves.
+
+use super::plot_util::{envelope, format_value, hover_label, log10_grid, log10_tick_label, plot};
+use super::views::Run;
+use crate::analysis::iso2631::{WeightedChannel, Weighting, COMFORT_SCALE};
+use egui::{Color32, RichText, Ui};
+use egui_plot::{Line, LineStyle};
+
+/// Colours of the three weightings' curves.
+const WEIGHTING_COLORS: [Color32; 3] = [
+    Color32::from_rgb(31, 119, 180),
+    Color32::from_rgb(255, 127, 14),
+    Color32::from_rgb(44, 160, 44),
+];
+
+/// The ISO view.
+pub fn iso_ui(ui: &mut Ui, runs: &[Run<'_>]) {
+    let Some(current) = runs.iter().find(|run| !run.ghost) else {
+        return;
+    };
+    let params = current.analysis.params;
+    ui.label(format!(
+        "ISO 2631-1 (seated, comfort): seat vertical zc'' − d·θ'' with d = {} m weighted by Wk, \
+         fore-aft L·θ'' (L = {} m) by Wd, pitch θ'' by We; total a_v = sqrt(kx² a_wx² + kz² a_wz²) \
+         with kx = {}, kz = {}. The paper's a_v (no weighting) is in the Ride comfort tab.",
+        format_value(params.seat_offset_m),
+        format_value(params.comfort_length_m),
+        format_value(params.comfort_kx),
+        format_value(params.comfort_kz),
+    ));
+    for run in runs {
+        let iso = &run.analysis.iso_comfort;
+        ui.label(
+            RichText::new(format!(
+                "{}: total a_v = {} m/s² over [{}, {}] s: {} (with pitch, 0.4 m/rad · a_wry: {} m/s²)",
+                run.name,
+                format_value(iso.total_mps2),
+                format_value(iso.interval_s.0),
+                format_value(iso.interval_s.1),
+                iso.verdict,
+                format_value(iso.total_with_pitch_mps2),
+            ))
+            .color(run.color)
+            .strong(),
+        );
+    }
+    ui.columns(2, |columns| {
+        evaluation_table(&mut columns[0], runs);
+        scale_table(&mut columns[1], current.analysis.iso_comfort.total_mps2);
+    });
+    let height = ((ui.available_height() - 60.0) / 2.0).max(140.0);
+    ui.columns(2, |columns| {
+        columns[0].label("Running RMS (1 s) of the ISO total, and the paper's unweighted a_v");
+        plot("iso running", true)
+            .height(height)
+            .x_axis_label("t (s)")
+            .y_axis_label("running RMS (m/s²)")
+            .label_formatter(hover_label("t", "s", "a".to_owned(), "m/s²", false))
+            .include_y(0.0)
+            .show(&mut columns[0], |plot_ui| {
+                for run in runs {
+                    let response = &run.analysis.response;
+                    let end = response.t_s.last().copied().unwrap_or(0.0);
+                    let iso = envelope(
+                        &response.t_s,
+                        &run.analysis.iso_comfort.running_total_mps2,
+                        0.0,
+                        end,
+                        0,
+                    );
+                    plot_ui.line(
+                        Line::new(format!("ISO a_v · {}", run.name), iso)
+                            .color(run.color)
+                            .width(1.6),
+                    );
+                    let paper = envelope(
+                        &response.t_s,
+                        &run.analysis.comfort.running_av_mps2,
+                        0.0,
+                        end,
+                        0,
+                    );
+                    plot_ui.line(
+                        Line::new(format!("paper a_v · {}", run.name), paper)
+                            .color(run.color.gamma_multiply(0.6))
+                            .style(LineStyle::dashed_dense())
+                            .width(1.0),
+                    );
+                }
+            });
+        columns[1].label("Weighting factors |W(f)| of ISO 2631-1 (band-limited)");
+        plot("iso weightings", true)
+            .height(height)
+            .x_axis_label("f (Hz), log scale")
+            .y_axis_label("|W| (–)")
+            .x_grid_spacer(log10_grid)
+            .x_axis_formatter(log10_tick_label)
+            .label_formatter(hover_label("f", "Hz", "|W|".to_owned(), "", true))
+            .show(&mut columns[1], |plot_ui| {
+                for (weighting, color) in Weighting::ALL.into_iter().zip(WEIGHTING_COLORS) {
+                    let points: Vec<[f64; 2]> = (0..=300)
+                        .map(|k| {
+                            let log_f = -1.0 + 3.0 * k as f64 / 300.0;
+                            [log_f, weighting.gain(10f64.powf(log_f))]
+                        })
+                        .collect();
+                    let use_of = match weighting {
+                        Weighting::Wk => "vertical",
+                        Weighting::Wd => "horizontal",
+                        Weighting::We => "rotational",
+                    };
+                    plot_ui.line(
+                        Line::new(format!("{} ({use_of})", weighting.name()), points).color(color),
+                    );
+                }
+            });
+    });
+}
+
+/// One row per run and channel: RMS, MTVV, VDV, crest factor; on the random road also the
+/// exact stationary RMS.
+fn evaluation_table(ui: &mut Ui, runs: &[Run<'_>]) {
+    ui.label(RichText::new("Evaluation values").strong());
+    let random = runs.iter().any(|run| run.analysis.random.is_some());
+    egui::Grid::new("iso evaluation")
+        .striped(true)
+        .show(ui, |ui| {
+            let mut headings = vec!["run", "channel", "a_w RMS", "MTVV", "VDV", "crest"];
+            if random {
+                headings.push("exact RMS (random road)");
+            }
+            for heading in headings {
+                ui.label(RichText::new(heading).strong());
+            }
+            ui.end_row();
+            for run in runs {
+                let iso = &run.analysis.iso_comfort;
+                for (index, channel) in WeightedChannel::ALL.into_iter().enumerate() {
+                    let evaluation = iso.channels[index];
+                    let unit = channel.unit();
+                    let dose_unit = if unit == "m/s²" {
+                        "m/s^1.75"
+                    } else {
+                        "rad/s^1.75"
+                    };
+                    ui.label(RichText::new(&run.name).color(run.color));
+                    ui.label(channel.label());
+                    ui.label(format!("{} {unit}", format_value(evaluation.rms)));
+                    ui.label(format!("{} {unit}", format_value(evaluation.mtvv)));
+                    ui.label(format!("{} {dose_unit}", format_value(evaluation.vdv)));
+                    ui.label(format_value(evaluation.crest_factor));
+                    if let Some(stats) = &run.analysis.random {
+                        ui.label(format!("{} {unit}", format_value(stats.weighted[index])));
+                    } else if random {
+                        ui.label("–");
+                    }
+                    ui.end_row();
+                }
+            }
+        });
+}
+
+/// The comfort scale of Annex C with the current total's bands highlighted.
+fn scale_table(ui: &mut Ui, total: f64) {
+    let highlight = ui.visuals().warn_fg_color;
+    ui.label(RichText::new("ISO 2631-1 Annex C comfort scale (public transport)").strong());
+    egui::Grid::new("iso scale").striped(true).show(ui, |ui| {
+        ui.label(RichText::new("overall a_v (m/s²)").strong());
+        ui.label(RichText::new("likely reaction").strong());
+        ui.end_row();
+        for band in COMFORT_SCALE {
+            let range = if band.to_mps2.is_finite() {
+                format!("{} – {}", band.from_mps2, band.to_mps2)
+            } else {
+                format!("> {}", band.from_mps2)
+            };
+            let here = (band.from_mps2..band.to_mps2).contains(&total);
+            let text = |s: String| {
+                if here {
+                    RichText::new(format!("[now] {s}"))
+                        .strong()
+                        .color(highlight)
+                } else {
+                    RichText::new(s)
+                }
+            };
+            ui.label(text(range));
+            ui.label(text(band.reaction.to_owned()));
+            ui.end_row();
+        }
+    });
+}

@@ -1,0 +1,274 @@
+//! The modal view: the complex roots of det M(s) in the s-plane, how they move as α or β
+//! changes (a root locus), and the selected mode's shape drawn on the half car.
+
+use super::plot_util::{format_value, hover_label, plot, ENTRY_COLORS};
+use super::views::Run;
+use crate::analysis::modes::{mode_name, root_locus, LocusPoint, Mode};
+use crate::model::half_car::Dof;
+use crate::{ParamId, Params};
+use egui::{Color32, RichText, Stroke, Ui};
+use egui_plot::{Line, MarkerShape, Points};
+
+/// Steps of the locus between 0.05 and 1.
+const LOCUS_STEPS: usize = 40;
+
+/// State of the modal view.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ModesView {
+    /// The order the locus varies: α or β.
+    pub order: ParamId,
+    /// The mode whose shape is drawn (index into the current run's modes).
+    pub selected: usize,
+    /// Whether the shape oscillates (a repaint each frame, never a recompute).
+    pub animate: bool,
+    /// The locus computed for these parameters and order.
+    locus: Option<(Params, ParamId, Vec<LocusPoint>)>,
+}
+
+impl Default for ModesView {
+    fn default() -> Self {
+        Self {
+            order: ParamId::Alpha,
+            selected: 0,
+            animate: true,
+            locus: None,
+        }
+    }
+}
+
+/// The colour of a mode by its dominant degree of freedom.
+fn mode_color(dof: Dof) -> Color32 {
+    ENTRY_COLORS[2 * dof as usize]
+}
+
+impl ModesView {
+    /// The view for the current run (the locus is recomputed only when its parameters or the
+    /// order change).
+    pub fn ui(&mut self, ui: &mut Ui, runs: &[Run<'_>]) {
+        let Some(current) = runs.iter().find(|run| !run.ghost) else {
+            return;
+        };
+        let params = current.analysis.params;
+        let modes = &current.analysis.modes;
+        ui.horizontal_wrapped(|ui| {
+            ui.label("Root locus against");
+            ui.selectable_value(&mut self.order, ParamId::Alpha, "suspension order α")
+                .on_hover_text("Move α from 0.05 to 1 with everything else fixed");
+            ui.selectable_value(&mut self.order, ParamId::Beta, "tire order β")
+                .on_hover_text("Move β from 0.05 to 1 with everything else fixed");
+            ui.separator();
+            egui::ComboBox::from_label("Mode shape")
+                .selected_text(
+                    modes
+                        .get(self.selected)
+                        .map_or("–", |mode| mode_name(mode.dominant)),
+                )
+                .show_ui(ui, |ui| {
+                    for (index, mode) in modes.iter().enumerate() {
+                        ui.selectable_value(
+                            &mut self.selected,
+                            index,
+                            format!(
+                                "{} ({} Hz)",
+                                mode_name(mode.dominant),
+                                format_value(mode.f_d_hz)
+                            ),
+                        );
+                    }
+                })
+                .response
+                .on_hover_text("Which mode to draw on the half car");
+            ui.checkbox(&mut self.animate, "Animate")
+                .on_hover_text("Let the mode shape oscillate (the shape is Re[φ e^{iωt}])");
+        });
+        let stale =
+            !matches!(&self.locus, Some((p, order, _)) if *p == params && *order == self.order);
+        if stale {
+            let values: Vec<f64> = (0..=LOCUS_STEPS)
+                .map(|k| 0.05 + 0.95 * k as f64 / LOCUS_STEPS as f64)
+                .collect();
+            // Every value is in (0, 1], so only an invalid base set can fail; then no locus.
+            let locus = root_locus(&params, self.order, &values).unwrap_or_default();
+            self.locus = Some((params, self.order, locus));
+        }
+        let locus = self
+            .locus
+            .as_ref()
+            .map(|(_, _, points)| points.as_slice())
+            .unwrap_or(&[]);
+        let symbol = if self.order == ParamId::Alpha {
+            "α"
+        } else {
+            "β"
+        };
+        let height = (ui.available_height() - 150.0).clamp(200.0, 520.0);
+        ui.columns(2, |columns| {
+            columns[0].label(format!(
+                "Roots of det M(s) in the s-plane; the traces follow {symbol} from 0.05 (open) to 1 (filled), the large markers are the current roots"
+            ));
+            plot("modes s-plane", true)
+                .height(height)
+                .x_axis_label("Re s (1/s)")
+                .y_axis_label("Im s / 2π = f_d (Hz)")
+                .label_formatter(hover_label("Re s", "1/s", "f_d".to_owned(), "Hz", false))
+                .show(&mut columns[0], |plot_ui| {
+                    for dof in Dof::ALL {
+                        let trace: Vec<[f64; 2]> = locus
+                            .iter()
+                            .flat_map(|point| point.modes.iter().filter(|m| m.dominant == dof))
+                            .map(|m| [m.s[0], m.f_d_hz])
+                            .collect();
+                        if trace.is_empty() {
+                            continue;
+                        }
+                        let color = mode_color(dof);
+                        let name = format!("{} ({symbol} locus)", mode_name(dof));
+                        plot_ui.line(Line::new(name.clone(), trace.clone()).color(color.gamma_multiply(0.5)));
+                        if let (Some(first), Some(last)) = (trace.first(), trace.last()) {
+                            plot_ui.points(Points::new(format!("{name}, {symbol} = 0.05"), vec![*first]).color(color).filled(false).radius(4.0));
+                            plot_ui.points(Points::new(format!("{name}, {symbol} = 1"), vec![*last]).color(color).radius(4.0));
+                        }
+                    }
+                    for mode in modes {
+                        plot_ui.points(
+                            Points::new(format!("{} (current)", mode_name(mode.dominant)), vec![[mode.s[0], mode.f_d_hz]])
+                                .color(mode_color(mode.dominant))
+                                .shape(MarkerShape::Diamond)
+                                .radius(7.0),
+                        );
+                    }
+                });
+            if let Some(mode) = modes.get(self.selected) {
+                columns[1].label(format!(
+                    "Shape of the {} mode: f_d = {} Hz, ζ = {} (body, axles and springs; deflections exaggerated)",
+                    mode_name(mode.dominant),
+                    format_value(mode.f_d_hz),
+                    format_value(mode.zeta)
+                ));
+                let time = if self.animate {
+                    columns[1].ctx().request_repaint();
+                    columns[1].input(|input| input.time)
+                } else {
+                    0.0
+                };
+                draw_shape(&mut columns[1], &params, mode, time, height);
+            }
+        });
+        modes_table(ui, modes);
+    }
+}
+
+/// The half car in side view with the mode's displacement `Re[φ e^{i 2π t / period}]`, the
+/// motion slowed to a 2 s period whatever the mode's frequency.
+fn draw_shape(ui: &mut Ui, params: &Params, mode: &Mode, time: f64, height: f32) {
+    let (response, painter) = ui.allocate_painter(
+        egui::vec2(ui.available_width(), height),
+        egui::Sense::hover(),
+    );
+    let rect = response.rect;
+    let phase = std::f64::consts::TAU * time / 2.0;
+    let value = |dof: Dof| {
+        let [re, im] = mode.shape[dof as usize];
+        re * phase.cos() - im * phase.sin()
+    };
+    let wheelbase = params.a_m + params.b_m;
+    // x: rear axle at the left; the shape is normalised to a largest entry of 1, drawn as a
+    // quarter of the height (pitch: per metre of lever arm).
+    let scale_x = rect.width() * 0.8 / wheelbase as f32;
+    let x_of = |x_m: f64| rect.left() + rect.width() * 0.1 + (x_m + params.b_m) as f32 * scale_x;
+    let amplitude = rect.height() * 0.18;
+    let body_y = rect.top() + rect.height() * 0.3;
+    let axle_y = rect.top() + rect.height() * 0.65;
+    let ground_y = rect.top() + rect.height() * 0.9;
+    let stroke = Stroke::new(2.0, ui.visuals().text_color());
+    let faint = Stroke::new(1.0, ui.visuals().weak_text_color());
+    let (zc, theta, z1, z2) = (
+        value(Dof::Bounce),
+        value(Dof::Pitch),
+        value(Dof::FrontAxle),
+        value(Dof::RearAxle),
+    );
+    // Body points above the axles: zc − aθ (front, x = a) and zc + bθ (rear, x = −b).
+    let body_at = |x_m: f64| body_y - amplitude * (zc - x_m * theta) as f32;
+    let (rear_x, front_x) = (x_of(-params.b_m), x_of(params.a_m));
+    painter.line_segment(
+        [egui::pos2(rear_x, body_y), egui::pos2(front_x, body_y)],
+        faint,
+    );
+    painter.line_segment(
+        [
+            egui::pos2(rear_x, body_at(-params.b_m)),
+            egui::pos2(front_x, body_at(params.a_m)),
+        ],
+        Stroke::new(6.0, mode_color(mode.dominant)),
+    );
+    painter.circle_filled(
+        egui::pos2(x_of(0.0), body_at(0.0)),
+        4.0,
+        ui.visuals().text_color(),
+    );
+    for (x, z, x_m) in [(rear_x, z2, -params.b_m), (front_x, z1, params.a_m)] {
+        let axle = egui::pos2(x, axle_y - amplitude * z as f32);
+        painter.line_segment([egui::pos2(x, body_at(x_m)), axle], stroke);
+        painter.circle_stroke(egui::pos2(x, axle_y), 12.0, faint);
+        painter.circle_filled(axle, 12.0, ui.visuals().widgets.inactive.bg_fill);
+        painter.circle_stroke(axle, 12.0, stroke);
+        painter.line_segment([axle, egui::pos2(x, ground_y)], faint);
+    }
+    painter.line_segment(
+        [
+            egui::pos2(rect.left(), ground_y),
+            egui::pos2(rect.right(), ground_y),
+        ],
+        stroke,
+    );
+    painter.text(
+        egui::pos2(rear_x, ground_y + 4.0),
+        egui::Align2::CENTER_TOP,
+        "rear",
+        egui::FontId::proportional(12.0),
+        ui.visuals().text_color(),
+    );
+    painter.text(
+        egui::pos2(front_x, ground_y + 4.0),
+        egui::Align2::CENTER_TOP,
+        "front (driving direction)",
+        egui::FontId::proportional(12.0),
+        ui.visuals().text_color(),
+    );
+}
+
+/// The modes with their shapes as magnitude and phase per degree of freedom.
+fn modes_table(ui: &mut Ui, modes: &[Mode]) {
+    egui::Grid::new("modes shapes")
+        .striped(true)
+        .show(ui, |ui| {
+            for heading in [
+                "mode",
+                "f_n (Hz)",
+                "f_d (Hz)",
+                "ζ",
+                "zc: |φ|, phase",
+                "θ: |φ| (rad per unit), phase",
+                "z1: |φ|, phase",
+                "z2: |φ|, phase",
+            ] {
+                ui.label(RichText::new(heading).strong());
+            }
+            ui.end_row();
+            for mode in modes {
+                ui.label(RichText::new(mode_name(mode.dominant)).color(mode_color(mode.dominant)));
+                ui.label(format_value(mode.f_n_hz));
+                ui.label(format_value(mode.f_d_hz));
+                ui.label(format_value(mode.zeta));
+                for [re, im] in mode.shape {
+                    ui.label(format!(
+                        "{}, {}°",
+                        format_value(re.hypot(im)),
+                        format_value(im.atan2(re).to_degrees().round())
+                    ));
+                }
+                ui.end_row();
+            }
+        });
+}
