@@ -3,7 +3,7 @@
 
 use fracride::analysis::recompute::Analyzer;
 use fracride::model::params::{ParamId, PARAMS};
-use fracride::{Params, RearInput};
+use fracride::{Params, RearInput, RoadClass, RoadProfile};
 use proptest::prelude::*;
 
 /// A value inside the valid range of `id`, log-uniform where the range spans decades.
@@ -35,32 +35,60 @@ fn model_params() -> impl Strategy<Value = Params> {
         .filter(|id| !matches!(id, ParamId::TEnd | ParamId::Dt))
         .collect();
     let values: Vec<BoxedStrategy<f64>> = ids.iter().map(|&id| in_range(id)).collect();
-    (values, 0.05..2.0_f64, 0.05..1.0_f64, any::<bool>()).prop_map(
-        move |(values, t_end, dt_fraction, delayed)| {
-            let mut params = Params::default();
-            for (&id, value) in ids.iter().zip(values) {
-                params.set(id, value);
-            }
-            // A sampling fine enough for the excitation and the wheel hop (4 samples a period at
-            // the coarsest), and at most 4000 samples, so that most sets pass validation and are
-            // actually solved; the coarse ones are tested by `any_number_anywhere_is_validated`.
-            let (front_hz, rear_hz) = params.wheel_hop_estimate_hz();
-            let fastest = params.excitation_hz().max(front_hz).max(rear_hz);
-            params.dt_s = (dt_fraction / (4.0 * fastest)).min(0.02);
-            params.t_end_s = t_end.min(4000.0 * params.dt_s);
-            params.rear_input = if delayed {
-                RearInput::Delayed
-            } else {
-                RearInput::PaperPhaseLead
-            };
-            params
-        },
+    // Mostly the sinusoid; the random road costs ten times more per case.
+    let profile = prop_oneof![
+        16 => Just(RoadProfile::Sine),
+        2 => Just(RoadProfile::Random),
+        2 => Just(RoadProfile::Bump),
+    ];
+    (
+        values,
+        0.05..2.0_f64,
+        0.05..1.0_f64,
+        any::<bool>(),
+        profile,
+        0..RoadClass::ALL.len(),
     )
+        .prop_map(
+            move |(values, t_end, dt_fraction, delayed, profile, class)| {
+                let mut params = Params::default();
+                for (&id, value) in ids.iter().zip(values) {
+                    params.set(id, value);
+                }
+                // A sampling fine enough for the excitation and the wheel hop (4 samples a period at
+                // the coarsest), and at most 4000 samples, so that most sets pass validation and are
+                // actually solved; the coarse ones are tested by `any_number_anywhere_is_validated`.
+                let (front_hz, rear_hz) = params.wheel_hop_estimate_hz();
+                let fastest = params.excitation_hz().max(front_hz).max(rear_hz);
+                params.dt_s = (dt_fraction / (4.0 * fastest)).min(0.02);
+                params.t_end_s = t_end.min(4000.0 * params.dt_s);
+                params.rear_input = if delayed {
+                    RearInput::Delayed
+                } else {
+                    RearInput::PaperPhaseLead
+                };
+                params.road_profile = profile;
+                params.road_class = RoadClass::ALL[class];
+                params
+            },
+        )
 }
 
 fn all_finite(analysis: &fracride::analysis::recompute::Analysis) -> bool {
     let r = &analysis.response;
     r.values.iter().flatten().flatten().all(|v| v.is_finite())
+        && r.weighted.iter().flatten().all(|v| v.is_finite())
+        && analysis.derived.iter().flatten().all(|v| v.is_finite())
+        && analysis.iso_comfort.total_mps2.is_finite()
+        && analysis.random.as_ref().is_none_or(|stats| {
+            stats
+                .dof
+                .iter()
+                .flatten()
+                .chain(&stats.weighted)
+                .chain(&stats.derived)
+                .all(|v| v.is_finite())
+        })
         && r.error_estimate
             .iter()
             .flatten()
