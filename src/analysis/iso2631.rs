@@ -81,25 +81,42 @@ impl Weighting {
     /// s²/ω4²)`; the upward step `Hs = (1 + s/(Q5 ω5) + s²/ω5²)/(1 + s/(Q6 ω6) + s²/ω6²)·ω5²/ω6²`
     /// (Wk only).
     pub fn at(self, s: Complex64) -> Complex64 {
-        let corners = self.corners();
+        self.band_limiting(s) * self.shaping(s)
+    }
+
+    /// `Hl(s) Hh(s)`, the same for every weighting.
+    fn band_limiting(self, s: Complex64) -> Complex64 {
         let w1 = TAU * F1_HZ;
         let w2 = TAU * F2_HZ;
         let q1 = FRAC_1_SQRT_2;
         let s2 = s * s;
-        let high_pass = s2 / (s2 + s * (w1 / q1) + w1 * w1);
-        let low_pass = w2 * w2 / (s2 + s * (w2 / q1) + w2 * w2);
+        s2 * (w2 * w2) / ((s2 + s * (w1 / q1) + w1 * w1) * (s2 + s * (w2 / q1) + w2 * w2))
+    }
+
+    /// `Ht(s) Hs(s)`, the weighting's own shape.
+    fn shaping(self, s: Complex64) -> Complex64 {
+        let corners = self.corners();
+        let s2 = s * s;
         let w3 = TAU * corners.f3;
         let w4 = TAU * corners.f4;
-        let transition = (1.0 + s / w3) / (1.0 + s / (corners.q4 * w4) + s2 / (w4 * w4));
-        let step = match corners.step {
+        let transition_numerator = 1.0 + s / w3;
+        let transition_denominator = 1.0 + s / (corners.q4 * w4) + s2 / (w4 * w4);
+        match corners.step {
             Some((f5, q5, f6, q6)) => {
                 let (w5, w6) = (TAU * f5, TAU * f6);
-                (1.0 + s / (q5 * w5) + s2 / (w5 * w5)) / (1.0 + s / (q6 * w6) + s2 / (w6 * w6))
-                    * (w5 * w5 / (w6 * w6))
+                let step_numerator = (1.0 + s / (q5 * w5) + s2 / (w5 * w5)) * (w5 * w5 / (w6 * w6));
+                let step_denominator = 1.0 + s / (q6 * w6) + s2 / (w6 * w6);
+                transition_numerator * step_numerator / (transition_denominator * step_denominator)
             }
-            None => Complex64::new(1.0, 0.0),
-        };
-        high_pass * low_pass * transition * step
+            None => transition_numerator / transition_denominator,
+        }
+    }
+
+    /// `[Wk(s), Wd(s), We(s)]` at once: they share the band limiting, so it is formed once
+    /// (the inverse transform needs all three at thousands of nodes).
+    pub fn all_at(s: Complex64) -> [Complex64; 3] {
+        let band = Self::Wk.band_limiting(s);
+        Self::ALL.map(|weighting| band * weighting.shaping(s))
     }
 
     /// `|W(i 2π f)|`, the weighting factor at frequency `f_hz`.

@@ -260,6 +260,7 @@ impl ResponseSolver {
         }
         let mut powers = vec![Complex64::new(0.0, 0.0); basis.len()];
         let mut inputs = vec![Complex64::new(0.0, 0.0); pieces.len()];
+        let mut delays = vec![Complex64::new(1.0, 0.0); pieces.len()];
         let (seat, passenger) = (params.seat_offset_m, params.comfort_length_m);
         // `n` is the node number (it gives s), not just an index into `samples`.
         #[allow(clippy::needless_range_loop)]
@@ -268,16 +269,13 @@ impl ResponseSolver {
             let fractional = FractionalPowers::new(s, car.alpha, car.beta);
             let transfer = car.transfer_with(s, &fractional);
             road.transforms(s, &mut inputs);
-            let delays: Vec<Complex64> = pieces
-                .iter()
-                .map(|piece| {
-                    if piece.delay_s > 0.0 {
-                        (-s * piece.delay_s).exp()
-                    } else {
-                        Complex64::new(1.0, 0.0)
-                    }
-                })
-                .collect();
+            for (delay, piece) in delays.iter_mut().zip(&pieces) {
+                *delay = if piece.delay_s > 0.0 {
+                    (-s * piece.delay_s).exp()
+                } else {
+                    Complex64::new(1.0, 0.0)
+                };
+            }
             let shifted = s + settings.lambda;
             basis.fill_laplace(shifted, &mut powers);
             let s_squared = s * s;
@@ -297,9 +295,10 @@ impl ResponseSolver {
                 accelerations[dof] = s_squared * whole;
             }
             let [bounce, pitch, _, _] = accelerations;
-            samples[12][n] = Weighting::Wk.at(s) * (bounce - seat * pitch);
-            samples[13][n] = Weighting::Wd.at(s) * (passenger * pitch);
-            samples[14][n] = Weighting::We.at(s) * pitch;
+            let [wk, wd, we] = Weighting::all_at(s);
+            samples[12][n] = wk * (bounce - seat * pitch);
+            samples[13][n] = wd * (passenger * pitch);
+            samples[14][n] = we * pitch;
         }
 
         // Invert, then add the closed-form parts back.
