@@ -290,13 +290,13 @@ fn random_statistics_converge() {
         road_profile: RoadProfile::Random,
         ..Params::default()
     };
-    let coarse = random_statistics_with(&params, 4001).unwrap();
+    let coarse = random_statistics_with(&params, 1001).unwrap();
     let fine = random_statistics_with(&params, 8001).unwrap();
     let change = (coarse.iso_total_mps2 / fine.iso_total_mps2 - 1.0)
         .abs()
         .max((coarse.derived[2] / fine.derived[2] - 1.0).abs())
         .max((coarse.dof[0][2] / fine.dof[0][2] - 1.0).abs());
-    println!("random statistics, 4001 vs 8001 nodes: largest relative change {change:.1e}");
+    println!("random statistics, 1001 vs 8001 nodes: largest relative change {change:.1e}");
     assert!(change < 1e-6);
     // The road's own RMS against the closed form for w = 2.
     let road = fracride::model::iso8608::band_rms_m(
@@ -309,7 +309,7 @@ fn random_statistics_converge() {
 #[test]
 fn realization_rms_tends_to_the_exact_statistics() {
     // A 600 s realization of class C at 70 km/h: its RMS values against the exact
-    // frequency-domain ones. Two things separate them: 400 harmonics instead of the
+    // frequency-domain ones. Two things separate them: 200 harmonics instead of the
     // continuum, and the finite record (cross terms of neighbouring harmonics).
     let params = Params {
         road_profile: RoadProfile::Random,
@@ -346,7 +346,7 @@ fn realization_rms_tends_to_the_exact_statistics() {
     for (name, observed, expected) in checks {
         let error = (observed / expected - 1.0).abs();
         println!("{name}: realization RMS {observed:.4e}, exact {expected:.4e} ({error:.1e})");
-        // Measured up to 1.6e-3; the finite record's cross terms scale like 1/sqrt(T).
+        // Measured up to 2.7e-3; the finite record's cross terms scale like 1/sqrt(T).
         assert!(error < 1e-2, "{name}: {error:e}");
     }
 }

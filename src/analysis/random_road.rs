@@ -16,9 +16,9 @@ use crate::model::params::{ParamError, Params};
 use num_complex::Complex64;
 use std::f64::consts::TAU;
 
-/// Nodes of the Simpson rule in `ln n` over the band: the response peaks are resolved to well
-/// below 0.1 % (halving the spacing changes the RMS values by less than 1e-6, tested).
-const QUADRATURE_NODES: usize = 4001;
+/// Nodes of the Simpson rule in `ln n` over the band: the response peaks are resolved so that
+/// eight times more nodes change no RMS value by more than 1e−6 (tested).
+const QUADRATURE_NODES: usize = 1001;
 
 /// Exact RMS values of every output on the random road (the standard's whole band).
 #[derive(Clone, Debug, PartialEq, serde::Serialize)]
@@ -121,33 +121,42 @@ pub fn realization_response(params: &Params, road: &RandomRoad) -> Result<Respon
     let mut road_front_m = vec![0.0; len];
     let mut road_rear_m = vec![0.0; len];
     let rear_delay = params.rear_delay_s();
+    // Each harmonic's cos and sin at the sample times, formed once and shared by every
+    // channel: then each channel costs two multiply-adds per sample and harmonic.
+    let (mut cos, mut sin) = (vec![0.0; len], vec![0.0; len]);
     for harmonic in &road.harmonics {
         let f_hz = v * harmonic.n_cycles_per_m;
         let omega = TAU * f_hz;
         let response = HarmonicResponse::at(&car, params, f_hz);
-        let gains: Vec<Complex64> = response
+        // e^{i(ωt + φ)} by rotation, one complex multiply per sample instead of a sin and a
+        // cos, renormalized every 1024 samples so that rounding cannot build up.
+        let rotation = Complex64::from_polar(1.0, omega * params.dt_s);
+        let mut phasor = Complex64::new(1.0, 0.0);
+        for k in 0..len {
+            if k % 1024 == 0 {
+                phasor = Complex64::from_polar(1.0, omega * t_s[k] + harmonic.phase_rad);
+            }
+            cos[k] = phasor.re;
+            sin[k] = phasor.im;
+            phasor *= rotation;
+        }
+        let gains = response
             .dof
             .iter()
             .flatten()
             .chain(&response.weighted)
-            .map(|g| g * harmonic.amplitude_m)
-            .collect();
-        // e^{i(ωt + φ)} by rotation: one complex multiply per sample instead of a sin/cos.
-        let rotation = Complex64::from_polar(1.0, omega * params.dt_s);
-        let mut phasor = Complex64::from_polar(1.0, harmonic.phase_rad);
-        let rear_shift = Complex64::from_polar(1.0, -omega * rear_delay);
-        for k in 0..len {
-            if k % 1024 == 0 {
-                // Renormalize now and then so that rounding cannot build up.
-                phasor = Complex64::from_polar(1.0, omega * t_s[k] + harmonic.phase_rad);
+            .map(|g| g * harmonic.amplitude_m);
+        let channels = values.iter_mut().flatten().chain(weighted.iter_mut());
+        // Re[g e^{iθ}] = g.re cos θ − g.im sin θ.
+        for (channel, gain) in channels.zip(gains) {
+            for ((out, c), s) in channel.iter_mut().zip(&cos).zip(&sin) {
+                *out += gain.re * c - gain.im * s;
             }
-            let channels = values.iter_mut().flatten().chain(weighted.iter_mut());
-            for (channel, gain) in channels.zip(&gains) {
-                channel[k] += (gain * phasor).re;
-            }
-            road_front_m[k] += harmonic.amplitude_m * phasor.re;
-            road_rear_m[k] += harmonic.amplitude_m * (phasor * rear_shift).re;
-            phasor *= rotation;
+        }
+        let rear = Complex64::from_polar(harmonic.amplitude_m, -omega * rear_delay);
+        for (k, (c, s)) in cos.iter().zip(&sin).enumerate() {
+            road_front_m[k] += harmonic.amplitude_m * c;
+            road_rear_m[k] += rear.re * c - rear.im * s;
         }
     }
     Ok(Response {

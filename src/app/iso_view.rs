@@ -45,10 +45,8 @@ pub fn iso_ui(ui: &mut Ui, runs: &[Run<'_>]) {
             .strong(),
         );
     }
-    ui.columns(2, |columns| {
-        evaluation_table(&mut columns[0], runs);
-        scale_table(&mut columns[1], current.analysis.iso_comfort.total_mps2);
-    });
+    scale_line(ui, current.analysis.iso_comfort.total_mps2);
+    evaluation_table(ui, runs);
     let height = ((ui.available_height() - 60.0) / 2.0).max(140.0);
     ui.columns(2, |columns| {
         columns[0].label("Running RMS (1 s) of the ISO total, and the paper's unweighted a_v");
@@ -161,33 +159,24 @@ fn evaluation_table(ui: &mut Ui, runs: &[Run<'_>]) {
         });
 }
 
-/// The comfort scale of Annex C with the current total's bands highlighted.
-fn scale_table(ui: &mut Ui, total: f64) {
+/// The comfort scale of Annex C on one line, the bands holding the current total highlighted.
+fn scale_line(ui: &mut Ui, total: f64) {
     let highlight = ui.visuals().warn_fg_color;
-    ui.label(RichText::new("ISO 2631-1 Annex C comfort scale (public transport)").strong());
-    egui::Grid::new("iso scale").striped(true).show(ui, |ui| {
-        ui.label(RichText::new("overall a_v (m/s²)").strong());
-        ui.label(RichText::new("likely reaction").strong());
-        ui.end_row();
+    ui.horizontal_wrapped(|ui| {
+        ui.label(RichText::new("ISO 2631-1 Annex C comfort scale (overall a_v, m/s²):").strong());
         for band in COMFORT_SCALE {
             let range = if band.to_mps2.is_finite() {
-                format!("{} – {}", band.from_mps2, band.to_mps2)
+                format!("{}–{}", band.from_mps2, band.to_mps2)
             } else {
                 format!("> {}", band.from_mps2)
             };
-            let here = (band.from_mps2..band.to_mps2).contains(&total);
-            let text = |s: String| {
-                if here {
-                    RichText::new(format!("[now] {s}"))
-                        .strong()
-                        .color(highlight)
-                } else {
-                    RichText::new(s)
-                }
-            };
-            ui.label(text(range));
-            ui.label(text(band.reaction.to_owned()));
-            ui.end_row();
+            let text = format!("{range} {};", band.reaction);
+            if (band.from_mps2..band.to_mps2).contains(&total) {
+                ui.label(RichText::new(text).strong().color(highlight))
+                    .on_hover_text("The current total lies in this band");
+            } else {
+                ui.label(text);
+            }
         }
     });
 }

@@ -121,17 +121,19 @@ impl ModesView {
                         if trace.is_empty() {
                             continue;
                         }
+                        // One legend entry per mode: its trace, ends and current root share
+                        // the name.
                         let color = mode_color(dof);
-                        let name = format!("{} ({symbol} locus)", mode_name(dof));
-                        plot_ui.line(Line::new(name.clone(), trace.clone()).color(color.gamma_multiply(0.5)));
+                        let name = mode_name(dof);
+                        plot_ui.line(Line::new(name, trace.clone()).color(color.gamma_multiply(0.5)));
                         if let (Some(first), Some(last)) = (trace.first(), trace.last()) {
-                            plot_ui.points(Points::new(format!("{name}, {symbol} = 0.05"), vec![*first]).color(color).filled(false).radius(4.0));
-                            plot_ui.points(Points::new(format!("{name}, {symbol} = 1"), vec![*last]).color(color).radius(4.0));
+                            plot_ui.points(Points::new(name, vec![*first]).color(color).filled(false).radius(4.0));
+                            plot_ui.points(Points::new(name, vec![*last]).color(color).radius(4.0));
                         }
                     }
                     for mode in modes {
                         plot_ui.points(
-                            Points::new(format!("{} (current)", mode_name(mode.dominant)), vec![[mode.s[0], mode.f_d_hz]])
+                            Points::new(mode_name(mode.dominant), vec![[mode.s[0], mode.f_d_hz]])
                                 .color(mode_color(mode.dominant))
                                 .shape(MarkerShape::Diamond)
                                 .radius(7.0),
@@ -172,11 +174,18 @@ fn draw_shape(ui: &mut Ui, params: &Params, mode: &Mode, time: f64, height: f32)
         re * phase.cos() - im * phase.sin()
     };
     let wheelbase = params.a_m + params.b_m;
-    // x: rear axle at the left; the shape is normalised to a largest entry of 1, drawn as a
-    // quarter of the height (pitch: per metre of lever arm).
+    // x: rear axle at the left. The largest deflection drawn (a body end or an axle) spans a
+    // fifth of the height, whatever the mode's normalisation.
+    let magnitude = |[re, im]: [f64; 2]| re.hypot(im);
+    let [zc_m, theta_m, z1_m, z2_m] = mode.shape.map(magnitude);
+    let largest = (zc_m + params.a_m * theta_m)
+        .max(zc_m + params.b_m * theta_m)
+        .max(z1_m)
+        .max(z2_m)
+        .max(1e-12);
     let scale_x = rect.width() * 0.8 / wheelbase as f32;
     let x_of = |x_m: f64| rect.left() + rect.width() * 0.1 + (x_m + params.b_m) as f32 * scale_x;
-    let amplitude = rect.height() * 0.18;
+    let amplitude = rect.height() * 0.2 / largest as f32;
     let body_y = rect.top() + rect.height() * 0.3;
     let axle_y = rect.top() + rect.height() * 0.65;
     let ground_y = rect.top() + rect.height() * 0.9;
@@ -224,14 +233,14 @@ fn draw_shape(ui: &mut Ui, params: &Params, mode: &Mode, time: f64, height: f32)
     );
     painter.text(
         egui::pos2(rear_x, ground_y + 4.0),
-        egui::Align2::CENTER_TOP,
+        egui::Align2::LEFT_TOP,
         "rear",
         egui::FontId::proportional(12.0),
         ui.visuals().text_color(),
     );
     painter.text(
         egui::pos2(front_x, ground_y + 4.0),
-        egui::Align2::CENTER_TOP,
+        egui::Align2::RIGHT_TOP,
         "front (driving direction)",
         egui::FontId::proportional(12.0),
         ui.visuals().text_color(),

@@ -15,9 +15,9 @@ pub const N0_CYCLES_PER_M: f64 = 0.1;
 pub const WAVINESS: f64 = 2.0;
 /// The standard's band of spatial frequencies, cycles/m (wavelengths 91 m to 0.35 m).
 pub const BAND_CYCLES_PER_M: (f64, f64) = (0.011, 2.83);
-/// Harmonics of a realization: enough that its response statistics are within 1 % of the
-/// exact ones (tested).
-pub const HARMONICS: usize = 400;
+/// Harmonics of a realization, log-spaced over the band (about 1.2 % apart): enough that a
+/// long record's RMS values are within 1 % of the exact statistics (tested).
+pub const HARMONICS: usize = 200;
 
 /// The displacement PSD `Gd(n)` of a class at spatial frequency `n` (cycles/m), m³.
 pub fn displacement_psd_m3(class: RoadClass, n_cycles_per_m: f64) -> f64 {
@@ -155,7 +155,7 @@ mod tests {
             .sum();
         let exact = band_rms_m(params.road_class, BAND_CYCLES_PER_M).powi(2);
         // For w = 2, Gd at each band's geometric centre times its width is the band's exact
-        // integral c (1/n_from − 1/n_to): the sum is exact up to rounding.
+        // integral c (1/n_from − 1/n_to): the sum is exact up to rounding, for any count.
         assert!(
             (mean_square / exact - 1.0).abs() < 1e-12,
             "{mean_square} {exact}"
