@@ -1,4 +1,5 @@
-//! The full default recompute (what the app does on every slider move) and its parts.
+//! The full default recompute (what the app does on every slider move) and its parts, and
+//! the full recompute on the random road and over the bump.
 //!
 //! `cargo bench --bench recompute`; `fracride-cli bench` prints the same median as JSON.
 
@@ -6,7 +7,7 @@ use criterion::{criterion_group, criterion_main, Criterion};
 use fracride::analysis::frf;
 use fracride::analysis::recompute::Analyzer;
 use fracride::analysis::response::ResponseSolver;
-use fracride::Params;
+use fracride::{Params, RoadProfile};
 use std::hint::black_box;
 
 fn recompute(c: &mut Criterion) {
@@ -16,9 +17,10 @@ fn recompute(c: &mut Criterion) {
         b.iter(|| analyzer.analyze(black_box(&params)).expect("valid"))
     });
     let mut solver = ResponseSolver::new();
-    c.bench_function("time response (12 channels, 0-20 s at 200 Hz)", |b| {
-        b.iter(|| solver.solve(black_box(&params)).expect("valid"))
-    });
+    c.bench_function(
+        "time response (12 channels + 3 ISO-weighted, 0-20 s at 200 Hz)",
+        |b| b.iter(|| solver.solve(black_box(&params)).expect("valid")),
+    );
     let grid = frf::log_grid(
         frf::DEFAULT_F_MIN_HZ,
         frf::DEFAULT_F_MAX_HZ,
@@ -28,6 +30,15 @@ fn recompute(c: &mut Criterion) {
     c.bench_function("FRF at 2000 frequencies", |b| {
         b.iter(|| frf::frf(black_box(&params), &grid).expect("valid"))
     });
+    for profile in [RoadProfile::Random, RoadProfile::Bump] {
+        let params = Params {
+            road_profile: profile,
+            ..Params::default()
+        };
+        c.bench_function(&format!("full recompute, {} road", profile.key()), |b| {
+            b.iter(|| analyzer.analyze(black_box(&params)).expect("valid"))
+        });
+    }
 }
 
 criterion_group!(benches, recompute);

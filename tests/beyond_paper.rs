@@ -466,3 +466,25 @@ fn mode_shapes_are_null_vectors_and_the_locus_is_continuous() {
         );
     }
 }
+
+#[test]
+fn derived_frf_combines_into_the_harmonic_response() {
+    // Per-wheel FRF of travel and tire load, combined with the rear wheel's delay e^{−iωτ},
+    // is the response to one road harmonic (whose tire load was checked against Newton).
+    let params = Params::default();
+    let car = HalfCar::new(&params);
+    for f in [0.3, 0.93, 3.9, 7.2, 20.0] {
+        let h = fracride::analysis::frf::frf_at(&car, f);
+        let per_wheel = fracride::analysis::outputs::derived_frf(&params, f, &h);
+        let delay = Complex64::from_polar(1.0, -TAU * f * params.rear_delay_s());
+        let harmonic = HarmonicResponse::at(&car, &params, f);
+        for output in 0..4 {
+            let combined = per_wheel[2 * output] + per_wheel[2 * output + 1] * delay;
+            let expected = harmonic.derived[output];
+            assert!(
+                (combined - expected).norm() < 1e-12 * expected.norm(),
+                "{f} Hz, output {output}"
+            );
+        }
+    }
+}

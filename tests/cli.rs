@@ -265,6 +265,14 @@ fn issue_5_commands_run() {
     assert!(stdout.starts_with("t,zc,"));
     assert!(stderr.contains("peak front dynamic tire load"));
 
+    let (code, stdout, _) = cli(&["frf", "--points", "3", "--outputs"]);
+    assert_eq!(code, 0);
+    assert!(stdout
+        .lines()
+        .next()
+        .unwrap()
+        .ends_with(",tire_load2/z01,tire_load2/z02"));
+
     let (code, stdout, _) = cli(&["modes", "--shapes"]);
     assert_eq!(code, 0);
     let json: serde_json::Value = serde_json::from_str(&stdout).unwrap();

@@ -183,3 +183,27 @@ impl HarmonicResponse {
         }
     }
 }
+
+/// The derived outputs per unit road input at each wheel, from the eight FRF entries `h` at
+/// `f_hz` (order of `FrfEntry::ALL`): `[travel1/z01, travel1/z02, travel2/z01, travel2/z02,
+/// load1/z01, load1/z02, load2/z01, load2/z02]`. Travel is `H_zc ∓ (a|b) H_θ − H_axle`; the
+/// tire load `−(k + h (iω)^β)(H_axle − 1)` for its own wheel's input, `−(k + h (iω)^β) H_axle`
+/// for the other's.
+pub fn derived_frf(params: &Params, f_hz: f64, h: &[Complex64; 8]) -> [Complex64; 8] {
+    let s = Complex64::new(0.0, TAU * f_hz);
+    let fractional = FractionalPowers::new(s, params.alpha, params.beta);
+    let tire_front = params.k1_n_per_m + params.h1 * fractional.s_beta;
+    let tire_rear = params.k3_n_per_m + params.h3 * fractional.s_beta;
+    let entry = |dof: Dof, wheel: usize| h[2 * dof as usize + wheel];
+    let own = |wheel: usize, own_wheel: usize| if wheel == own_wheel { 1.0 } else { 0.0 };
+    let mut out = [Complex64::new(0.0, 0.0); 8];
+    for wheel in 0..2 {
+        let (zc, theta) = (entry(Dof::Bounce, wheel), entry(Dof::Pitch, wheel));
+        let (z1, z2) = (entry(Dof::FrontAxle, wheel), entry(Dof::RearAxle, wheel));
+        out[wheel] = zc - params.a_m * theta - z1;
+        out[2 + wheel] = zc + params.b_m * theta - z2;
+        out[4 + wheel] = -tire_front * (z1 - own(wheel, 0));
+        out[6 + wheel] = -tire_rear * (z2 - own(wheel, 1));
+    }
+    out
+}

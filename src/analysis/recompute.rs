@@ -43,6 +43,8 @@ pub struct Analysis {
     pub spectra: [Spectrum; 2],
     /// `H(f)` on the default grid.
     pub frf: Frf,
+    /// The derived outputs' FRF on the same grid (see [`crate::analysis::outputs::derived_frf`]).
+    pub derived_frf: Vec<[num_complex::Complex64; 8]>,
     /// Peaks of each of the eight FRF entries, strongest first.
     pub frf_peaks: Vec<Vec<FrfPeak>>,
     /// The complex natural frequencies.
@@ -176,6 +178,12 @@ impl Analyzer {
             frf::DEFAULT_POINTS,
         )?;
         let frf = frf::frf(params, &grid)?;
+        let derived_frf = frf
+            .f_hz
+            .iter()
+            .zip(&frf.h)
+            .map(|(&f, h)| crate::analysis::outputs::derived_frf(params, f, h))
+            .collect();
         let car = HalfCar::new(params);
         let frf_peaks: Vec<Vec<FrfPeak>> = (0..8).map(|entry| frf.peaks(&car, entry)).collect();
         let seeds: Vec<f64> = frf_peaks.iter().flatten().map(|peak| peak.f_hz).collect();
@@ -197,6 +205,7 @@ impl Analyzer {
             response,
             spectra,
             frf,
+            derived_frf,
             frf_peaks,
             modes,
             derived,

@@ -1,7 +1,7 @@
 //! Suspension travel and dynamic tire load against time: what packaging (bump stops) and
 //! safety (road holding) limit.
 
-use super::plot_util::{envelope, format_value, hover_label, plot};
+use super::plot_util::{envelope, format_value, hover_label, log10_grid, log10_tick_label, plot};
 use super::views::Run;
 use crate::analysis::outputs::{static_tire_load_n, Derived};
 use egui::{RichText, Ui};
@@ -24,7 +24,7 @@ pub fn loads_ui(ui: &mut Ui, runs: &[Run<'_>]) {
          dynamic load below −(static load), the dashed line, means the wheel leaves the road.",
     );
     table(ui, runs);
-    let height = ((ui.available_height() - 50.0) / 2.0).max(140.0);
+    let height = ((ui.available_height() - 75.0) / 3.0).max(120.0);
     for pair in Derived::ALL.chunks(2) {
         ui.columns(2, |columns| {
             for (column, &output) in columns.iter_mut().zip(pair) {
@@ -70,6 +70,77 @@ pub fn loads_ui(ui: &mut Ui, runs: &[Run<'_>]) {
             }
         });
     }
+    frf_row(ui, runs, height);
+}
+
+/// The derived outputs' FRF per unit road height at the front (solid) and rear (dashed) wheel.
+fn frf_row(ui: &mut Ui, runs: &[Run<'_>], height: f32) {
+    ui.columns(2, |columns| {
+        for (column, loads) in columns.iter_mut().zip([false, true]) {
+            let (title, unit, factor) = if loads {
+                (
+                    "|tire load| per unit road height (front input solid, rear dashed)",
+                    "kN/m",
+                    1e-3,
+                )
+            } else {
+                (
+                    "|suspension travel| per unit road height (front input solid, rear dashed)",
+                    "m/m",
+                    1.0,
+                )
+            };
+            column.label(title);
+            plot(("loads frf", loads), true)
+                .height(height)
+                .x_axis_label("f (Hz), log scale")
+                .y_axis_label(format!("|H| ({unit})"))
+                .x_grid_spacer(log10_grid)
+                .x_axis_formatter(log10_tick_label)
+                .label_formatter(hover_label("f", "Hz", "|H|".to_owned(), unit, true))
+                .show(column, |plot_ui| {
+                    for run in runs {
+                        let analysis = run.analysis;
+                        let outputs = if loads { [2, 3] } else { [0, 1] };
+                        for output in outputs {
+                            for wheel in 0..2 {
+                                let points: Vec<[f64; 2]> = analysis
+                                    .frf
+                                    .f_hz
+                                    .iter()
+                                    .zip(&analysis.derived_frf)
+                                    .step_by(4)
+                                    .map(|(f, h)| {
+                                        [f.log10(), h[2 * output + wheel].norm() * factor]
+                                    })
+                                    .collect();
+                                let name = format!(
+                                    "{} · {}",
+                                    Derived::ALL[output].key(),
+                                    if wheel == 0 { "z01" } else { "z02" }
+                                );
+                                let style = if wheel == 0 {
+                                    LineStyle::Solid
+                                } else {
+                                    LineStyle::dashed_dense()
+                                };
+                                let color = if output % 2 == 0 {
+                                    run.color
+                                } else {
+                                    run.color.gamma_multiply(0.55)
+                                };
+                                plot_ui.line(
+                                    Line::new(format!("{name} · {}", run.name), points)
+                                        .color(color)
+                                        .style(style)
+                                        .width(run.width()),
+                                );
+                            }
+                        }
+                    }
+                });
+        }
+    });
 }
 
 /// Peak and RMS of each output per run, against the static load; the exact RMS on the random

@@ -35,6 +35,7 @@ COMMANDS
   road        JSON: exact RMS of every output on an ISO 8608 random road, and the RMS of the
               seeded realization over the window                  [--class A..H] [--seed N]
   frf         CSV f_hz and |H| of the eight FRF entries            [--f-min HZ --f-max HZ --points N]
+              [--outputs]: also travel1,2 (m/m) and tire_load1,2 (N/m) per unit input at z01, z02
   modes       JSON: excitation frequency, FRF peaks, complex natural frequencies
               [--shapes]: each mode's shape (|phi|, phase in degrees per DOF)
               [--locus alpha|beta --from X --to X --steps N]: the roots as the order varies
@@ -401,13 +402,23 @@ fn frf_csv(flags: &mut Flags, out: &mut dyn Write) -> Result<(), UsageError> {
     let points = flags
         .take_count("points", "[2, 1000000]")?
         .unwrap_or(frf::DEFAULT_POINTS);
+    let with_outputs = flags.switches.iter().any(|s| s == "outputs");
     let params = take_params(flags)?;
     let grid = frf::log_grid(f_min, f_max, points)?;
     let result = frf::frf(&params, &grid)?;
-    let names: Vec<String> = frf::FrfEntry::ALL.iter().map(|e| e.key()).collect();
+    let mut names: Vec<String> = frf::FrfEntry::ALL.iter().map(|e| e.key()).collect();
+    if with_outputs {
+        for output in Derived::ALL {
+            names.extend(["z01", "z02"].map(|input| format!("{}/{input}", output.key())));
+        }
+    }
     writeln!(out, "f_hz,{}", names.join(","))?;
     for (f, row) in result.f_hz.iter().zip(&result.h) {
-        let amplitudes: Vec<String> = row.iter().map(|h| h.norm().to_string()).collect();
+        let mut amplitudes: Vec<String> = row.iter().map(|h| h.norm().to_string()).collect();
+        if with_outputs {
+            let derived = fracride::analysis::outputs::derived_frf(&params, *f, row);
+            amplitudes.extend(derived.iter().map(|h| h.norm().to_string()));
+        }
         writeln!(out, "{f},{}", amplitudes.join(","))?;
     }
     Ok(())
@@ -979,7 +990,7 @@ fn run(args: &[String]) -> Result<(), UsageError> {
     } else {
         args[1..].to_vec()
     };
-    let mut flags = Flags::parse(&flag_args, &["json", "list", "iso", "shapes"])?;
+    let mut flags = Flags::parse(&flag_args, &["json", "list", "iso", "shapes", "outputs"])?;
     let (model_flags, extra): (bool, &[&str]) = match command.as_str() {
         "response" => (true, &["method", "substeps"]),
         "modes" => (true, &["locus", "from", "to", "steps"]),
