@@ -211,7 +211,7 @@ fn each_road_profile_computes_and_the_new_views_render() {
         (
             fracride::RoadProfile::Bump,
             "bump or pothole",
-            "bump of 0.05 m",
+            "bump of 0.03 m over 3 m",
         ),
         (fracride::RoadProfile::Sine, "sinusoid (paper)", "sinusoid"),
     ] {

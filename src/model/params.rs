@@ -274,10 +274,10 @@ pub const PARAMS: &[ParamSpec] = &[
         1.0, from_zero(4.0e9), (0.0, 100.0), false, G::Road),
     spec(P::BumpHeight, "bump-height", "Bump height", "h", "m",
         "Height of the cosine bump; negative for a pothole (bump profile only).",
-        0.05, ValidRange { min: -1.0, min_inclusive: true, max: 1.0 }, (-0.15, 0.15), false, G::Road),
+        0.03, ValidRange { min: -1.0, min_inclusive: true, max: 1.0 }, (-0.15, 0.15), false, G::Road),
     spec(P::BumpLength, "bump-length", "Bump length", "L_b", "m",
         "Length of the cosine bump along the road (bump profile only).",
-        2.0, open_above_zero(100.0), (0.2, 10.0), true, G::Road),
+        3.0, open_above_zero(100.0), (0.2, 10.0), true, G::Road),
 ];
 
 impl ParamId {
