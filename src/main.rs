@@ -1,6 +1,7 @@
 //! The fracride app: a native window (`cargo run --release`, `--bench` to benchmark,
-//! `--study NAME` to open one of the paper's studies) or, built with Trunk, the web page
-//! (`#bench` in the URL to benchmark, `#study=NAME` to open a study).
+//! `--study NAME` to open one of the paper's studies, `--link 'alpha=0.7&speed-kmh=100'` to
+//! restore a shared state) or, built with Trunk, the web page (`#bench` in the URL to
+//! benchmark, `#study=NAME` to open a study, `#alpha=0.7&speed-kmh=100` for a shared state).
 
 #[cfg(not(target_arch = "wasm32"))]
 fn main() -> eframe::Result {
@@ -12,6 +13,12 @@ fn main() -> eframe::Result {
             .position(|arg| arg == "--study")
             .and_then(|index| args.get(index + 1))
             .cloned(),
+        link: args
+            .iter()
+            .position(|arg| arg == "--link")
+            .and_then(|index| args.get(index + 1))
+            .cloned(),
+        animate: true,
     };
     let native_options = eframe::NativeOptions {
         viewport: egui::ViewportBuilder::default()
@@ -42,12 +49,12 @@ fn main() {
     let hash = web_sys::window()
         .and_then(|window| window.location().hash().ok())
         .unwrap_or_default();
+    let flags = fracride::app::url_state::parse_fragment(&hash).flags;
     let options = fracride::app::StartOptions {
-        bench: hash.split(['#', '&']).any(|flag| flag == "bench"),
-        study: hash
-            .split(['#', '&'])
-            .find_map(|flag| flag.strip_prefix("study="))
-            .map(str::to_owned),
+        bench: flags.bench,
+        study: flags.study,
+        link: Some(hash),
+        animate: true,
     };
 
     wasm_bindgen_futures::spawn_local(async move {

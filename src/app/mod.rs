@@ -11,13 +11,21 @@
 //! and headless in the `egui_kittest` tests, which call [`FracrideApp::ui`].
 
 mod bench;
+mod car_view;
 mod controls;
 mod engine;
+mod equations;
+pub mod experiments;
+mod export;
 mod hysteresis_view;
+mod playback;
 mod plot_util;
+pub mod presets;
 mod status;
 mod studies_view;
 mod sweep;
+mod teach;
+pub mod url_state;
 mod validation_view;
 mod views;
 
@@ -40,6 +48,12 @@ pub struct StartOptions {
     /// Load one of the paper's studies by its stable name (`#study=speed` in the URL,
     /// `--study speed` natively; see [`FracrideApp::load_study`]).
     pub study: Option<String>,
+    /// A shared link's fragment to restore (`alpha=0.7&speed-kmh=100`; the URL's fragment on
+    /// the web, `--link` natively; see [`FracrideApp::apply_link`]).
+    pub link: Option<String>,
+    /// Start the car moving (the app does; the headless tests do not, since a running
+    /// animation asks for frames forever).
+    pub animate: bool,
 }
 
 /// Time a frame may spend on recomputes before it leaves the rest to the next frames, ms. One
@@ -102,6 +116,8 @@ pub struct FracrideApp {
     bench: Option<bench::Bench>,
     /// The study loaded from the Studies menu, while the sweep is still the study's.
     study: Option<LoadedStudy>,
+    /// The car view, time cursor, link, export and guided experiments (see `teach`).
+    teaching: teach::Teaching,
 }
 
 impl Default for FracrideApp {
@@ -132,11 +148,16 @@ impl FracrideApp {
             pending: false,
             next_job: 0,
             refused: None,
+            // The bench measures the sliders' frames, not the animation's.
+            teaching: teach::Teaching::new(options.animate && bench.is_none()),
             bench,
             study: None,
         };
         if let Some(key) = &options.study {
             app.load_study(key);
+        }
+        if let Some(link) = &options.link {
+            app.apply_link(link);
         }
         app
     }
@@ -280,15 +301,22 @@ impl FracrideApp {
         }
         self.engine.begin_frame();
 
-        egui::Panel::left("controls")
-            .resizable(true)
-            .default_size(390.0)
-            .show(ui, |ui| self.side_panel_ui(ui));
+        egui::Panel::top("toolbar").show(ui, |ui| self.toolbar_ui(ui));
+        if self.controls_visible(ui.ctx()) {
+            egui::Panel::left("controls")
+                .resizable(true)
+                .default_size(390.0)
+                .show(ui, |ui| self.side_panel_ui(ui));
+        }
         // After the controls, so that this frame already draws what they changed.
         self.refresh(ui.ctx(), start_ms);
         self.update_study();
         egui::Panel::bottom("status").show(ui, |ui| self.status_ui(ui));
+        self.advance_playback(ui.ctx());
         egui::CentralPanel::default().show(ui, |ui| self.central_ui(ui));
+        self.teaching_windows(ui.ctx());
+        self.sync_url(ui.ctx());
+        self.finish_screenshot();
 
         if let Some(bench) = &mut self.bench {
             let ui_ms = clock.now_ms() - start_ms;
@@ -481,6 +509,7 @@ impl FracrideApp {
             ));
         }
         ui.separator();
+        self.car_strip_ui(ui);
         let sweep_points = self.sweep_points();
         // Split the borrow: the runs borrow the results while the view settings are edited.
         let Self {
@@ -490,19 +519,21 @@ impl FracrideApp {
             sweep,
             sweep_slots,
             current,
+            teaching,
             ..
         } = self;
+        let cursor = &mut teaching.playback;
         let runs = collect_runs(ghost.as_deref(), sweep, sweep_slots, current.as_deref());
         if runs.is_empty() && view.draws_runs() {
             ui.label("No valid result yet: see the status line.");
             return;
         }
         match view {
-            View::Time => views::time_ui(ui, &mut views.time, &runs),
-            View::Phase => views::phase_ui(ui, &mut views.phase, &runs),
+            View::Time => views::time_ui(ui, &mut views.time, &runs, cursor),
+            View::Phase => views::phase_ui(ui, &mut views.phase, &runs, cursor),
             View::Spectra => views::spectra_ui(ui, &mut views.spectra, &runs),
             View::Frf => views::frf_ui(ui, &mut views.frf, &runs),
-            View::Comfort => views::comfort_ui(ui, &runs, sweep_points),
+            View::Comfort => views::comfort_ui(ui, &runs, sweep_points, cursor),
             View::Hysteresis => views.hysteresis.ui(ui),
             View::Validation => views.validation.ui(ui),
         }

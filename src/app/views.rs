@@ -2,6 +2,7 @@
 //! the pinned ghost) and never computes a response itself.
 
 use super::hysteresis_view::HysteresisView;
+use super::playback::{sample_at, Playback, CURSOR_COLOR};
 use super::plot_util::{
     decimal_grid, decimal_tick_label, envelope, format_value, hover_label, legend, log10_grid,
     log10_tick_label, plot, thinned_pairs, ENTRY_COLORS, EXCITATION_COLOR, GHOST_COLOR,
@@ -181,8 +182,9 @@ fn plot_height(ui: &Ui, rows: f32) -> f32 {
     ((ui.available_height() - 22.0 * rows) / rows).max(130.0)
 }
 
-/// The four degrees of freedom against time, in a transient and a long-term window.
-pub fn time_ui(ui: &mut Ui, settings: &mut TimeSettings, runs: &[Run<'_>]) {
+/// The four degrees of freedom against time, in a transient and a long-term window, with the
+/// shared time cursor (a click or a drag on a plot sets it).
+pub fn time_ui(ui: &mut Ui, settings: &mut TimeSettings, runs: &[Run<'_>], cursor: &mut Playback) {
     let Some(t_end) = runs
         .iter()
         .map(|run| run.analysis.params.t_end_s)
@@ -254,7 +256,8 @@ pub fn time_ui(ui: &mut Ui, settings: &mut TimeSettings, runs: &[Run<'_>]) {
                         t_min,
                         format_value(t_max)
                     ));
-                    plot(("time", dof as usize, window), dof == Dof::Bounce)
+                    let shown = plot(("time", dof as usize, window), dof == Dof::Bounce)
+                        .allow_drag(false)
                         .height(height)
                         .x_axis_label("t (s)")
                         .y_axis_label(format!("{name} ({unit})"))
@@ -301,7 +304,9 @@ pub fn time_ui(ui: &mut Ui, settings: &mut TimeSettings, runs: &[Run<'_>]) {
                                     }
                                 }
                             }
+                            cursor.draw(plot_ui);
                         });
+                    cursor.follow(&shown, t_end);
                 }
             });
         }
@@ -315,8 +320,9 @@ pub struct PhaseSettings {
     pub from_s: f64,
 }
 
-/// Displacement against velocity for each degree of freedom.
-pub fn phase_ui(ui: &mut Ui, settings: &mut PhaseSettings, runs: &[Run<'_>]) {
+/// Displacement against velocity for each degree of freedom, with a marker at the state of
+/// the shared time cursor.
+pub fn phase_ui(ui: &mut Ui, settings: &mut PhaseSettings, runs: &[Run<'_>], cursor: &Playback) {
     ui.horizontal(|ui| {
         labelled_drag(
             ui,
@@ -327,6 +333,9 @@ pub fn phase_ui(ui: &mut Ui, settings: &mut PhaseSettings, runs: &[Run<'_>]) {
         );
         ui.label("(raise it to see the steady-state orbit without the transient)");
     });
+    if let Some(run) = runs.iter().find(|run| !run.ghost) {
+        ui.label(cursor_state_label(run.analysis, cursor.time_s));
+    }
     let height = plot_height(ui, 2.0);
     for row in [[Dof::Bounce, Dof::Pitch], [Dof::FrontAxle, Dof::RearAxle]] {
         ui.columns(2, |columns| {
@@ -369,10 +378,62 @@ pub fn phase_ui(ui: &mut Ui, settings: &mut PhaseSettings, runs: &[Run<'_>]) {
                                 .width(run.width()),
                         );
                     }
+                    for run in runs.iter().filter(|run| !run.ghost) {
+                        let response = &run.analysis.response;
+                        let state = sample_at(
+                            response,
+                            response.series(dof, Derivative::Displacement),
+                            cursor.time_s,
+                        )
+                        .zip(sample_at(
+                            response,
+                            response.series(dof, Derivative::Velocity),
+                            cursor.time_s,
+                        ));
+                        if let Some((x, v)) = state {
+                            plot_ui.points(
+                                Points::new(format!("t = {:.2} s", cursor.time_s), vec![[x, v]])
+                                    .shape(MarkerShape::Circle)
+                                    .radius(5.0)
+                                    .filled(true)
+                                    .color(CURSOR_COLOR),
+                            );
+                        }
+                    }
                 });
             }
         });
     }
+}
+
+/// The state of the first run at the cursor, for the phase view's caption.
+fn cursor_state_label(analysis: &Analysis, time_s: f64) -> String {
+    let response = &analysis.response;
+    let parts: Vec<String> = Dof::ALL
+        .into_iter()
+        .filter_map(|dof| {
+            let x = sample_at(
+                response,
+                response.series(dof, Derivative::Displacement),
+                time_s,
+            )?;
+            let v = sample_at(response, response.series(dof, Derivative::Velocity), time_s)?;
+            Some(format!(
+                "{} = {} {}, {} = {} {}",
+                channel_name(dof, Derivative::Displacement),
+                format_value(x),
+                Derivative::Displacement.unit(dof),
+                channel_name(dof, Derivative::Velocity),
+                format_value(v),
+                Derivative::Velocity.unit(dof)
+            ))
+        })
+        .collect();
+    format!(
+        "Markers at the time cursor t = {:.2} s: {}",
+        time_s,
+        parts.join("; ")
+    )
 }
 
 /// Spectra-view settings.
@@ -674,9 +735,14 @@ pub struct SweepPoint {
     pub max_av_mps2: f64,
 }
 
-/// Running a_v over time with its maximum marked; with a sweep, maximum a_v against the swept
-/// value.
-pub fn comfort_ui(ui: &mut Ui, runs: &[Run<'_>], sweep: Option<(String, Vec<SweepPoint>)>) {
+/// Running a_v over time with its maximum and the shared time cursor marked; with a sweep,
+/// maximum a_v against the swept value.
+pub fn comfort_ui(
+    ui: &mut Ui,
+    runs: &[Run<'_>],
+    sweep: Option<(String, Vec<SweepPoint>)>,
+    cursor: &mut Playback,
+) {
     if let Some(run) = runs.iter().find(|run| !run.ghost) {
         let params = run.analysis.params;
         ui.label(format!(
@@ -703,9 +769,14 @@ pub fn comfort_ui(ui: &mut Ui, runs: &[Run<'_>], sweep: Option<(String, Vec<Swee
         );
     }
     let height = plot_height(ui, 1.0);
-    let draw_av = |ui: &mut Ui| {
+    let t_end = runs
+        .iter()
+        .map(|run| run.analysis.params.t_end_s)
+        .fold(0.0, f64::max);
+    let mut draw_av = |ui: &mut Ui| {
         ui.label("Running a_v");
-        plot("comfort", true)
+        let shown = plot("comfort", true)
+            .allow_drag(false)
             .height(height)
             .x_axis_label("t (s)")
             .y_axis_label("a_v (m/s²)")
@@ -731,8 +802,23 @@ pub fn comfort_ui(ui: &mut Ui, runs: &[Run<'_>], sweep: Option<(String, Vec<Swee
                         .shape(MarkerShape::Diamond)
                         .radius(5.0),
                     );
+                    if let (false, Some(av)) = (
+                        run.ghost,
+                        sample_at(response, &comfort.running_av_mps2, cursor.time_s),
+                    ) {
+                        plot_ui.points(
+                            Points::new(
+                                format!("a_v at t = {:.2} s", cursor.time_s),
+                                vec![[cursor.time_s, av]],
+                            )
+                            .color(CURSOR_COLOR)
+                            .radius(4.0),
+                        );
+                    }
                 }
+                cursor.draw(plot_ui);
             });
+        cursor.follow(&shown, t_end);
     };
     match sweep {
         Some((axis, points)) => {

@@ -1,0 +1,495 @@
+//! The car on the road: an animated side view of the half car, driven by the computed response
+//! at the shared time cursor.
+//!
+//! Drawn with egui's painter, to scale horizontally and vertically at rest; every displacement
+//! (road, axles, body bounce and pitch) is multiplied by the exaggeration factor, since the
+//! motions are centimetres on a car metres long. The front is on the right; the road scrolls
+//! to the left at the speed v. The springs are zigzags, a viscous damper (order 1) is the
+//! classical dashpot, a fractional damper (order below 1) the springpot diamond, as in the
+//! fractional-viscoelasticity literature (Koeller 1984).
+
+use super::playback::{sample_at, Playback, RATE_RANGE};
+use super::plot_util::{format_value, RUN_COLORS};
+use crate::analysis::recompute::Analysis;
+use crate::model::half_car::Dof;
+use crate::model::road::RoadSurface;
+use crate::Derivative;
+use egui::{Color32, Painter, Pos2, Rect, Sense, Shape, Stroke, Ui, Vec2};
+
+/// Wheel radius as drawn, m.
+const WHEEL_RADIUS_M: f64 = 0.32;
+/// Height of the body's underside above the axle at rest, m.
+const SUSPENSION_LENGTH_M: f64 = 0.42;
+/// Body (lower part) height, m.
+const BODY_HEIGHT_M: f64 = 0.5;
+/// Cabin height above the body, m.
+const CABIN_HEIGHT_M: f64 = 0.38;
+/// Overhang of the body beyond the axles, m.
+const OVERHANG_M: f64 = 0.75;
+/// Road shown beyond the body at either end, m.
+const ROAD_MARGIN_M: f64 = 1.2;
+/// Order from which a damper counts as viscous (drawn as a dashpot).
+const VISCOUS_ORDER: f64 = 1.0 - 1e-9;
+
+/// The car's state at one instant, m and rad, before exaggeration.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct CarState {
+    /// Time, s.
+    pub t_s: f64,
+    /// Body bounce zc.
+    pub zc_m: f64,
+    /// Pitch θ.
+    pub theta_rad: f64,
+    /// Front axle z1.
+    pub z1_m: f64,
+    /// Rear axle z2.
+    pub z2_m: f64,
+    /// Front road input z01.
+    pub z01_m: f64,
+    /// Rear road input z02.
+    pub z02_m: f64,
+}
+
+impl CarState {
+    /// The state at `t_s`, interpolated between samples; `None` where a value is not finite.
+    pub fn at(analysis: &Analysis, t_s: f64) -> Option<Self> {
+        let response = &analysis.response;
+        let value = |dof| {
+            sample_at(
+                response,
+                response.series(dof, Derivative::Displacement),
+                t_s,
+            )
+        };
+        Some(Self {
+            t_s,
+            zc_m: value(Dof::Bounce)?,
+            theta_rad: value(Dof::Pitch)?,
+            z1_m: value(Dof::FrontAxle)?,
+            z2_m: value(Dof::RearAxle)?,
+            z01_m: sample_at(response, &response.road_front_m, t_s)?,
+            z02_m: sample_at(response, &response.road_rear_m, t_s)?,
+        })
+    }
+
+    /// One line with every coordinate, in mm and mrad.
+    pub fn readout(&self) -> String {
+        format!(
+            "t = {:.2} s · zc = {} mm · θ = {} mrad · z1 = {} mm · z2 = {} mm · road z01 = {} mm, z02 = {} mm",
+            self.t_s,
+            format_value(self.zc_m * 1e3),
+            format_value(self.theta_rad * 1e3),
+            format_value(self.z1_m * 1e3),
+            format_value(self.z2_m * 1e3),
+            format_value(self.z01_m * 1e3),
+            format_value(self.z02_m * 1e3)
+        )
+    }
+}
+
+/// The controls (play, time, rate, exaggeration) and the animated side view, `height` points
+/// tall. Returns whether the car was drawn in motion this frame.
+pub fn car_ui(ui: &mut Ui, playback: &mut Playback, analysis: &Analysis, height: f32) -> bool {
+    let t_end = analysis.params.t_end_s;
+    ui.horizontal_wrapped(|ui| {
+        let label = if playback.playing { "Pause" } else { "Play" };
+        if ui
+            .button(label)
+            .on_hover_text("Run or stop the animation and the time cursor of every plot")
+            .clicked()
+        {
+            playback.playing = !playback.playing;
+        }
+        ui.add(
+            egui::Slider::new(&mut playback.time_s, 0.0..=t_end)
+                .text("Time t")
+                .suffix(" s")
+                .fixed_decimals(2),
+        )
+        .on_hover_text(
+            "The shared time cursor: the car, the line on the time plots, the marker on the \
+             phase portraits and on the a_v curve. Click or drag on a time plot to set it too.",
+        );
+        ui.add(
+            egui::Slider::new(&mut playback.rate, RATE_RANGE.0..=RATE_RANGE.1)
+                .logarithmic(true)
+                .text("Playback rate")
+                .suffix(" × real time"),
+        )
+        .on_hover_text("Simulated seconds per second of animation (slow motion below 1)");
+        ui.add(
+            egui::Slider::new(&mut playback.exaggeration, 1.0..=20.0)
+                .logarithmic(true)
+                .text("Exaggeration")
+                .suffix(" ×"),
+        )
+        .on_hover_text(
+            "Factor on every drawn displacement (road, axles, bounce, pitch); the geometry at \
+             rest is to scale",
+        );
+    });
+    let time_s = playback.clamped_time_s(t_end);
+    let (rect, _) = ui.allocate_exact_size(
+        Vec2::new(ui.available_width(), height.max(80.0)),
+        Sense::hover(),
+    );
+    let painter = ui.painter_at(rect);
+    painter.rect_filled(rect, 4.0, ui.visuals().extreme_bg_color);
+    let Some(state) = CarState::at(analysis, time_s) else {
+        painter.text(
+            rect.center(),
+            egui::Align2::CENTER_CENTER,
+            "No finite response at this time",
+            egui::FontId::proportional(14.0),
+            ui.visuals().error_fg_color,
+        );
+        return false;
+    };
+    let scene = Scene::new(rect, analysis, playback.exaggeration);
+    scene.draw(&painter, ui.visuals(), analysis, &state);
+    legend(&painter, rect, ui.visuals(), analysis);
+    ui.label(egui::RichText::new(state.readout()).small())
+        .on_hover_text(rear_input_note(analysis));
+    playback.playing
+}
+
+/// What the drawn rear contact means under the selected rear-input model.
+fn rear_input_note(analysis: &Analysis) -> &'static str {
+    match analysis.params.rear_input {
+        crate::RearInput::PaperPhaseLead => {
+            "Under the paper's rear input (eq. 28) the rear wheel follows A·sin(ωt + B(a+b)), \
+             not the road drawn under it: the dot marks that input."
+        }
+        crate::RearInput::Delayed => {
+            "The rear wheel meets the front wheel's road (a+b)/v later: the dot sits on the road."
+        }
+    }
+}
+
+/// World (m, up) to screen mapping and the drawing of one frame.
+struct Scene {
+    rect: Rect,
+    /// Screen points per metre, both axes.
+    scale: f32,
+    /// World x at the rect's left edge, m.
+    x_left_m: f64,
+    /// Screen y of the road's zero level.
+    ground_y: f32,
+    exaggeration: f64,
+    a_m: f64,
+    b_m: f64,
+    speed_mps: f64,
+}
+
+impl Scene {
+    fn new(rect: Rect, analysis: &Analysis, exaggeration: f64) -> Self {
+        let params = &analysis.params;
+        let (a_m, b_m) = (params.a_m, params.b_m);
+        let car_length_m = a_m + b_m + 2.0 * OVERHANG_M + 2.0 * ROAD_MARGIN_M;
+        let car_height_m =
+            WHEEL_RADIUS_M + SUSPENSION_LENGTH_M + BODY_HEIGHT_M + CABIN_HEIGHT_M + 0.5;
+        let scale = (f64::from(rect.width()) / car_length_m)
+            .min(f64::from(rect.height()) / car_height_m) as f32;
+        Self {
+            rect,
+            scale,
+            x_left_m: 0.0,
+            ground_y: rect.bottom() - 0.22 * rect.height(),
+            exaggeration,
+            a_m,
+            b_m,
+            speed_mps: params.speed_mps(),
+        }
+    }
+
+    /// Screen position of world `(x, y)`; `y` is already exaggerated where it should be.
+    fn to_screen(&self, x_m: f64, y_m: f64) -> Pos2 {
+        Pos2::new(
+            self.rect.left() + ((x_m - self.x_left_m) as f32) * self.scale,
+            self.ground_y - (y_m as f32) * self.scale,
+        )
+    }
+
+    fn draw(
+        mut self,
+        painter: &Painter,
+        visuals: &egui::Visuals,
+        analysis: &Analysis,
+        s: &CarState,
+    ) {
+        let e = self.exaggeration;
+        let ink = visuals.text_color();
+        let stroke = Stroke::new(1.6, ink);
+        let thin = Stroke::new(1.0, ink);
+        // The front wheel is at x = v t; the centre of mass a behind it, centred in the view.
+        let x_front = self.speed_mps * s.t_s;
+        let x_cm = x_front - self.a_m;
+        let x_rear = x_cm - self.b_m;
+        self.x_left_m = x_cm - f64::from(self.rect.width() / self.scale) / 2.0;
+        let x_right_m = self.x_left_m + f64::from(self.rect.width() / self.scale);
+
+        // The road surface, scrolling under the car, with posts every metre to show the motion
+        // on a flat stretch.
+        let surface = RoadSurface::new(&analysis.params);
+        let step_m = 2.0 / f64::from(self.scale);
+        let mut road: Vec<Pos2> = Vec::new();
+        let mut x = self.x_left_m;
+        while x <= x_right_m + step_m {
+            road.push(self.to_screen(x, e * surface.height_m(x)));
+            x += step_m;
+        }
+        let mut ground = road.clone();
+        ground.push(Pos2::new(self.rect.right() + 2.0, self.rect.bottom()));
+        ground.push(Pos2::new(self.rect.left() - 2.0, self.rect.bottom()));
+        let road_fill = visuals.widgets.inactive.bg_fill;
+        for pair in road.windows(2) {
+            // Vertical strips: a convex fill of a wavy outline.
+            painter.add(Shape::convex_polygon(
+                vec![
+                    pair[0],
+                    pair[1],
+                    Pos2::new(pair[1].x, self.rect.bottom()),
+                    Pos2::new(pair[0].x, self.rect.bottom()),
+                ],
+                road_fill,
+                Stroke::NONE,
+            ));
+        }
+        painter.add(Shape::line(road, Stroke::new(2.0, ink)));
+        let mut post = self.x_left_m.ceil();
+        while post <= x_right_m {
+            let top = self.to_screen(post, e * surface.height_m(post));
+            painter.line_segment([top, top + Vec2::new(0.0, 8.0)], thin);
+            post += 1.0;
+        }
+
+        // Body: a rigid shape rotated by the (exaggerated) pitch about the centre of mass.
+        // zc1 = zc − aθ at the front, so the front goes down for positive θ.
+        let body_rest_m = WHEEL_RADIUS_M + SUSPENSION_LENGTH_M;
+        let angle = (-e * s.theta_rad).atan();
+        let (sin, cos) = angle.sin_cos();
+        let cm = (x_cm, body_rest_m + e * s.zc_m);
+        let body_point = |along_m: f64, up_m: f64| {
+            self.to_screen(
+                cm.0 + along_m * cos - up_m * sin,
+                cm.1 + along_m * sin + up_m * cos,
+            )
+        };
+        let front_end = self.a_m + OVERHANG_M;
+        let rear_end = -self.b_m - OVERHANG_M;
+        let body_color = RUN_COLORS[0].gamma_multiply(0.55);
+        painter.add(Shape::convex_polygon(
+            vec![
+                body_point(rear_end, 0.0),
+                body_point(front_end, 0.0),
+                body_point(front_end, BODY_HEIGHT_M * 0.75),
+                body_point(front_end - 0.25, BODY_HEIGHT_M),
+                body_point(rear_end, BODY_HEIGHT_M),
+            ],
+            body_color,
+            stroke,
+        ));
+        let cabin = vec![
+            body_point(rear_end + 0.45, BODY_HEIGHT_M),
+            body_point(front_end - 0.9, BODY_HEIGHT_M),
+            body_point(front_end - 1.5, BODY_HEIGHT_M + CABIN_HEIGHT_M),
+            body_point(rear_end + 0.8, BODY_HEIGHT_M + CABIN_HEIGHT_M),
+        ];
+        painter.add(Shape::convex_polygon(
+            cabin,
+            body_color.gamma_multiply(0.6),
+            stroke,
+        ));
+        // The centre of mass (where zc and θ are measured).
+        let cm_screen = body_point(0.0, BODY_HEIGHT_M * 0.5);
+        painter.circle(cm_screen, 5.0, visuals.extreme_bg_color, stroke);
+        painter.line_segment(
+            [
+                cm_screen - Vec2::new(5.0, 0.0),
+                cm_screen + Vec2::new(5.0, 0.0),
+            ],
+            thin,
+        );
+        painter.line_segment(
+            [
+                cm_screen - Vec2::new(0.0, 5.0),
+                cm_screen + Vec2::new(0.0, 5.0),
+            ],
+            thin,
+        );
+
+        let params = &analysis.params;
+        let suspension_viscous = params.alpha >= VISCOUS_ORDER;
+        let tire_viscous = params.beta >= VISCOUS_ORDER;
+        let radius = WHEEL_RADIUS_M as f32 * self.scale;
+        let contact_dot = visuals.warn_fg_color;
+        for (x_axle, along, z_axle, z_road) in [
+            (x_front, self.a_m, s.z1_m, s.z01_m),
+            (x_rear, -self.b_m, s.z2_m, s.z02_m),
+        ] {
+            let axle = self.to_screen(x_axle, WHEEL_RADIUS_M + e * z_axle);
+            let contact = self.to_screen(x_axle, e * z_road);
+            let attach = body_point(along, 0.0);
+            // Wheel and hub.
+            painter.circle_stroke(axle, radius, Stroke::new(3.0, ink.gamma_multiply(0.55)));
+            painter.circle_filled(axle, 3.5, ink);
+            painter.circle_filled(contact, 3.0, contact_dot);
+            // Tire: spring and damper side by side between the road contact and the hub.
+            let gap = radius * 0.28;
+            spring(
+                painter,
+                contact - Vec2::new(gap, 0.0),
+                axle - Vec2::new(gap, 0.0),
+                5.0,
+                4,
+                thin,
+            );
+            damper(
+                painter,
+                contact + Vec2::new(gap, 0.0),
+                axle + Vec2::new(gap, 0.0),
+                5.0,
+                tire_viscous,
+                thin,
+            );
+            painter.line_segment(
+                [contact - Vec2::new(gap, 0.0), contact + Vec2::new(gap, 0.0)],
+                thin,
+            );
+            painter.line_segment(
+                [axle - Vec2::new(gap, 0.0), axle + Vec2::new(gap, 0.0)],
+                thin,
+            );
+            // Suspension: spring and damper between the hub and the body.
+            let offset = Vec2::new(radius * 0.45, 0.0);
+            spring(painter, axle - offset, attach - offset, 7.0, 6, stroke);
+            damper(
+                painter,
+                axle + offset,
+                attach + offset,
+                7.0,
+                suspension_viscous,
+                stroke,
+            );
+            painter.line_segment([axle - offset, axle + offset], stroke);
+            painter.line_segment([attach - offset, attach + offset], stroke);
+        }
+    }
+}
+
+/// A zigzag spring from `from` to `to`, `half_width` wide either side, with `coils` turns.
+fn spring(painter: &Painter, from: Pos2, to: Pos2, half_width: f32, coils: usize, stroke: Stroke) {
+    let axis = to - from;
+    let length = axis.length();
+    if length < 1.0 {
+        return;
+    }
+    let along = axis / length;
+    let across = along.rot90();
+    // Straight leads at both ends, the zigzag in between.
+    let lead = 0.15 * length;
+    let mut points = vec![from, from + along * lead];
+    let zigs = 2 * coils;
+    for k in 0..zigs {
+        let fraction = (k as f32 + 0.5) / zigs as f32;
+        let side = if k % 2 == 0 { 1.0 } else { -1.0 };
+        points.push(
+            from + along * (lead + fraction * (length - 2.0 * lead)) + across * side * half_width,
+        );
+    }
+    points.push(to - along * lead);
+    points.push(to);
+    painter.add(Shape::line(points, stroke));
+}
+
+/// A damper from `from` to `to`: the classical dashpot when `viscous`, otherwise the springpot
+/// (a diamond) of a fractional element.
+fn damper(painter: &Painter, from: Pos2, to: Pos2, half_width: f32, viscous: bool, stroke: Stroke) {
+    let axis = to - from;
+    let length = axis.length();
+    if length < 1.0 {
+        return;
+    }
+    let along = axis / length;
+    let across = along.rot90() * half_width;
+    let middle = from + axis * 0.5;
+    if viscous {
+        // Cylinder open towards `to`, with the piston rod coming from `to`.
+        let bottom = from + along * (0.3 * length);
+        let top = from + along * (0.7 * length);
+        painter.line_segment([from, bottom], stroke);
+        painter.add(Shape::line(
+            vec![top + across, bottom + across, bottom - across, top - across],
+            stroke,
+        ));
+        let piston = middle + along * (0.05 * length);
+        painter.line_segment([piston + across * 0.75, piston - across * 0.75], stroke);
+        painter.line_segment([piston, to], stroke);
+    } else {
+        let low = middle - along * half_width * 1.4;
+        let high = middle + along * half_width * 1.4;
+        painter.line_segment([from, low], stroke);
+        painter.add(Shape::closed_line(
+            vec![low, middle + across, high, middle - across],
+            stroke,
+        ));
+        painter.line_segment([high, to], stroke);
+    }
+}
+
+/// Draws a legend symbol between two points.
+type Symbol = fn(&Painter, Pos2, Pos2, Stroke);
+
+/// The symbols' legend in the view's top-left corner.
+fn legend(painter: &Painter, rect: Rect, visuals: &egui::Visuals, analysis: &Analysis) {
+    let ink = visuals.text_color();
+    let stroke = Stroke::new(1.2, ink);
+    let font = egui::FontId::proportional(11.0);
+    let params = &analysis.params;
+    let rows: [(&str, Symbol); 3] = [
+        ("spring k (N/m)", |p, a, b, s| spring(p, a, b, 4.0, 3, s)),
+        ("viscous damper h·ż (order 1)", |p, a, b, s| {
+            damper(p, a, b, 4.0, true, s)
+        }),
+        ("fractional damper h·D^order (springpot)", |p, a, b, s| {
+            damper(p, a, b, 4.0, false, s)
+        }),
+    ];
+    let mut y = rect.top() + 12.0;
+    for (text, symbol) in rows {
+        let left = Pos2::new(rect.left() + 10.0, y);
+        symbol(painter, left, left + Vec2::new(26.0, 0.0), stroke);
+        painter.text(
+            left + Vec2::new(32.0, 0.0),
+            egui::Align2::LEFT_CENTER,
+            text,
+            font.clone(),
+            ink,
+        );
+        y += 16.0;
+    }
+    let orders = format!(
+        "suspension: α = {} ({}), tires: β = {} ({}) · displacements × exaggeration · dot: wheel's road input",
+        format_value(params.alpha),
+        if params.alpha >= VISCOUS_ORDER { "viscous" } else { "fractional" },
+        format_value(params.beta),
+        if params.beta >= VISCOUS_ORDER { "viscous" } else { "fractional" },
+    );
+    painter.text(
+        Pos2::new(rect.left() + 10.0, y),
+        egui::Align2::LEFT_CENTER,
+        orders,
+        font,
+        ink,
+    );
+    painter.text(
+        rect.right_top() + Vec2::new(-10.0, 12.0),
+        egui::Align2::RIGHT_CENTER,
+        format!(
+            "v = {} km/h, driving to the right",
+            format_value(params.speed_kmh)
+        ),
+        egui::FontId::proportional(12.0),
+        Color32::from_rgb(213, 94, 0),
+    );
+}

@@ -1,0 +1,218 @@
+//! Guided experiments: each sets a state, asks a question, and reveals an answer worked out
+//! from this model's numbers (steady-state amplitudes from the FRF at the excitation, FRF
+//! peaks), computed once when the answer is revealed, not every frame.
+
+use super::plot_util::format_value;
+use super::View;
+use crate::analysis::frf::steady_state_amplitudes;
+use crate::analysis::recompute::Analysis;
+use crate::{ParamId, Params};
+
+/// The state an experiment opens.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ExperimentSetup {
+    /// The parameters of the current run.
+    pub params: Params,
+    /// Parameters to compute and pin as the grey ghost for comparison, if any.
+    pub ghost: Option<Params>,
+    /// A sweep `(parameter, values)` to overlay (its partner is not linked), if any.
+    pub sweep: Option<(ParamId, Vec<f64>)>,
+    /// The view to open.
+    pub view: View,
+}
+
+/// One experiment.
+#[derive(Clone, Copy, Debug)]
+pub struct Experiment {
+    /// Stable name.
+    pub key: &'static str,
+    /// Title (the button text).
+    pub title: &'static str,
+    /// What the experiment sets and what to look at.
+    pub setup_text: &'static str,
+    /// The question.
+    pub question: &'static str,
+    setup: fn() -> ExperimentSetup,
+    answer: fn(Option<&Analysis>) -> String,
+}
+
+impl Experiment {
+    /// The state to open.
+    pub fn setup(&self) -> ExperimentSetup {
+        (self.setup)()
+    }
+
+    /// The answer, with this model's numbers (`current` is the current run's result, if any).
+    pub fn answer(&self, current: Option<&Analysis>) -> String {
+        (self.answer)(current)
+    }
+
+    /// Looks an experiment up by its key.
+    pub fn from_key(key: &str) -> Option<&'static Self> {
+        EXPERIMENTS.iter().find(|experiment| experiment.key == key)
+    }
+}
+
+/// The distance between the axles of the paper's car, a + b, m.
+fn wheelbase_m() -> f64 {
+    let params = Params::default();
+    params.a_m + params.b_m
+}
+
+/// The experiments, in panel order.
+pub const EXPERIMENTS: &[Experiment] = &[
+    Experiment {
+        key: "integer-order",
+        title: "Make the damping integer-order and compare",
+        setup_text:
+            "The paper's car with α = β = 0.5 is pinned as the grey ghost; the current run has \
+                     α = β = 1 (viscous dashpots) with the same coefficients h. Time responses.",
+        question: "Which of the two transmits more of the 3.9 Hz road to the body, and why does \
+                   changing only the order change so much?",
+        setup: || {
+            let params = Params {
+                alpha: 1.0,
+                beta: 1.0,
+                ..Params::default()
+            };
+            ExperimentSetup {
+                params,
+                ghost: Some(Params::default()),
+                sweep: None,
+                view: View::Time,
+            }
+        },
+        answer: |_| {
+            let fractional = Params::default();
+            let mut integer = fractional;
+            integer.alpha = 1.0;
+            integer.beta = 1.0;
+            let omega = fractional.excitation_omega_rad_s();
+            let amplitude = |params: &Params| {
+                steady_state_amplitudes(params)
+                    .map(|found| format!("{} mm", format_value(found[0] * 1e3)))
+                    .unwrap_or_else(|error| error.to_string())
+            };
+            format!(
+                "Steady bounce amplitude: {} with α = β = 0.5, {} with α = β = 1. A fractional \
+                 damper's force on y = Y sin ωt is h ω^α Y sin(ωt + απ/2): its size grows like ω^α \
+                 and its phase lead is απ/2. At ω = {} rad/s the order-1 damper with the same h is \
+                 ω^(1−α) = {} times stronger and fully out of phase with the displacement. Above \
+                 the body resonance, stronger damping couples the body more firmly to the axles, \
+                 so more road reaches it; the order is a second knob beside h.",
+                amplitude(&fractional),
+                amplitude(&integer),
+                format_value(omega),
+                format_value(omega.powf(1.0 - fractional.alpha)),
+            )
+        },
+    },
+    Experiment {
+        key: "resonance-speed",
+        title: "Find the speed where the body resonates",
+        setup_text:
+            "The paper's car at 40 km/h. Drag the speed slider (Road and speed) and watch the \
+                     body's bounce in the car view and on the zc plot.",
+        question: "At what speed is the body's steady bounce largest? Hint: the road excites at \
+                   f = v/l.",
+        setup: || {
+            let params = Params {
+                speed_kmh: 40.0,
+                ..Params::default()
+            };
+            ExperimentSetup {
+                params,
+                ghost: None,
+                sweep: None,
+                view: View::Time,
+            }
+        },
+        answer: |current| {
+            let params = current.map_or_else(Params::default, |analysis| analysis.params);
+            let peak = current
+                .and_then(|analysis| analysis.frf_peaks.first())
+                .and_then(|peaks| peaks.first())
+                .map(|peak| peak.f_hz);
+            let from_frf = peak.map_or_else(String::new, |f_hz| {
+                let v_mps = f_hz * params.wavelength_m;
+                format!(
+                    "The FRF zc/z01 peaks at f = {} Hz (the body bounce mode), so v = f·l = {} Hz × \
+                     {} m = {} m/s = {} km/h. ",
+                    format_value(f_hz),
+                    format_value(f_hz),
+                    format_value(params.wavelength_m),
+                    format_value(v_mps),
+                    format_value(v_mps * 3.6)
+                )
+            });
+            // The steady amplitude over the speed slider's range, from the FRF at each speed.
+            let best = (0..=390)
+                .filter_map(|step| {
+                    let mut trial = params;
+                    trial.speed_kmh = 5.0 + 0.5 * f64::from(step);
+                    steady_state_amplitudes(&trial)
+                        .ok()
+                        .map(|found| (trial.speed_kmh, found[0]))
+                })
+                .max_by(|a, b| a.1.total_cmp(&b.1));
+            let scan = best.map_or_else(String::new, |(speed, zc)| {
+                format!(
+                    "Scanning 5–200 km/h, the steady bounce amplitude is largest at {} km/h ({} mm, \
+                     against A = {} mm of road).",
+                    format_value(speed),
+                    format_value(zc * 1e3),
+                    format_value(params.amplitude_m * 1e3)
+                )
+            });
+            format!(
+                "{from_frf}{scan} Pitch and front and rear inputs interact, so the bounce maximum \
+                 sits near, not exactly at, v = f·l."
+            )
+        },
+    },
+    Experiment {
+        key: "pitch-wavelength",
+        title: "Why does pitch (almost) vanish at l = 3 m?",
+        setup_text:
+            "Four road wavelengths overlaid: l = 2.9, 3.005, 3.3 and 6.01 m (the wheelbase a + b \
+                     is 3.005 m). Look at the pitch θ plots, long-term window.",
+        question:
+            "At which wavelength is the steady pitch smallest, and which is the largest? What \
+                   do the two wheels see there?",
+        setup: || ExperimentSetup {
+            params: Params::default(),
+            ghost: None,
+            sweep: Some((
+                ParamId::Wavelength,
+                vec![2.9, wheelbase_m(), 3.3, 2.0 * wheelbase_m()],
+            )),
+            view: View::Time,
+        },
+        answer: |_| {
+            let wheelbase = wheelbase_m();
+            let pitch: Vec<String> = [2.9, wheelbase, 3.3, 2.0 * wheelbase]
+                .into_iter()
+                .map(|wavelength| {
+                    let params = Params {
+                        wavelength_m: wavelength,
+                        ..Params::default()
+                    };
+                    let amplitude = steady_state_amplitudes(&params)
+                        .map(|found| format!("{} mrad", format_value(found[1] * 1e3)))
+                        .unwrap_or_else(|error| error.to_string());
+                    format!("l = {} m: {amplitude}", format_value(wavelength))
+                })
+                .collect();
+            format!(
+                "Steady pitch amplitude: {}. When a + b = {} m is a whole number of wavelengths, both \
+                 wheels are on the same height at every instant (the rear input leads by \
+                 B(a+b) = 2π): the car is lifted evenly, and only the front/rear asymmetry (a and \
+                 b differ, and so do h2 and h4) still pitches it a little: a minimum, not an exact \
+                 zero. At l = 2(a+b) the wheels are in antiphase: the road \
+                 rocks the car, and pitch is largest.",
+                pitch.join(", "),
+                format_value(wheelbase)
+            )
+        },
+    },
+];

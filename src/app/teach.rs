@@ -1,0 +1,505 @@
+//! The teaching layer around the views (issue #6): the toolbar (controls toggle, presets,
+//! experiments, equations, link, export, theme), the car on the road with its shared time
+//! cursor, the shareable URL state, and the load-to-moving-car measurement.
+//!
+//! An `impl FracrideApp` of its own, so that `mod.rs` only calls in at a few places.
+
+use super::car_view::car_ui;
+use super::equations::equations_ui;
+use super::experiments::{Experiment, EXPERIMENTS};
+use super::export;
+use super::playback::Playback;
+use super::presets::{Preset, PRESETS};
+use super::url_state::{self, Flags};
+use super::{sweep, FracrideApp, View};
+use crate::analysis::recompute::Clock as _;
+use crate::Params;
+use egui::{RichText, Ui};
+use std::sync::{Arc, Mutex};
+
+/// Below this window width (points) the parameter panel starts collapsed: a tablet in portrait
+/// (768 wide) keeps the plots readable and opens the panel from the toolbar.
+pub const NARROW_WIDTH: f32 = 1000.0;
+
+/// While a slider is dragged the URL is rewritten at most this often, s (each rewrite is a
+/// `history.replaceState`, which browsers rate-limit).
+const URL_WRITE_INTERVAL_S: f64 = 0.5;
+
+/// A screenshot that eframe delivers after the frame is painted.
+type ScreenshotSlot = Arc<Mutex<Option<Arc<egui::ColorImage>>>>;
+
+/// The teaching state of the app.
+#[derive(Debug)]
+pub struct Teaching {
+    /// The shared time cursor and the animation.
+    pub playback: Playback,
+    /// Whether the parameter panel is open; `None` until the user decides: open on a wide
+    /// window, closed on a narrow one.
+    controls_open: Option<bool>,
+    experiments_open: bool,
+    equations_open: bool,
+    /// Whether the car view is shown above the run views.
+    car_shown: bool,
+    /// The note about a link's ignored entries.
+    link_note: Option<String>,
+    /// The fragment's flags of the opened page (`dev` survives URL rewrites).
+    flags: Flags,
+    /// The parameters the page opened with: until they change the URL is left as it was
+    /// (a `#study=…` or `#bench` link stays).
+    start_params: Params,
+    /// The fragment last written to the URL.
+    written_fragment: Option<String>,
+    /// When it was written, ms of [`super::engine::AppClock`].
+    written_at_ms: f64,
+    /// What the last export did.
+    message: Option<String>,
+    /// The screenshot on its way, and the file name it gets.
+    screenshot: Option<(ScreenshotSlot, String)>,
+    /// Whether the first frame of a moving car has been reported.
+    moving_reported: bool,
+    /// The experiment shown in the panel, and its answer once revealed.
+    experiment: Option<(&'static Experiment, Option<String>)>,
+}
+
+impl Teaching {
+    /// The teaching state; `animate` starts the car moving (the app does, the tests do not:
+    /// a running animation asks for frames forever).
+    pub fn new(animate: bool) -> Self {
+        Self {
+            playback: Playback {
+                playing: animate,
+                ..Playback::default()
+            },
+            controls_open: None,
+            experiments_open: false,
+            equations_open: false,
+            car_shown: true,
+            link_note: None,
+            flags: Flags::default(),
+            start_params: Params::default(),
+            written_fragment: None,
+            written_at_ms: f64::NEG_INFINITY,
+            message: None,
+            screenshot: None,
+            moving_reported: false,
+            experiment: None,
+        }
+    }
+}
+
+impl FracrideApp {
+    /// Restores the state of a link's fragment (`alpha=0.7&speed-kmh=100`, with or without
+    /// `#`): the usable entries over the defaults; what was ignored goes to
+    /// [`FracrideApp::link_note`].
+    pub fn apply_link(&mut self, fragment: &str) {
+        let restored = url_state::parse_fragment(fragment);
+        if restored.has_entries {
+            self.params = restored.params;
+        }
+        self.teaching.link_note = restored.note();
+        self.teaching.flags = restored.flags.clone();
+        self.teaching.start_params = self.params;
+        if restored.has_entries {
+            log_line(&format!(
+                "fracride: link restored #{}",
+                url_state::fragment(&self.params)
+            ));
+        }
+        if let Some(note) = &self.teaching.link_note {
+            log_line(&format!("fracride: {note}"));
+        }
+    }
+
+    /// The note about the entries of the opened link that were ignored, if any.
+    pub fn link_note(&self) -> Option<&str> {
+        self.teaching.link_note.as_deref()
+    }
+
+    /// The fragment that describes the current state (what "Copy link" shares, without `#`).
+    pub fn state_fragment(&self) -> String {
+        url_state::fragment(&self.params)
+    }
+
+    /// The shared time cursor, s.
+    pub fn time_cursor_s(&self) -> f64 {
+        self.teaching.playback.time_s
+    }
+
+    /// Sets the shared time cursor (and pauses the animation).
+    pub fn set_time_cursor_s(&mut self, time_s: f64) {
+        self.teaching.playback.time_s = time_s;
+        self.teaching.playback.playing = false;
+    }
+
+    /// Whether the animation runs.
+    pub fn playing(&self) -> bool {
+        self.teaching.playback.playing
+    }
+
+    /// Applies a preset by its key; returns whether the key is known.
+    pub fn apply_preset(&mut self, key: &str) -> bool {
+        match Preset::from_key(key) {
+            Some(preset) => {
+                self.params = preset.applied_to(&self.params);
+                self.refused = None;
+                true
+            }
+            None => false,
+        }
+    }
+
+    /// Opens a guided experiment by its key: sets its state and shows its question; returns
+    /// whether the key is known.
+    pub fn start_experiment(&mut self, key: &str) -> bool {
+        let Some(experiment) = Experiment::from_key(key) else {
+            return false;
+        };
+        let setup = experiment.setup();
+        self.params = setup.params;
+        self.view = setup.view;
+        self.study = None;
+        self.refused = None;
+        self.ghost = setup
+            .ghost
+            .and_then(|params| self.engine.get_or_compute(&params).ok());
+        match setup.sweep {
+            Some((param, values)) => {
+                self.sweep.enabled = true;
+                self.sweep.param = param;
+                self.sweep.count = values.len().min(sweep::MAX_VALUES);
+                for (slot, value) in self.sweep.values.iter_mut().zip(values) {
+                    *slot = value;
+                }
+                self.sweep.both_axles = false;
+            }
+            None => self.sweep.enabled = false,
+        }
+        self.teaching.experiment = Some((experiment, None));
+        self.teaching.experiments_open = true;
+        true
+    }
+
+    /// Whether the parameter panel is shown this frame.
+    pub(super) fn controls_visible(&self, ctx: &egui::Context) -> bool {
+        self.teaching
+            .controls_open
+            .unwrap_or_else(|| ctx.content_rect().width() >= NARROW_WIDTH)
+    }
+
+    /// The toolbar above everything.
+    pub(super) fn toolbar_ui(&mut self, ui: &mut Ui) {
+        let controls_visible = self.controls_visible(ui.ctx());
+        ui.horizontal_wrapped(|ui| {
+            let mut open = controls_visible;
+            if ui
+                .toggle_value(&mut open, "Parameters")
+                .on_hover_text("Show or hide the parameter panel")
+                .changed()
+            {
+                self.teaching.controls_open = Some(open);
+            }
+            ui.separator();
+            ui.label("Presets:");
+            for preset in PRESETS {
+                let active = preset.is_active(&self.params);
+                if ui
+                    .selectable_label(active, preset.label)
+                    .on_hover_text(preset.help)
+                    .clicked()
+                {
+                    self.apply_preset(preset.key);
+                }
+            }
+            ui.separator();
+            ui.toggle_value(&mut self.teaching.experiments_open, "Experiments")
+                .on_hover_text("Guided experiments: each sets a state and asks a question");
+            ui.toggle_value(&mut self.teaching.equations_open, "Equations")
+                .on_hover_text("The model's equations, with the current numbers");
+            ui.toggle_value(&mut self.teaching.car_shown, "Car view")
+                .on_hover_text("The animated car on the road above the time, phase and comfort views");
+            ui.separator();
+            if ui
+                .button("Copy link")
+                .on_hover_text("Copy a link to this state (the parameters that differ from the paper's)")
+                .clicked()
+            {
+                let link = share_link(&self.params, &self.teaching.flags);
+                ui.ctx().copy_text(link.clone());
+                self.teaching.message = Some(format!("Copied {link}"));
+            }
+            if ui
+                .button("Export CSV")
+                .on_hover_text("The data of the shown view as a CSV file, named after the view and the parameters")
+                .clicked()
+            {
+                self.export_csv();
+            }
+            if ui
+                .button("Save PNG")
+                .on_hover_text("A picture of the window as a PNG file")
+                .clicked()
+            {
+                self.request_screenshot(ui.ctx());
+            }
+            ui.separator();
+            let mut dark = ui.visuals().dark_mode;
+            if ui
+                .checkbox(&mut dark, "Dark theme")
+                .on_hover_text("Switch between the light and the dark theme")
+                .changed()
+            {
+                ui.ctx().set_theme(if dark {
+                    egui::Theme::Dark
+                } else {
+                    egui::Theme::Light
+                });
+            }
+        });
+        let mut dismiss = false;
+        if let Some(note) = &self.teaching.link_note {
+            ui.horizontal_wrapped(|ui| {
+                ui.colored_label(ui.visuals().warn_fg_color, note);
+                dismiss = ui.button("Dismiss").clicked();
+            });
+        }
+        if dismiss {
+            self.teaching.link_note = None;
+        }
+        if let Some(message) = &self.teaching.message {
+            ui.label(RichText::new(message).small());
+        }
+    }
+
+    /// Moves the animation clock on; keeps frames coming while it plays. Space toggles it
+    /// when no text field has the keyboard.
+    pub(super) fn advance_playback(&mut self, ctx: &egui::Context) {
+        let wants_keyboard = ctx.egui_wants_keyboard_input();
+        if !wants_keyboard && ctx.input(|input| input.key_pressed(egui::Key::Space)) {
+            self.teaching.playback.playing = !self.teaching.playback.playing;
+        }
+        let t_end = self
+            .current
+            .as_ref()
+            .map_or(self.params.t_end_s, |analysis| analysis.params.t_end_s);
+        let frame_s = f64::from(ctx.input(|input| input.stable_dt));
+        if self.teaching.playback.advance(frame_s, t_end) {
+            ctx.request_repaint();
+        }
+    }
+
+    /// The car on the road, above a view that draws the half car's runs.
+    pub(super) fn car_strip_ui(&mut self, ui: &mut Ui) {
+        if !self.teaching.car_shown || !self.view.draws_runs() {
+            return;
+        }
+        let Some(analysis) = self.current.clone() else {
+            return;
+        };
+        let height = (ui.available_height() * 0.24).clamp(110.0, 190.0);
+        let moving = car_ui(ui, &mut self.teaching.playback, &analysis, height);
+        if moving && !self.teaching.moving_reported {
+            self.teaching.moving_reported = true;
+            report_first_moving_frame();
+        }
+        ui.separator();
+    }
+
+    /// The experiments and equations windows.
+    pub(super) fn teaching_windows(&mut self, ctx: &egui::Context) {
+        let mut start = None;
+        let mut reveal = false;
+        let current = self.current.clone();
+        egui::Window::new("Guided experiments")
+            .open(&mut self.teaching.experiments_open)
+            .default_width(420.0)
+            .default_pos([420.0, 120.0])
+            .vscroll(true)
+            .show(ctx, |ui| {
+                for experiment in EXPERIMENTS {
+                    if ui
+                        .button(experiment.title)
+                        .on_hover_text(experiment.setup_text)
+                        .clicked()
+                    {
+                        start = Some(experiment.key);
+                    }
+                }
+                if let Some((experiment, answer)) = &self.teaching.experiment {
+                    ui.separator();
+                    ui.label(RichText::new(experiment.title).strong());
+                    ui.label(experiment.setup_text);
+                    ui.label(RichText::new(format!("Question: {}", experiment.question)).strong());
+                    match answer {
+                        Some(answer) => {
+                            ui.label(format!("Answer: {answer}"));
+                        }
+                        None => reveal = ui.button("Reveal the answer").clicked(),
+                    }
+                }
+            });
+        if let Some(key) = start {
+            self.start_experiment(key);
+        }
+        if reveal {
+            if let Some((experiment, answer)) = &mut self.teaching.experiment {
+                *answer = Some(experiment.answer(current.as_deref()));
+            }
+        }
+        let params = self.params;
+        egui::Window::new("Equations")
+            .open(&mut self.teaching.equations_open)
+            .default_width(520.0)
+            .default_pos([440.0, 160.0])
+            .vscroll(true)
+            .show(ctx, |ui| equations_ui(ui, &params));
+    }
+
+    /// Keeps the URL fragment in step with the parameters (in the browser), not more often
+    /// than every [`URL_WRITE_INTERVAL_S`] while a pointer is down.
+    pub(super) fn sync_url(&mut self, ctx: &egui::Context) {
+        if self.bench.is_some()
+            || (self.params == self.teaching.start_params
+                && self.teaching.written_fragment.is_none())
+        {
+            return;
+        }
+        let fragment = url_state::fragment_with_flags(&self.params, &self.teaching.flags);
+        if self.teaching.written_fragment.as_deref() == Some(fragment.as_str()) {
+            return;
+        }
+        let now_ms = super::engine::AppClock.now_ms();
+        let dragging = ctx.input(|input| input.pointer.any_down());
+        if dragging && now_ms - self.teaching.written_at_ms < URL_WRITE_INTERVAL_S * 1e3 {
+            // Come back once the interval has passed, even if nothing else moves.
+            ctx.request_repaint_after(std::time::Duration::from_secs_f64(URL_WRITE_INTERVAL_S));
+            return;
+        }
+        write_fragment(&fragment);
+        self.teaching.written_fragment = Some(fragment);
+        self.teaching.written_at_ms = now_ms;
+    }
+
+    fn export_csv(&mut self) {
+        let runs = super::collect_runs(
+            self.ghost.as_deref(),
+            &self.sweep,
+            &self.sweep_slots,
+            self.current.as_deref(),
+        );
+        let named: Vec<(&str, &crate::analysis::recompute::Analysis)> = runs
+            .iter()
+            .map(|run| (run.name.as_str(), run.analysis))
+            .collect();
+        let csv = export::view_csv(self.view, &named, &self.views.hysteresis.settings);
+        let name = format!("{}.csv", export::file_stem(self.view, &self.params));
+        self.teaching.message = Some(match export::save(&name, csv.as_bytes(), "text/csv") {
+            Ok(done) => done,
+            Err(error) => error,
+        });
+    }
+
+    fn request_screenshot(&mut self, ctx: &egui::Context) {
+        let slot: ScreenshotSlot = Arc::default();
+        let delivered = Arc::clone(&slot);
+        let repaint = ctx.clone();
+        ctx.request_screenshot(move |image| {
+            if let Ok(mut pending) = delivered.lock() {
+                *pending = Some(image);
+            }
+            repaint.request_repaint();
+        });
+        let name = format!("{}.png", export::file_stem(self.view, &self.params));
+        self.teaching.screenshot = Some((slot, name));
+    }
+
+    /// Saves a screenshot that has arrived.
+    pub(super) fn finish_screenshot(&mut self) {
+        let Some((slot, name)) = &self.teaching.screenshot else {
+            return;
+        };
+        let image = slot.lock().ok().and_then(|mut pending| pending.take());
+        if let Some(image) = image {
+            let outcome =
+                export::png_bytes(&image).and_then(|bytes| export::save(name, &bytes, "image/png"));
+            self.teaching.message = Some(match outcome {
+                Ok(done) => done,
+                Err(error) => error,
+            });
+            self.teaching.screenshot = None;
+        }
+    }
+
+    /// The shown view (what Export CSV and Save PNG are named after).
+    pub fn view(&self) -> View {
+        self.view
+    }
+}
+
+/// The link to share: the page's address with the state's fragment (natively, the fragment
+/// alone, for `fracride --link`).
+fn share_link(params: &Params, flags: &Flags) -> String {
+    let fragment = url_state::fragment_with_flags(params, flags);
+    let base = page_address();
+    if fragment.is_empty() {
+        base
+    } else {
+        format!("{base}#{fragment}")
+    }
+}
+
+#[cfg(target_arch = "wasm32")]
+fn page_address() -> String {
+    web_sys::window()
+        .map(|window| window.location())
+        .and_then(|location| {
+            Some(format!(
+                "{}{}{}",
+                location.origin().ok()?,
+                location.pathname().ok()?,
+                location.search().ok()?
+            ))
+        })
+        .unwrap_or_default()
+}
+
+#[cfg(not(target_arch = "wasm32"))]
+fn page_address() -> String {
+    String::new()
+}
+
+/// Replaces the page's URL fragment without a new history entry.
+#[cfg(target_arch = "wasm32")]
+fn write_fragment(fragment: &str) {
+    let Some(window) = web_sys::window() else {
+        return;
+    };
+    let Ok(history) = window.history() else {
+        return;
+    };
+    let url = if fragment.is_empty() {
+        page_address()
+    } else {
+        format!("#{fragment}")
+    };
+    let _ = history.replace_state_with_url(&wasm_bindgen::JsValue::NULL, "", Some(&url));
+}
+
+/// Natively there is no URL: the state is shared with "Copy link" (`fracride --link`).
+#[cfg(not(target_arch = "wasm32"))]
+fn write_fragment(_fragment: &str) {}
+
+/// One line for the browser console (the browser test reads them); natively nothing, the
+/// note is on screen.
+fn log_line(line: &str) {
+    #[cfg(target_arch = "wasm32")]
+    web_sys::console::log_1(&line.into());
+    #[cfg(not(target_arch = "wasm32"))]
+    let _ = line;
+}
+
+/// Logs the time from navigation start to the first frame of a moving car (the browser test
+/// asserts it is under 2 s with a warm cache).
+fn report_first_moving_frame() {
+    let now_ms = super::engine::AppClock.now_ms();
+    log_line(&format!("fracride_first_moving_frame_ms={now_ms:.0}"));
+}
