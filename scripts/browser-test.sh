@@ -2,9 +2,11 @@
 # The browser test: build the web app (trunk build --release), serve dist/ on 127.0.0.1, open
 # it in headless Chromium through playwright-core, fail on any console error or panic, drag a
 # slider and check that the plots changed, run the #bench mode, and save
-# target/screenshot.png and target/bench.json.
+# target/screenshot.png and target/bench.json (in the worktree's target/ folder, also when
+# CARGO_TARGET_DIR puts the build elsewhere).
 set -euo pipefail
 cd "$(dirname "$0")/.."
+mkdir -p target
 scripts/install-web-tools.sh --browser
 export PATH="$PWD/web/node_modules/.bin:$PATH"
 trunk build --release

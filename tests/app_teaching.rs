@@ -239,18 +239,18 @@ fn the_car_time_slider_moves_the_cursor_of_every_view() {
 #[test]
 fn presets_set_their_values_in_one_click() {
     let mut harness = harness_with(FracrideApp::default());
-    harness.get_by_label("Integer-order damping").click();
+    harness.get_by_label("Integer order").click();
     harness.run();
     let params = *harness.state().params();
     assert_eq!((params.alpha, params.beta), (1.0, 1.0));
     assert_eq!(params.k2_n_per_m, 22741.0);
     assert_eq!(harness.state().analysis().map(|a| a.params), Some(params));
-    harness.get_by_label("Stiff suspension").click();
+    harness.get_by_label("Stiff").click();
     harness.run();
     let params = *harness.state().params();
     assert_eq!(params.k2_n_per_m, 60_000.0);
     assert_eq!(params.alpha, 1.0, "a suspension preset keeps the orders");
-    harness.get_by_label("Paper default").click();
+    harness.get_by_label("Paper").click();
     harness.run();
     assert_eq!(*harness.state().params(), Params::default());
     for preset in PRESETS {
@@ -311,4 +311,56 @@ fn every_experiment_and_the_equations_render() {
         println!("{}: {answer}", experiment.key);
         assert!(!answer.contains("NaN"), "{answer}");
     }
+}
+
+#[test]
+fn keyboard_focus_reaches_the_teaching_controls_and_the_sliders() {
+    use egui_kittest::kittest::{by, NodeT as _};
+    let mut harness = harness_with(FracrideApp::default());
+    let mut reached: Vec<String> = Vec::new();
+    for _ in 0..60 {
+        harness.key_press(egui::Key::Tab);
+        harness.run();
+        if let Some(node) = harness.query(by().predicate(|node| node.is_focused())) {
+            reached.push(node.accesskit_node().label().unwrap_or_default());
+        }
+    }
+    for wanted in [
+        "Parameters",
+        "Integer order",
+        "Experiments",
+        "Copy link",
+        "Export CSV",
+        "Save PNG",
+        "Dark theme",
+        "Pin current run",
+        "Suspension order α",
+    ] {
+        assert!(
+            reached.iter().any(|label| label == wanted),
+            "Tab never reached {wanted:?}; reached {reached:?}"
+        );
+    }
+}
+
+#[test]
+fn a_tablet_in_portrait_opens_the_parameters_as_a_drawer() {
+    let mut harness = Harness::builder()
+        .with_size(egui::vec2(768.0, 1024.0))
+        .with_max_steps(40)
+        .build_ui_state(
+            |ui, app: &mut FracrideApp| app.ui(ui),
+            FracrideApp::default(),
+        );
+    harness.run();
+    assert!(harness
+        .query_by_role_and_label(Role::Slider, "Suspension order α")
+        .is_none());
+    harness.get_by_label("Parameters").click();
+    harness.run();
+    harness
+        .get_by_role_and_label(Role::Slider, "Suspension order α")
+        .set_value_accesskit(0.9);
+    harness.run();
+    assert!((harness.state().params().alpha - 0.9).abs() < 1e-9);
 }

@@ -30,6 +30,9 @@ const OVERHANG_M: f64 = 0.75;
 const ROAD_MARGIN_M: f64 = 1.2;
 /// Order from which a damper counts as viscous (drawn as a dashpot).
 const VISCOUS_ORDER: f64 = 1.0 - 1e-9;
+/// Width kept free for the legend at the view's left, points (on a view at least twice as
+/// wide; a narrower one draws the legend over the road).
+const LEGEND_WIDTH: f32 = 250.0;
 
 /// The car's state at one instant, m and rad, before exaggeration.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -91,7 +94,9 @@ impl CarState {
 /// tall. Returns whether the car was drawn in motion this frame.
 pub fn car_ui(ui: &mut Ui, playback: &mut Playback, analysis: &Analysis, height: f32) -> bool {
     let t_end = analysis.params.t_end_s;
-    ui.horizontal_wrapped(|ui| {
+    // Two plain rows rather than one wrapping row: a slider with its text does not wrap, and a
+    // row wider than a tablet would widen the whole central panel.
+    ui.horizontal(|ui| {
         let label = if playback.playing { "Pause" } else { "Play" };
         if ui
             .button(label)
@@ -100,6 +105,7 @@ pub fn car_ui(ui: &mut Ui, playback: &mut Playback, analysis: &Analysis, height:
         {
             playback.playing = !playback.playing;
         }
+        ui.spacing_mut().slider_width = (ui.available_width() - 160.0).clamp(100.0, 320.0);
         ui.add(
             egui::Slider::new(&mut playback.time_s, 0.0..=t_end)
                 .text("Time t")
@@ -110,6 +116,8 @@ pub fn car_ui(ui: &mut Ui, playback: &mut Playback, analysis: &Analysis, height:
             "The shared time cursor: the car, the line on the time plots, the marker on the \
              phase portraits and on the a_v curve. Click or drag on a time plot to set it too.",
         );
+    });
+    ui.horizontal(|ui| {
         ui.add(
             egui::Slider::new(&mut playback.rate, RATE_RANGE.0..=RATE_RANGE.1)
                 .logarithmic(true)
@@ -147,7 +155,13 @@ pub fn car_ui(ui: &mut Ui, playback: &mut Playback, analysis: &Analysis, height:
     };
     let scene = Scene::new(rect, analysis, playback.exaggeration);
     scene.draw(&painter, ui.visuals(), analysis, &state);
-    legend(&painter, rect, ui.visuals(), analysis);
+    legend(
+        &painter,
+        rect,
+        ui.visuals(),
+        analysis,
+        playback.exaggeration,
+    );
     ui.label(egui::RichText::new(state.readout()).small())
         .on_hover_text(rear_input_note(analysis));
     playback.playing
@@ -173,6 +187,8 @@ struct Scene {
     scale: f32,
     /// World x at the rect's left edge, m.
     x_left_m: f64,
+    /// Screen x of the centre of mass.
+    cm_x: f32,
     /// Screen y of the road's zero level.
     ground_y: f32,
     exaggeration: f64,
@@ -187,14 +203,23 @@ impl Scene {
         let (a_m, b_m) = (params.a_m, params.b_m);
         let car_length_m = a_m + b_m + 2.0 * OVERHANG_M + 2.0 * ROAD_MARGIN_M;
         let car_height_m =
-            WHEEL_RADIUS_M + SUSPENSION_LENGTH_M + BODY_HEIGHT_M + CABIN_HEIGHT_M + 0.5;
-        let scale = (f64::from(rect.width()) / car_length_m)
+            WHEEL_RADIUS_M + SUSPENSION_LENGTH_M + BODY_HEIGHT_M + CABIN_HEIGHT_M + 0.3;
+        let legend = if rect.width() >= 2.0 * LEGEND_WIDTH {
+            LEGEND_WIDTH
+        } else {
+            0.0
+        };
+        let car_width = rect.width() - legend;
+        let scale = (f64::from(car_width) / car_length_m)
             .min(f64::from(rect.height()) / car_height_m) as f32;
+        // The body's ends lie OVERHANG_M beyond both axles: centre the body, not the CoM.
+        let cm_x = rect.left() + legend + car_width / 2.0 + ((b_m - a_m) / 2.0) as f32 * scale;
         Self {
             rect,
             scale,
             x_left_m: 0.0,
-            ground_y: rect.bottom() - 0.22 * rect.height(),
+            cm_x,
+            ground_y: rect.bottom() - 0.15 * rect.height(),
             exaggeration,
             a_m,
             b_m,
@@ -225,7 +250,7 @@ impl Scene {
         let x_front = self.speed_mps * s.t_s;
         let x_cm = x_front - self.a_m;
         let x_rear = x_cm - self.b_m;
-        self.x_left_m = x_cm - f64::from(self.rect.width() / self.scale) / 2.0;
+        self.x_left_m = x_cm - f64::from((self.cm_x - self.rect.left()) / self.scale);
         let x_right_m = self.x_left_m + f64::from(self.rect.width() / self.scale);
 
         // The road surface, scrolling under the car, with posts every metre to show the motion
@@ -238,23 +263,20 @@ impl Scene {
             road.push(self.to_screen(x, e * surface.height_m(x)));
             x += step_m;
         }
-        let mut ground = road.clone();
-        ground.push(Pos2::new(self.rect.right() + 2.0, self.rect.bottom()));
-        ground.push(Pos2::new(self.rect.left() - 2.0, self.rect.bottom()));
+        // The ground under the wavy surface: one mesh of vertical strips (a wavy outline is not
+        // convex, and one shape per strip would cost more than the plots).
         let road_fill = visuals.widgets.inactive.bg_fill;
-        for pair in road.windows(2) {
-            // Vertical strips: a convex fill of a wavy outline.
-            painter.add(Shape::convex_polygon(
-                vec![
-                    pair[0],
-                    pair[1],
-                    Pos2::new(pair[1].x, self.rect.bottom()),
-                    Pos2::new(pair[0].x, self.rect.bottom()),
-                ],
-                road_fill,
-                Stroke::NONE,
-            ));
+        let mut ground = egui::Mesh::default();
+        for (index, &top) in road.iter().enumerate() {
+            ground.colored_vertex(top, road_fill);
+            ground.colored_vertex(Pos2::new(top.x, self.rect.bottom()), road_fill);
+            if index > 0 {
+                let k = 2 * index as u32;
+                ground.add_triangle(k - 2, k - 1, k);
+                ground.add_triangle(k - 1, k, k + 1);
+            }
         }
+        painter.add(Shape::mesh(ground));
         painter.add(Shape::line(road, Stroke::new(2.0, ink)));
         let mut post = self.x_left_m.ceil();
         while post <= x_right_m {
@@ -441,7 +463,13 @@ fn damper(painter: &Painter, from: Pos2, to: Pos2, half_width: f32, viscous: boo
 type Symbol = fn(&Painter, Pos2, Pos2, Stroke);
 
 /// The symbols' legend in the view's top-left corner.
-fn legend(painter: &Painter, rect: Rect, visuals: &egui::Visuals, analysis: &Analysis) {
+fn legend(
+    painter: &Painter,
+    rect: Rect,
+    visuals: &egui::Visuals,
+    analysis: &Analysis,
+    exaggeration: f64,
+) {
     let ink = visuals.text_color();
     let stroke = Stroke::new(1.2, ink);
     let font = egui::FontId::proportional(11.0);
@@ -468,20 +496,35 @@ fn legend(painter: &Painter, rect: Rect, visuals: &egui::Visuals, analysis: &Ana
         );
         y += 16.0;
     }
-    let orders = format!(
-        "suspension: α = {} ({}), tires: β = {} ({}) · displacements × exaggeration · dot: wheel's road input",
-        format_value(params.alpha),
-        if params.alpha >= VISCOUS_ORDER { "viscous" } else { "fractional" },
-        format_value(params.beta),
-        if params.beta >= VISCOUS_ORDER { "viscous" } else { "fractional" },
-    );
-    painter.text(
-        Pos2::new(rect.left() + 10.0, y),
-        egui::Align2::LEFT_CENTER,
-        orders,
-        font,
-        ink,
-    );
+    let kind = |order: f64| {
+        if order >= VISCOUS_ORDER {
+            "viscous"
+        } else {
+            "fractional"
+        }
+    };
+    for line in [
+        format!(
+            "suspension α = {}: {}; tires β = {}: {}",
+            format_value(params.alpha),
+            kind(params.alpha),
+            format_value(params.beta),
+            kind(params.beta)
+        ),
+        format!(
+            "displacements × {}; dot: the wheel's road input",
+            format_value(exaggeration)
+        ),
+    ] {
+        painter.text(
+            Pos2::new(rect.left() + 10.0, y),
+            egui::Align2::LEFT_CENTER,
+            line,
+            font.clone(),
+            ink,
+        );
+        y += 15.0;
+    }
     painter.text(
         rect.right_top() + Vec2::new(-10.0, 12.0),
         egui::Align2::RIGHT_CENTER,

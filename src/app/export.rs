@@ -230,3 +230,34 @@ fn download(name: &str, bytes: &[u8], mime: &str) -> Result<(), wasm_bindgen::Js
     anchor.click();
     web_sys::Url::revoke_object_url(&url)
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn file_names_carry_the_view_and_the_changed_parameters() {
+        assert_eq!(
+            file_stem(View::Time, &Params::default()),
+            "fracride-time-response-paper-default"
+        );
+        let params = Params {
+            alpha: 0.7,
+            speed_kmh: 100.0,
+            ..Params::default()
+        };
+        assert_eq!(
+            file_stem(View::Frf, &params),
+            "fracride-frf-and-modes-alpha-0.7_speed-kmh-100"
+        );
+    }
+
+    #[test]
+    fn csv_rows_follow_the_longest_column_with_empty_cells() {
+        let columns = vec![
+            ("a".to_owned(), vec![1.0, 2.0]),
+            ("b, with comma".to_owned(), vec![0.5]),
+        ];
+        assert_eq!(to_csv(&columns), "a,\"b, with comma\"\n1,0.5\n2,\n");
+    }
+}

@@ -303,10 +303,14 @@ impl FracrideApp {
 
         egui::Panel::top("toolbar").show(ui, |ui| self.toolbar_ui(ui));
         if self.controls_visible(ui.ctx()) {
-            egui::Panel::left("controls")
-                .resizable(true)
-                .default_size(390.0)
-                .show(ui, |ui| self.side_panel_ui(ui));
+            if self.narrow(ui.ctx()) {
+                self.controls_drawer(ui.ctx());
+            } else {
+                egui::Panel::left("controls")
+                    .resizable(true)
+                    .default_size(390.0)
+                    .show(ui, |ui| self.side_panel_ui(ui));
+            }
         }
         // After the controls, so that this frame already draws what they changed.
         self.refresh(ui.ctx(), start_ms);
@@ -389,6 +393,7 @@ impl FracrideApp {
         }
     }
 
+    /// The parameter panel's contents: the compare controls and every parameter.
     fn side_panel_ui(&mut self, ui: &mut egui::Ui) {
         egui::ScrollArea::vertical().show(ui, |ui| {
             ui.heading("fracride");

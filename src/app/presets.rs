@@ -23,21 +23,21 @@ pub struct Preset {
 pub const PRESETS: &[Preset] = &[
     Preset {
         key: "paper",
-        label: "Paper default",
+        label: "Paper",
         help: "Every parameter at the paper's value (Table 1; A = 0.1 m, l = 5 m, v = 70 km/h, α = β = 0.5).",
         from_defaults: true,
         values: &[],
     },
     Preset {
         key: "integer-order",
-        label: "Integer-order damping",
+        label: "Integer order",
         help: "α = β = 1: the dampers become classical viscous dashpots (h in N·s/m); everything else stays.",
         from_defaults: false,
         values: &[(ParamId::Alpha, 1.0), (ParamId::Beta, 1.0)],
     },
     Preset {
         key: "soft",
-        label: "Soft suspension",
+        label: "Soft",
         help: "k2 = k4 = 12000 N/m, h2 = h4 = 1500 N·s^α/m (about half the paper's spring rate): a lower, less damped bounce.",
         from_defaults: false,
         values: &[
@@ -49,7 +49,7 @@ pub const PRESETS: &[Preset] = &[
     },
     Preset {
         key: "stiff",
-        label: "Stiff suspension",
+        label: "Stiff",
         help: "k2 = k4 = 60000 N/m, h2 = h4 = 8000 N·s^α/m (a sports setting): a higher bounce frequency, more road felt.",
         from_defaults: false,
         values: &[

@@ -183,7 +183,30 @@ impl FracrideApp {
     pub(super) fn controls_visible(&self, ctx: &egui::Context) -> bool {
         self.teaching
             .controls_open
-            .unwrap_or_else(|| ctx.content_rect().width() >= NARROW_WIDTH)
+            .unwrap_or_else(|| !self.narrow(ctx))
+    }
+
+    /// Whether the window is too narrow for the parameter panel beside the views (a tablet in
+    /// portrait): the panel then opens as a drawer over them.
+    pub(super) fn narrow(&self, ctx: &egui::Context) -> bool {
+        ctx.content_rect().width() < NARROW_WIDTH
+    }
+
+    /// The parameter panel as a drawer over the views, for narrow windows.
+    pub(super) fn controls_drawer(&mut self, ctx: &egui::Context) {
+        let screen = ctx.content_rect();
+        let mut open = true;
+        egui::Window::new("Parameters")
+            .open(&mut open)
+            .anchor(egui::Align2::LEFT_TOP, [0.0, 60.0])
+            .default_width(390.0_f32.min(screen.width() - 20.0))
+            .max_height(screen.height() - 90.0)
+            .collapsible(false)
+            .resizable(false)
+            .show(ctx, |ui| self.side_panel_ui(ui));
+        if !open {
+            self.teaching.controls_open = Some(false);
+        }
     }
 
     /// The toolbar above everything.

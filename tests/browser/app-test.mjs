@@ -1,12 +1,16 @@
 // Browser test of the Trunk build: node app-test.mjs <url of index.html> <output folder>
 //
 // Opens the app in Debian's headless Chromium (playwright-core, no downloaded browser), fails on
-// any console error or uncaught exception (a Rust panic logs one), drags the α slider and checks
-// that the plots changed, saves a screenshot, opens three of the paper's studies by URL
-// (#study=NAME) and saves a screenshot of each, then runs the #bench mode and saves its JSON line.
+// any console error or uncaught exception (a Rust panic logs one), measures the time from
+// navigation to the first frame of the moving car with a warm cache (must be under 2 s), drags
+// the α slider and checks that the plots changed and that the URL fragment followed, saves a
+// screenshot, opens a shared link with one bad entry and checks the restored state and the note,
+// takes screenshots in the dark theme and at tablet portrait size (768×1024), opens three of the
+// paper's studies by URL (#study=NAME) and saves a screenshot of each, then runs the #bench mode
+// and saves its JSON line.
 
 import { chromium } from 'playwright-core';
-import { mkdtempSync, rmSync, writeFileSync } from 'node:fs';
+import { mkdtempSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 
@@ -17,20 +21,32 @@ if (!url || !outDir) {
 }
 
 const VIEWPORT = { width: 1280, height: 800 };
+const TABLET = { width: 768, height: 1024 };
 // Measured on the 1280×800 screenshot of the default layout: the α slider's rail (side panel,
-// first slider of the Suspension group), a rectangle inside the central plots, and the tabs.
-const ALPHA_RAIL = { y: 189, from: 30, to: 110 };
-const PIN_BUTTON = { x: 59, y: 87 };
+// first slider of the Suspension group), a rectangle inside the central plots, the tabs, the
+// car view's Play/Pause button and, in the toolbar, the theme switch and the parameter-panel
+// toggle (at tablet size the toolbar's first entry too).
+const ALPHA_RAIL = { y: 214, from: 30, to: 110 };
+const PIN_BUTTON = { x: 59, y: 112 };
+const PAUSE_BUTTON = { x: 451, y: 75 };
+const DARK_THEME = { x: 967, y: 12 };
+const PARAMETERS_TOGGLE = { x: 48, y: 12 };
+const EXPORT_CSV = { x: 817, y: 12 };
+const SAVE_PNG = { x: 902, y: 12 };
 const PLOTS = { x: 430, y: 90, width: 820, height: 640 };
 const TABS = {
-  time: { x: 476, y: 18 },
-  phase: { x: 586, y: 18 },
-  spectra: { x: 676, y: 18 },
-  frf: { x: 766, y: 18 },
-  comfort: { x: 872, y: 18 },
-  hysteresis: { x: 978, y: 18 },
-  validation: { x: 1075, y: 18 },
+  time: { x: 476, y: 43 },
+  phase: { x: 586, y: 43 },
+  spectra: { x: 676, y: 43 },
+  frf: { x: 766, y: 43 },
+  comfort: { x: 872, y: 43 },
+  hysteresis: { x: 978, y: 43 },
+  validation: { x: 1075, y: 43 },
 };
+
+// The app logs this once, with performance.now() at its first frame of a moving car.
+const MOVING_MARK = 'fracride_first_moving_frame_ms=';
+const MAX_MOVING_MS = 2000;
 
 const errors = [];
 const userDataDir = mkdtempSync(join(tmpdir(), 'fracride-chromium-'));
@@ -38,6 +54,7 @@ const context = await chromium.launchPersistentContext(userDataDir, {
   executablePath: '/usr/bin/chromium',
   headless: true,
   viewport: VIEWPORT,
+  acceptDownloads: true,
   args: [
     '--headless',
     '--no-sandbox',
@@ -80,14 +97,48 @@ async function waitForApp(page) {
   }
 }
 
+// Waits (up to `timeoutMs`) for a console line containing `text`; returns it or undefined.
+async function waitForLine(page, lines, text, timeoutMs = 30_000) {
+  const started = Date.now();
+  let line;
+  while (!line && Date.now() - started < timeoutMs) {
+    line = lines.find((entry) => entry.includes(text));
+    if (!line) {
+      await page.waitForTimeout(50);
+    }
+  }
+  return line;
+}
+
 let exitCode = 0;
 try {
   const page = await context.newPage();
-  watch(page, 'app');
+  const lines = watch(page, 'app');
   await page.goto(url);
   await waitForApp(page);
+  const cold = await waitForLine(page, lines, MOVING_MARK);
+  // Reload with the wasm in the cache (HTTP cache and the service worker): the page must show a
+  // moving car within MAX_MOVING_MS of navigation.
+  await page.waitForTimeout(1000);
+  lines.length = 0;
+  await page.reload();
+  await waitForApp(page);
+  const warm = await waitForLine(page, lines, MOVING_MARK);
+  if (!cold || !warm) {
+    errors.push('the app logged no first moving-car frame');
+  } else {
+    const coldMs = Number(cold.split('=')[1]);
+    const warmMs = Number(warm.split('=')[1]);
+    console.log(`browser test: first moving-car frame ${coldMs} ms after navigation (first load), ${warmMs} ms (warm cache)`);
+    writeFileSync(join(outDir, 'load-to-moving-car.json'), `${JSON.stringify({ cold_ms: coldMs, warm_ms: warmMs })}\n`);
+    if (!(warmMs < MAX_MOVING_MS)) {
+      errors.push(`the car moved only ${warmMs} ms after navigation with a warm cache (limit ${MAX_MOVING_MS} ms)`);
+    }
+  }
   await page.waitForTimeout(1500);
-  // Pin the default run: after the drag it is the grey ghost behind the new curves.
+  // Stop the animation (its moving cursor would change the plots by itself), then pin the
+  // default run: after the drag it is the grey ghost behind the new curves.
+  await page.mouse.click(PAUSE_BUTTON.x, PAUSE_BUTTON.y);
   await page.mouse.click(PIN_BUTTON.x, PIN_BUTTON.y);
   await page.waitForTimeout(500);
   await page.screenshot({ path: join(outDir, 'screenshot-before.png') });
@@ -105,6 +156,71 @@ try {
   } else {
     console.log('browser test: dragging the α slider changed the plots');
   }
+  const hash = await page.evaluate(() => window.location.hash);
+  if (!/^#alpha=[0-9.]+$/.test(hash)) {
+    errors.push(`after the α drag the URL fragment is ${JSON.stringify(hash)}, not #alpha=…`);
+  } else {
+    console.log(`browser test: the URL followed the state: ${hash}`);
+  }
+
+  // Exports: the time view's data as CSV and the window as PNG, both downloads named after
+  // the view and the state.
+  for (const [button, extension, check] of [
+    // The pinned ghost is part of the view: its columns come first, then the current run's.
+    [EXPORT_CSV, 'csv', (bytes) => {
+      const header = bytes.toString('utf8').split('\n', 1)[0];
+      return header.startsWith('pinned t_s,pinned zc_m,pinned theta_rad,') && header.includes(',current t_s,current zc_m,');
+    }],
+    [SAVE_PNG, 'png', (bytes) => bytes.subarray(1, 4).toString('latin1') === 'PNG'],
+  ]) {
+    const [download] = await Promise.all([
+      page.waitForEvent('download', { timeout: 10_000 }),
+      page.mouse.click(button.x, button.y),
+    ]);
+    const name = download.suggestedFilename();
+    const path = join(outDir, `export.${extension}`);
+    await download.saveAs(path);
+    const bytes = readFileSync(path);
+    if (!name.startsWith('fracride-time-response-alpha-') || !name.endsWith(`.${extension}`) || !check(bytes)) {
+      errors.push(`the ${extension} export gave ${name} (${bytes.length} bytes) with unexpected contents`);
+    } else {
+      console.log(`browser test: exported ${name} (${bytes.length} bytes)`);
+    }
+  }
+
+  // A shared link with a bad entry: the good entries are restored, the bad one is named.
+  const shared = await context.newPage();
+  const sharedLines = watch(shared, 'shared link');
+  await shared.goto(`${url}#alpha=0.8&speed-kmh=100&beta=2`);
+  await waitForApp(shared);
+  const restored = await waitForLine(shared, sharedLines, 'fracride: link restored');
+  const note = await waitForLine(shared, sharedLines, 'beta=2: out of range, valid range (0, 1]');
+  if (!restored || !restored.endsWith('#alpha=0.8&speed-kmh=100')) {
+    errors.push(`the shared link restored ${JSON.stringify(restored)}`);
+  } else if (!note) {
+    errors.push('the shared link\'s bad entry beta=2 was not reported');
+  } else {
+    console.log(`browser test: ${restored}; ${note}`);
+  }
+  await shared.waitForTimeout(800);
+  await shared.screenshot({ path: join(outDir, 'screenshot-shared-link.png') });
+  await shared.mouse.click(DARK_THEME.x, DARK_THEME.y);
+  await shared.waitForTimeout(800);
+  await shared.screenshot({ path: join(outDir, 'screenshot-dark.png') });
+  await shared.close();
+
+  // A tablet in portrait: the parameter panel starts collapsed; then opened from the toolbar.
+  const tablet = await context.newPage();
+  watch(tablet, 'tablet');
+  await tablet.setViewportSize(TABLET);
+  await tablet.goto(url);
+  await waitForApp(tablet);
+  await tablet.waitForTimeout(1200);
+  await tablet.screenshot({ path: join(outDir, 'screenshot-tablet.png') });
+  await tablet.mouse.click(PARAMETERS_TOGGLE.x, PARAMETERS_TOGGLE.y);
+  await tablet.waitForTimeout(800);
+  await tablet.screenshot({ path: join(outDir, 'screenshot-tablet-parameters.png') });
+  await tablet.close();
 
   // Every view, with a pinned ghost in the comparison (a panic in any of them fails the test).
   for (const [name, tab] of Object.entries(TABS)) {
