@@ -364,3 +364,31 @@ fn a_tablet_in_portrait_opens_the_parameters_as_a_drawer() {
     harness.run();
     assert!((harness.state().params().alpha - 0.9).abs() < 1e-9);
 }
+
+#[test]
+fn a_click_or_a_drag_on_a_time_plot_sets_the_cursor() {
+    let mut harness = harness_with(FracrideApp::default());
+    let caption = harness
+        .get_by_label("body bounce zc · transient [0, 3] s")
+        .rect();
+    let at = |dx: f32| egui::pos2(caption.left() + dx, caption.bottom() + 50.0);
+    harness.hover_at(at(150.0));
+    harness.drag_at(at(150.0));
+    harness.run();
+    harness.drop_at(at(150.0));
+    harness.run();
+    let clicked = harness.state().time_cursor_s();
+    assert!(clicked > 0.1 && clicked < 3.0, "{clicked}");
+    harness.hover_at(at(100.0));
+    harness.drag_at(at(100.0));
+    harness.run();
+    harness.hover_at(at(250.0));
+    harness.run();
+    harness.drop_at(at(250.0));
+    harness.run();
+    let dragged = harness.state().time_cursor_s();
+    assert!(
+        dragged > clicked && dragged < 3.0,
+        "{clicked} then {dragged}"
+    );
+}

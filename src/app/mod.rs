@@ -321,6 +321,7 @@ impl FracrideApp {
         self.teaching_windows(ui.ctx());
         self.sync_url(ui.ctx());
         self.finish_screenshot();
+        self.message_ui(ui.ctx());
 
         if let Some(bench) = &mut self.bench {
             let ui_ms = clock.now_ms() - start_ms;

@@ -25,6 +25,9 @@ pub const NARROW_WIDTH: f32 = 1000.0;
 /// `history.replaceState`, which browsers rate-limit).
 const URL_WRITE_INTERVAL_S: f64 = 0.5;
 
+/// How long an export's message stays on screen, s.
+const MESSAGE_SHOWN_S: f64 = 6.0;
+
 /// A screenshot that eframe delivers after the frame is painted.
 type ScreenshotSlot = Arc<Mutex<Option<Arc<egui::ColorImage>>>>;
 
@@ -51,8 +54,8 @@ pub struct Teaching {
     written_fragment: Option<String>,
     /// When it was written, ms of [`super::engine::AppClock`].
     written_at_ms: f64,
-    /// What the last export did.
-    message: Option<String>,
+    /// What the last export did, and when (ms of [`super::engine::AppClock`]).
+    message: Option<(String, f64)>,
     /// The screenshot on its way, and the file name it gets.
     screenshot: Option<(ScreenshotSlot, String)>,
     /// Whether the first frame of a moving car has been reported.
@@ -248,7 +251,7 @@ impl FracrideApp {
             {
                 let link = share_link(&self.params, &self.teaching.flags);
                 ui.ctx().copy_text(link.clone());
-                self.teaching.message = Some(format!("Copied {link}"));
+                self.show_message(format!("Copied {link}"));
             }
             if ui
                 .button("Export CSV")
@@ -288,16 +291,37 @@ impl FracrideApp {
         if dismiss {
             self.teaching.link_note = None;
         }
-        if let Some(message) = &self.teaching.message {
-            ui.label(RichText::new(message).small());
+    }
+
+    /// What the last export or copy did, for [`MESSAGE_SHOWN_S`] in the bottom-right corner
+    /// (over the views, so that the layout does not jump).
+    pub(super) fn message_ui(&mut self, ctx: &egui::Context) {
+        let Some((message, since_ms)) = &self.teaching.message else {
+            return;
+        };
+        let left_s = MESSAGE_SHOWN_S - (super::engine::AppClock.now_ms() - since_ms) / 1e3;
+        if left_s <= 0.0 {
+            self.teaching.message = None;
+            return;
         }
+        egui::Area::new(egui::Id::unique("export message"))
+            .anchor(egui::Align2::RIGHT_BOTTOM, [-12.0, -56.0])
+            .interactable(false)
+            .show(ctx, |ui| {
+                egui::Frame::popup(ui.style()).show(ui, |ui| ui.label(message.as_str()));
+            });
+        ctx.request_repaint_after(std::time::Duration::from_secs_f64(left_s));
+    }
+
+    fn show_message(&mut self, message: String) {
+        self.teaching.message = Some((message, super::engine::AppClock.now_ms()));
     }
 
     /// Moves the animation clock on; keeps frames coming while it plays. Space toggles it
-    /// when no text field has the keyboard.
+    /// when no widget has the keyboard focus (a focused button or field takes Space itself).
     pub(super) fn advance_playback(&mut self, ctx: &egui::Context) {
-        let wants_keyboard = ctx.egui_wants_keyboard_input();
-        if !wants_keyboard && ctx.input(|input| input.key_pressed(egui::Key::Space)) {
+        let focused = ctx.memory(|memory| memory.focused().is_some());
+        if !focused && ctx.input(|input| input.key_pressed(egui::Key::Space)) {
             self.teaching.playback.playing = !self.teaching.playback.playing;
         }
         let t_end = self
@@ -415,10 +439,8 @@ impl FracrideApp {
             .collect();
         let csv = export::view_csv(self.view, &named, &self.views.hysteresis.settings);
         let name = format!("{}.csv", export::file_stem(self.view, &self.params));
-        self.teaching.message = Some(match export::save(&name, csv.as_bytes(), "text/csv") {
-            Ok(done) => done,
-            Err(error) => error,
-        });
+        let outcome = export::save(&name, csv.as_bytes(), "text/csv");
+        self.show_message(outcome.unwrap_or_else(|error| error));
     }
 
     fn request_screenshot(&mut self, ctx: &egui::Context) {
@@ -444,10 +466,7 @@ impl FracrideApp {
         if let Some(image) = image {
             let outcome =
                 export::png_bytes(&image).and_then(|bytes| export::save(name, &bytes, "image/png"));
-            self.teaching.message = Some(match outcome {
-                Ok(done) => done,
-                Err(error) => error,
-            });
+            self.show_message(outcome.unwrap_or_else(|error| error));
             self.teaching.screenshot = None;
         }
     }
