@@ -90,9 +90,16 @@ impl CarState {
     }
 }
 
-/// The controls (play, time, rate, exaggeration) and the animated side view, `height` points
-/// tall. Returns whether the car was drawn in motion this frame.
-pub fn car_ui(ui: &mut Ui, playback: &mut Playback, analysis: &Analysis, height: f32) -> bool {
+/// The controls (play, time, rate, exaggeration) and the animated side view of `analysis`,
+/// `height` points tall; `run_name` says which run it is when several are shown. Returns
+/// whether the car was drawn in motion this frame.
+pub fn car_ui(
+    ui: &mut Ui,
+    playback: &mut Playback,
+    analysis: &Analysis,
+    run_name: Option<&str>,
+    height: f32,
+) -> bool {
     let t_end = analysis.params.t_end_s;
     // Two plain rows rather than one wrapping row: a slider with its text does not wrap, and a
     // row wider than a tablet would widen the whole central panel.
@@ -162,7 +169,8 @@ pub fn car_ui(ui: &mut Ui, playback: &mut Playback, analysis: &Analysis, height:
         analysis,
         playback.exaggeration,
     );
-    ui.label(egui::RichText::new(state.readout()).small())
+    let whose = run_name.map_or_else(String::new, |name| format!("The car shows {name}: "));
+    ui.label(egui::RichText::new(format!("{whose}{}", state.readout())).small())
         .on_hover_text(rear_input_note(analysis));
     playback.playing
 }

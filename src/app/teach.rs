@@ -339,11 +339,28 @@ impl FracrideApp {
         if !self.teaching.car_shown || !self.view.draws_runs() {
             return;
         }
-        let Some(analysis) = self.current.clone() else {
-            return;
+        // In sweep mode the views draw the sweep values, not the current run: the car drives
+        // the first of them.
+        let first_sweep = self
+            .sweep_slots
+            .first()
+            .filter(|_| self.sweep.enabled)
+            .and_then(|slot| Some((slot.shown.clone()?, self.sweep.label(slot.value))));
+        let (analysis, run_name) = match first_sweep {
+            Some((analysis, name)) => (analysis, Some(name)),
+            None => match self.current.clone() {
+                Some(analysis) => (analysis, None),
+                None => return,
+            },
         };
         let height = (ui.available_height() * 0.24).clamp(110.0, 190.0);
-        let moving = car_ui(ui, &mut self.teaching.playback, &analysis, height);
+        let moving = car_ui(
+            ui,
+            &mut self.teaching.playback,
+            &analysis,
+            run_name.as_deref(),
+            height,
+        );
         if moving && !self.teaching.moving_reported {
             self.teaching.moving_reported = true;
             report_first_moving_frame();
@@ -358,8 +375,9 @@ impl FracrideApp {
         let current = self.current.clone();
         egui::Window::new("Guided experiments")
             .open(&mut self.teaching.experiments_open)
-            .default_width(420.0)
-            .default_pos([420.0, 120.0])
+            // Over the right-hand long-term plots: the car and the transient plots stay in view.
+            .default_pos([850.0, 300.0])
+            .default_size([410.0, 320.0])
             .vscroll(true)
             .show(ctx, |ui| {
                 for experiment in EXPERIMENTS {
@@ -395,8 +413,8 @@ impl FracrideApp {
         let params = self.params;
         egui::Window::new("Equations")
             .open(&mut self.teaching.equations_open)
-            .default_width(520.0)
-            .default_pos([440.0, 160.0])
+            .default_pos([440.0, 300.0])
+            .default_size([560.0, 420.0])
             .vscroll(true)
             .show(ctx, |ui| equations_ui(ui, &params));
     }
