@@ -392,3 +392,29 @@ fn a_click_or_a_drag_on_a_time_plot_sets_the_cursor() {
         "{clicked} then {dragged}"
     );
 }
+
+#[test]
+fn the_animation_repaints_without_recomputing() {
+    let mut harness = Harness::builder()
+        .with_size(egui::vec2(1400.0, 900.0))
+        .build_ui_state(
+            |ui, app: &mut FracrideApp| app.ui(ui),
+            FracrideApp::new(StartOptions {
+                animate: true,
+                ..StartOptions::default()
+            }),
+        );
+    harness.run_steps(3);
+    let first: *const fracride::analysis::recompute::Analysis =
+        harness.state().analysis().expect("a result");
+    let start_s = harness.state().time_cursor_s();
+    harness.run_steps(30);
+    let app = harness.state();
+    assert!(app.playing());
+    assert!(
+        app.time_cursor_s() > start_s,
+        "the cursor stayed at {start_s} s"
+    );
+    // The same result object: every frame read the cache.
+    assert!(std::ptr::eq(first, app.analysis().expect("a result")));
+}
