@@ -11,6 +11,10 @@ use egui_plot::{LineStyle, PlotResponse, PlotUi, VLine};
 /// Colour of the time cursor on every plot.
 pub const CURSOR_COLOR: egui::Color32 = egui::Color32::from_rgb(213, 94, 0);
 
+/// Legend name of the cursor and its markers: constant, so that hiding it in a legend lasts
+/// (the cursor's time is in the car view's readout and on its slider).
+pub const CURSOR_NAME: &str = "time cursor";
+
 /// Slowest and fastest playback rates (× real time).
 pub const RATE_RANGE: (f64, f64) = (0.05, 2.0);
 
@@ -61,7 +65,7 @@ impl Playback {
 
     /// The cursor as a vertical line on a time plot.
     pub fn line(&self) -> VLine {
-        VLine::new(format!("time cursor t = {:.2} s", self.time_s), self.time_s)
+        VLine::new(CURSOR_NAME, self.time_s)
             .color(CURSOR_COLOR)
             .style(LineStyle::Solid)
             .width(1.5)

@@ -2,7 +2,7 @@
 //! the pinned ghost) and never computes a response itself.
 
 use super::hysteresis_view::HysteresisView;
-use super::playback::{sample_at, Playback, CURSOR_COLOR};
+use super::playback::{sample_at, Playback, CURSOR_COLOR, CURSOR_NAME};
 use super::plot_util::{
     decimal_grid, decimal_tick_label, envelope, format_value, hover_label, legend, log10_grid,
     log10_tick_label, plot, thinned_pairs, ENTRY_COLORS, EXCITATION_COLOR, GHOST_COLOR,
@@ -392,7 +392,7 @@ pub fn phase_ui(ui: &mut Ui, settings: &mut PhaseSettings, runs: &[Run<'_>], cur
                         ));
                         if let Some((x, v)) = state {
                             plot_ui.points(
-                                Points::new(format!("t = {:.2} s", cursor.time_s), vec![[x, v]])
+                                Points::new(CURSOR_NAME, vec![[x, v]])
                                     .shape(MarkerShape::Circle)
                                     .radius(5.0)
                                     .filled(true)
@@ -807,12 +807,9 @@ pub fn comfort_ui(
                         sample_at(response, &comfort.running_av_mps2, cursor.time_s),
                     ) {
                         plot_ui.points(
-                            Points::new(
-                                format!("a_v at t = {:.2} s", cursor.time_s),
-                                vec![[cursor.time_s, av]],
-                            )
-                            .color(CURSOR_COLOR)
-                            .radius(4.0),
+                            Points::new(CURSOR_NAME, vec![[cursor.time_s, av]])
+                                .color(CURSOR_COLOR)
+                                .radius(4.0),
                         );
                     }
                 }
