@@ -383,16 +383,7 @@ impl RoadProfile {
 
 /// A road roughness class of ISO 8608 (A: very good … H: very poor).
 #[derive(
-    Clone,
-    Copy,
-    Debug,
-    Default,
-    PartialEq,
-    Eq,
-    Hash,
-    PartialOrd,
-    Ord,
-    serde::Serialize,
+    Clone, Copy, Debug, Default, PartialEq, Eq, Hash, PartialOrd, Ord, serde::Serialize,
     serde::Deserialize,
 )]
 pub enum RoadClass {
@@ -528,10 +519,7 @@ impl ChoiceId {
 
     /// Looks a choice up by its key (`"road"`, `"rear-input"`, …).
     pub fn from_key(key: &str) -> Option<Self> {
-        CHOICES
-            .iter()
-            .find(|spec| spec.key == key)
-            .map(|spec| spec.id)
+        CHOICES.iter().find(|spec| spec.key == key).map(|spec| spec.id)
     }
 
     /// Every option as `(key, label)`, in display order.
