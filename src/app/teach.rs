@@ -285,7 +285,10 @@ impl FracrideApp {
         if let Some(note) = &self.teaching.link_note {
             ui.horizontal_wrapped(|ui| {
                 ui.colored_label(ui.visuals().warn_fg_color, note);
-                dismiss = ui.button("Dismiss").clicked();
+                dismiss = ui
+                    .button("Dismiss")
+                    .on_hover_text("Hide this note; the state it describes stays")
+                    .clicked();
             });
         }
         if dismiss {
@@ -398,7 +401,12 @@ impl FracrideApp {
                         Some(answer) => {
                             ui.label(format!("Answer: {answer}"));
                         }
-                        None => reveal = ui.button("Reveal the answer").clicked(),
+                        None => {
+                            reveal = ui
+                                .button("Reveal the answer")
+                                .on_hover_text("Show the answer, worked out from this model")
+                                .clicked();
+                        }
                     }
                 }
             });
