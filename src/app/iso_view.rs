@@ -1,6 +1,7 @@
 //! The ISO 2631-1 comfort view: the weighted accelerations, their evaluation values, the
 //! overall total with the comfort scale's verdict, and the weighting curves themselves.
 
+use super::playback::Playback;
 use super::plot_util::{envelope, format_value, hover_label, log10_grid, log10_tick_label, plot};
 use super::views::Run;
 use crate::analysis::iso2631::{WeightedChannel, Weighting, COMFORT_SCALE};
@@ -15,7 +16,7 @@ const WEIGHTING_COLORS: [Color32; 3] = [
 ];
 
 /// The ISO view.
-pub fn iso_ui(ui: &mut Ui, runs: &[Run<'_>]) {
+pub fn iso_ui(ui: &mut Ui, runs: &[Run<'_>], cursor: &mut Playback) {
     let Some(current) = runs.iter().find(|run| !run.ghost) else {
         return;
     };
@@ -50,7 +51,12 @@ pub fn iso_ui(ui: &mut Ui, runs: &[Run<'_>]) {
     let height = ((ui.available_height() - 60.0) / 2.0).max(140.0);
     ui.columns(2, |columns| {
         columns[0].label("Running RMS (1 s) of the ISO total, and the paper's unweighted a_v");
-        plot("iso running", true)
+        let t_end = runs
+            .iter()
+            .map(|run| run.analysis.params.t_end_s)
+            .fold(0.0, f64::max);
+        let shown = plot("iso running", true)
+            .allow_drag(false)
             .height(height)
             .x_axis_label("t (s)")
             .y_axis_label("running RMS (m/s²)")
@@ -86,7 +92,9 @@ pub fn iso_ui(ui: &mut Ui, runs: &[Run<'_>]) {
                             .width(1.0),
                     );
                 }
+                cursor.draw(plot_ui);
             });
+        cursor.follow(&shown, t_end);
         columns[1].label("Weighting factors |W(f)| of ISO 2631-1 (band-limited)");
         plot("iso weightings", true)
             .height(height)

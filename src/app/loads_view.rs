@@ -1,6 +1,7 @@
 //! Suspension travel and dynamic tire load against time: what packaging (bump stops) and
 //! safety (road holding) limit.
 
+use super::playback::Playback;
 use super::plot_util::{envelope, format_value, hover_label, log10_grid, log10_tick_label, plot};
 use super::views::Run;
 use crate::analysis::outputs::{static_tire_load_n, Derived};
@@ -17,7 +18,11 @@ fn scale(output: Derived) -> (f64, &'static str) {
 }
 
 /// The loads view.
-pub fn loads_ui(ui: &mut Ui, runs: &[Run<'_>]) {
+pub fn loads_ui(ui: &mut Ui, runs: &[Run<'_>], cursor: &mut Playback) {
+    let t_end = runs
+        .iter()
+        .map(|run| run.analysis.params.t_end_s)
+        .fold(0.0, f64::max);
     ui.label(
         "Suspension travel zc1 − z1, zc2 − z2 (positive: extended) and dynamic tire load −F1, −F3 \
          (positive: pressed harder onto the road; from Newton's law on the body and axles). A \
@@ -31,7 +36,8 @@ pub fn loads_ui(ui: &mut Ui, runs: &[Run<'_>]) {
                 let (factor, unit) = scale(output);
                 column.label(output.label());
                 let name = output.key().to_owned();
-                plot(("loads", output as usize), true)
+                let shown = plot(("loads", output as usize), true)
+                    .allow_drag(false)
                     .height(height)
                     .x_axis_label("t (s)")
                     .y_axis_label(format!("{} ({unit})", output.key()))
@@ -66,7 +72,9 @@ pub fn loads_ui(ui: &mut Ui, runs: &[Run<'_>]) {
                                 );
                             }
                         }
+                        cursor.draw(plot_ui);
                     });
+                cursor.follow(&shown, t_end);
             }
         });
     }
