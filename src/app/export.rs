@@ -302,7 +302,7 @@ mod tests {
     fn file_names_carry_the_view_and_the_changed_parameters() {
         assert_eq!(
             file_stem(View::Time, &Params::default()),
-            "fracride-time-response-paper-default"
+            "fracride-time-paper-default"
         );
         let params = Params {
             alpha: 0.7,

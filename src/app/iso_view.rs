@@ -17,6 +17,13 @@ const WEIGHTING_COLORS: [Color32; 3] = [
 
 /// The ISO view.
 pub fn iso_ui(ui: &mut Ui, runs: &[Run<'_>], cursor: &mut Playback) {
+    // A vertical scroll keeps every plot full height under the car strip on a short window.
+    // The plot row takes what the window leaves below the text and tables (about 260 pt).
+    let height = (ui.available_height() - 260.0).clamp(200.0, 420.0);
+    egui::ScrollArea::vertical().show(ui, |ui| iso_ui_content(ui, runs, cursor, height));
+}
+
+fn iso_ui_content(ui: &mut Ui, runs: &[Run<'_>], cursor: &mut Playback, height: f32) {
     let Some(current) = runs.iter().find(|run| !run.ghost) else {
         return;
     };
@@ -24,7 +31,7 @@ pub fn iso_ui(ui: &mut Ui, runs: &[Run<'_>], cursor: &mut Playback) {
     ui.label(format!(
         "ISO 2631-1 (seated, comfort): seat vertical zc'' − d·θ'' with d = {} m weighted by Wk, \
          fore-aft L·θ'' (L = {} m) by Wd, pitch θ'' by We; total a_v = sqrt(kx² a_wx² + kz² a_wz²) \
-         with kx = {}, kz = {}. The paper's a_v (no weighting) is in the Ride comfort tab.",
+         with kx = {}, kz = {}. The paper's a_v (no weighting) is in the Paper a_v tab.",
         format_value(params.seat_offset_m),
         format_value(params.comfort_length_m),
         format_value(params.comfort_kx),
@@ -48,7 +55,6 @@ pub fn iso_ui(ui: &mut Ui, runs: &[Run<'_>], cursor: &mut Playback) {
     }
     scale_line(ui, current.analysis.iso_comfort.total_mps2);
     evaluation_table(ui, runs);
-    let height = ((ui.available_height() - 60.0) / 2.0).max(140.0);
     ui.columns(2, |columns| {
         columns[0].label("Running RMS (1 s) of the ISO total, and the paper's unweighted a_v");
         let t_end = runs

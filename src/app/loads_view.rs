@@ -19,6 +19,13 @@ fn scale(output: Derived) -> (f64, &'static str) {
 
 /// The loads view.
 pub fn loads_ui(ui: &mut Ui, runs: &[Run<'_>], cursor: &mut Playback) {
+    // A vertical scroll keeps every plot full height under the car strip on a short window.
+    // Three plot rows share what the window leaves below the table (about 200 pt).
+    let height = ((ui.available_height() - 200.0) / 3.0).clamp(180.0, 300.0);
+    egui::ScrollArea::vertical().show(ui, |ui| loads_ui_content(ui, runs, cursor, height));
+}
+
+fn loads_ui_content(ui: &mut Ui, runs: &[Run<'_>], cursor: &mut Playback, height: f32) {
     let t_end = runs
         .iter()
         .map(|run| run.analysis.params.t_end_s)
@@ -29,7 +36,6 @@ pub fn loads_ui(ui: &mut Ui, runs: &[Run<'_>], cursor: &mut Playback) {
          dynamic load below −(static load), the dashed line, means the wheel leaves the road.",
     );
     table(ui, runs);
-    let height = ((ui.available_height() - 75.0) / 3.0).max(120.0);
     for pair in Derived::ALL.chunks(2) {
         ui.columns(2, |columns| {
             for (column, &output) in columns.iter_mut().zip(pair) {

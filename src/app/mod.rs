@@ -493,7 +493,8 @@ impl FracrideApp {
         let request = ui
             .horizontal_wrapped(|ui| {
                 for view in View::ALL {
-                    ui.selectable_value(&mut self.view, view, view.label());
+                    ui.selectable_value(&mut self.view, view, view.label())
+                        .on_hover_text(view.description());
                 }
                 ui.separator();
                 studies_view::menu_ui(ui)

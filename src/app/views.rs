@@ -88,19 +88,41 @@ impl View {
         !matches!(self, Self::Hysteresis | Self::Validation)
     }
 
-    /// The tab's text.
+    /// The tab's text: short, so that all tabs fit one row at 1280 px.
     pub fn label(self) -> &'static str {
         match self {
-            Self::Time => "Time response",
-            Self::Phase => "Phase portraits",
+            Self::Time => "Time",
+            Self::Phase => "Phase",
             Self::Spectra => "Spectra",
-            Self::Frf => "FRF and modes",
-            Self::Comfort => "Ride comfort",
-            Self::Iso => "ISO 2631 comfort",
-            Self::Loads => "Tire load & travel",
-            Self::Modes => "Modes & locus",
-            Self::Hysteresis => "Hysteresis loop",
+            Self::Frf => "FRF",
+            Self::Comfort => "Paper a_v",
+            Self::Iso => "ISO 2631",
+            Self::Loads => "Loads",
+            Self::Modes => "Modes",
+            Self::Hysteresis => "Hysteresis",
             Self::Validation => "Validation",
+        }
+    }
+
+    /// The tab's tooltip: what the view shows.
+    pub fn description(self) -> &'static str {
+        match self {
+            Self::Time => "Bounce, pitch and both axles against time, transient and long-term",
+            Self::Phase => "Phase portraits: each coordinate's velocity against its displacement",
+            Self::Spectra => "FFT amplitude spectra of bounce and pitch",
+            Self::Frf => {
+                "Frequency response functions with their peaks and the natural frequencies"
+            }
+            Self::Comfort => "The paper's ride comfort: running a_v without frequency weighting",
+            Self::Iso => "ISO 2631-1 comfort: Wk/Wd/We-weighted accelerations, MTVV, VDV, verdict",
+            Self::Loads => {
+                "Suspension travel and dynamic tire load, in time and per unit road input"
+            }
+            Self::Modes => "Complex natural frequencies, their root locus in α or β, mode shapes",
+            Self::Hysteresis => "The fractional Kelvin element's force–displacement loop",
+            Self::Validation => {
+                "The 3-DOF benchmark (paper Figure 8) against its analytic solution"
+            }
         }
     }
 }

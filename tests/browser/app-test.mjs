@@ -35,13 +35,16 @@ const EXPORT_CSV = { x: 817, y: 12 };
 const SAVE_PNG = { x: 902, y: 12 };
 const PLOTS = { x: 430, y: 90, width: 820, height: 640 };
 const TABS = {
-  time: { x: 476, y: 43 },
-  phase: { x: 586, y: 43 },
-  spectra: { x: 676, y: 43 },
-  frf: { x: 766, y: 43 },
-  comfort: { x: 872, y: 43 },
-  hysteresis: { x: 978, y: 43 },
-  validation: { x: 1075, y: 43 },
+  time: { x: 448, y: 43 },
+  phase: { x: 504, y: 43 },
+  spectra: { x: 566, y: 43 },
+  frf: { x: 623, y: 43 },
+  comfort: { x: 687, y: 43 },
+  iso: { x: 764, y: 43 },
+  loads: { x: 831, y: 43 },
+  modes: { x: 892, y: 43 },
+  hysteresis: { x: 965, y: 43 },
+  validation: { x: 1047, y: 43 },
 };
 
 // The app logs this once, with performance.now() at its first frame of a moving car.
@@ -181,7 +184,7 @@ try {
     const path = join(outDir, `export.${extension}`);
     await download.saveAs(path);
     const bytes = readFileSync(path);
-    if (!name.startsWith('fracride-time-response-alpha-') || !name.endsWith(`.${extension}`) || !check(bytes)) {
+    if (!name.startsWith('fracride-time-alpha-') || !name.endsWith(`.${extension}`) || !check(bytes)) {
       errors.push(`the ${extension} export gave ${name} (${bytes.length} bytes) with unexpected contents`);
     } else {
       console.log(`browser test: exported ${name} (${bytes.length} bytes)`);
