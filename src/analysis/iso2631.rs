@@ -11,6 +11,8 @@
 //! the inverse transform (sinusoid and bump roads), or to each harmonic of the random road.
 
 use crate::analysis::comfort::{running_rms, RecordStart};
+use crate::analysis::response::Response;
+use crate::model::params::Params;
 use num_complex::Complex64;
 use std::f64::consts::{FRAC_1_SQRT_2, TAU};
 
@@ -317,6 +319,18 @@ pub struct IsoComfort {
 }
 
 impl IsoComfort {
+    /// The ISO comfort of a response's weighted accelerations over `interval_s`, with the
+    /// axis factors of `params`.
+    pub fn of(response: &Response, params: &Params, interval_s: (f64, f64)) -> Self {
+        Self::evaluate(
+            &response.weighted,
+            params.dt_s,
+            interval_s,
+            params.comfort_kx,
+            params.comfort_kz,
+        )
+    }
+
     /// Evaluates the weighted signals `weighted` (in [`WeightedChannel::ALL`] order, sampled
     /// every `dt_s`) over `interval_s`, with axis factors `kx` and `kz`.
     pub fn evaluate(

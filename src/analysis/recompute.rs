@@ -191,13 +191,7 @@ impl Analyzer {
         let after_frf = clock.now_ms();
 
         let comfort = comfort(&response, params, DEFAULT_WINDOW_S, (0.0, params.t_end_s));
-        let iso_comfort = IsoComfort::evaluate(
-            &response.weighted,
-            params.dt_s,
-            (0.0, params.t_end_s),
-            params.comfort_kx,
-            params.comfort_kz,
-        );
+        let iso_comfort = IsoComfort::of(&response, params, (0.0, params.t_end_s));
         notes.extend(result_notes(params, &response, &derived, &iso_comfort));
         let end = clock.now_ms();
         Ok(Analysis {

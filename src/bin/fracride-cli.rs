@@ -6,7 +6,7 @@
 
 use fracride::analysis::iso2631::{IsoComfort, WeightedChannel, COMFORT_SCALE};
 use fracride::analysis::outputs::{derived_series, static_tire_load_n, Derived};
-use fracride::analysis::random_road::{random_statistics, realization_response, statistics_rows};
+use fracride::analysis::random_road::{realization_response, statistics_rows};
 use fracride::analysis::recompute::Analyzer;
 use fracride::analysis::{
     benchmark, comfort, frf, hysteresis, modes, reproduction, response, studies, time_domain,
@@ -337,9 +337,16 @@ fn road_json(flags: &mut Flags, out: &mut dyn Write) -> Result<(), UsageError> {
     let mut params = take_unvalidated_params(flags)?;
     params.road_profile = RoadProfile::Random;
     params.validate()?;
-    let exact = random_statistics(&params)?;
-    let FullResponse { response, derived } = full_response(&params)?;
+    let analysis = Analyzer::new().analyze(&params)?;
+    for note in &analysis.notes {
+        eprintln!("note: {note}");
+    }
+    let exact = analysis
+        .random
+        .as_ref()
+        .ok_or_else(|| UsageError("the random road gave no statistics".to_owned()))?;
     let rms = |x: &[f64]| (x.iter().map(|v| v * v).sum::<f64>() / x.len().max(1) as f64).sqrt();
+    let response = &analysis.response;
     let mut realized: Vec<f64> = Vec::new();
     for dof in Dof::ALL {
         for derivative in Derivative::ALL {
@@ -347,23 +354,10 @@ fn road_json(flags: &mut Flags, out: &mut dyn Write) -> Result<(), UsageError> {
         }
     }
     realized.extend(response.weighted.iter().map(|x| rms(x)));
-    realized.extend(derived.iter().map(|x| rms(x)));
-    let iso = IsoComfort::evaluate(
-        &response.weighted,
-        params.dt_s,
-        (0.0, params.t_end_s),
-        params.comfort_kx,
-        params.comfort_kz,
-    );
-    let paper = comfort::comfort(
-        &response,
-        &params,
-        comfort::DEFAULT_WINDOW_S,
-        (0.0, params.t_end_s),
-    );
-    realized.push(paper.overall_rms_mps2);
-    realized.push(iso.total_mps2);
-    let rows: Vec<serde_json::Value> = statistics_rows(&exact)
+    realized.extend(analysis.derived.iter().map(|x| rms(x)));
+    realized.push(analysis.comfort.overall_rms_mps2);
+    realized.push(analysis.iso_comfort.total_mps2);
+    let rows: Vec<serde_json::Value> = statistics_rows(exact)
         .into_iter()
         .zip(realized)
         .map(|((key, label, unit, value), realization)| {
@@ -567,13 +561,7 @@ fn comfort_json(flags: &mut Flags, out: &mut dyn Write) -> Result<(), UsageError
         response: result, ..
     } = full_response(&params)?;
     if flags.switches.iter().any(|s| s == "iso") {
-        let iso = IsoComfort::evaluate(
-            &result.weighted,
-            params.dt_s,
-            (from, to),
-            params.comfort_kx,
-            params.comfort_kz,
-        );
+        let iso = IsoComfort::of(&result, &params, (from, to));
         let channels: serde_json::Map<String, serde_json::Value> = WeightedChannel::ALL
             .iter()
             .zip(&iso.channels)
