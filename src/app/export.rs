@@ -311,7 +311,7 @@ mod tests {
         };
         assert_eq!(
             file_stem(View::Frf, &params),
-            "fracride-frf-and-modes-alpha-0.7_speed-kmh-100"
+            "fracride-frf-alpha-0.7_speed-kmh-100"
         );
     }
 
