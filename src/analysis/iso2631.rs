@@ -139,6 +139,23 @@ pub enum WeightedChannel {
     Pitch,
 }
 
+/// The weighted accelerations of [`WeightedChannel::ALL`] at `s`, from the transforms of the
+/// bounce and pitch accelerations: `Wk (zc'' − d θ'')`, `Wd (L θ'')`, `We θ''` with the seat
+/// position `d` and passenger distance `L` of `params`.
+pub fn weighted_accelerations(
+    s: Complex64,
+    bounce: Complex64,
+    pitch: Complex64,
+    params: &Params,
+) -> [Complex64; 3] {
+    let [wk, wd, we] = Weighting::all_at(s);
+    [
+        wk * (bounce - params.seat_offset_m * pitch),
+        wd * (params.comfort_length_m * pitch),
+        we * pitch,
+    ]
+}
+
 /// The axis factor of the rotational (pitch, `r_y`) channel for comfort, m/rad
 /// (ISO 2631-1 §8.2.3).
 pub const PITCH_AXIS_FACTOR_M_PER_RAD: f64 = 0.4;

@@ -8,7 +8,8 @@
 //! axle's equation (`m1 z1'' − F2 + F1 = 0`) gives the tire force. In the frequency domain it
 //! is `−(k1 + h1 (iω)^β)(Z1 − Z01)`: the two agree only if the solver is right (tested).
 
-use crate::analysis::iso2631::Weighting;
+use crate::analysis::frf::frf_at;
+use crate::analysis::iso2631::weighted_accelerations;
 use crate::analysis::response::{Derivative, Response};
 use crate::model::half_car::{Dof, FractionalPowers, HalfCar, Wheel};
 use crate::model::params::Params;
@@ -152,34 +153,20 @@ pub struct HarmonicResponse {
 }
 
 impl HarmonicResponse {
-    /// The response at frequency `f_hz` (> 0).
+    /// The response at frequency `f_hz` (> 0): the per-wheel FRF entries, the rear one
+    /// delayed by `e^{−iωτ}`.
     pub fn at(car: &HalfCar, params: &Params, f_hz: f64) -> Self {
         let omega = TAU * f_hz;
         let s = Complex64::new(0.0, omega);
-        let [front, rear] = car.transfer(s);
+        let h = frf_at(car, f_hz);
         let delay = Complex64::from_polar(1.0, -omega * params.rear_delay_s());
-        let displacement: [Complex64; 4] = std::array::from_fn(|d| front[d] + rear[d] * delay);
+        let displacement: [Complex64; 4] = std::array::from_fn(|d| h[2 * d] + h[2 * d + 1] * delay);
         let dof = displacement.map(|x| [x, s * x, s * s * x]);
-        let [bounce, pitch, _, _] = dof.map(|channel| channel[2]);
-        let weighted = [
-            Weighting::Wk.at(s) * (bounce - params.seat_offset_m * pitch),
-            Weighting::Wd.at(s) * (params.comfort_length_m * pitch),
-            Weighting::We.at(s) * pitch,
-        ];
-        let [zc, theta, z1, z2] = displacement;
-        let fractional = FractionalPowers::new(s, params.alpha, params.beta);
-        let tire_front = params.k1_n_per_m + params.h1 * fractional.s_beta;
-        let tire_rear = params.k3_n_per_m + params.h3 * fractional.s_beta;
-        let derived = [
-            zc - params.a_m * theta - z1,
-            zc + params.b_m * theta - z2,
-            -tire_front * (z1 - 1.0),
-            -tire_rear * (z2 - delay),
-        ];
+        let per_wheel = derived_frf(params, f_hz, &h);
         Self {
             dof,
-            weighted,
-            derived,
+            weighted: weighted_accelerations(s, dof[0][2], dof[1][2], params),
+            derived: std::array::from_fn(|o| per_wheel[2 * o] + per_wheel[2 * o + 1] * delay),
         }
     }
 }

@@ -17,6 +17,7 @@ use crate::analysis::spectrum::{amplitude_spectrum, steady_spectrum, Spectrum};
 use crate::model::half_car::{Dof, HalfCar};
 use crate::model::iso8608::RandomRoad;
 use crate::model::params::{Params, RoadProfile};
+use crate::model::road::RoadSurface;
 use rustfft::FftPlanner;
 
 /// How long each part of a recompute took, ms (wall clock; zero where no clock exists).
@@ -55,6 +56,9 @@ pub struct Analysis {
     pub comfort: Comfort,
     /// ISO 2631-1 comfort over the whole record.
     pub iso_comfort: IsoComfort,
+    /// The road surface against position, for drawing (the random road tabulated once here,
+    /// not on every animation frame).
+    pub surface: RoadSurface,
     /// The exact stationary statistics, on the random road.
     pub random: Option<RandomStatistics>,
     /// What the user should know about this result (a truncated realization, a wheel that
@@ -205,6 +209,7 @@ impl Analyzer {
             derived,
             comfort,
             iso_comfort,
+            surface: RoadSurface::new(params),
             random,
             notes,
             timings: Timings {

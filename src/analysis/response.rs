@@ -8,7 +8,7 @@
 //! before the FFT and added back in closed form, `c t^{−p−1} e^{−λt}/Γ(−p)`. The remainder
 //! decays at least like `s^{floor}` and inverts to near machine precision.
 
-use crate::analysis::iso2631::{WeightedChannel, Weighting};
+use crate::analysis::iso2631::{weighted_accelerations, WeightedChannel};
 use crate::model::half_car::{Dof, FractionalPowers, HalfCar, Wheel};
 use crate::model::params::{ParamError, Params};
 use crate::model::road::LaplaceRoad;
@@ -261,7 +261,6 @@ impl ResponseSolver {
         let mut powers = vec![Complex64::new(0.0, 0.0); basis.len()];
         let mut inputs = vec![Complex64::new(0.0, 0.0); pieces.len()];
         let mut delays = vec![Complex64::new(1.0, 0.0); pieces.len()];
-        let (seat, passenger) = (params.seat_offset_m, params.comfort_length_m);
         // `n` is the node number (it gives s), not just an index into `samples`.
         #[allow(clippy::needless_range_loop)]
         for n in 0..nodes {
@@ -295,10 +294,10 @@ impl ResponseSolver {
                 accelerations[dof] = s_squared * whole;
             }
             let [bounce, pitch, _, _] = accelerations;
-            let [wk, wd, we] = Weighting::all_at(s);
-            samples[12][n] = wk * (bounce - seat * pitch);
-            samples[13][n] = wd * (passenger * pitch);
-            samples[14][n] = we * pitch;
+            let weighted = weighted_accelerations(s, bounce, pitch, params);
+            for (channel, value) in samples[12..].iter_mut().zip(weighted) {
+                channel[n] = value;
+            }
         }
 
         // Invert, then add the closed-form parts back.

@@ -12,7 +12,6 @@ use super::playback::{sample_at, Playback, RATE_RANGE};
 use super::plot_util::{format_value, RUN_COLORS};
 use crate::analysis::recompute::Analysis;
 use crate::model::half_car::Dof;
-use crate::model::road::RoadSurface;
 use crate::Derivative;
 use egui::{Color32, Painter, Pos2, Rect, Sense, Shape, Stroke, Ui, Vec2};
 
@@ -263,7 +262,7 @@ impl Scene {
 
         // The road surface, scrolling under the car, with posts every metre to show the motion
         // on a flat stretch.
-        let surface = RoadSurface::new(&analysis.params);
+        let surface = &analysis.surface;
         let step_m = 2.0 / f64::from(self.scale);
         let mut road: Vec<Pos2> = Vec::new();
         let mut x = self.x_left_m;

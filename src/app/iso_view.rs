@@ -3,7 +3,7 @@
 
 use super::playback::Playback;
 use super::plot_util::{envelope, format_value, hover_label, log10_grid, log10_tick_label, plot};
-use super::views::Run;
+use super::views::{longest_window_s, Run};
 use crate::analysis::iso2631::{WeightedChannel, Weighting, COMFORT_SCALE};
 use egui::{Color32, RichText, Ui};
 use egui_plot::{Line, LineStyle};
@@ -57,10 +57,7 @@ fn iso_ui_content(ui: &mut Ui, runs: &[Run<'_>], cursor: &mut Playback, height: 
     evaluation_table(ui, runs);
     ui.columns(2, |columns| {
         columns[0].label("Running RMS (1 s) of the ISO total, and the paper's unweighted a_v");
-        let t_end = runs
-            .iter()
-            .map(|run| run.analysis.params.t_end_s)
-            .fold(0.0, f64::max);
+        let t_end = longest_window_s(runs).unwrap_or(0.0);
         let shown = plot("iso running", true)
             .allow_drag(false)
             .height(height)
@@ -110,24 +107,39 @@ fn iso_ui_content(ui: &mut Ui, runs: &[Run<'_>], cursor: &mut Playback, height: 
             .x_axis_formatter(log10_tick_label)
             .label_formatter(hover_label("f", "Hz", "|W|".to_owned(), "", true))
             .show(&mut columns[1], |plot_ui| {
-                for (weighting, color) in Weighting::ALL.into_iter().zip(WEIGHTING_COLORS) {
-                    let points: Vec<[f64; 2]> = (0..=300)
-                        .map(|k| {
-                            let log_f = -1.0 + 3.0 * k as f64 / 300.0;
-                            [log_f, weighting.gain(10f64.powf(log_f))]
-                        })
-                        .collect();
+                for ((weighting, color), points) in Weighting::ALL
+                    .into_iter()
+                    .zip(WEIGHTING_COLORS)
+                    .zip(weighting_curves())
+                {
                     let use_of = match weighting {
                         Weighting::Wk => "vertical",
                         Weighting::Wd => "horizontal",
                         Weighting::We => "rotational",
                     };
                     plot_ui.line(
-                        Line::new(format!("{} ({use_of})", weighting.name()), points).color(color),
+                        Line::new(format!("{} ({use_of})", weighting.name()), points.clone())
+                            .color(color),
                     );
                 }
             });
     });
+}
+
+/// `|W(f)|` of the three weightings on 301 points from 0.1 to 100 Hz, as `[log10 f, |W|]`:
+/// they depend on nothing, so they are formed once, not on every frame.
+fn weighting_curves() -> &'static [Vec<[f64; 2]>; 3] {
+    static CURVES: std::sync::OnceLock<[Vec<[f64; 2]>; 3]> = std::sync::OnceLock::new();
+    CURVES.get_or_init(|| {
+        Weighting::ALL.map(|weighting| {
+            (0..=300)
+                .map(|k| {
+                    let log_f = -1.0 + 3.0 * k as f64 / 300.0;
+                    [log_f, weighting.gain(10f64.powf(log_f))]
+                })
+                .collect()
+        })
+    })
 }
 
 /// One row per run and channel: RMS, MTVV, VDV, crest factor; on the random road also the

@@ -3,7 +3,7 @@
 
 use super::playback::Playback;
 use super::plot_util::{envelope, format_value, hover_label, log10_grid, log10_tick_label, plot};
-use super::views::Run;
+use super::views::{longest_window_s, Run};
 use crate::analysis::outputs::{static_tire_load_n, Derived};
 use egui::{RichText, Ui};
 use egui_plot::{HLine, Line, LineStyle};
@@ -26,10 +26,7 @@ pub fn loads_ui(ui: &mut Ui, runs: &[Run<'_>], cursor: &mut Playback) {
 }
 
 fn loads_ui_content(ui: &mut Ui, runs: &[Run<'_>], cursor: &mut Playback, height: f32) {
-    let t_end = runs
-        .iter()
-        .map(|run| run.analysis.params.t_end_s)
-        .fold(0.0, f64::max);
+    let t_end = longest_window_s(runs).unwrap_or(0.0);
     ui.label(
         "Suspension travel zc1 − z1, zc2 − z2 (positive: extended) and dynamic tire load −F1, −F3 \
          (positive: pressed harder onto the road; from Newton's law on the body and axles). A \
@@ -52,12 +49,18 @@ fn loads_ui_content(ui: &mut Ui, runs: &[Run<'_>], cursor: &mut Playback, height
                         for run in runs {
                             let response = &run.analysis.response;
                             let end = response.t_s.last().copied().unwrap_or(0.0);
-                            let scaled: Vec<f64> = run.analysis.derived[output as usize]
-                                .iter()
-                                .map(|v| v * factor)
-                                .collect();
-                            // Skip t = 0 where the paper's rear input makes the load unbounded.
-                            let points = envelope(&response.t_s, &scaled, 0.0, end, 1);
+                            // Skip t = 0 where the paper's rear input makes the load unbounded;
+                            // scale only the points drawn.
+                            let mut points = envelope(
+                                &response.t_s,
+                                &run.analysis.derived[output as usize],
+                                0.0,
+                                end,
+                                1,
+                            );
+                            for point in &mut points {
+                                point[1] *= factor;
+                            }
                             plot_ui.line(
                                 Line::new(run.name.clone(), points)
                                     .color(run.color)

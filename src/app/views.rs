@@ -146,6 +146,14 @@ pub struct ViewSettings {
     pub modes: ModesView,
 }
 
+/// The longest time window among the runs, s (`None` without runs): the extent of every
+/// time plot and of the shared cursor.
+pub fn longest_window_s(runs: &[Run<'_>]) -> Option<f64> {
+    runs.iter()
+        .map(|run| run.analysis.params.t_end_s)
+        .reduce(f64::max)
+}
+
 /// Short symbol of a degree of freedom for axis titles.
 fn symbol(dof: Dof) -> &'static str {
     ["zc", "θ", "z1", "z2"][dof as usize]
@@ -223,11 +231,7 @@ fn plot_height(ui: &Ui, rows: f32) -> f32 {
 /// The four degrees of freedom against time, in a transient and a long-term window, with the
 /// shared time cursor (a click or a drag on a plot sets it).
 pub fn time_ui(ui: &mut Ui, settings: &mut TimeSettings, runs: &[Run<'_>], cursor: &mut Playback) {
-    let Some(t_end) = runs
-        .iter()
-        .map(|run| run.analysis.params.t_end_s)
-        .reduce(f64::max)
-    else {
+    let Some(t_end) = longest_window_s(runs) else {
         return;
     };
     ui.horizontal_wrapped(|ui| {
@@ -807,10 +811,7 @@ pub fn comfort_ui(
         );
     }
     let height = plot_height(ui, 1.0);
-    let t_end = runs
-        .iter()
-        .map(|run| run.analysis.params.t_end_s)
-        .fold(0.0, f64::max);
+    let t_end = longest_window_s(runs).unwrap_or(0.0);
     let mut draw_av = |ui: &mut Ui| {
         ui.label("Running a_v");
         let shown = plot("comfort", true)

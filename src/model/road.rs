@@ -17,26 +17,57 @@ pub struct RoadSurface {
     wavelength_m: f64,
     bump_height_m: f64,
     bump_length_m: f64,
-    random: Option<RandomRoad>,
+    random: Option<TabulatedRoad>,
 }
+
+/// The random road's realization sampled every [`TABLE_STEP_M`] over the stretch a run
+/// drives (and a margin either side), so that drawing it every frame costs an interpolation
+/// per point instead of a sum over its harmonics.
+#[derive(Clone, Debug, PartialEq)]
+struct TabulatedRoad {
+    road: RandomRoad,
+    first_x_m: f64,
+    heights_m: Vec<f64>,
+}
+
+/// Spacing of the random road's table: the realization's shortest wavelength (0.35 m) spans
+/// seven steps (the linear interpolation's error is tested).
+pub const TABLE_STEP_M: f64 = 0.05;
+
+/// Road beyond the driven stretch that the table also covers, m: what a side view shows
+/// ahead of the front wheel and behind the rear one.
+const TABLE_MARGIN_M: f64 = 20.0;
 
 impl RoadSurface {
     /// The surface of `params`' road profile.
     pub fn new(params: &Params) -> Self {
+        let random = (params.road_profile == RoadProfile::Random).then(|| {
+            let road = RandomRoad::new(params);
+            let first_x_m = -(params.a_m + params.b_m) - TABLE_MARGIN_M;
+            let last_x_m = params.speed_mps() * params.t_end_s + TABLE_MARGIN_M;
+            let count = ((last_x_m - first_x_m) / TABLE_STEP_M).ceil() as usize + 1;
+            let heights_m = road.heights_m(first_x_m, TABLE_STEP_M, count);
+            TabulatedRoad {
+                road,
+                first_x_m,
+                heights_m,
+            }
+        });
         Self {
             profile: params.road_profile,
             amplitude_m: params.amplitude_m,
             wavelength_m: params.wavelength_m,
             bump_height_m: params.bump_height_m,
             bump_length_m: params.bump_length_m,
-            random: (params.road_profile == RoadProfile::Random).then(|| RandomRoad::new(params)),
+            random,
         }
     }
 
     /// Height of the road at distance `x_m` from where the front wheel starts, m.
     ///
     /// The sinusoid `A sin(2πx/l)` (paper eq. 10) and the bump `h(1 − cos(2πx/L_b))/2` start at
-    /// `x = 0`, the road before them is flat; the random road (ISO 8608) runs on both sides.
+    /// `x = 0`, the road before them is flat; the random road (ISO 8608) runs on both sides
+    /// (interpolated in its table, summed outside it).
     pub fn height_m(&self, x_m: f64) -> f64 {
         use std::f64::consts::TAU;
         match self.profile {
@@ -46,8 +77,24 @@ impl RoadSurface {
             RoadProfile::Bump if (0.0..=self.bump_length_m).contains(&x_m) => {
                 0.5 * self.bump_height_m * (1.0 - (TAU * x_m / self.bump_length_m).cos())
             }
-            RoadProfile::Random => self.random.as_ref().map_or(0.0, |road| road.height_m(x_m)),
+            RoadProfile::Random => self
+                .random
+                .as_ref()
+                .map_or(0.0, |table| table.height_m(x_m)),
             _ => 0.0,
+        }
+    }
+}
+
+impl TabulatedRoad {
+    fn height_m(&self, x_m: f64) -> f64 {
+        let position = (x_m - self.first_x_m) / TABLE_STEP_M;
+        let index = position.floor();
+        if index >= 0.0 && (index as usize) + 1 < self.heights_m.len() {
+            let (k, fraction) = (index as usize, position - index);
+            self.heights_m[k] * (1.0 - fraction) + self.heights_m[k + 1] * fraction
+        } else {
+            self.road.height_m(x_m)
         }
     }
 }
@@ -255,5 +302,35 @@ impl WheelInputs {
                 Wheel::Rear => road.height_m(speed_mps * t - wheelbase_m),
             },
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_random_roads_table_interpolates_its_harmonic_sum() {
+        let params = Params {
+            road_profile: RoadProfile::Random,
+            t_end_s: 5.0,
+            ..Params::default()
+        };
+        let surface = RoadSurface::new(&params);
+        let road = RandomRoad::new(&params);
+        // Linear interpolation errs by at most step²/8 · max|h''| ≤ step²/8 · Σ A_k (2π n_k)².
+        let curvature: f64 = road
+            .harmonics
+            .iter()
+            .map(|h| h.amplitude_m * (std::f64::consts::TAU * h.n_cycles_per_m).powi(2))
+            .sum();
+        let bound = TABLE_STEP_M.powi(2) / 8.0 * curvature;
+        let mut worst = 0.0_f64;
+        for k in 0..4000 {
+            let x = -30.0 + 0.0317 * k as f64; // beyond both ends of the table too
+            worst = worst.max((surface.height_m(x) - road.height_m(x)).abs());
+        }
+        assert!(worst <= bound, "{worst:e} > {bound:e}");
+        assert!(worst > 0.0, "the table is used");
     }
 }
