@@ -56,8 +56,8 @@ pub struct Analysis {
     pub comfort: Comfort,
     /// ISO 2631-1 comfort over the whole record.
     pub iso_comfort: IsoComfort,
-    /// The road surface against position, for drawing (the random road tabulated once here,
-    /// not on every animation frame).
+    /// The road surface against position, for drawing (the random road with its heights
+    /// tabulated at the samples, not summed on every animation frame).
     pub surface: RoadSurface,
     /// The exact stationary statistics, on the random road.
     pub random: Option<RandomStatistics>,
@@ -141,17 +141,20 @@ impl Analyzer {
     ) -> Result<Analysis, AnalysisError> {
         let start = clock.now_ms();
         let mut notes = Vec::new();
-        let (response, random) = match params.road_profile {
+        let (response, random, surface) = match params.road_profile {
             RoadProfile::Random => {
                 let road = RandomRoad::new(params);
                 notes.extend(road.truncation.clone());
                 let response = realization_response(params, &road).map_err(SolveError::from)?;
-                (
-                    response,
-                    Some(random_statistics(params).map_err(SolveError::from)?),
-                )
+                let statistics = random_statistics(params).map_err(SolveError::from)?;
+                // The front wheel's input samples are the road at x = v t: the drawn surface's
+                // table, for free.
+                let surface = RoadSurface::random(params, road, response.road_front_m.clone());
+                (response, Some(statistics), surface)
             }
-            RoadProfile::Sine | RoadProfile::Bump => (self.solver.solve(params)?, None),
+            RoadProfile::Sine | RoadProfile::Bump => {
+                (self.solver.solve(params)?, None, RoadSurface::new(params))
+            }
         };
         let derived = derived_series(&response, params);
         let after_response = clock.now_ms();
@@ -209,7 +212,7 @@ impl Analyzer {
             derived,
             comfort,
             iso_comfort,
-            surface: RoadSurface::new(params),
+            surface,
             random,
             notes,
             timings: Timings {

@@ -106,28 +106,6 @@ impl RandomRoad {
     }
 }
 
-impl RandomRoad {
-    /// The heights at `count` positions `first_x_m + k·step_m`, each harmonic's phase advanced
-    /// by one complex rotation per step (renormalized every 1024 steps) instead of a cosine.
-    pub fn heights_m(&self, first_x_m: f64, step_m: f64, count: usize) -> Vec<f64> {
-        let mut heights = vec![0.0; count];
-        for h in &self.harmonics {
-            let wavenumber = TAU * h.n_cycles_per_m;
-            let rotation = num_complex::Complex64::from_polar(1.0, wavenumber * step_m);
-            let mut phasor = num_complex::Complex64::new(1.0, 0.0);
-            for (k, height) in heights.iter_mut().enumerate() {
-                if k % 1024 == 0 {
-                    let x = first_x_m + k as f64 * step_m;
-                    phasor = num_complex::Complex64::from_polar(1.0, wavenumber * x + h.phase_rad);
-                }
-                *height += h.amplitude_m * phasor.re;
-                phasor *= rotation;
-            }
-        }
-        heights
-    }
-}
-
 /// SplitMix64 (Steele, Lea & Flood 2014): a tiny generator whose stream is fixed forever, so
 /// that a seed in a shared link gives the same road in every version.
 struct SplitMix64(u64);

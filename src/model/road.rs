@@ -20,36 +20,35 @@ pub struct RoadSurface {
     random: Option<TabulatedRoad>,
 }
 
-/// The random road's realization sampled every [`TABLE_STEP_M`] over the stretch a run
-/// drives (and a margin either side), so that drawing it every frame costs an interpolation
-/// per point instead of a sum over its harmonics.
+/// The random road's realization with its heights at evenly spaced positions (the front
+/// wheel's input samples), so that drawing it every frame costs an interpolation per point
+/// instead of a sum over its harmonics; outside them the sum.
 #[derive(Clone, Debug, PartialEq)]
 struct TabulatedRoad {
     road: RandomRoad,
-    first_x_m: f64,
+    step_m: f64,
+    /// Heights at `x = k·step_m`, `k = 0, 1, …`.
     heights_m: Vec<f64>,
 }
 
-/// Spacing of the random road's table: the realization's shortest wavelength (0.35 m) spans
-/// seven steps (the linear interpolation's error is tested).
-pub const TABLE_STEP_M: f64 = 0.05;
-
-/// Road beyond the driven stretch that the table also covers, m: what a side view shows
-/// ahead of the front wheel and behind the rear one.
-const TABLE_MARGIN_M: f64 = 20.0;
-
 impl RoadSurface {
-    /// The surface of `params`' road profile.
+    /// The surface of `params`' road profile (the random road as its harmonic sum).
     pub fn new(params: &Params) -> Self {
+        Self::with_random(params, None)
+    }
+
+    /// The random road `road` of `params`, with its heights `heights_m` already known at
+    /// `x = k·v·dt` (the realization's front-wheel input, `Response::road_front_m`).
+    pub fn random(params: &Params, road: RandomRoad, heights_m: Vec<f64>) -> Self {
+        Self::with_random(params, Some((road, heights_m)))
+    }
+
+    fn with_random(params: &Params, table: Option<(RandomRoad, Vec<f64>)>) -> Self {
         let random = (params.road_profile == RoadProfile::Random).then(|| {
-            let road = RandomRoad::new(params);
-            let first_x_m = -(params.a_m + params.b_m) - TABLE_MARGIN_M;
-            let last_x_m = params.speed_mps() * params.t_end_s + TABLE_MARGIN_M;
-            let count = ((last_x_m - first_x_m) / TABLE_STEP_M).ceil() as usize + 1;
-            let heights_m = road.heights_m(first_x_m, TABLE_STEP_M, count);
+            let (road, heights_m) = table.unwrap_or_else(|| (RandomRoad::new(params), Vec::new()));
             TabulatedRoad {
                 road,
-                first_x_m,
+                step_m: params.speed_mps() * params.dt_s,
                 heights_m,
             }
         });
@@ -88,7 +87,7 @@ impl RoadSurface {
 
 impl TabulatedRoad {
     fn height_m(&self, x_m: f64) -> f64 {
-        let position = (x_m - self.first_x_m) / TABLE_STEP_M;
+        let position = x_m / self.step_m;
         let index = position.floor();
         if index >= 0.0 && (index as usize) + 1 < self.heights_m.len() {
             let (k, fraction) = (index as usize, position - index);
@@ -316,18 +315,22 @@ mod tests {
             t_end_s: 5.0,
             ..Params::default()
         };
-        let surface = RoadSurface::new(&params);
         let road = RandomRoad::new(&params);
+        let step = params.speed_mps() * params.dt_s;
+        let heights: Vec<f64> = (0..params.sample_count())
+            .map(|k| road.height_m(k as f64 * step))
+            .collect();
+        let surface = RoadSurface::random(&params, road.clone(), heights);
         // Linear interpolation errs by at most step²/8 · max|h''| ≤ step²/8 · Σ A_k (2π n_k)².
         let curvature: f64 = road
             .harmonics
             .iter()
             .map(|h| h.amplitude_m * (std::f64::consts::TAU * h.n_cycles_per_m).powi(2))
             .sum();
-        let bound = TABLE_STEP_M.powi(2) / 8.0 * curvature;
+        let bound = step.powi(2) / 8.0 * curvature;
         let mut worst = 0.0_f64;
         for k in 0..4000 {
-            let x = -30.0 + 0.0317 * k as f64; // beyond both ends of the table too
+            let x = -10.0 + 0.0317 * k as f64; // beyond both ends of the table too
             worst = worst.max((surface.height_m(x) - road.height_m(x)).abs());
         }
         assert!(worst <= bound, "{worst:e} > {bound:e}");
