@@ -16,7 +16,7 @@ fn inverse_laplace_matches_the_modal_solution_to_1e_8() {
 
 #[test]
 fn modal_solution_has_the_published_frequencies_and_coefficients() {
-    // model.md: 0.35597, 1.12807, 1.76089 rad/s; coefficients (4 digits) with the paper's
+    // docs/model.md: 0.35597, 1.12807, 1.76089 rad/s; coefficients (4 digits) with the paper's
     // 0.0595 and 0.1059 typos corrected to 0.0585 and 0.1095; det = 2s⁶ + 9s⁴ + 9s² + 1.
     let (omegas, coefficients) = modal_solution();
     for (w, expected) in omegas.iter().zip([0.35597, 1.12807, 1.76089]) {

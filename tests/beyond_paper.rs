@@ -1,4 +1,4 @@
-//! Issue #5's additions, each against an independent computation: the bump through the
+//! What goes beyond the paper, each against an independent computation: the bump through the
 //! inverse Laplace transform against an ODE (α = β = 1) and against the convolution-quadrature
 //! stepper (fractional); the Laplace-domain ISO weighting against a time-domain filter; the
 //! tire load from Newton's law against the tire's own fractional law; the random road's

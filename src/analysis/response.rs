@@ -54,7 +54,7 @@ impl Derivative {
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct NiltSettings {
     /// Aliasing error `Er = e^{−2cT}`; 1e−10 balances aliasing and the rounding that `e^{ct}`
-    /// amplifies on `[0, T]` (`nilt-facts.md` §1).
+    /// amplifies on `[0, T]` (`docs/inversion.md` §1).
     pub relative_error: f64,
     /// Shift λ of the subtracted terms, 1/s.
     pub lambda: f64,

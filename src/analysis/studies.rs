@@ -1,4 +1,4 @@
-//! The paper's nine parameter studies (its Figures 9–35, `model.md`), each four runs of the full
+//! The paper's nine parameter studies (its Figures 9–35, `docs/model.md`), each four runs of the full
 //! recompute with one parameter (or a front/rear pair) swept, and the figures of merit the
 //! paper reads off them.
 

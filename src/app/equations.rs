@@ -1,5 +1,5 @@
 //! The equations panel: the model's equations of motion (paper eqs. 1–9 with the signs of
-//! `shared/model.md`) as written, and with the current numbers substituted.
+//! `docs/model.md`) as written, and with the current numbers substituted.
 
 use super::plot_util::format_value;
 use crate::Params;

@@ -1,5 +1,5 @@
 //! The 4-DOF half car with fractional Kelvin suspensions and tires in the Laplace domain
-//! (paper §3.3–3.4, signs as restored in `model.md`).
+//! (paper §3.3–3.4, with the signs of `docs/model.md`).
 //!
 //! Coordinates `X = [Zc, Θ, Z1, Z2]`: body bounce, pitch, front and rear axle. With
 //! `S2 = k2 + h2 s^α`, `S4 = k4 + h4 s^α`, `T1 = k1 + h1 s^β`, `T3 = k3 + h3 s^β`, the equations of
@@ -93,7 +93,7 @@ pub struct HalfCar {
 }
 
 /// The element matrix of `M(s)` without the masses, for element impedances
-/// `S2, S4` (suspensions) and `T1, T3` (tires): the matrix of `model.md`.
+/// `S2, S4` (suspensions) and `T1, T3` (tires): the matrix of `docs/model.md`.
 fn stiffness_matrix<T>(s2: T, s4: T, t1: T, t3: T, a: f64, b: f64) -> Matrix4<T>
 where
     T: nalgebra::Scalar
@@ -159,7 +159,7 @@ impl HalfCar {
         }
     }
 
-    /// The dynamic-stiffness matrix `M(s)` (model.md; paper eq. 17–21 rearranged).
+    /// The dynamic-stiffness matrix `M(s)` (`docs/model.md`; paper eq. 17–21 rearranged).
     pub fn dynamic_stiffness(&self, s: Complex64) -> Matrix4<Complex64> {
         let powers = FractionalPowers::new(s, self.alpha, self.beta);
         self.dynamic_stiffness_with(s, &powers)

@@ -299,7 +299,7 @@ impl ParamId {
     }
 }
 
-/// How the rear wheel's road input is modelled (model.md, "Road input").
+/// How the rear wheel's road input is modelled (`docs/model.md`, "Road inputs").
 #[derive(
     Clone, Copy, Debug, Default, PartialEq, Eq, Hash, serde::Serialize, serde::Deserialize,
 )]

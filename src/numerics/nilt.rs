@@ -12,7 +12,7 @@
 //! are one FFT; the rest of the series, `Σ_{m≥0} F_{N+m} z^m` with `z = e^{−iΩt_k}`, is summed by
 //! the q-d algorithm (de Hoog, Knight & Stokes 1982) as a continued fraction from `2P+1` more
 //! samples. Only the first half period `[0, T]` is used: there the rounding errors, amplified
-//! by `e^{ct}`, stay below `ε·Er^{−1/2}` (`nilt-facts.md` §1).
+//! by `e^{ct}`, stay below `ε·Er^{−1/2}` (`docs/inversion.md` §1).
 
 use num_complex::Complex64;
 use rustfft::{Fft, FftPlanner};

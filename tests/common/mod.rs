@@ -154,7 +154,7 @@ pub fn argmax_error(a: &[f64], b: &[f64]) -> usize {
 /// The response by a second, independent inversion of the same `X(s)`: the Bromwich contour
 /// folded onto the branch cut of `s^α, s^β` (the negative real axis), which leaves the residues
 /// at the road's poles `±iω` and at the roots of `det M`, plus
-/// `−(1/π) ∫_0^∞ Im X(r e^{iπ}) e^{−rt} dr` (nilt-facts.md §4). No FFT, no series, no
+/// `−(1/π) ∫_0^∞ Im X(r e^{iπ}) e^{−rt} dr` (`docs/inversion.md` §5). No FFT, no series, no
 /// asymptotic subtraction: residues by a small circle around each pole, the cut integral by
 /// the trapezoidal rule in `u = ln r` (exponentially convergent for this smooth integrand).
 ///
