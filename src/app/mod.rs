@@ -31,6 +31,8 @@ mod teach;
 pub mod url_state;
 mod validation_view;
 mod views;
+#[cfg(target_arch = "wasm32")]
+mod web_canvas;
 
 pub use sweep::SweepSettings;
 pub use views::View;
@@ -298,6 +300,8 @@ impl FracrideApp {
     fn frame_ui(&mut self, ui: &mut egui::Ui, frame_cpu_ms: Option<f64>) {
         let clock = AppClock;
         let start_ms = clock.now_ms();
+        #[cfg(target_arch = "wasm32")]
+        web_canvas::fit_to_device_pixels(ui.ctx());
         if let Some(bench) = self.bench.as_ref().filter(|bench| !bench.finished()) {
             bench.drive(&mut self.params);
             self.view = View::Time;
