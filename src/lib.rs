@@ -23,6 +23,8 @@
 //! assert!(bounce.iter().all(|z| z.abs() < 0.5));
 //! ```
 
+#![forbid(unsafe_code)]
+
 pub mod analysis;
 #[cfg(feature = "app")]
 pub mod app;

@@ -3,6 +3,8 @@
 //! restore a shared state) or, built with Trunk, the web page (`#bench` in the URL to
 //! benchmark, `#study=NAME` to open a study, `#alpha=0.7&speed-kmh=100` for a shared state).
 
+#![forbid(unsafe_code)]
+
 #[cfg(not(target_arch = "wasm32"))]
 fn main() -> eframe::Result {
     let args: Vec<String> = std::env::args().collect();
