@@ -1,14 +1,21 @@
 //! The side panel: every parameter of [`PARAMS`] on a slider, grouped, with resets; and the
 //! compare controls (pin, sweep).
 //!
-//! The sliders do not clamp what is typed into their number field: a typed value inside the
-//! solver's valid range is accepted even beyond the slider's travel, and a value outside it is
-//! refused with a message naming the range.
+//! Beside each slider is a field to type a value into (see `number_field`): it is read when
+//! the edit is committed, and a value inside the solver's valid range is accepted even beyond
+//! the slider's travel, while one outside it is refused with a message naming the range. The
+//! message goes to a line of fixed height at the top of the panel ([`message_line`]), so that
+//! no control moves when it appears.
 
+use super::number_field::{number_field, Quantity};
 use super::sweep::{self, SweepSettings, MAX_VALUES};
 use crate::model::params::{ChoiceSpec, ParamGroup, ParamSpec, CHOICES, PARAMS};
 use crate::{ParamId, Params};
-use egui::{RichText, Slider, SliderClamping, Ui};
+use egui::{Id, RichText, Slider, SliderClamping, Ui};
+
+/// The message line's height in text rows: a refusal names the parameter, the value and the
+/// range, which takes two rows in the panel's width.
+const MESSAGE_ROWS: f32 = 2.0;
 
 /// The groups in display order, with their headings.
 const GROUPS: [(ParamGroup, &str); 6] = [
@@ -30,15 +37,13 @@ pub fn slider_label(spec: &ParamSpec) -> String {
 }
 
 /// All parameter groups with their sliders, a reset per group and a Reset All.
-/// `refused` receives the message of a refused typed value (and is cleared by an accepted one).
+/// `refused` receives the message of a refused typed value (and is cleared by an accepted one);
+/// [`message_line`] shows it.
 pub fn params_ui(ui: &mut Ui, params: &mut Params, refused: &mut Option<String>) {
     ui.horizontal(|ui| {
         ui.heading("Parameters");
         egui::reset_button(ui, params, "Reset all");
     });
-    if let Some(message) = refused {
-        ui.label(RichText::new(format!("Refused: {message}")).color(ui.visuals().error_fg_color));
-    }
     for (group, heading) in GROUPS {
         egui::CollapsingHeader::new(heading)
             .default_open(group != ParamGroup::Comfort)
@@ -77,69 +82,134 @@ fn reset_group(params: &mut Params, group: ParamGroup) {
     }
 }
 
-/// One slider. The sampling interval is shown as a sample rate fs = 1/Δt, which is how one
-/// thinks about resolving an excitation.
+/// One slider with its field. The sampling interval is shown as a sample rate fs = 1/Δt,
+/// which is how one thinks about resolving an excitation. Dragging applies at once; the
+/// field applies what is typed when the edit is committed.
 fn param_slider(ui: &mut Ui, params: &mut Params, spec: &ParamSpec, refused: &mut Option<String>) {
+    let quantity = Quantity::on_slider(spec);
     let stored = params.get(spec.id);
-    let as_rate = spec.id == ParamId::Dt;
-    let (mut shown, range, unit, help) = if as_rate {
-        (
-            1.0 / stored,
-            (1.0 / spec.slider.1)..=(1.0 / spec.slider.0),
-            "Hz",
-            format!("{} Sample rate fs = 1/Δt.", spec.help),
-        )
+    let range = if quantity.as_rate {
+        (1.0 / spec.slider.1)..=(1.0 / spec.slider.0)
     } else {
-        (
-            stored,
-            spec.slider.0..=spec.slider.1,
-            spec.unit,
-            spec.help.to_owned(),
-        )
+        spec.slider.0..=spec.slider.1
     };
-    let before = shown;
-    let suffix = if unit.is_empty() {
-        String::new()
+    let help = if quantity.as_rate {
+        format!("{} Sample rate fs = 1/Δt.", spec.help)
     } else {
-        format!(" {unit}")
+        spec.help.to_owned()
     };
-    ui.add(
-        Slider::new(&mut shown, range)
-            .logarithmic(spec.logarithmic)
-            .clamping(SliderClamping::Never)
-            .suffix(suffix)
-            .text(slider_label(spec)),
-    )
-    .on_hover_text(help);
-    if shown != before {
-        let value = if as_rate { 1.0 / shown } else { shown };
-        if spec.valid.contains(value) {
-            params.set(spec.id, value);
-            *refused = None;
-        } else {
-            *refused = Some(refusal(spec, value));
+    ui.horizontal(|ui| {
+        let mut dragged = quantity.shown(stored);
+        let slider = ui
+            .add(
+                Slider::new(&mut dragged, range)
+                    .logarithmic(spec.logarithmic)
+                    .clamping(SliderClamping::Never)
+                    .show_value(false),
+            )
+            .on_hover_text(&help);
+        let field = number_field(
+            ui,
+            Id::unique(("parameter field", spec.key)),
+            quantity.shown(stored),
+            quantity.unit(),
+        );
+        let name = ui.label(slider_label(spec)).on_hover_text(&help);
+        slider.labelled_by(name.id);
+        field
+            .response
+            .labelled_by(name.id)
+            .on_hover_text(field_help(&help, &quantity));
+        if dragged != quantity.shown(stored) {
+            let value = quantity.stored(dragged);
+            if spec.valid.contains(value) {
+                params.set(spec.id, value);
+                *refused = None;
+            } else {
+                *refused = Some(format!(
+                    "{} = {} is outside its valid range {}",
+                    quantity.name(),
+                    super::url_state::short_number(dragged),
+                    quantity.range_text()
+                ));
+            }
         }
+        if let Some(text) = field.committed {
+            commit(&quantity, &text, refused, |value| {
+                params.set(spec.id, value)
+            });
+        }
+    });
+}
+
+/// A field's tooltip: what the parameter is, how to type it and where it must lie.
+fn field_help(help: &str, quantity: &Quantity<'_>) -> String {
+    format!(
+        "{help} Type a value and press Enter (Esc cancels); valid range {}.",
+        quantity.range_text()
+    )
+}
+
+/// Applies a committed text through `set`, or puts why it is refused into `refused`.
+fn commit(
+    quantity: &Quantity<'_>,
+    text: &str,
+    refused: &mut Option<String>,
+    set: impl FnOnce(f64),
+) {
+    match quantity.read(text) {
+        Ok(value) => {
+            set(value);
+            *refused = None;
+        }
+        Err(message) => *refused = Some(message),
     }
 }
 
-/// The message for a refused value, naming the parameter, the value and the valid range.
-fn refusal(spec: &ParamSpec, value: f64) -> String {
-    let unit = if spec.unit.is_empty() {
-        String::new()
-    } else {
-        format!(" {}", spec.unit)
-    };
-    if spec.id == ParamId::Dt {
-        format!(
-            "sample rate {} Hz (Δt = {value} s) is outside Δt's valid range {}{unit}",
-            1.0 / value,
-            spec.valid
-        )
-    } else {
-        format!(
-            "{} {} = {value} is outside its valid range {}{unit}",
-            spec.label, spec.symbol, spec.valid
-        )
+/// The panel's message line: the latest refusal with a Dismiss button, or a hint on how to
+/// enter values. Always the same height, so that nothing below it moves when a message comes or
+/// goes; a message too long for it is cut, and its tooltip has it whole.
+pub fn message_line(ui: &mut Ui, refused: &mut Option<String>) {
+    let row = ui.text_style_height(&egui::TextStyle::Body);
+    let height = MESSAGE_ROWS * row + ui.spacing().item_spacing.y;
+    let (rect, _) = ui.allocate_exact_size(
+        egui::vec2(ui.available_width(), height),
+        egui::Sense::hover(),
+    );
+    let mut line = ui.new_child(
+        egui::UiBuilder::new()
+            .max_rect(rect)
+            .layout(egui::Layout::left_to_right(egui::Align::Min)),
+    );
+    line.set_clip_rect(rect.intersect(ui.clip_rect()));
+    let mut dismiss = false;
+    match refused.as_deref() {
+        Some(message) => {
+            dismiss = line
+                .small_button("Dismiss")
+                .on_hover_text("Hide this message; the value stays as it was")
+                .clicked();
+            line.add(
+                egui::Label::new(
+                    RichText::new(format!("Refused: {message}"))
+                        .color(line.visuals().error_fg_color),
+                )
+                .wrap(),
+            )
+            .on_hover_text(message);
+        }
+        None => {
+            line.add(
+                egui::Label::new(
+                    RichText::new("Drag a slider, or type a value and press Enter (Esc cancels).")
+                        .weak(),
+                )
+                .wrap(),
+            );
+        }
+    }
+    if dismiss {
+        *refused = None;
     }
 }
 
@@ -198,6 +268,7 @@ pub fn compare_ui(
             .clicked();
         request.unpin = ui
             .add_enabled(has_ghost, egui::Button::new("Clear pin"))
+            .on_hover_text("Remove the ghost curve")
             .clicked();
     });
     ui.checkbox(&mut sweep.enabled, "Sweep one parameter")
@@ -212,34 +283,28 @@ pub fn compare_ui(
             for spec in PARAMS {
                 ui.selectable_value(&mut sweep.param, spec.id, slider_label(spec));
             }
-        });
+        })
+        .response
+        .on_hover_text("The parameter that takes the values below");
     if sweep.param != before {
         sweep.values = sweep::default_values(sweep.param);
     }
-    ui.add(Slider::new(&mut sweep.count, 1..=MAX_VALUES).text("Number of values"));
+    ui.add(Slider::new(&mut sweep.count, 1..=MAX_VALUES).text("Number of values"))
+        .on_hover_text("How many of the values below are overlaid");
     let spec = sweep.param.spec();
+    let quantity = Quantity::of(spec);
     ui.horizontal_wrapped(|ui| {
         for (i, value) in sweep.values.iter_mut().take(sweep.count).enumerate() {
-            let label = ui.label(format!("{}:", i + 1));
-            let mut edited = *value;
-            ui.add(
-                egui::DragValue::new(&mut edited)
-                    .speed(sweep_speed(spec, *value))
-                    .suffix(if spec.unit.is_empty() {
-                        String::new()
-                    } else {
-                        format!(" {}", spec.unit)
-                    }),
-            )
-            .labelled_by(label.id)
-            .on_hover_text(format!("Value {} of {}", i + 1, slider_label(spec)));
-            if edited != *value {
-                if spec.valid.contains(edited) {
-                    *value = edited;
-                    *refused = None;
-                } else {
-                    *refused = Some(refusal(spec, edited));
-                }
+            let label = ui.label(format!("Value {}", i + 1));
+            let field = number_field(ui, Id::unique(("sweep value", i)), *value, quantity.unit());
+            field.response.labelled_by(label.id).on_hover_text(format!(
+                "Value {} of {}: type it and press Enter (Esc cancels); valid range {}.",
+                i + 1,
+                slider_label(spec),
+                quantity.range_text()
+            ));
+            if let Some(text) = field.committed {
+                commit(&quantity, &text, refused, |typed| *value = typed);
             }
         }
     });
@@ -247,18 +312,20 @@ pub fn compare_ui(
         ui.checkbox(
             &mut sweep.both_axles,
             format!("Same value for {} (as the paper does)", other.spec().symbol),
-        );
+        )
+        .on_hover_text("Set the rear counterpart to each value as well");
     }
-    if ui.button("Paper values").clicked() {
+    if ui
+        .button("Paper values")
+        .on_hover_text(
+            "The paper's four values for this parameter (§4.3), or four spread over the slider",
+        )
+        .clicked()
+    {
         sweep.values = sweep::default_values(sweep.param);
     }
     if sweep.param == ParamId::Dt {
         ui.label("Δt values in s.");
     }
     request
-}
-
-/// A drag speed of about 1 % of the value (or of the slider span near zero).
-fn sweep_speed(spec: &ParamSpec, value: f64) -> f64 {
-    (value.abs() * 0.01).max((spec.slider.1 - spec.slider.0) * 1e-3)
 }

@@ -21,6 +21,7 @@ mod hysteresis_view;
 mod iso_view;
 mod loads_view;
 mod modes_view;
+mod number_field;
 mod playback;
 mod plot_util;
 pub mod presets;
@@ -399,6 +400,8 @@ impl FracrideApp {
 
     /// The parameter panel's contents: the compare controls and every parameter.
     fn side_panel_ui(&mut self, ui: &mut egui::Ui) {
+        // Outside the scrolled part: seen wherever the panel is scrolled to.
+        controls::message_line(ui, &mut self.refused);
         egui::ScrollArea::vertical().show(ui, |ui| {
             ui.heading("fracride");
             ui.label("Half car with fractional damping in suspensions (α) and tires (β).");
