@@ -19,6 +19,7 @@ pub mod experiments;
 mod export;
 mod hysteresis_view;
 mod iso_view;
+mod link;
 mod loads_view;
 mod modes_view;
 mod number_field;
@@ -158,7 +159,10 @@ impl FracrideApp {
             study: None,
         };
         if let Some(key) = &options.study {
-            app.load_study(key);
+            // An unknown name gets the link's note (the web passes it in the link as well).
+            if !app.load_study(key) && options.link.is_none() {
+                app.apply_link(&format!("study={key}"));
+            }
         }
         if let Some(link) = &options.link {
             app.apply_link(link);
@@ -321,11 +325,15 @@ impl FracrideApp {
         self.update_study();
         egui::Panel::bottom("status").show(ui, |ui| self.status_ui(ui));
         self.advance_playback(ui.ctx());
-        egui::CentralPanel::default().show(ui, |ui| self.central_ui(ui));
+        let views = egui::CentralPanel::default()
+            .show(ui, |ui| self.central_ui(ui))
+            .response
+            .rect;
         self.teaching_windows(ui.ctx());
         self.sync_url(ui.ctx());
         self.finish_screenshot();
         self.message_ui(ui.ctx());
+        self.link_note_ui(ui.ctx(), views);
 
         if let Some(bench) = &mut self.bench {
             let ui_ms = clock.now_ms() - start_ms;

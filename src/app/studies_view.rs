@@ -26,11 +26,27 @@ impl StudyRequest {
     /// CLI's `fracride-cli study NAME` and the URL's `#study=NAME` use them.
     pub fn from_key(key: &str) -> Option<Self> {
         match key {
-            "validation" => Some(Self::Validation),
-            "hysteresis" => Some(Self::FractionalElement),
+            VALIDATION_KEY => Some(Self::Validation),
+            HYSTERESIS_KEY => Some(Self::FractionalElement),
             _ => crate::analysis::studies::study(key).map(Self::Study),
         }
     }
+}
+
+/// The stable name of the validation benchmark.
+const VALIDATION_KEY: &str = "validation";
+
+/// The stable name of the fractional element's loops.
+const HYSTERESIS_KEY: &str = "hysteresis";
+
+/// Every name [`StudyRequest::from_key`] knows, in the Studies menu's order (for the note
+/// about an unknown one).
+pub fn study_keys() -> Vec<&'static str> {
+    STUDIES
+        .iter()
+        .map(|study| study.key)
+        .chain([VALIDATION_KEY, HYSTERESIS_KEY])
+        .collect()
 }
 
 /// The Studies menu: one entry per study, then the validation and the fractional element.

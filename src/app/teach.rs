@@ -1,4 +1,4 @@
-//! The teaching layer around the views (issue #6): the toolbar (controls toggle, presets,
+//! The teaching layer around the views: the toolbar (controls toggle, presets,
 //! experiments, equations, link, export, theme), the car on the road with its shared time
 //! cursor, the shareable URL state, and the load-to-moving-car measurement.
 //!
@@ -8,12 +8,12 @@ use super::car_view::car_ui;
 use super::equations::equations_ui;
 use super::experiments::{Experiment, EXPERIMENTS};
 use super::export;
+use super::link::LinkNote;
 use super::playback::Playback;
 use super::presets::{Preset, PRESETS};
-use super::url_state::{self, Flags};
+use super::url_state::{self, Flags, LinkState};
 use super::{sweep, FracrideApp, View};
 use crate::analysis::recompute::Clock as _;
-use crate::Params;
 use egui::{RichText, Ui};
 use std::sync::{Arc, Mutex};
 
@@ -44,12 +44,12 @@ pub struct Teaching {
     /// Whether the car view is shown above the run views.
     car_shown: bool,
     /// The note about a link's ignored entries.
-    link_note: Option<String>,
+    pub(super) link_note: LinkNote,
     /// The fragment's flags of the opened page (`dev` survives URL rewrites).
-    flags: Flags,
-    /// The parameters the page opened with: until they change the URL is left as it was
-    /// (a `#study=…` or `#bench` link stays).
-    start_params: Params,
+    pub(super) flags: Flags,
+    /// The state's fragment in the first frame: until the state differs from it the URL is
+    /// left as it was (a `#study=…` or `#bench` link stays).
+    start_fragment: Option<String>,
     /// The fragment last written to the URL.
     written_fragment: Option<String>,
     /// When it was written, ms of [`super::engine::AppClock`].
@@ -77,9 +77,9 @@ impl Teaching {
             experiments_open: false,
             equations_open: false,
             car_shown: true,
-            link_note: None,
+            link_note: LinkNote::default(),
             flags: Flags::default(),
-            start_params: Params::default(),
+            start_fragment: None,
             written_fragment: None,
             written_at_ms: f64::NEG_INFINITY,
             message: None,
@@ -91,38 +91,6 @@ impl Teaching {
 }
 
 impl FracrideApp {
-    /// Restores the state of a link's fragment (`alpha=0.7&speed-kmh=100`, with or without
-    /// `#`): the usable entries over the defaults; what was ignored goes to
-    /// [`FracrideApp::link_note`].
-    pub fn apply_link(&mut self, fragment: &str) {
-        let restored = url_state::parse_fragment(fragment);
-        if restored.has_entries {
-            self.params = restored.params;
-        }
-        self.teaching.link_note = restored.note();
-        self.teaching.flags = restored.flags.clone();
-        self.teaching.start_params = self.params;
-        if restored.has_entries {
-            log_line(&format!(
-                "fracride: link restored #{}",
-                url_state::fragment(&self.params)
-            ));
-        }
-        if let Some(note) = &self.teaching.link_note {
-            log_line(&format!("fracride: {note}"));
-        }
-    }
-
-    /// The note about the entries of the opened link that were ignored, if any.
-    pub fn link_note(&self) -> Option<&str> {
-        self.teaching.link_note.as_deref()
-    }
-
-    /// The fragment that describes the current state (what "Copy link" shares, without `#`).
-    pub fn state_fragment(&self) -> String {
-        url_state::fragment(&self.params)
-    }
-
     /// The shared time cursor, s.
     pub fn time_cursor_s(&self) -> f64 {
         self.teaching.playback.time_s
@@ -246,10 +214,10 @@ impl FracrideApp {
             ui.separator();
             if ui
                 .button("Copy link")
-                .on_hover_text("Copy a link to this state (the parameters that differ from the paper's)")
+                .on_hover_text("Copy a link to this state: the parameters that differ from the paper's, the view, the sweep and the pinned run")
                 .clicked()
             {
-                let link = share_link(&self.params, &self.teaching.flags);
+                let link = share_link(&self.link_state(), &self.teaching.flags);
                 ui.ctx().copy_text(link.clone());
                 self.show_message(format!("Copied {link}"));
             }
@@ -281,19 +249,6 @@ impl FracrideApp {
                 });
             }
         });
-        let mut dismiss = false;
-        if let Some(note) = &self.teaching.link_note {
-            ui.horizontal_wrapped(|ui| {
-                ui.colored_label(ui.visuals().warn_fg_color, note);
-                dismiss = ui
-                    .button("Dismiss")
-                    .on_hover_text("Hide this note; the state it describes stays")
-                    .clicked();
-            });
-        }
-        if dismiss {
-            self.teaching.link_note = None;
-        }
     }
 
     /// What the last export or copy did, for [`MESSAGE_SHOWN_S`] in the bottom-right corner
@@ -428,17 +383,21 @@ impl FracrideApp {
             .show(ctx, |ui| equations_ui(ui, &params));
     }
 
-    /// Keeps the URL fragment in step with the parameters (in the browser), not more often
-    /// than every [`URL_WRITE_INTERVAL_S`] while a pointer is down.
+    /// Keeps the URL fragment in step with the state (in the browser), not more often than
+    /// every [`URL_WRITE_INTERVAL_S`] while a pointer is down.
     pub(super) fn sync_url(&mut self, ctx: &egui::Context) {
-        if self.bench.is_some()
-            || (self.params == self.teaching.start_params
-                && self.teaching.written_fragment.is_none())
-        {
+        if self.bench.is_some() {
             return;
         }
-        let fragment = url_state::fragment_with_flags(&self.params, &self.teaching.flags);
-        if self.teaching.written_fragment.as_deref() == Some(fragment.as_str()) {
+        let state = self.link_state();
+        let fragment = url_state::link_fragment_with_flags(&state, &self.teaching.flags);
+        let start = self
+            .teaching
+            .start_fragment
+            .get_or_insert_with(|| fragment.clone());
+        if (*start == fragment && self.teaching.written_fragment.is_none())
+            || self.teaching.written_fragment.as_deref() == Some(fragment.as_str())
+        {
             return;
         }
         let now_ms = super::engine::AppClock.now_ms();
@@ -506,8 +465,8 @@ impl FracrideApp {
 
 /// The link to share: the page's address with the state's fragment (natively, the fragment
 /// alone, for `fracride --link`).
-fn share_link(params: &Params, flags: &Flags) -> String {
-    let fragment = url_state::fragment_with_flags(params, flags);
+fn share_link(state: &LinkState, flags: &Flags) -> String {
+    let fragment = url_state::link_fragment_with_flags(state, flags);
     let base = page_address();
     if fragment.is_empty() {
         base
@@ -559,7 +518,7 @@ fn write_fragment(_fragment: &str) {}
 
 /// One line for the browser console (the browser test reads them); natively nothing, the
 /// note is on screen.
-fn log_line(line: &str) {
+pub(super) fn log_line(line: &str) {
     #[cfg(target_arch = "wasm32")]
     web_sys::console::log_1(&line.into());
     #[cfg(not(target_arch = "wasm32"))]

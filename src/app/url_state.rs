@@ -1,21 +1,42 @@
-//! The shareable state: the parameters in the URL fragment, `#alpha=0.7&speed-kmh=100`.
+//! The shareable state in the URL fragment:
+//! `#alpha=0.7&speed-kmh=100&view=frf&sweep=alpha:0.3,0.5,0.7,1&pin=alpha:1`.
 //!
-//! Only entries that differ from the defaults are written, under the keys of [`PARAMS`] and
-//! [`CHOICES`] (the one table the sliders, the CLI flags and the presets also read), so a link
-//! stays short and readable. Reading a link never fails: an entry that cannot be used is
-//! ignored (its parameter keeps its default) and reported with the reason, and a set that fails
-//! [`Params::validate`] as a whole opens the defaults. The fragment's flags `bench`, `dev` and
+//! Only what differs from the defaults is written, so a link stays short and readable:
+//! - the parameters, under the keys of [`PARAMS`] and [`CHOICES`] (the one table the sliders,
+//!   the CLI flags and the presets also read);
+//! - `view=KEY`, the shown view by [`View::key`] (none for the Time view);
+//! - `sweep=KEY:V1,V2,…`, the swept parameter and its one to four values; `KEY+PARTNER`
+//!   (`k2+k4`) when the front and rear counterpart take the same values;
+//! - `pin=KEY:VALUE,…`, the pinned run as the parameters in which it differs from the link's
+//!   own parameters (`pin=alpha:1` with `alpha=0.5`: the ghost is this car at α = 1), or `pin`
+//!   alone for a pin of exactly these parameters. Relative to the link's parameters rather than
+//!   the defaults, because a ghost is usually "the same car with one thing changed", and the
+//!   link then names exactly that change.
+//!
+//! Reading a link never fails: an entry that cannot be used is ignored (what it would set
+//! keeps its default) and reported with the reason, one note line per kind of reason; a set
+//! that fails [`Params::validate`] as a whole opens the defaults. Only the first
+//! [`MAX_FRAGMENT_BYTES`] of a fragment are read. The fragment's flags `bench`, `dev` and
 //! `study=NAME` belong to the app and are passed through, not reported.
 //!
-//! Plain Rust, no egui: tested natively (`tests/app_url_state.rs`).
+//! Plain Rust, no egui: tested natively (`tests/app_teaching.rs`).
 
-use crate::model::params::{ChoiceId, ValidRange, CHOICES, PARAMS};
+use super::sweep::{self, SweepSettings, MAX_VALUES};
+use super::View;
+use crate::model::params::{ChoiceId, CHOICES, PARAMS};
 use crate::{ParamId, Params};
-use std::fmt;
+
+mod ignored;
+use ignored::quote;
+pub use ignored::{Ignored, IgnoredReason};
 
 /// The most significant digits a written number carries: a slider's 0.623456789 becomes
 /// 0.623457, a difference no plot shows, while values typed by hand stay as typed.
 pub const MAX_SIGNIFICANT_DIGITS: usize = 6;
+
+/// The longest fragment that is read, bytes. Every state fits in well under 1000 bytes; the cap
+/// keeps a pasted or generated monster link from costing time or filling the screen with notes.
+pub const MAX_FRAGMENT_BYTES: usize = 4096;
 
 /// The app's own flags in the fragment.
 #[derive(Clone, Debug, Default, PartialEq, Eq)]
@@ -28,59 +49,27 @@ pub struct Flags {
     pub study: Option<String>,
 }
 
-/// Why an entry of a link was not used.
+/// What a link describes: the parameters, the view, the sweep and the pinned run.
 #[derive(Clone, Debug, PartialEq)]
-pub enum IgnoredReason {
-    /// The key names no parameter.
-    UnknownKey,
-    /// The entry has no `=`.
-    NoValue,
-    /// The value of a numeric parameter is not a finite number.
-    NotANumber,
-    /// The number lies outside the parameter's valid range.
-    OutOfRange {
-        /// Where it must lie.
-        range: ValidRange,
-        /// The parameter's unit ("" if dimensionless).
-        unit: &'static str,
-    },
-    /// The value of a choice is none of its options.
-    UnknownOption {
-        /// The valid option keys.
-        options: Vec<&'static str>,
-    },
-    /// The key appeared before; the first occurrence is used.
-    Duplicate,
+pub struct LinkState {
+    /// The parameters the sliders show.
+    pub params: Params,
+    /// The shown view.
+    pub view: View,
+    /// The sweep, if it is on.
+    pub sweep: Option<SweepSettings>,
+    /// The pinned run's parameters, if a run is pinned.
+    pub pin: Option<Params>,
 }
 
-/// One entry of a link that was not used, with the reason.
-#[derive(Clone, Debug, PartialEq)]
-pub struct Ignored {
-    /// The entry as it appeared, e.g. `alpha=1.5`.
-    pub entry: String,
-    /// Why it was ignored.
-    pub reason: IgnoredReason,
-}
-
-impl fmt::Display for Ignored {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        let entry = &self.entry;
-        match &self.reason {
-            IgnoredReason::UnknownKey => write!(f, "{entry}: unknown key"),
-            IgnoredReason::NoValue => write!(f, "{entry}: not of the form key=value"),
-            IgnoredReason::NotANumber => write!(f, "{entry}: not a number"),
-            IgnoredReason::OutOfRange { range, unit } => {
-                let unit = if unit.is_empty() {
-                    String::new()
-                } else {
-                    format!(" {unit}")
-                };
-                write!(f, "{entry}: out of range, valid range {range}{unit}")
-            }
-            IgnoredReason::UnknownOption { options } => {
-                write!(f, "{entry}: unknown option, one of {}", options.join(", "))
-            }
-            IgnoredReason::Duplicate => write!(f, "{entry}: duplicate, the first one is used"),
+impl LinkState {
+    /// The state of `params` alone: the Time view, no sweep, no pin.
+    pub fn of_params(params: Params) -> Self {
+        Self {
+            params,
+            view: View::default(),
+            sweep: None,
+            pin: None,
         }
     }
 }
@@ -91,6 +80,12 @@ pub struct Restored {
     /// The parameters to open: the link's usable entries over the defaults, or the defaults
     /// when the set fails validation.
     pub params: Params,
+    /// The view to show, if the link names one.
+    pub view: Option<View>,
+    /// The sweep to turn on, if the link has a usable one.
+    pub sweep: Option<SweepSettings>,
+    /// The pinned run's parameters, if the link has a usable pin.
+    pub pin: Option<Params>,
     /// The entries that were not used.
     pub ignored: Vec<Ignored>,
     /// Why the link's set as a whole was refused (then [`Restored::params`] are the defaults).
@@ -99,37 +94,25 @@ pub struct Restored {
     pub flags: Flags,
     /// Whether the link held any parameter entry (used or not).
     pub has_entries: bool,
-}
-
-impl Restored {
-    /// The note to show when something of the link was not used, one line per reason.
-    pub fn note(&self) -> Option<String> {
-        let mut lines: Vec<String> = self
-            .ignored
-            .iter()
-            .map(|ignored| format!("ignored {ignored}"))
-            .collect();
-        if let Some(error) = &self.invalid_set {
-            lines.push(format!(
-                "the link's parameters together are not valid ({error}): opened the defaults"
-            ));
-        }
-        (!lines.is_empty()).then(|| format!("Link: {}", lines.join("; ")))
-    }
+    /// The fragment's length in characters when it was longer than [`MAX_FRAGMENT_BYTES`]
+    /// (and only its start was read).
+    pub truncated_from: Option<usize>,
 }
 
 /// Reads a URL fragment (with or without the leading `#`).
 pub fn parse_fragment(fragment: &str) -> Restored {
+    let whole = fragment.trim_start_matches('#');
+    let (read, truncated) = capped(whole);
     let mut params = Params::default();
     let mut ignored = Vec::new();
     let mut flags = Flags::default();
     let mut seen: Vec<&str> = Vec::new();
     let mut has_entries = false;
-    for entry in fragment
-        .trim_start_matches('#')
-        .split('&')
-        .filter(|e| !e.is_empty())
-    {
+    let mut view = None;
+    let mut sweep = None;
+    // The pin's entry and its `key:value` changes, applied once the link's parameters are known.
+    let mut pin: Option<(&str, Vec<(&str, &str)>)> = None;
+    for entry in read.split('&').filter(|e| !e.is_empty()) {
         let ignore = |reason| Ignored {
             entry: entry.to_owned(),
             reason,
@@ -137,26 +120,65 @@ pub fn parse_fragment(fragment: &str) -> Restored {
         match entry.split_once('=') {
             None if entry == "bench" => flags.bench = true,
             None if entry == "dev" => flags.dev = true,
+            None if entry == "pin" && !seen.contains(&"pin") => {
+                seen.push("pin");
+                pin = Some((entry, Vec::new()));
+            }
             Some(("study", name)) => flags.study = Some(name.to_owned()),
             None => {
-                has_entries = true;
-                let known =
-                    ParamId::from_key(entry).is_some() || ChoiceId::from_key(entry).is_some();
-                ignored.push(ignore(if known {
+                let known = ParamId::from_key(entry).is_some()
+                    || ChoiceId::from_key(entry).is_some()
+                    || matches!(entry, "view" | "sweep" | "pin");
+                if !matches!(entry, "view" | "sweep" | "pin") {
+                    has_entries = true;
+                }
+                ignored.push(ignore(if entry == "pin" {
+                    IgnoredReason::Duplicate
+                } else if known {
                     IgnoredReason::NoValue
                 } else {
                     IgnoredReason::UnknownKey
                 }));
             }
             Some((key, value)) => {
-                has_entries = true;
+                let state_key = matches!(key, "view" | "sweep" | "pin");
+                if !state_key {
+                    has_entries = true;
+                }
                 if seen.contains(&key) {
                     ignored.push(ignore(IgnoredReason::Duplicate));
                     continue;
                 }
-                if let Some(reason) = apply_entry(&mut params, key, value) {
-                    ignored.push(ignore(reason));
-                } else {
+                let (used, reasons) = match key {
+                    "view" => match View::from_key(value) {
+                        Some(found) => {
+                            view = Some(found);
+                            (true, Vec::new())
+                        }
+                        None => (false, vec![IgnoredReason::UnknownView]),
+                    },
+                    "sweep" => {
+                        let (found, reasons) = parse_sweep(value);
+                        let used = found.is_some();
+                        if found.is_some() {
+                            sweep = found;
+                        }
+                        (used, reasons)
+                    }
+                    "pin" => match parse_pin(value) {
+                        Ok(changes) => {
+                            pin = Some((entry, changes));
+                            (true, Vec::new())
+                        }
+                        Err(why) => (false, vec![IgnoredReason::MalformedPin { why }]),
+                    },
+                    _ => match apply_entry(&mut params, key, value) {
+                        Some(reason) => (false, vec![reason]),
+                        None => (true, Vec::new()),
+                    },
+                };
+                ignored.extend(reasons.into_iter().map(ignore));
+                if used {
                     seen.push(key);
                 }
             }
@@ -166,22 +188,71 @@ pub fn parse_fragment(fragment: &str) -> Restored {
     if invalid_set.is_some() {
         params = Params::default();
     }
+    let pin = pin.and_then(|(entry, changes)| {
+        let mut pinned = params;
+        for (key, value) in changes {
+            // Each change was checked on its own by `parse_pin`.
+            let _ = apply_entry(&mut pinned, key, value);
+        }
+        match pinned.validate() {
+            Ok(()) => Some(pinned),
+            Err(error) => {
+                ignored.push(Ignored {
+                    entry: entry.to_owned(),
+                    reason: IgnoredReason::MalformedPin {
+                        why: format!("its parameters together are not valid ({error})"),
+                    },
+                });
+                None
+            }
+        }
+    });
     Restored {
         params,
+        view,
+        sweep,
+        pin,
         ignored,
         invalid_set,
         flags,
         has_entries,
+        truncated_from: truncated.then(|| whole.chars().count()),
     }
+}
+
+/// The part of `whole` that is read: all of it, or, beyond [`MAX_FRAGMENT_BYTES`], the
+/// entries that end before the cap (cut at a `&`, so that no entry is read half: a number cut
+/// short would read as a different value). Returns whether it was cut.
+fn capped(whole: &str) -> (&str, bool) {
+    if whole.len() <= MAX_FRAGMENT_BYTES {
+        return (whole, false);
+    }
+    let mut end = MAX_FRAGMENT_BYTES;
+    while !whole.is_char_boundary(end) {
+        end -= 1;
+    }
+    let (head, rest) = whole.split_at(end);
+    if rest.starts_with('&') {
+        return (head, true);
+    }
+    (head.rfind('&').map_or("", |at| &head[..at]), true)
+}
+
+/// Reads a number as a link or a typed field writes it: finite, with `-0` as 0.
+pub fn parse_number(text: &str) -> Option<f64> {
+    text.parse::<f64>()
+        .ok()
+        .filter(|number| number.is_finite())
+        // Adding +0 turns -0 into +0 and leaves every other value as it is.
+        .map(|number| number + 0.0)
 }
 
 /// Sets one `key=value` entry; returns why it cannot be used, if it cannot.
 fn apply_entry(params: &mut Params, key: &str, value: &str) -> Option<IgnoredReason> {
     if let Some(id) = ParamId::from_key(key) {
         let spec = id.spec();
-        let number = match value.parse::<f64>() {
-            Ok(number) if number.is_finite() => number,
-            _ => return Some(IgnoredReason::NotANumber),
+        let Some(number) = parse_number(value) else {
+            return Some(IgnoredReason::NotANumber);
         };
         if !spec.valid.contains(number) {
             return Some(IgnoredReason::OutOfRange {
@@ -200,25 +271,156 @@ fn apply_entry(params: &mut Params, key: &str, value: &str) -> Option<IgnoredRea
     }
 }
 
+/// Reads `KEY[+PARTNER][:V1,V2,…]` (without values: the parameter's default sweep values).
+/// Returns the sweep if at least one value is usable, and why parts of it were not used.
+fn parse_sweep(value: &str) -> (Option<SweepSettings>, Vec<IgnoredReason>) {
+    let (names, list) = match value.split_once(':') {
+        Some((names, list)) => (names, Some(list)),
+        None => (value, None),
+    };
+    let (first, second) = match names.split_once('+') {
+        Some((first, second)) => (first, Some(second)),
+        None => (names, None),
+    };
+    let Some(param) = ParamId::from_key(first) else {
+        return (None, vec![IgnoredReason::UnknownSweepParameter]);
+    };
+    let partner = sweep::partner(param);
+    let both_axles = match second {
+        // Without a counterpart the flag changes nothing; it keeps the default.
+        None => partner.is_none(),
+        Some(other) if partner.is_some() && ParamId::from_key(other) == partner => true,
+        Some(_) => return (None, vec![IgnoredReason::UnknownSweepParameter]),
+    };
+    let mut values = sweep::default_values(param);
+    let mut reasons = Vec::new();
+    let mut count = MAX_VALUES;
+    if let Some(list) = list {
+        let listed: Vec<&str> = list.split(',').collect();
+        if listed.len() > MAX_VALUES {
+            reasons.push(IgnoredReason::TooManySweepValues {
+                count: listed.len(),
+            });
+        }
+        let spec = param.spec();
+        count = 0;
+        for text in listed.into_iter().take(MAX_VALUES) {
+            match parse_number(text) {
+                None => reasons.push(IgnoredReason::SweepValueNotANumber {
+                    value: text.to_owned(),
+                }),
+                Some(number) if !spec.valid.contains(number) => {
+                    reasons.push(IgnoredReason::SweepValueOutOfRange {
+                        value: text.to_owned(),
+                        range: spec.valid,
+                        unit: spec.unit,
+                    });
+                }
+                Some(number) => {
+                    values[count] = number;
+                    count += 1;
+                }
+            }
+        }
+    }
+    let sweep = (count > 0).then_some(SweepSettings {
+        enabled: true,
+        param,
+        values,
+        count,
+        both_axles,
+    });
+    (sweep, reasons)
+}
+
+/// Reads `KEY:VALUE,…`, each change checked on its own; the first problem makes the whole pin
+/// unusable (a ghost with some of its changes would show a run nobody pinned).
+fn parse_pin(value: &str) -> Result<Vec<(&str, &str)>, String> {
+    let mut changes: Vec<(&str, &str)> = Vec::new();
+    for part in value.split(',') {
+        let Some((key, number)) = part.split_once(':') else {
+            return Err(format!("{:?} is not of the form key:value", quote(part)));
+        };
+        if changes.iter().any(|(seen, _)| *seen == key) {
+            return Err(format!("{:?} is given twice", quote(key)));
+        }
+        let mut scratch = Params::default();
+        if let Some(reason) = apply_entry(&mut scratch, key, number) {
+            return Err(format!("{}: {}", quote(part), reason.text()));
+        }
+        changes.push((key, number));
+    }
+    Ok(changes)
+}
+
 /// The fragment (without `#`) of `params`: the entries that differ from the defaults, in the
 /// order of [`PARAMS`] then [`CHOICES`]; empty for the defaults.
 pub fn fragment(params: &Params) -> String {
-    let defaults = Params::default();
+    differences(params, &Params::default(), '=').join("&")
+}
+
+/// The `key{separator}value` entries in which `params` differ from `base`.
+fn differences(params: &Params, base: &Params, separator: char) -> Vec<String> {
     let numbers = PARAMS
         .iter()
-        .filter(|spec| params.get(spec.id) != defaults.get(spec.id))
-        .map(|spec| format!("{}={}", spec.key, short_number(params.get(spec.id))));
+        .filter(|spec| params.get(spec.id) != base.get(spec.id))
+        .map(|spec| {
+            format!(
+                "{}{separator}{}",
+                spec.key,
+                short_number(params.get(spec.id))
+            )
+        });
     let choices = CHOICES
         .iter()
-        .filter(|spec| params.choice(spec.id) != defaults.choice(spec.id))
-        .map(|spec| format!("{}={}", spec.key, params.choice(spec.id)));
-    numbers.chain(choices).collect::<Vec<_>>().join("&")
+        .filter(|spec| params.choice(spec.id) != base.choice(spec.id))
+        .map(|spec| format!("{}{separator}{}", spec.key, params.choice(spec.id)));
+    numbers.chain(choices).collect()
+}
+
+/// The fragment (without `#`) of a whole state: the parameters as [`fragment`] writes them,
+/// then `view=`, `sweep=` and `pin=` where they differ from the defaults.
+pub fn link_fragment(state: &LinkState) -> String {
+    let mut entries = differences(&state.params, &Params::default(), '=');
+    if state.view != View::default() {
+        entries.push(format!("view={}", state.view.key()));
+    }
+    if let Some(sweep) = &state.sweep {
+        let spec = sweep.param.spec();
+        let partner = sweep
+            .both_axles
+            .then(|| sweep::partner(sweep.param))
+            .flatten()
+            .map_or(String::new(), |other| format!("+{}", other.spec().key));
+        let values: Vec<String> = sweep
+            .values
+            .iter()
+            .take(sweep.count.clamp(1, MAX_VALUES))
+            .map(|&value| short_number(value))
+            .collect();
+        entries.push(format!("sweep={}{partner}:{}", spec.key, values.join(",")));
+    }
+    if let Some(pinned) = &state.pin {
+        let changes = differences(pinned, &state.params, ':');
+        if changes.is_empty() {
+            entries.push("pin".to_owned());
+        } else {
+            entries.push(format!("pin={}", changes.join(",")));
+        }
+    }
+    entries.join("&")
 }
 
 /// The fragment of `params` with the flags that survive a rewrite (`dev`); a study or bench
 /// flag describes how the page was opened, not the state, so it is dropped.
 pub fn fragment_with_flags(params: &Params, flags: &Flags) -> String {
-    let state = fragment(params);
+    link_fragment_with_flags(&LinkState::of_params(*params), flags)
+}
+
+/// The fragment of a whole state with the flags that survive a rewrite (see
+/// [`fragment_with_flags`]).
+pub fn link_fragment_with_flags(state: &LinkState, flags: &Flags) -> String {
+    let state = link_fragment(state);
     match (flags.dev, state.is_empty()) {
         (true, true) => "dev".to_owned(),
         (true, false) => format!("dev&{state}"),
@@ -263,5 +465,34 @@ fn trim_zeros(text: &str) -> String {
         text.trim_end_matches('0').trim_end_matches('.').to_owned()
     } else {
         text.to_owned()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_cap_cuts_at_the_last_whole_entry_and_a_char_boundary() {
+        // 409 whole entries of 10 bytes end at byte 4090; the 410th is cut by the cap.
+        let long = "alpha=0.5&".repeat(2000);
+        let (read, cut) = capped(&long);
+        assert!(cut);
+        assert_eq!(read.len(), 4089);
+        assert!(read.ends_with("alpha=0.5"));
+        // A multi-byte character across the cap and no `&` before it: nothing is read.
+        let wide = "é".repeat(3000);
+        assert_eq!(capped(&wide), ("", true));
+        // An `&` exactly at the cap keeps every byte before it.
+        let exact = format!("{}&alpha=0.7", "x".repeat(MAX_FRAGMENT_BYTES));
+        assert_eq!(capped(&exact).0.len(), MAX_FRAGMENT_BYTES);
+    }
+
+    #[test]
+    fn numbers_read_finite_and_without_a_negative_zero() {
+        assert_eq!(parse_number("-0").map(f64::is_sign_positive), Some(true));
+        assert_eq!(parse_number("1e309"), None);
+        assert_eq!(parse_number("NaN"), None);
+        assert_eq!(parse_number("0.75"), Some(0.75));
     }
 }

@@ -82,6 +82,27 @@ impl View {
         Self::Validation,
     ];
 
+    /// The view's stable name in a link (`view=frf`); never changes with the tab's text.
+    pub fn key(self) -> &'static str {
+        match self {
+            Self::Time => "time",
+            Self::Phase => "phase",
+            Self::Spectra => "spectra",
+            Self::Frf => "frf",
+            Self::Comfort => "comfort",
+            Self::Iso => "iso",
+            Self::Loads => "loads",
+            Self::Modes => "modes",
+            Self::Hysteresis => "hysteresis",
+            Self::Validation => "validation",
+        }
+    }
+
+    /// The view of a stable name (see [`View::key`]).
+    pub fn from_key(key: &str) -> Option<Self> {
+        Self::ALL.into_iter().find(|view| view.key() == key)
+    }
+
     /// Whether the view draws the half car's runs (the hysteresis and validation views stand
     /// on their own).
     pub fn draws_runs(self) -> bool {
