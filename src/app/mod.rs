@@ -19,8 +19,10 @@ pub mod experiments;
 mod export;
 mod hysteresis_view;
 mod iso_view;
+mod link;
 mod loads_view;
 mod modes_view;
+mod number_field;
 mod playback;
 mod plot_util;
 pub mod presets;
@@ -159,7 +161,10 @@ impl FracrideApp {
             study: None,
         };
         if let Some(key) = &options.study {
-            app.load_study(key);
+            // An unknown name gets the link's note (the web passes it in the link as well).
+            if !app.load_study(key) && options.link.is_none() {
+                app.apply_link(&format!("study={key}"));
+            }
         }
         if let Some(link) = &options.link {
             app.apply_link(link);
@@ -324,11 +329,15 @@ impl FracrideApp {
         self.update_study();
         egui::Panel::bottom("status").show(ui, |ui| self.status_ui(ui));
         self.advance_playback(ui.ctx());
-        egui::CentralPanel::default().show(ui, |ui| self.central_ui(ui));
+        let views = egui::CentralPanel::default()
+            .show(ui, |ui| self.central_ui(ui))
+            .response
+            .rect;
         self.teaching_windows(ui.ctx());
         self.sync_url(ui.ctx());
         self.finish_screenshot();
         self.message_ui(ui.ctx());
+        self.link_note_ui(ui.ctx(), views);
 
         if let Some(bench) = &mut self.bench {
             let ui_ms = clock.now_ms() - start_ms;
@@ -403,6 +412,8 @@ impl FracrideApp {
 
     /// The parameter panel's contents: the compare controls and every parameter.
     fn side_panel_ui(&mut self, ui: &mut egui::Ui) {
+        // Outside the scrolled part: seen wherever the panel is scrolled to.
+        controls::message_line(ui, &mut self.refused);
         egui::ScrollArea::vertical().show(ui, |ui| {
             ui.heading("fracride");
             ui.label("Half car with fractional damping in suspensions (α) and tires (β).");
