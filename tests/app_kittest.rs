@@ -126,9 +126,11 @@ fn sweep_mode_draws_four_curves() {
     }
     assert_eq!(harness.state().sweep_curve_count(), 4);
     // At α = 0.3 the pitch mode is so lightly damped that 20 s do not settle it.
-    assert!(harness
-        .query_by_label_contains("Warning (α = 0.3): The window t_end = 20 s")
-        .is_some());
+    let line = harness
+        .get_by_label_contains("Transient not settled in 1 run: t_end = 20 s")
+        .value()
+        .unwrap_or_default();
+    assert!(line.contains("(α = 0.3)"), "{line}");
     harness.state_mut().set_view(View::Comfort);
     harness.run();
     for value in ["α = 0.3", "α = 0.5", "α = 0.7", "α = 1"] {
@@ -266,4 +268,77 @@ fn sliders_that_a_profile_does_not_use_are_disabled() {
     assert!(slider.accesskit_node().is_disabled());
     let amplitude = harness.get_by_role_and_label(Role::Slider, "Road amplitude A");
     assert!(!amplitude.accesskit_node().is_disabled());
+}
+
+/// The app with the sweep on (four values of α at the defaults), all four runs computed.
+fn swept(harness: &mut Harness<'static, FracrideApp>) {
+    harness.get_by_label("Sweep one parameter").click();
+    for _ in 0..10 {
+        harness.run();
+        if harness.state().settled() {
+            break;
+        }
+    }
+    assert_eq!(harness.state().sweep_curve_count(), 4);
+}
+
+/// The status panel's height: from its first row (the summary, "recompute …") to the bottom
+/// of the window, plus the panel's top margin (2 points) and its separator line (1).
+fn status_height(harness: &Harness<'static, FracrideApp>, window_height: f32) -> f32 {
+    let summary = harness.get_by_label_contains("recompute ").rect();
+    window_height - summary.top() + 3.0
+}
+
+#[test]
+fn a_four_value_sweep_keeps_its_warnings_to_a_few_lines() {
+    let mut harness = harness();
+    swept(&mut harness);
+    // At the paper's amplitude every α lifts a tire: one line for all four runs, a note.
+    let headline = harness
+        .get_by_label_contains("Note, tire lift-off in 4 runs")
+        .value()
+        .unwrap_or_default();
+    assert!(headline.contains("on the road up to A = 0."), "{headline}");
+    // At most four rows (the summary and three lines, 23 points each with their spacing) and
+    // the panel's margins: 100 points (one paragraph per run took about 240).
+    let bound = 100.0;
+    let closed = status_height(&harness, 900.0);
+    assert!(closed <= bound, "the status panel takes {closed} points");
+
+    // A click opens each run's full text, in the same bounded area.
+    harness
+        .get_by_label_contains("Note, tire lift-off in 4 runs")
+        .click();
+    harness.run();
+    for value in ["α = 0.3", "α = 0.5", "α = 0.7", "α = 1"] {
+        let detail = format!("{value}: Tire lift-off, a note on the model, not an error");
+        assert!(
+            harness.query_by_label_contains(&detail).is_some(),
+            "no details for {value}"
+        );
+    }
+    assert!(harness
+        .query_all_by_label_contains("this linear model keeps it on")
+        .next()
+        .is_some());
+    let open = status_height(&harness, 900.0);
+    assert!(
+        open <= bound,
+        "opened, the status panel takes {open} points"
+    );
+    // The views keep the rest of the window: below the car, the time view's first two plot
+    // rows show whole, and the third row's caption above the status panel (with a paragraph
+    // per run, a row and a half showed).
+    let captions: Vec<egui::Rect> = ["body bounce zc", "body pitch θ", "front axle z1"]
+        .iter()
+        .map(|name| {
+            harness
+                .get_by_label(&format!("{name} · transient [0, 3] s"))
+                .rect()
+        })
+        .collect();
+    assert!(
+        captions[2].bottom() < 900.0 - open,
+        "{captions:?} under a {open}-point status panel"
+    );
 }

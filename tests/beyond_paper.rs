@@ -488,3 +488,112 @@ fn derived_frf_combines_into_the_harmonic_response() {
         }
     }
 }
+
+/// The tire loads of `params` by Newton's law, and whether either falls below −(static load)
+/// after the first sample (the static loads by the lever rule, written out here).
+fn lifts_off(analyzer: &mut fracride::analysis::recompute::Analyzer, params: &Params) -> bool {
+    let analysis = analyzer.analyze(params).unwrap();
+    let g = 9.806_65;
+    let wheelbase = params.a_m + params.b_m;
+    let front = g * (params.body_mass_kg * params.b_m / wheelbase + params.front_axle_mass_kg);
+    let rear = g * (params.body_mass_kg * params.a_m / wheelbase + params.rear_axle_mass_kg);
+    let [_, _, front_load, rear_load] = derived_series(&analysis.response, params);
+    front_load.iter().skip(1).any(|&f| f < -front) || rear_load.iter().skip(1).any(|&f| f < -rear)
+}
+
+/// The largest road input that keeps both tires on the road, from one run's lowest loads
+/// through the model's linearity, against the solver run again at that input scaled by
+/// 0.999 and 1.001: on the road just below, lift-off just above.
+#[test]
+fn the_largest_amplitude_on_the_road_is_where_lift_off_starts() {
+    let mut analyzer = fracride::analysis::recompute::Analyzer::new();
+    let paper = Params::default();
+    let contact = analyzer.analyze(&paper).unwrap().tire_contact;
+    // The paper's own case lifts a tire.
+    assert!(contact.lifts_off());
+    let limit = contact.road_scale_limit();
+    let amplitude_m = limit * paper.amplitude_m;
+    let steady_m =
+        fracride::analysis::outputs::steady_road_scale_limit(&HalfCar::new(&paper), &paper)
+            * paper.amplitude_m;
+    eprintln!(
+        "both tires on the road up to A = {amplitude_m:.5} m at {} km/h \
+         (steady state: {steady_m:.5} m; {:?} tire closest)",
+        paper.speed_kmh,
+        contact.closest().wheel
+    );
+    for (scale, expected) in [(0.999, false), (1.001, true)] {
+        let params = Params {
+            amplitude_m: amplitude_m * scale,
+            ..paper
+        };
+        assert_eq!(
+            lifts_off(&mut analyzer, &params),
+            expected,
+            "A = {}",
+            params.amplitude_m
+        );
+    }
+
+    // The bump: its height scales the response in the same way.
+    let bump = Params {
+        bump_height_m: 0.1,
+        ..bump_params()
+    };
+    let limit = analyzer
+        .analyze(&bump)
+        .unwrap()
+        .tire_contact
+        .road_scale_limit();
+    assert!(limit.is_finite() && limit > 0.0, "{limit}");
+    for (scale, expected) in [(0.999, false), (1.001, true)] {
+        let params = Params {
+            bump_height_m: bump.bump_height_m * limit * scale,
+            ..bump
+        };
+        assert_eq!(
+            lifts_off(&mut analyzer, &params),
+            expected,
+            "h = {}",
+            params.bump_height_m
+        );
+    }
+}
+
+/// The steady-state figure from the FRF against the time response: at that amplitude the
+/// larger steady tire-load oscillation, read off the record's last two seconds (the transient
+/// has died out by then), just reaches the static load.
+#[test]
+fn the_steady_amplitude_limit_matches_the_settled_time_response() {
+    let paper = Params::default();
+    let limit = fracride::analysis::outputs::steady_road_scale_limit(&HalfCar::new(&paper), &paper);
+    let params = Params {
+        amplitude_m: paper.amplitude_m * limit,
+        ..paper
+    };
+    let analysis = fracride::analysis::recompute::Analyzer::new()
+        .analyze(&params)
+        .unwrap();
+    let g = 9.806_65;
+    let wheelbase = params.a_m + params.b_m;
+    let statics = [
+        g * (params.body_mass_kg * params.b_m / wheelbase + params.front_axle_mass_kg),
+        g * (params.body_mass_kg * params.a_m / wheelbase + params.rear_axle_mass_kg),
+    ];
+    let tail = ((2.0 / params.dt_s) as usize).min(analysis.response.t_s.len());
+    let ratio = [2, 3]
+        .iter()
+        .zip(statics)
+        .map(|(&output, static_n)| {
+            let load = &analysis.derived[output];
+            let peak = load[load.len() - tail..]
+                .iter()
+                .fold(0.0_f64, |m, v| m.max(v.abs()));
+            peak / static_n
+        })
+        .fold(0.0_f64, f64::max);
+    assert!(
+        (ratio - 1.0).abs() < 0.01,
+        "steady peak / static load = {ratio}"
+    );
+}

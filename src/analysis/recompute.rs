@@ -10,7 +10,7 @@ use crate::analysis::comfort::{comfort, Comfort, DEFAULT_WINDOW_S};
 use crate::analysis::frf::{self, Frf, FrfError, FrfPeak};
 use crate::analysis::iso2631::{IsoComfort, WeightedChannel};
 use crate::analysis::modes::{natural_frequencies, Mode};
-use crate::analysis::outputs::{derived_series, static_tire_load_n, Derived};
+use crate::analysis::outputs::{derived_series, TireContact};
 use crate::analysis::random_road::{random_statistics, realization_response, RandomStatistics};
 use crate::analysis::response::{Derivative, Response, ResponseSolver, SolveError};
 use crate::analysis::spectrum::{amplitude_spectrum, steady_spectrum, Spectrum};
@@ -61,11 +61,44 @@ pub struct Analysis {
     pub surface: RoadSurface,
     /// The exact stationary statistics, on the random road.
     pub random: Option<RandomStatistics>,
+    /// Whether and when a tire would leave the road, and how much rougher the road could be
+    /// before one does.
+    pub tire_contact: TireContact,
     /// What the user should know about this result (a truncated realization, a wheel that
     /// would lift off, a response that has not settled, shocks the RMS underrates).
-    pub notes: Vec<String>,
+    pub notes: Vec<Note>,
     /// Time spent on each part.
     pub timings: Timings,
+}
+
+/// What a [`Note`] is about, so that a caller can group the notes of several results.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub enum NoteKind {
+    /// The random road's realization leaves out the top of ISO 8608's band.
+    RoadTruncated,
+    /// A tire's dynamic load falls below −(static load): a real tire would leave the road
+    /// (details in [`Analysis::tire_contact`]).
+    TireLiftOff,
+    /// The body still moves at the end of the bump's window.
+    NotSettled,
+    /// The seat's vibration holds shocks that its RMS underrates.
+    Shocks,
+}
+
+/// A note on a result: its kind and a sentence (lower case, no final full stop, so that it
+/// can follow a prefix).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Note {
+    /// What it is about.
+    pub kind: NoteKind,
+    /// The sentence.
+    pub text: String,
+}
+
+impl std::fmt::Display for Note {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(&self.text)
+    }
 }
 
 /// Why an analysis failed.
@@ -144,7 +177,10 @@ impl Analyzer {
         let (response, random, surface) = match params.road_profile {
             RoadProfile::Random => {
                 let road = RandomRoad::new(params);
-                notes.extend(road.truncation.clone());
+                notes.extend(road.truncation.clone().map(|text| Note {
+                    kind: NoteKind::RoadTruncated,
+                    text,
+                }));
                 let response = realization_response(params, &road).map_err(SolveError::from)?;
                 let statistics = random_statistics(params).map_err(SolveError::from)?;
                 // The front wheel's input samples are the road at x = v t: the drawn surface's
@@ -157,6 +193,7 @@ impl Analyzer {
             }
         };
         let derived = derived_series(&response, params);
+        let tire_contact = TireContact::of(params, &response.t_s, &derived);
         let after_response = clock.now_ms();
 
         let planner = self.planner.0.get_or_insert_with(FftPlanner::new);
@@ -199,7 +236,7 @@ impl Analyzer {
 
         let comfort = comfort(&response, params, DEFAULT_WINDOW_S, (0.0, params.t_end_s));
         let iso_comfort = IsoComfort::of(&response, params, (0.0, params.t_end_s));
-        notes.extend(result_notes(params, &response, &derived, &iso_comfort));
+        notes.extend(result_notes(params, &response, &tire_contact, &iso_comfort));
         let end = clock.now_ms();
         Ok(Analysis {
             params: *params,
@@ -210,6 +247,7 @@ impl Analyzer {
             frf_peaks,
             modes,
             derived,
+            tire_contact,
             comfort,
             iso_comfort,
             surface,
@@ -229,34 +267,28 @@ impl Analyzer {
 fn result_notes(
     params: &Params,
     response: &Response,
-    derived: &[Vec<f64>; 4],
+    contact: &TireContact,
     iso: &IsoComfort,
-) -> Vec<String> {
+) -> Vec<Note> {
     let mut notes = Vec::new();
-    for output in Derived::ALL
-        .into_iter()
-        .filter(|output| output.is_tire_load())
-    {
-        let static_load = static_tire_load_n(params, output.wheel());
-        // A tire cannot pull the road: a dynamic load below −(static load) means lift-off.
-        let (k, lowest) = derived[output as usize].iter().enumerate().skip(1).fold(
-            (0, f64::INFINITY),
-            |best, (k, &v)| if v < best.1 { (k, v) } else { best },
-        );
-        if lowest < -static_load {
-            notes.push(format!(
-                "the {} tire would leave the road at t = {:.2} s: its dynamic load falls to \
-                 {:.0} N against a static load of {:.0} N, which this linear model does not \
-                 capture",
-                if output.wheel() == crate::model::half_car::Wheel::Front {
-                    "front"
-                } else {
-                    "rear"
-                },
-                response.t_s[k],
-                lowest,
-                static_load
-            ));
+    for wheel in &contact.wheels {
+        if let Some(t_s) = wheel.lift_off_t_s {
+            notes.push(Note {
+                kind: NoteKind::TireLiftOff,
+                text: format!(
+                    "the {} tire would leave the road at t = {:.2} s: its dynamic load falls to \
+                     {:.0} N (at t = {:.2} s) against a static load of {:.0} N, which this \
+                     linear model does not capture",
+                    match wheel.wheel {
+                        crate::model::half_car::Wheel::Front => "front",
+                        crate::model::half_car::Wheel::Rear => "rear",
+                    },
+                    t_s,
+                    wheel.lowest_n,
+                    wheel.lowest_t_s,
+                    wheel.static_n
+                ),
+            });
         }
     }
     if params.road_profile == RoadProfile::Bump {
@@ -267,22 +299,28 @@ fn result_notes(
             .iter()
             .fold(0.0_f64, |m, v| m.max(v.abs()));
         if peak > 0.0 && tail > 0.05 * peak {
-            notes.push(format!(
+            notes.push(Note {
+                kind: NoteKind::NotSettled,
+                text: format!(
                 "the body has not settled by t-end = {} s (its last second still moves {:.0} % \
                  of the peak bounce): lengthen the time window to see the whole transient",
                 params.t_end_s,
                 100.0 * tail / peak
-            ));
+            ),
+            });
         }
     }
     let vertical = iso.channels[WeightedChannel::SeatVertical as usize];
     if vertical.shocks_matter(iso.interval_s.1 - iso.interval_s.0) {
-        notes.push(format!(
+        notes.push(Note {
+            kind: NoteKind::Shocks,
+            text: format!(
             "ISO 2631-1 §6.3.3: the seat's vertical vibration holds shocks (crest factor {:.1}, \
              MTVV/a_w {:.2}); judge it by MTVV and VDV as well as the RMS",
             vertical.crest_factor,
             vertical.mtvv / vertical.rms
-        ));
+        ),
+        });
     }
     notes
 }

@@ -419,48 +419,104 @@ impl FracrideApp {
     fn status_ui(&self, ui: &mut egui::Ui) {
         let error_color = ui.visuals().error_fg_color;
         let warn_color = ui.visuals().warn_fg_color;
-        if let Some(error) = &self.current_error {
-            ui.colored_label(
-                error_color,
-                format!("Not recomputed: {error}. The views show the last valid result."),
-            );
-        }
         if let Some(analysis) = &self.current {
-            ui.label(status::summary(analysis));
+            // One row whatever the width (the full text on hover): wrapped, its length, which
+            // varies with the timings, would move the views' bottom edge.
+            ui.add(egui::Label::new(status::summary(analysis)).truncate());
         }
         // The warnings of what the views draw: the sweep values, or the current run.
-        let runs = collect_runs(
+        let runs: Vec<(String, Vec<status::Warning>)> = collect_runs(
             self.ghost.as_deref(),
             &self.sweep,
             &self.sweep_slots,
             self.current.as_deref(),
-        );
-        for run in runs.iter().filter(|run| !run.ghost) {
-            let warnings = status::warnings(run.analysis);
-            if !warnings.is_empty() {
-                let whose = if self.sweep.enabled {
-                    format!(" ({})", run.name)
-                } else {
-                    String::new()
-                };
-                ui.colored_label(
-                    warn_color,
-                    format!("Warning{whose}: {}", warnings.join(" ")),
-                );
-            }
-        }
-        if self.sweep.enabled {
-            for error in self
-                .sweep_slots
+        )
+        .iter()
+        .filter(|run| !run.ghost)
+        .map(|run| (run.name.clone(), status::warnings(run.analysis)))
+        .collect();
+        let groups = status::group(&runs);
+        let sweep_errors: Vec<&String> = if self.sweep.enabled {
+            self.sweep_slots
                 .iter()
                 .filter_map(|slot| slot.error.as_ref())
-            {
-                ui.colored_label(error_color, format!("Sweep value not computed: {error}"));
-            }
-            if self.pending {
-                ui.label("Catching up: some curves still show the previous parameters…");
-            }
+                .collect()
+        } else {
+            Vec::new()
+        };
+        let catching_up = self.sweep.enabled && self.pending;
+        if self.current_error.is_none()
+            && groups.is_empty()
+            && sweep_errors.is_empty()
+            && !catching_up
+        {
+            return;
         }
+        // One line per kind, in at most three lines' height: however many runs warn, the views
+        // keep their space, and the details open on a click (scrolling within this area).
+        // A line is as tall as its toggle (the interaction height), not just its text.
+        let row = ui
+            .spacing()
+            .interact_size
+            .y
+            .max(ui.text_style_height(&egui::TextStyle::Body))
+            + ui.spacing().item_spacing.y;
+        egui::ScrollArea::vertical()
+            .id_salt("status warnings")
+            .max_height(3.0 * row)
+            .auto_shrink([false, true])
+            .show(ui, |ui| {
+                if let Some(error) = &self.current_error {
+                    status::expandable_line(
+                        ui,
+                        ui.make_persistent_id("not recomputed"),
+                        "Not recomputed: the views show the last valid result",
+                        Some(error_color),
+                        std::slice::from_ref(error),
+                    );
+                }
+                for group in &groups {
+                    let details: Vec<String> = group
+                        .runs
+                        .iter()
+                        .map(|(name, warning)| {
+                            if self.sweep.enabled {
+                                format!("{name}: {}", warning.text)
+                            } else {
+                                warning.text.clone()
+                            }
+                        })
+                        .collect();
+                    status::expandable_line(
+                        ui,
+                        ui.make_persistent_id(("warning", group.kind)),
+                        &group.headline(self.sweep.enabled),
+                        group.kind.is_alarm().then_some(warn_color),
+                        &details,
+                    );
+                }
+                if let Some(first) = sweep_errors.first() {
+                    let count = sweep_errors.len();
+                    status::expandable_line(
+                        ui,
+                        ui.make_persistent_id("sweep errors"),
+                        &format!(
+                            "{count} sweep value{} not computed: {first}{}",
+                            if count == 1 { "" } else { "s" },
+                            if count > 1 { " …" } else { "" }
+                        ),
+                        Some(error_color),
+                        &sweep_errors
+                            .iter()
+                            .map(|error| format!("Sweep value not computed: {error}"))
+                            .collect::<Vec<_>>(),
+                    );
+                }
+                if catching_up {
+                    ui.weak("Catching up…")
+                        .on_hover_text("Some curves still show the previous parameters");
+                }
+            });
     }
 
     /// The sweep summary for the comfort view: axis title and (value, max a_v) points.
