@@ -342,3 +342,74 @@ fn a_four_value_sweep_keeps_its_warnings_to_a_few_lines() {
         "{captions:?} under a {open}-point status panel"
     );
 }
+
+#[test]
+fn on_a_phone_the_parameter_drawer_spans_the_screen_and_its_sliders_fit() {
+    let (width, height) = (390.0, 844.0);
+    let mut harness = Harness::builder()
+        .with_size(egui::vec2(width, height))
+        .with_max_steps(40)
+        .build_ui_state(
+            |ui, app: &mut FracrideApp| app.ui(ui),
+            FracrideApp::default(),
+        );
+    harness.run();
+    assert!(harness
+        .query_by_role_and_label(Role::Slider, "Suspension order α")
+        .is_none());
+    // The views' own sliders are not the drawer's.
+    let name = |node: &egui_kittest::Node<'_>| node.accesskit_node().label().unwrap_or_default();
+    let in_views: Vec<String> = harness
+        .query_all_by_role(Role::Slider)
+        .map(|n| name(&n))
+        .collect();
+    harness.get_by_label("Parameters").click();
+    harness.run();
+    let sliders: Vec<String> = harness
+        .query_all_by_role(Role::Slider)
+        .filter(|slider| !in_views.contains(&name(slider)))
+        .map(|slider| {
+            let rect = slider.rect();
+            let name = slider.accesskit_node().label().unwrap_or_default();
+            assert!(
+                rect.left() >= 0.0 && rect.right() <= width,
+                "slider {name:?} spans {rect:?}"
+            );
+            name
+        })
+        .collect();
+    assert!(
+        sliders.iter().any(|name| name == "Suspension order α"),
+        "{sliders:?}"
+    );
+    // The labels beside the sliders (drawn after the value, never wrapped) fit too.
+    let mut labels = 0;
+    for label in harness.query_all_by_role(Role::Label) {
+        let text = label.accesskit_node().value().unwrap_or_default();
+        if sliders.contains(&text) {
+            labels += 1;
+            let rect = label.rect();
+            assert!(
+                rect.left() >= 0.0 && rect.right() <= width,
+                "label {text:?} spans {rect:?}"
+            );
+        }
+    }
+    assert!(
+        labels >= sliders.len() / 2,
+        "{labels} labels for {sliders:?}"
+    );
+    // The drawer spans the screen, and it closes.
+    let drawer = harness
+        .get_by_role_and_label(Role::Window, "Parameters")
+        .rect();
+    assert!(
+        drawer.left() <= 0.5 && drawer.right() >= width - 0.5,
+        "{drawer:?}"
+    );
+    harness.get_by_label("Close window").click();
+    harness.run();
+    assert!(harness
+        .query_by_role_and_label(Role::Slider, "Suspension order α")
+        .is_none());
+}

@@ -195,21 +195,77 @@ impl FracrideApp {
         ctx.content_rect().width() < NARROW_WIDTH
     }
 
-    /// The parameter panel as a drawer over the views, for narrow windows.
+    /// The parameter panel as a drawer over the views, for narrow windows. On a phone (below
+    /// `PHONE_WIDTH`) it spans the whole width, and its sliders shrink so that the longest
+    /// label and value still fit beside them: a 390-point screen cannot hold the side panel's
+    /// 100-point sliders with their labels. It leaves the lower part of the screen to the views,
+    /// so that a slider's effect shows while it is dragged.
     pub(super) fn controls_drawer(&mut self, ctx: &egui::Context) {
+        /// Below this width (points) the drawer takes the full width.
+        const PHONE_WIDTH: f32 = 600.0;
+        /// Where the drawer starts, below the first toolbar row, points.
+        const TOP: f32 = 60.0;
         let screen = ctx.content_rect();
+        let phone = screen.width() < PHONE_WIDTH;
         let mut open = true;
-        egui::Window::new("Parameters")
+        let window = egui::Window::new("Parameters")
             .open(&mut open)
-            .anchor(egui::Align2::LEFT_TOP, [0.0, 60.0])
-            .default_width(390.0_f32.min(screen.width() - 20.0))
-            .max_height(screen.height() - 90.0)
             .collapsible(false)
-            .resizable(false)
-            .show(ctx, |ui| self.side_panel_ui(ui));
+            .resizable(false);
+        let window = if phone {
+            let height = (0.6 * screen.height())
+                .max(240.0)
+                .min(screen.height() - TOP);
+            // The sizes are the window's outer ones (frame and title bar included).
+            window.fixed_rect(egui::Rect::from_min_size(
+                egui::pos2(screen.left(), screen.top() + TOP),
+                egui::vec2(screen.width(), height),
+            ))
+        } else {
+            window
+                .anchor(egui::Align2::LEFT_TOP, [0.0, TOP])
+                .default_width(390.0_f32.min(screen.width() - 20.0))
+                .max_height(screen.height() - 90.0)
+        };
+        window.show(ctx, |ui| {
+            if phone {
+                ui.spacing_mut().slider_width = self.phone_slider_width(ui);
+            }
+            self.side_panel_ui(ui);
+        });
         if !open {
             self.teaching.controls_open = Some(false);
         }
+    }
+
+    /// The slider width that leaves room, in `ui`'s width, for the widest slider label and the
+    /// widest value beside it (egui lays a slider out as rail, value, label in one row, the
+    /// label never wrapped), at least the interaction size.
+    fn phone_slider_width(&self, ui: &Ui) -> f32 {
+        let font = egui::TextStyle::Body.resolve(ui.style());
+        let width = |text: String| {
+            ui.painter()
+                .layout_no_wrap(text, font.clone(), egui::Color32::WHITE)
+                .size()
+                .x
+        };
+        let widest = |texts: &mut dyn Iterator<Item = String>| texts.map(width).fold(0.0, f32::max);
+        let specs = crate::model::params::PARAMS;
+        let label = widest(&mut specs.iter().map(super::controls::slider_label));
+        // The value as the number field shows it: the current one or the slider's end,
+        // whichever is longer, with its unit (the sample rate shows Hz).
+        let value = widest(&mut specs.iter().flat_map(|spec| {
+            let rate = spec.id == crate::ParamId::Dt;
+            let unit = if rate { "Hz" } else { spec.unit };
+            [self.params.get(spec.id), spec.slider.1, spec.slider.0].map(|v| {
+                let shown = if rate { 1.0 / v } else { v };
+                format!("{} {unit}", super::plot_util::format_value(shown))
+            })
+        }));
+        let spacing = ui.spacing();
+        let value = value + 2.0 * spacing.button_padding.x;
+        let gaps = 2.0 * spacing.item_spacing.x + spacing.scroll.bar_width + spacing.indent;
+        (ui.available_width() - label - value - gaps).max(spacing.interact_size.x)
     }
 
     /// The toolbar above everything.
