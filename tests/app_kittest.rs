@@ -128,9 +128,11 @@ fn sweep_mode_draws_four_curves() {
     }
     assert_eq!(harness.state().sweep_curve_count(), 4);
     // At α = 0.3 the pitch mode is so lightly damped that 20 s do not settle it.
-    assert!(harness
-        .query_by_label_contains("Warning (α = 0.3): The window t_end = 20 s")
-        .is_some());
+    let line = harness
+        .get_by_label_contains("Transient not settled in 1 run: t_end = 20 s")
+        .value()
+        .unwrap_or_default();
+    assert!(line.contains("(α = 0.3)"), "{line}");
     harness.state_mut().set_view(View::Comfort);
     harness.run();
     for value in ["α = 0.3", "α = 0.5", "α = 0.7", "α = 1"] {
@@ -432,4 +434,147 @@ fn a_refusal_moves_no_control() {
     harness.run();
     assert_eq!(harness.state().refused_message(), None);
     assert_eq!(rect_of(&harness, "Tire order β"), beta);
+
+/// The app with the sweep on (four values of α at the defaults), all four runs computed.
+fn swept(harness: &mut Harness<'static, FracrideApp>) {
+    harness.get_by_label("Sweep one parameter").click();
+    for _ in 0..10 {
+        harness.run();
+        if harness.state().settled() {
+            break;
+        }
+    }
+    assert_eq!(harness.state().sweep_curve_count(), 4);
+}
+
+/// The status panel's height: from its first row (the summary, "recompute …") to the bottom
+/// of the window, plus the panel's top margin (2 points) and its separator line (1).
+fn status_height(harness: &Harness<'static, FracrideApp>, window_height: f32) -> f32 {
+    let summary = harness.get_by_label_contains("recompute ").rect();
+    window_height - summary.top() + 3.0
+}
+
+#[test]
+fn a_four_value_sweep_keeps_its_warnings_to_a_few_lines() {
+    let mut harness = harness();
+    swept(&mut harness);
+    // At the paper's amplitude every α lifts a tire: one line for all four runs, a note.
+    let headline = harness
+        .get_by_label_contains("Note, tire lift-off in 4 runs")
+        .value()
+        .unwrap_or_default();
+    assert!(headline.contains("on the road up to A = 0."), "{headline}");
+    // At most four rows (the summary and three lines, 23 points each with their spacing) and
+    // the panel's margins: 100 points (one paragraph per run took about 240).
+    let bound = 100.0;
+    let closed = status_height(&harness, 900.0);
+    assert!(closed <= bound, "the status panel takes {closed} points");
+
+    // A click opens each run's full text, in the same bounded area.
+    harness
+        .get_by_label_contains("Note, tire lift-off in 4 runs")
+        .click();
+    harness.run();
+    for value in ["α = 0.3", "α = 0.5", "α = 0.7", "α = 1"] {
+        let detail = format!("{value}: Tire lift-off, a note on the model, not an error");
+        assert!(
+            harness.query_by_label_contains(&detail).is_some(),
+            "no details for {value}"
+        );
+    }
+    assert!(harness
+        .query_all_by_label_contains("this linear model keeps it on")
+        .next()
+        .is_some());
+    let open = status_height(&harness, 900.0);
+    assert!(
+        open <= bound,
+        "opened, the status panel takes {open} points"
+    );
+    // The views keep the rest of the window: below the car, the time view's first two plot
+    // rows show whole, and the third row's caption above the status panel (with a paragraph
+    // per run, a row and a half showed).
+    let captions: Vec<egui::Rect> = ["body bounce zc", "body pitch θ", "front axle z1"]
+        .iter()
+        .map(|name| {
+            harness
+                .get_by_label(&format!("{name} · transient [0, 3] s"))
+                .rect()
+        })
+        .collect();
+    assert!(
+        captions[2].bottom() < 900.0 - open,
+        "{captions:?} under a {open}-point status panel"
+    );
+}
+
+#[test]
+fn on_a_phone_the_parameter_drawer_spans_the_screen_and_its_sliders_fit() {
+    let (width, height) = (390.0, 844.0);
+    let mut harness = Harness::builder()
+        .with_size(egui::vec2(width, height))
+        .with_max_steps(40)
+        .build_ui_state(
+            |ui, app: &mut FracrideApp| app.ui(ui),
+            FracrideApp::default(),
+        );
+    harness.run();
+    assert!(harness
+        .query_by_role_and_label(Role::Slider, "Suspension order α")
+        .is_none());
+    // The views' own sliders are not the drawer's.
+    let name = |node: &egui_kittest::Node<'_>| node.accesskit_node().label().unwrap_or_default();
+    let in_views: Vec<String> = harness
+        .query_all_by_role(Role::Slider)
+        .map(|n| name(&n))
+        .collect();
+    harness.get_by_label("Parameters").click();
+    harness.run();
+    let sliders: Vec<String> = harness
+        .query_all_by_role(Role::Slider)
+        .filter(|slider| !in_views.contains(&name(slider)))
+        .map(|slider| {
+            let rect = slider.rect();
+            let name = slider.accesskit_node().label().unwrap_or_default();
+            assert!(
+                rect.left() >= 0.0 && rect.right() <= width,
+                "slider {name:?} spans {rect:?}"
+            );
+            name
+        })
+        .collect();
+    assert!(
+        sliders.iter().any(|name| name == "Suspension order α"),
+        "{sliders:?}"
+    );
+    // The labels beside the sliders (drawn after the value, never wrapped) fit too.
+    let mut labels = 0;
+    for label in harness.query_all_by_role(Role::Label) {
+        let text = label.accesskit_node().value().unwrap_or_default();
+        if sliders.contains(&text) {
+            labels += 1;
+            let rect = label.rect();
+            assert!(
+                rect.left() >= 0.0 && rect.right() <= width,
+                "label {text:?} spans {rect:?}"
+            );
+        }
+    }
+    assert!(
+        labels >= sliders.len() / 2,
+        "{labels} labels for {sliders:?}"
+    );
+    // The drawer spans the screen, and it closes.
+    let drawer = harness
+        .get_by_role_and_label(Role::Window, "Parameters")
+        .rect();
+    assert!(
+        drawer.left() <= 0.5 && drawer.right() >= width - 0.5,
+        "{drawer:?}"
+    );
+    harness.get_by_label("Close window").click();
+    harness.run();
+    assert!(harness
+        .query_by_role_and_label(Role::Slider, "Suspension order α")
+        .is_none());
 }
