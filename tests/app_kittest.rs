@@ -267,3 +267,125 @@ fn sliders_that_a_profile_does_not_use_are_disabled() {
     let amplitude = harness.get_by_role_and_label(Role::Slider, "Road amplitude A");
     assert!(!amplitude.accesskit_node().is_disabled());
 }
+
+/// Steps the harness until every run shows the current parameters.
+fn settle(harness: &mut Harness<'static, FracrideApp>) {
+    for _ in 0..10 {
+        harness.run();
+        if harness.state().settled() {
+            break;
+        }
+    }
+}
+
+/// The distinct non-empty texts among `labels`.
+fn distinct_labels(labels: &[String]) -> Vec<String> {
+    let mut distinct: Vec<String> = labels.iter().filter(|l| !l.is_empty()).cloned().collect();
+    distinct.sort();
+    distinct.dedup();
+    distinct
+}
+
+#[test]
+fn the_default_time_plots_label_at_least_three_ticks_in_millimetres_and_milliradians() {
+    let harness = harness();
+    let plots = fracride::app::drawn_plots(&harness.ctx);
+    for window in ["transient", "long-term"] {
+        for dof in ["zc", "θ"] {
+            let name = format!("time {dof} {window}");
+            let plot = plots
+                .iter()
+                .find(|plot| plot.name == name)
+                .unwrap_or_else(|| panic!("no plot {name:?} among {plots:?}"));
+            let y = distinct_labels(&plot.y_ticks);
+            assert!(y.len() >= 3, "{name}: y ticks {:?}", plot.y_ticks);
+            let x = distinct_labels(&plot.x_ticks);
+            assert!(x.len() >= 3, "{name}: x ticks {:?}", plot.x_ticks);
+        }
+    }
+    // The amplitudes are millimetres and milliradians: the axis titles say so.
+    assert!(harness.query_by_label("zc (mm)").is_some() || harness.query_all_by_label_contains("(mm)").next().is_some());
+}
+
+#[test]
+fn every_plot_of_every_view_labels_three_ticks_on_both_axes() {
+    let mut harness = harness();
+    for view in View::ALL {
+        harness.state_mut().set_view(view);
+        if view == View::Modes {
+            harness.run_steps(4);
+        } else {
+            harness.run();
+        }
+        let plots = fracride::app::drawn_plots(&harness.ctx);
+        for plot in plots.iter().filter(|plot| plot.name != "car view") {
+            for (axis, ticks) in [("x", &plot.x_ticks), ("y", &plot.y_ticks)] {
+                assert!(
+                    distinct_labels(ticks).len() >= 3,
+                    "{view:?} {}: {axis} ticks {ticks:?}",
+                    plot.name
+                );
+            }
+        }
+    }
+}
+
+#[test]
+fn a_run_pinned_while_sweeping_is_drawn_last_and_named_after_its_twin() {
+    let mut harness = harness();
+    harness.get_by_label("Pin current run").click();
+    harness.run();
+    harness.get_by_label("Sweep one parameter").click();
+    settle(&mut harness);
+    let names = harness.state().drawn_run_names();
+    assert_eq!(names.len(), 5, "{names:?}");
+    // The default α is 0.5, one of the sweep's values: the pin coincides with that curve and
+    // is drawn on top of it.
+    assert_eq!(names.last().map(String::as_str), Some("pinned = α 0.5"), "{names:?}");
+    assert_eq!(names[..4], ["α = 0.3", "α = 0.5", "α = 0.7", "α = 1"]);
+}
+
+#[test]
+fn at_phone_width_the_plots_and_the_car_stay_on_screen() {
+    let mut harness = Harness::builder()
+        .with_size(egui::vec2(390.0, 844.0))
+        .with_max_steps(40)
+        .build_ui_state(
+            |ui, app: &mut FracrideApp| app.ui(ui),
+            FracrideApp::default(),
+        );
+    harness.run();
+    for view in [
+        View::Time,
+        View::Phase,
+        View::Spectra,
+        View::Frf,
+        View::Comfort,
+        View::Iso,
+        View::Loads,
+        View::Modes,
+    ] {
+        harness.state_mut().set_view(view);
+        if view == View::Modes {
+            harness.run_steps(4);
+        } else {
+            harness.run();
+        }
+        let plots = fracride::app::drawn_plots(&harness.ctx);
+        assert!(!plots.is_empty(), "{view:?} drew no plot");
+        if view != View::Modes {
+            assert!(
+                plots.iter().any(|plot| plot.name == "car view"),
+                "{view:?}: no car view"
+            );
+        }
+        for plot in &plots {
+            assert!(
+                plot.rect.left() >= 0.0 && plot.rect.right() <= 390.0,
+                "{view:?} {}: {:?} is not within the 390 points of the screen",
+                plot.name,
+                plot.rect
+            );
+        }
+    }
+}

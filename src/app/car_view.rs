@@ -9,6 +9,7 @@
 //! fractional-viscoelasticity literature (Koeller 1984).
 
 use super::playback::{sample_at, Playback, RATE_RANGE};
+use super::plot_axis::record_drawing;
 use super::plot_util::{format_value, RUN_COLORS};
 use crate::analysis::recompute::Analysis;
 use crate::model::half_car::Dof;
@@ -100,9 +101,9 @@ pub fn car_ui(
     height: f32,
 ) -> bool {
     let t_end = analysis.params.t_end_s;
-    // Two plain rows rather than one wrapping row: a slider with its text does not wrap, and a
-    // row wider than a tablet would widen the whole central panel.
-    ui.horizontal(|ui| {
+    // Two wrapping rows: on a phone the sliders go below one another instead of widening the
+    // central panel beyond the screen.
+    ui.horizontal_wrapped(|ui| {
         let label = if playback.playing { "Pause" } else { "Play" };
         if ui
             .button(label)
@@ -123,7 +124,8 @@ pub fn car_ui(
              phase portraits and on the a_v curve. Click or drag on a time plot to set it too.",
         );
     });
-    ui.horizontal(|ui| {
+    ui.horizontal_wrapped(|ui| {
+        ui.spacing_mut().slider_width = (ui.available_width() - 190.0).clamp(100.0, 200.0);
         ui.add(
             egui::Slider::new(&mut playback.rate, RATE_RANGE.0..=RATE_RANGE.1)
                 .logarithmic(true)
@@ -147,6 +149,7 @@ pub fn car_ui(
         Vec2::new(ui.available_width(), height.max(80.0)),
         Sense::hover(),
     );
+    record_drawing(ui.ctx(), "car view", rect);
     let painter = ui.painter_at(rect);
     painter.rect_filled(rect, 4.0, ui.visuals().extreme_bg_color);
     let Some(state) = CarState::at(analysis, time_s) else {
@@ -159,14 +162,30 @@ pub fn car_ui(
         );
         return false;
     };
-    let scene = Scene::new(rect, analysis, playback.exaggeration);
-    scene.draw(&painter, ui.visuals(), analysis, &state);
-    legend(
-        &painter,
+    let legend_inside = rect.width() >= 2.0 * LEGEND_WIDTH;
+    let scene = Scene::new(
         rect,
-        ui.visuals(),
-        analysis,
+        &analysis.params,
+        &MotionRange::of(analysis),
         playback.exaggeration,
+        legend_inside,
+    );
+    scene.draw(&painter, ui.visuals(), analysis, &state);
+    let lines = legend_lines(analysis, playback.exaggeration);
+    if legend_inside {
+        legend(&painter, rect, ui.visuals(), &lines);
+    } else {
+        narrow_legend(ui, &lines);
+    }
+    painter.text(
+        rect.right_top() + Vec2::new(-10.0, 12.0),
+        egui::Align2::RIGHT_CENTER,
+        format!(
+            "v = {} km/h, driving to the right",
+            format_value(analysis.params.speed_kmh)
+        ),
+        egui::FontId::proportional(12.0),
+        Color32::from_rgb(213, 94, 0),
     );
     let whose = run_name.map_or_else(String::new, |name| format!("The car shows {name}: "));
     ui.label(egui::RichText::new(format!("{whose}{}", state.readout())).small())
@@ -188,6 +207,7 @@ fn rear_input_note(analysis: &Analysis) -> &'static str {
 }
 
 /// World (m, up) to screen mapping and the drawing of one frame.
+#[derive(Clone, Copy, Debug)]
 struct Scene {
     rect: Rect,
     /// Screen points per metre, both axes.
@@ -204,29 +224,96 @@ struct Scene {
     speed_mps: f64,
 }
 
+/// The extremes of the drawn motion over the whole record, m and rad, before exaggeration:
+/// what the drawing must keep inside its rect.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct MotionRange {
+    /// Lowest and highest body bounce zc.
+    pub zc_m: (f64, f64),
+    /// Largest |θ|.
+    pub theta_abs_rad: f64,
+    /// Lowest and highest axle displacement (z1 and z2).
+    pub axle_m: (f64, f64),
+    /// Lowest and highest road height under the wheels (z01 and z02).
+    pub road_m: (f64, f64),
+}
+
+/// The smallest and largest finite values of `series` (`(0, 0)` without any).
+fn extremes<'v>(series: impl IntoIterator<Item = &'v f64>) -> (f64, f64) {
+    series
+        .into_iter()
+        .filter(|value| value.is_finite())
+        .fold((0.0, 0.0), |(lo, hi), &value| (lo.min(value), hi.max(value)))
+}
+
+impl MotionRange {
+    /// The range of `analysis`'s response.
+    pub fn of(analysis: &Analysis) -> Self {
+        let response = &analysis.response;
+        let series = |dof| response.series(dof, Derivative::Displacement);
+        let theta = extremes(series(Dof::Pitch));
+        Self {
+            zc_m: extremes(series(Dof::Bounce)),
+            theta_abs_rad: theta.0.abs().max(theta.1.abs()),
+            axle_m: extremes(series(Dof::FrontAxle).iter().chain(series(Dof::RearAxle))),
+            road_m: extremes(response.road_front_m.iter().chain(&response.road_rear_m)),
+        }
+    }
+
+    /// The lowest and highest world height the drawing reaches at `exaggeration`, m: the
+    /// road and the wheels' bottoms below, the cabin's roof above, the body's ends raised or
+    /// lowered by the largest pitch over half the body's length.
+    pub fn vertical_extent_m(&self, a_m: f64, b_m: f64, exaggeration: f64) -> (f64, f64) {
+        let e = exaggeration;
+        let half_length = a_m.max(b_m) + OVERHANG_M;
+        let lean = half_length * (e * self.theta_abs_rad).atan().sin();
+        let body_rest = WHEEL_RADIUS_M + SUSPENSION_LENGTH_M;
+        let roof = body_rest + e * self.zc_m.1 + lean + BODY_HEIGHT_M + CABIN_HEIGHT_M;
+        let underside = body_rest + e * self.zc_m.0 - lean;
+        let wheels_bottom = e * self.axle_m.0;
+        let low = (e * self.road_m.0).min(wheels_bottom).min(underside);
+        let high = roof.max(WHEEL_RADIUS_M * 2.0 + e * self.axle_m.1).max(e * self.road_m.1);
+        (low.min(0.0), high)
+    }
+}
+
+/// Room kept free above the roof and below the lowest point, points.
+const FIT_MARGIN_PT: f32 = 6.0;
+/// The road drawn below the lowest point, m (the ground and the distance posts).
+const GROUND_BELOW_M: f64 = 0.12;
+
 impl Scene {
-    fn new(rect: Rect, analysis: &Analysis, exaggeration: f64) -> Self {
-        let params = &analysis.params;
+    /// The scene in `rect`: to scale in both directions, as large as the car's length and its
+    /// vertical extent over the whole record at `exaggeration` allow, so that the roof and the
+    /// wheels stay inside at any time.
+    fn new(
+        rect: Rect,
+        params: &crate::Params,
+        range: &MotionRange,
+        exaggeration: f64,
+        legend_inside: bool,
+    ) -> Self {
         let (a_m, b_m) = (params.a_m, params.b_m);
         let car_length_m = a_m + b_m + 2.0 * OVERHANG_M + 2.0 * ROAD_MARGIN_M;
-        let car_height_m =
-            WHEEL_RADIUS_M + SUSPENSION_LENGTH_M + BODY_HEIGHT_M + CABIN_HEIGHT_M + 0.3;
-        let legend = if rect.width() >= 2.0 * LEGEND_WIDTH {
-            LEGEND_WIDTH
-        } else {
-            0.0
-        };
+        let (low_m, high_m) = range.vertical_extent_m(a_m, b_m, exaggeration);
+        let low_m = low_m - GROUND_BELOW_M;
+        let legend = if legend_inside { LEGEND_WIDTH } else { 0.0 };
         let car_width = rect.width() - legend;
+        let usable_height = (rect.height() - 2.0 * FIT_MARGIN_PT).max(1.0);
         let scale = (f64::from(car_width) / car_length_m)
-            .min(f64::from(rect.height()) / car_height_m) as f32;
+            .min(f64::from(usable_height) / (high_m - low_m))
+            .max(1e-3) as f32;
         // The body's ends lie OVERHANG_M beyond both axles: centre the body, not the CoM.
         let cm_x = rect.left() + legend + car_width / 2.0 + ((b_m - a_m) / 2.0) as f32 * scale;
+        // The drawing's extent centred in the rect's height.
+        let drawn_height = (high_m - low_m) as f32 * scale;
+        let top = rect.top() + (rect.height() - drawn_height) / 2.0;
         Self {
             rect,
             scale,
             x_left_m: 0.0,
             cm_x,
-            ground_y: rect.bottom() - 0.15 * rect.height(),
+            ground_y: top + high_m as f32 * scale,
             exaggeration,
             a_m,
             b_m,
@@ -242,6 +329,55 @@ impl Scene {
         )
     }
 
+    /// Scrolls the world so that the car at `s` sits where the scene put it: the front wheel
+    /// is at x = v t, the centre of mass a behind it.
+    fn place(&mut self, s: &CarState) {
+        let x_cm = self.speed_mps * s.t_s - self.a_m;
+        self.x_left_m = x_cm - f64::from((self.cm_x - self.rect.left()) / self.scale);
+    }
+
+    /// A point of the body, `along_m` ahead of the centre of mass and `up_m` above the body's
+    /// underside: a rigid shape rotated by the (exaggerated) pitch about the centre of mass.
+    /// zc1 = zc − aθ at the front, so the front goes down for positive θ.
+    fn body_point(&self, s: &CarState, along_m: f64, up_m: f64) -> Pos2 {
+        let e = self.exaggeration;
+        let angle = (-e * s.theta_rad).atan();
+        let (sin, cos) = angle.sin_cos();
+        let x_cm = self.speed_mps * s.t_s - self.a_m;
+        let cm_y = WHEEL_RADIUS_M + SUSPENSION_LENGTH_M + e * s.zc_m;
+        self.to_screen(
+            x_cm + along_m * cos - up_m * sin,
+            cm_y + along_m * sin + up_m * cos,
+        )
+    }
+
+    /// The body's and the cabin's outlines at `s`, on screen.
+    fn body_outline(&self, s: &CarState) -> ([Pos2; 5], [Pos2; 4]) {
+        let front_end = self.a_m + OVERHANG_M;
+        let rear_end = -self.b_m - OVERHANG_M;
+        let point = |along_m, up_m| self.body_point(s, along_m, up_m);
+        (
+            [
+                point(rear_end, 0.0),
+                point(front_end, 0.0),
+                point(front_end, BODY_HEIGHT_M * 0.75),
+                point(front_end - 0.25, BODY_HEIGHT_M),
+                point(rear_end, BODY_HEIGHT_M),
+            ],
+            [
+                point(rear_end + 0.45, BODY_HEIGHT_M),
+                point(front_end - 0.9, BODY_HEIGHT_M),
+                point(front_end - 1.5, BODY_HEIGHT_M + CABIN_HEIGHT_M),
+                point(rear_end + 0.8, BODY_HEIGHT_M + CABIN_HEIGHT_M),
+            ],
+        )
+    }
+
+    /// The screen position of an axle at world x `x_m` with displacement `z_m`.
+    fn axle(&self, x_m: f64, z_m: f64) -> Pos2 {
+        self.to_screen(x_m, WHEEL_RADIUS_M + self.exaggeration * z_m)
+    }
+
     fn draw(
         mut self,
         painter: &Painter,
@@ -250,14 +386,12 @@ impl Scene {
         s: &CarState,
     ) {
         let e = self.exaggeration;
+        self.place(s);
         let ink = visuals.text_color();
         let stroke = Stroke::new(1.6, ink);
         let thin = Stroke::new(1.0, ink);
-        // The front wheel is at x = v t; the centre of mass a behind it, centred in the view.
         let x_front = self.speed_mps * s.t_s;
-        let x_cm = x_front - self.a_m;
-        let x_rear = x_cm - self.b_m;
-        self.x_left_m = x_cm - f64::from((self.cm_x - self.rect.left()) / self.scale);
+        let x_rear = x_front - self.a_m - self.b_m;
         let x_right_m = self.x_left_m + f64::from(self.rect.width() / self.scale);
 
         // The road surface, scrolling under the car, with posts every metre to show the motion
@@ -292,43 +426,15 @@ impl Scene {
             post += 1.0;
         }
 
-        // Body: a rigid shape rotated by the (exaggerated) pitch about the centre of mass.
-        // zc1 = zc − aθ at the front, so the front goes down for positive θ.
-        let body_rest_m = WHEEL_RADIUS_M + SUSPENSION_LENGTH_M;
-        let angle = (-e * s.theta_rad).atan();
-        let (sin, cos) = angle.sin_cos();
-        let cm = (x_cm, body_rest_m + e * s.zc_m);
-        let body_point = |along_m: f64, up_m: f64| {
-            self.to_screen(
-                cm.0 + along_m * cos - up_m * sin,
-                cm.1 + along_m * sin + up_m * cos,
-            )
-        };
-        let front_end = self.a_m + OVERHANG_M;
-        let rear_end = -self.b_m - OVERHANG_M;
         let body_color = RUN_COLORS[0].gamma_multiply(0.55);
+        let (body, cabin) = self.body_outline(s);
+        painter.add(Shape::convex_polygon(body.to_vec(), body_color, stroke));
         painter.add(Shape::convex_polygon(
-            vec![
-                body_point(rear_end, 0.0),
-                body_point(front_end, 0.0),
-                body_point(front_end, BODY_HEIGHT_M * 0.75),
-                body_point(front_end - 0.25, BODY_HEIGHT_M),
-                body_point(rear_end, BODY_HEIGHT_M),
-            ],
-            body_color,
-            stroke,
-        ));
-        let cabin = vec![
-            body_point(rear_end + 0.45, BODY_HEIGHT_M),
-            body_point(front_end - 0.9, BODY_HEIGHT_M),
-            body_point(front_end - 1.5, BODY_HEIGHT_M + CABIN_HEIGHT_M),
-            body_point(rear_end + 0.8, BODY_HEIGHT_M + CABIN_HEIGHT_M),
-        ];
-        painter.add(Shape::convex_polygon(
-            cabin,
+            cabin.to_vec(),
             body_color.gamma_multiply(0.6),
             stroke,
         ));
+        let body_point = |along_m: f64, up_m: f64| self.body_point(s, along_m, up_m);
         // The centre of mass (where zc and θ are measured).
         let cm_screen = body_point(0.0, BODY_HEIGHT_M * 0.5);
         painter.circle(cm_screen, 5.0, visuals.extreme_bg_color, stroke);
@@ -356,7 +462,7 @@ impl Scene {
             (x_front, self.a_m, s.z1_m, s.z01_m),
             (x_rear, -self.b_m, s.z2_m, s.z02_m),
         ] {
-            let axle = self.to_screen(x_axle, WHEEL_RADIUS_M + e * z_axle);
+            let axle = self.axle(x_axle, z_axle);
             let contact = self.to_screen(x_axle, e * z_road);
             let attach = body_point(along, 0.0);
             // Wheel and hub.
@@ -469,40 +575,20 @@ fn damper(painter: &Painter, from: Pos2, to: Pos2, half_width: f32, viscous: boo
 /// Draws a legend symbol between two points.
 type Symbol = fn(&Painter, Pos2, Pos2, Stroke);
 
-/// The symbols' legend in the view's top-left corner.
-fn legend(
-    painter: &Painter,
-    rect: Rect,
-    visuals: &egui::Visuals,
-    analysis: &Analysis,
-    exaggeration: f64,
-) {
-    let ink = visuals.text_color();
-    let stroke = Stroke::new(1.2, ink);
-    let font = egui::FontId::proportional(11.0);
+/// The symbols of the legend with their texts.
+const SYMBOLS: [(&str, Symbol); 3] = [
+    ("spring k (N/m)", |p, a, b, s| spring(p, a, b, 4.0, 3, s)),
+    ("viscous damper h·ż (order 1)", |p, a, b, s| {
+        damper(p, a, b, 4.0, true, s)
+    }),
+    ("fractional damper h·D^order (springpot)", |p, a, b, s| {
+        damper(p, a, b, 4.0, false, s)
+    }),
+];
+
+/// The legend's text lines below the symbols: the dampers' kinds and the exaggeration.
+fn legend_lines(analysis: &Analysis, exaggeration: f64) -> [String; 2] {
     let params = &analysis.params;
-    let rows: [(&str, Symbol); 3] = [
-        ("spring k (N/m)", |p, a, b, s| spring(p, a, b, 4.0, 3, s)),
-        ("viscous damper h·ż (order 1)", |p, a, b, s| {
-            damper(p, a, b, 4.0, true, s)
-        }),
-        ("fractional damper h·D^order (springpot)", |p, a, b, s| {
-            damper(p, a, b, 4.0, false, s)
-        }),
-    ];
-    let mut y = rect.top() + 12.0;
-    for (text, symbol) in rows {
-        let left = Pos2::new(rect.left() + 10.0, y);
-        symbol(painter, left, left + Vec2::new(26.0, 0.0), stroke);
-        painter.text(
-            left + Vec2::new(32.0, 0.0),
-            egui::Align2::LEFT_CENTER,
-            text,
-            font.clone(),
-            ink,
-        );
-        y += 16.0;
-    }
     let kind = |order: f64| {
         if order >= VISCOUS_ORDER {
             "viscous"
@@ -510,7 +596,7 @@ fn legend(
             "fractional"
         }
     };
-    for line in [
+    [
         format!(
             "suspension α = {}: {}; tires β = {}: {}",
             format_value(params.alpha),
@@ -522,7 +608,28 @@ fn legend(
             "displacements × {}; dot: the wheel's road input",
             format_value(exaggeration)
         ),
-    ] {
+    ]
+}
+
+/// The legend in the view's top-left corner, in the column the scene keeps free for it.
+fn legend(painter: &Painter, rect: Rect, visuals: &egui::Visuals, lines: &[String]) {
+    let ink = visuals.text_color();
+    let stroke = Stroke::new(1.2, ink);
+    let font = egui::FontId::proportional(11.0);
+    let mut y = rect.top() + 12.0;
+    for (text, symbol) in SYMBOLS {
+        let left = Pos2::new(rect.left() + 10.0, y);
+        symbol(painter, left, left + Vec2::new(26.0, 0.0), stroke);
+        painter.text(
+            left + Vec2::new(32.0, 0.0),
+            egui::Align2::LEFT_CENTER,
+            text,
+            font.clone(),
+            ink,
+        );
+        y += 16.0;
+    }
+    for line in lines {
         painter.text(
             Pos2::new(rect.left() + 10.0, y),
             egui::Align2::LEFT_CENTER,
@@ -532,14 +639,73 @@ fn legend(
         );
         y += 15.0;
     }
-    painter.text(
-        rect.right_top() + Vec2::new(-10.0, 12.0),
-        egui::Align2::RIGHT_CENTER,
-        format!(
-            "v = {} km/h, driving to the right",
-            format_value(params.speed_kmh)
-        ),
-        egui::FontId::proportional(12.0),
-        Color32::from_rgb(213, 94, 0),
-    );
+}
+
+/// The legend below a view too narrow to spare a column for it: symbols and texts wrap.
+fn narrow_legend(ui: &mut Ui, lines: &[String]) {
+    let ink = ui.visuals().text_color();
+    let stroke = Stroke::new(1.2, ink);
+    ui.horizontal_wrapped(|ui| {
+        for (text, symbol) in SYMBOLS {
+            let (rect, _) = ui.allocate_exact_size(Vec2::new(28.0, 12.0), Sense::hover());
+            symbol(ui.painter(), rect.left_center(), rect.right_center(), stroke);
+            ui.label(egui::RichText::new(text).small());
+        }
+    });
+    for line in lines {
+        ui.label(egui::RichText::new(line).small());
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_car_stays_inside_its_strip_at_the_largest_exaggeration() {
+        // Extremes of a rough random road (class E) at 20×: the body moves ±6 cm and pitches
+        // ±30 mrad, the axles and the road ±4 cm.
+        let range = MotionRange {
+            zc_m: (-0.06, 0.06),
+            theta_abs_rad: 0.03,
+            axle_m: (-0.04, 0.04),
+            road_m: (-0.04, 0.04),
+        };
+        let params = crate::Params::default();
+        for (width, height) in [(1000.0, 150.0), (390.0, 110.0), (1400.0, 190.0)] {
+            let rect = Rect::from_min_size(Pos2::new(20.0, 300.0), Vec2::new(width, height));
+            for exaggeration in [1.0, 5.0, 20.0] {
+                let scene = Scene::new(rect, &params, &range, exaggeration, width >= 500.0);
+                for zc in [range.zc_m.0, range.zc_m.1] {
+                    for theta in [-range.theta_abs_rad, range.theta_abs_rad] {
+                        for z in [range.axle_m.0, range.axle_m.1] {
+                            let state = CarState {
+                                t_s: 1.0,
+                                zc_m: zc,
+                                theta_rad: theta,
+                                z1_m: z,
+                                z2_m: z,
+                                z01_m: range.road_m.0,
+                                z02_m: range.road_m.1,
+                            };
+                            let mut scene = scene;
+                            scene.place(&state);
+                            let (body, cabin) = scene.body_outline(&state);
+                            let x_front = scene.speed_mps * state.t_s;
+                            let radius = WHEEL_RADIUS_M as f32 * scene.scale;
+                            let wheel_bottom = scene.axle(x_front, z).y + radius;
+                            let wheel_top = scene.axle(x_front, z).y - radius;
+                            for point in body.iter().chain(&cabin) {
+                                assert!(
+                                    rect.contains(*point),
+                                    "{width}×{height} at {exaggeration}×: {point:?} outside {rect:?}"
+                                );
+                            }
+                            assert!(wheel_bottom <= rect.bottom() && wheel_top >= rect.top());
+                        }
+                    }
+                }
+            }
+        }
+    }
 }

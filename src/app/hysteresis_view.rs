@@ -2,7 +2,8 @@
 //! displacement loop of `F = k y + c D^α y` under `y = Y sin ωt`, with its own k, c, α; and
 //! the paper's Figure 2: the loops for varied k, c and α with their energies.
 
-use super::plot_util::{format_value, hover_label, plot, RUN_COLORS};
+use super::plot_axis::{max_abs, record_plot, AxisKind, Scale};
+use super::plot_util::{format_value, hover_label, legend_row, plot, LegendEntry, RUN_COLORS};
 use crate::analysis::hysteresis::{
     hysteresis_loop, HysteresisError, HysteresisLoop, FIGURE_2_CASES,
 };
@@ -162,24 +163,16 @@ impl HysteresisView {
         ui.columns(3, |columns| {
             for (column, (varied, title)) in columns.iter_mut().zip(FIGURE_2_PANELS) {
                 column.label(title);
-                plot(("figure 2", varied), true)
-                    .height(height)
-                    .x_axis_label("y (m)")
-                    .y_axis_label("F (N)")
-                    .label_formatter(hover_label("y", "m", "F".to_owned(), "N", false))
-                    .show(column, |plot_ui| {
-                        for (case, color) in loops
-                            .iter()
-                            .filter(|case| case.varied == varied)
-                            .zip(RUN_COLORS)
-                        {
-                            if let Ok(found) = &case.result {
-                                let points = found.points();
-                                plot_ui
-                                    .line(Line::new(case.name(), points).color(color).width(1.6));
-                            }
-                        }
-                    });
+                let curves: Vec<(String, Vec<[f64; 2]>, egui::Color32)> = loops
+                    .iter()
+                    .filter(|case| case.varied == varied)
+                    .zip(RUN_COLORS)
+                    .filter_map(|(case, color)| {
+                        let found = case.result.as_ref().ok()?;
+                        Some((case.name(), found.points(), color))
+                    })
+                    .collect();
+                loop_plot(column, ("figure 2", varied), &curves, height);
             }
         });
         ui.label(RichText::new("Energy dissipated per cycle: loop area against the closed form π c ω^α sin(απ/2) Y²").strong());
@@ -284,22 +277,49 @@ impl HysteresisView {
             };
             ui.label(RichText::new(text).color(*color));
         }
-        plot("hysteresis", true)
-            .height(ui.available_height().max(200.0))
-            .x_axis_label("y (m)")
-            .y_axis_label("F (N)")
-            .label_formatter(hover_label("y", "m", "F".to_owned(), "N", false))
-            .show(ui, |plot_ui| {
-                for (named, color) in loops.iter().zip(RUN_COLORS.iter().cycle()) {
-                    if let Ok(found) = &named.result {
-                        let points = found.points();
-                        plot_ui.line(
-                            Line::new(named.name.clone(), points)
-                                .color(*color)
-                                .width(1.6),
-                        );
-                    }
-                }
-            });
+        let curves: Vec<(String, Vec<[f64; 2]>, egui::Color32)> = loops
+            .iter()
+            .zip(RUN_COLORS.iter().cycle())
+            .filter_map(|(named, color)| {
+                let found = named.result.as_ref().ok()?;
+                Some((named.name.clone(), found.points(), *color))
+            })
+            .collect();
+        let height = (ui.available_height() - 30.0).max(200.0);
+        loop_plot(ui, "hysteresis", &curves, height);
     }
+}
+
+/// Force against displacement of the named loops, with a legend row above and both axes in a
+/// unit that suits the loops' size.
+fn loop_plot(
+    ui: &mut Ui,
+    id_salt: impl egui::AsIdSalt + std::fmt::Debug,
+    curves: &[(String, Vec<[f64; 2]>, egui::Color32)],
+    height: f32,
+) {
+    let entries: Vec<LegendEntry> = curves
+        .iter()
+        .map(|(name, _, color)| LegendEntry::line(name.clone(), *color))
+        .collect();
+    legend_row(ui, &entries);
+    let points = || curves.iter().flat_map(|(_, points, _)| points.iter());
+    let y_scale = Scale::pick("m", max_abs(points().map(|p| &p[0])));
+    let f_scale = Scale::pick("N", max_abs(points().map(|p| &p[1])));
+    let name = format!("{id_salt:?}");
+    let shown = plot(id_salt)
+        .height(height)
+        .x_axis_label(format!("y ({})", y_scale.unit()))
+        .y_axis_label(format!("F ({})", f_scale.unit()))
+        .label_formatter(hover_label("y", y_scale, "F".to_owned(), f_scale, false))
+        .show(ui, |plot_ui| {
+            for (name, points, color) in curves {
+                let scaled: Vec<[f64; 2]> = points
+                    .iter()
+                    .map(|&[y, f]| [y_scale.apply(y), f_scale.apply(f)])
+                    .collect();
+                plot_ui.line(Line::new(name.clone(), scaled).color(*color).width(1.6));
+            }
+        });
+    record_plot(ui, name, &shown, AxisKind::Decimal, AxisKind::Decimal);
 }

@@ -2,8 +2,12 @@
 //! overall total with the comfort scale's verdict, and the weighting curves themselves.
 
 use super::playback::Playback;
-use super::plot_util::{envelope, format_value, hover_label, log10_grid, log10_tick_label, plot};
-use super::views::{longest_window_s, Run};
+use super::plot_axis::{max_abs, record_plot, AxisKind, Scale};
+use super::plot_util::{
+    envelope, format_value, hover_label, legend_row, log10_grid, log10_tick_label, plot,
+    LegendEntry,
+};
+use super::views::{cursor_entry, in_columns, longest_window_s, scale_y, Run};
 use crate::analysis::iso2631::{WeightedChannel, Weighting, COMFORT_SCALE};
 use egui::{Color32, RichText, Ui};
 use egui_plot::{Line, LineStyle};
@@ -55,75 +59,114 @@ fn iso_ui_content(ui: &mut Ui, runs: &[Run<'_>], cursor: &mut Playback, height: 
     }
     scale_line(ui, current.analysis.iso_comfort.total_mps2);
     evaluation_table(ui, runs);
-    ui.columns(2, |columns| {
-        columns[0].label("Running RMS (1 s) of the ISO total, and the paper's unweighted a_v");
-        let t_end = longest_window_s(runs).unwrap_or(0.0);
-        let shown = plot("iso running", true)
-            .allow_drag(false)
-            .height(height)
-            .x_axis_label("t (s)")
-            .y_axis_label("running RMS (m/s²)")
-            .label_formatter(hover_label("t", "s", "a".to_owned(), "m/s²", false))
-            .include_y(0.0)
-            .show(&mut columns[0], |plot_ui| {
-                for run in runs {
-                    let response = &run.analysis.response;
-                    let end = response.t_s.last().copied().unwrap_or(0.0);
-                    let iso = envelope(
-                        &response.t_s,
-                        &run.analysis.iso_comfort.running_total_mps2,
-                        0.0,
-                        end,
-                        0,
-                    );
-                    plot_ui.line(
-                        Line::new(format!("ISO a_v · {}", run.name), iso)
-                            .color(run.color)
-                            .width(1.6),
-                    );
-                    let paper = envelope(
-                        &response.t_s,
-                        &run.analysis.comfort.running_av_mps2,
-                        0.0,
-                        end,
-                        0,
-                    );
-                    plot_ui.line(
-                        Line::new(format!("paper a_v · {}", run.name), paper)
-                            .color(run.color.gamma_multiply(0.6))
-                            .style(LineStyle::dashed_dense())
-                            .width(1.0),
-                    );
-                }
-                cursor.draw(plot_ui);
-            });
-        cursor.follow(&shown, t_end);
-        columns[1].label("Weighting factors |W(f)| of ISO 2631-1 (band-limited)");
-        plot("iso weightings", true)
-            .height(height)
-            .x_axis_label("f (Hz), log scale")
-            .y_axis_label("|W| (–)")
-            .x_grid_spacer(log10_grid)
-            .x_axis_formatter(log10_tick_label)
-            .label_formatter(hover_label("f", "Hz", "|W|".to_owned(), "", true))
-            .show(&mut columns[1], |plot_ui| {
-                for ((weighting, color), points) in Weighting::ALL
-                    .into_iter()
-                    .zip(WEIGHTING_COLORS)
-                    .zip(weighting_curves())
-                {
-                    let use_of = match weighting {
-                        Weighting::Wk => "vertical",
-                        Weighting::Wd => "horizontal",
-                        Weighting::We => "rotational",
-                    };
-                    plot_ui.line(
-                        Line::new(format!("{} ({use_of})", weighting.name()), points.clone())
-                            .color(color),
-                    );
-                }
-            });
+    in_columns(ui, 2, |column, index| {
+        if index == 0 {
+            running_plot(column, runs, cursor, height);
+        } else {
+            weightings_plot(column, height);
+        }
     });
+}
+
+/// The running RMS of the ISO total and the paper's a_v, with the time cursor.
+fn running_plot(ui: &mut Ui, runs: &[Run<'_>], cursor: &mut Playback, height: f32) {
+    ui.label("Running RMS (1 s) of the ISO total, and the paper's unweighted a_v");
+    let mut entries = Vec::new();
+    for run in runs {
+        entries.push(LegendEntry::line(format!("ISO a_v · {}", run.name), run.color));
+        entries.push(LegendEntry::dashed(
+            format!("paper a_v · {}", run.name),
+            run.color.gamma_multiply(0.6),
+        ));
+    }
+    entries.push(cursor_entry());
+    legend_row(ui, &entries);
+    let t_end = longest_window_s(runs).unwrap_or(0.0);
+    let scale = Scale::pick(
+        "m/s²",
+        runs.iter()
+            .map(|run| {
+                max_abs(&run.analysis.iso_comfort.running_total_mps2)
+                    .max(max_abs(&run.analysis.comfort.running_av_mps2))
+            })
+            .fold(0.0, f64::max),
+    );
+    let shown = plot("iso running")
+        .allow_drag(false)
+        .height(height)
+        .x_axis_label("t (s)")
+        .y_axis_label(format!("running RMS ({})", scale.unit()))
+        .label_formatter(hover_label("t", Scale::si("s"), "a".to_owned(), scale, false))
+        .include_x(0.0)
+        .include_x(t_end)
+        .include_y(0.0)
+        .show(ui, |plot_ui| {
+            for run in runs {
+                let response = &run.analysis.response;
+                let end = response.t_s.last().copied().unwrap_or(0.0);
+                let mut iso = envelope(
+                    &response.t_s,
+                    &run.analysis.iso_comfort.running_total_mps2,
+                    0.0,
+                    end,
+                    0,
+                );
+                scale_y(&mut iso, scale);
+                plot_ui.line(run.line(format!("ISO a_v · {}", run.name), iso));
+                let mut paper = envelope(
+                    &response.t_s,
+                    &run.analysis.comfort.running_av_mps2,
+                    0.0,
+                    end,
+                    0,
+                );
+                scale_y(&mut paper, scale);
+                plot_ui.line(
+                    Line::new(format!("paper a_v · {}", run.name), paper)
+                        .color(run.color.gamma_multiply(0.6))
+                        .style(LineStyle::dashed_dense())
+                        .width(1.0),
+                );
+            }
+            if (0.0..=t_end).contains(&cursor.time_s) {
+                cursor.draw(plot_ui);
+            }
+        });
+    record_plot(ui, "iso running", &shown, AxisKind::Decimal, AxisKind::Decimal);
+    cursor.follow(&shown, t_end);
+}
+
+/// The three weighting curves of ISO 2631-1.
+fn weightings_plot(ui: &mut Ui, height: f32) {
+    ui.label("Weighting factors |W(f)| of ISO 2631-1 (band-limited)");
+    let names = Weighting::ALL.map(|weighting| {
+        let use_of = match weighting {
+            Weighting::Wk => "vertical",
+            Weighting::Wd => "horizontal",
+            Weighting::We => "rotational",
+        };
+        format!("{} ({use_of})", weighting.name())
+    });
+    let entries: Vec<LegendEntry> = names
+        .iter()
+        .zip(WEIGHTING_COLORS)
+        .map(|(name, color)| LegendEntry::line(name.clone(), color))
+        .collect();
+    legend_row(ui, &entries);
+    let shown = plot("iso weightings")
+        .height(height)
+        .x_axis_label("f (Hz), log scale")
+        .y_axis_label("|W| (–)")
+        .x_grid_spacer(log10_grid)
+        .x_axis_formatter(log10_tick_label)
+        .label_formatter(hover_label("f", Scale::si("Hz"), "|W|".to_owned(), Scale::si(""), true))
+        .include_y(0.0)
+        .show(ui, |plot_ui| {
+            for ((name, color), points) in names.iter().zip(WEIGHTING_COLORS).zip(weighting_curves()) {
+                plot_ui.line(Line::new(name.clone(), points.clone()).color(color));
+            }
+        });
+    record_plot(ui, "iso weightings", &shown, AxisKind::Log10, AxisKind::Decimal);
 }
 
 /// `|W(f)|` of the three weightings on 301 points from 0.1 to 100 Hz, as `[log10 f, |W|]`:

@@ -2,13 +2,17 @@
 //! safety (road holding) limit.
 
 use super::playback::Playback;
-use super::plot_util::{envelope, format_value, hover_label, log10_grid, log10_tick_label, plot};
-use super::views::{longest_window_s, Run};
+use super::plot_axis::{max_abs, record_plot, AxisKind, Scale};
+use super::plot_util::{
+    envelope, format_value, hover_label, legend_row, log10_grid, log10_tick_label, plot,
+    LegendEntry,
+};
+use super::views::{cursor_entry, in_columns, longest_window_s, run_entries, scale_y, Run};
 use crate::analysis::outputs::{static_tire_load_n, Derived};
 use egui::{RichText, Ui};
 use egui_plot::{HLine, Line, LineStyle};
 
-/// Plot scale of each output: travel in mm, load in kN.
+/// Table scale of each output: travel in mm, load in kN.
 fn scale(output: Derived) -> (f64, &'static str) {
     if output.is_tire_load() {
         (1e-3, "kN")
@@ -33,130 +37,185 @@ fn loads_ui_content(ui: &mut Ui, runs: &[Run<'_>], cursor: &mut Playback, height
          dynamic load below −(static load), the dashed line, means the wheel leaves the road.",
     );
     table(ui, runs);
-    for pair in Derived::ALL.chunks(2) {
-        ui.columns(2, |columns| {
-            for (column, &output) in columns.iter_mut().zip(pair) {
-                let (factor, unit) = scale(output);
-                column.label(output.label());
-                let name = output.key().to_owned();
-                let shown = plot(("loads", output as usize), true)
-                    .allow_drag(false)
-                    .height(height)
-                    .x_axis_label("t (s)")
-                    .y_axis_label(format!("{} ({unit})", output.key()))
-                    .label_formatter(hover_label("t", "s", name, unit, false))
-                    .show(column, |plot_ui| {
-                        for run in runs {
-                            let response = &run.analysis.response;
-                            let end = response.t_s.last().copied().unwrap_or(0.0);
-                            // Skip t = 0 where the paper's rear input makes the load unbounded;
-                            // scale only the points drawn.
-                            let mut points = envelope(
-                                &response.t_s,
-                                &run.analysis.derived[output as usize],
-                                0.0,
-                                end,
-                                1,
-                            );
-                            for point in &mut points {
-                                point[1] *= factor;
-                            }
-                            plot_ui.line(
-                                Line::new(run.name.clone(), points)
-                                    .color(run.color)
-                                    .width(1.6),
-                            );
-                        }
-                        if output.is_tire_load() {
-                            if let Some(run) = runs.iter().find(|run| !run.ghost) {
-                                let lift_off =
-                                    -static_tire_load_n(&run.analysis.params, output.wheel())
-                                        * factor;
-                                plot_ui.hline(
-                                    HLine::new(
-                                        format!("lift-off −{} kN", format_value(-lift_off)),
-                                        lift_off,
-                                    )
-                                    .style(LineStyle::dashed_loose()),
-                                );
-                            }
-                        }
-                        cursor.draw(plot_ui);
-                    });
-                cursor.follow(&shown, t_end);
+    let mut entries = run_entries(runs);
+    entries.push(LegendEntry::dashed(
+        "lift-off: −(static load)",
+        ui.visuals().text_color(),
+    ));
+    entries.push(cursor_entry());
+    legend_row(ui, &entries);
+    in_columns(ui, Derived::ALL.len(), |column, index| {
+        output_plot(column, runs, cursor, Derived::ALL[index], height, t_end);
+    });
+    frf_row(ui, runs, height);
+}
+
+/// The lift-off level of a tire load, N: minus the static load of the first live run.
+fn lift_off_n(runs: &[Run<'_>], output: Derived) -> Option<f64> {
+    let run = runs.iter().find(|run| !run.ghost)?;
+    Some(-static_tire_load_n(&run.analysis.params, output.wheel()))
+}
+
+/// One output against time.
+fn output_plot(
+    ui: &mut Ui,
+    runs: &[Run<'_>],
+    cursor: &mut Playback,
+    output: Derived,
+    height: f32,
+    t_end: f64,
+) {
+    // Skip t = 0 where the paper's rear input makes the load unbounded.
+    let series = |run: &Run<'_>| -> f64 {
+        max_abs(run.analysis.derived[output as usize].get(1..).unwrap_or(&[]))
+    };
+    let lift_off = lift_off_n(runs, output).filter(|_| output.is_tire_load());
+    let largest = runs
+        .iter()
+        .map(series)
+        .fold(lift_off.map_or(0.0, f64::abs), f64::max);
+    let scale = Scale::pick(output.unit(), largest);
+    let unit = scale.unit();
+    ui.label(output.label());
+    let name = output.key().to_owned();
+    let shown = plot(("loads", output as usize))
+        .allow_drag(false)
+        .height(height)
+        .x_axis_label("t (s)")
+        .y_axis_label(format!("{} ({unit})", output.key()))
+        .label_formatter(hover_label("t", Scale::si("s"), name, scale, false))
+        .include_x(0.0)
+        .include_x(t_end)
+        .show(ui, |plot_ui| {
+            for run in runs {
+                let response = &run.analysis.response;
+                let end = response.t_s.last().copied().unwrap_or(0.0);
+                let mut points = envelope(
+                    &response.t_s,
+                    &run.analysis.derived[output as usize],
+                    0.0,
+                    end,
+                    1,
+                );
+                scale_y(&mut points, scale);
+                plot_ui.line(run.line(run.name.clone(), points));
+            }
+            if let Some(lift_off) = lift_off {
+                plot_ui.hline(
+                    HLine::new(
+                        format!("lift-off −{} {unit}", format_value(-scale.apply(lift_off))),
+                        scale.apply(lift_off),
+                    )
+                    .style(LineStyle::dashed_loose()),
+                );
+            }
+            if (0.0..=t_end).contains(&cursor.time_s) {
+                cursor.draw(plot_ui);
             }
         });
-    }
-    frf_row(ui, runs, height);
+    record_plot(
+        ui,
+        format!("loads {}", output.key()),
+        &shown,
+        AxisKind::Decimal,
+        AxisKind::Decimal,
+    );
+    cursor.follow(&shown, t_end);
 }
 
 /// The derived outputs' FRF per unit road height at the front (solid) and rear (dashed) wheel.
 fn frf_row(ui: &mut Ui, runs: &[Run<'_>], height: f32) {
-    ui.columns(2, |columns| {
-        for (column, loads) in columns.iter_mut().zip([false, true]) {
-            let (title, unit, factor) = if loads {
-                (
-                    "|tire load| per unit road height (front input solid, rear dashed)",
-                    "kN/m",
-                    1e-3,
-                )
-            } else {
-                (
-                    "|suspension travel| per unit road height (front input solid, rear dashed)",
-                    "m/m",
-                    1.0,
-                )
-            };
-            column.label(title);
-            plot(("loads frf", loads), true)
-                .height(height)
-                .x_axis_label("f (Hz), log scale")
-                .y_axis_label(format!("|H| ({unit})"))
-                .x_grid_spacer(log10_grid)
-                .x_axis_formatter(log10_tick_label)
-                .label_formatter(hover_label("f", "Hz", "|H|".to_owned(), unit, true))
-                .show(column, |plot_ui| {
-                    for run in runs {
-                        let analysis = run.analysis;
-                        let outputs = if loads { [2, 3] } else { [0, 1] };
-                        for output in outputs {
-                            for wheel in 0..2 {
-                                let points: Vec<[f64; 2]> = analysis
-                                    .frf
-                                    .f_hz
-                                    .iter()
-                                    .zip(&analysis.derived_frf)
-                                    .step_by(4)
-                                    .map(|(f, h)| {
-                                        [f.log10(), h[2 * output + wheel].norm() * factor]
-                                    })
-                                    .collect();
-                                let name = format!(
-                                    "{} · {}",
-                                    Derived::ALL[output].key(),
-                                    if wheel == 0 { "z01" } else { "z02" }
-                                );
-                                let style = if wheel == 0 {
-                                    LineStyle::Solid
-                                } else {
-                                    LineStyle::dashed_dense()
-                                };
-                                let color = if output % 2 == 0 {
-                                    run.color
-                                } else {
-                                    run.color.gamma_multiply(0.55)
-                                };
-                                plot_ui.line(
-                                    Line::new(format!("{name} · {}", run.name), points)
-                                        .color(color)
-                                        .style(style)
-                                        .width(run.width()),
-                                );
-                            }
-                        }
-                    }
-                });
+    in_columns(ui, 2, |column, index| {
+        let loads = index == 1;
+        let (title, si_unit) = if loads {
+            (
+                "|tire load| per unit road height (front input solid, rear dashed)",
+                "N/m",
+            )
+        } else {
+            (
+                "|suspension travel| per unit road height (front input solid, rear dashed)",
+                "m/m",
+            )
+        };
+        let outputs = if loads { [2, 3] } else { [0, 1] };
+        // [log10 f, |H|] of each run, output and wheel, in SI units.
+        let mut curves = Vec::new();
+        for run in runs {
+            let analysis = run.analysis;
+            for output in outputs {
+                for wheel in 0..2 {
+                    let points: Vec<[f64; 2]> = analysis
+                        .frf
+                        .f_hz
+                        .iter()
+                        .zip(&analysis.derived_frf)
+                        .step_by(4)
+                        .map(|(f, h)| [f.log10(), h[2 * output + wheel].norm()])
+                        .collect();
+                    curves.push((run, output, wheel, points));
+                }
+            }
         }
+        let scale = Scale::pick(
+            si_unit,
+            max_abs(curves.iter().flat_map(|curve| curve.3.iter().map(|p| &p[1]))),
+        );
+        let unit = scale.unit();
+        column.label(title);
+        let mut entries = Vec::new();
+        let mut names = Vec::new();
+        for (run, output, wheel, _) in &curves {
+            let name = format!(
+                "{} · {} · {}",
+                Derived::ALL[*output].key(),
+                if *wheel == 0 { "z01" } else { "z02" },
+                run.name
+            );
+            let color = if output % 2 == 0 {
+                run.color
+            } else {
+                run.color.gamma_multiply(0.55)
+            };
+            entries.push(if *wheel == 0 && !run.ghost {
+                LegendEntry::line(name.clone(), color)
+            } else {
+                LegendEntry::dashed(name.clone(), color)
+            });
+            names.push((name, color));
+        }
+        legend_row(column, &entries);
+        let shown = plot(("loads frf", loads))
+            .height(height)
+            .x_axis_label("f (Hz), log scale")
+            .y_axis_label(format!("|H| ({unit})"))
+            .x_grid_spacer(log10_grid)
+            .x_axis_formatter(log10_tick_label)
+            .label_formatter(hover_label("f", Scale::si("Hz"), "|H|".to_owned(), scale, true))
+            .include_y(0.0)
+            .show(column, |plot_ui| {
+                for ((run, _, wheel, mut points), (name, color)) in curves.into_iter().zip(names) {
+                    scale_y(&mut points, scale);
+                    let style = if wheel == 0 {
+                        run.style()
+                    } else {
+                        LineStyle::dashed_dense()
+                    };
+                    plot_ui.line(
+                        Line::new(name, points)
+                            .color(color)
+                            .style(style)
+                            .width(run.width()),
+                    );
+                }
+            });
+        record_plot(
+            column,
+            if loads { "loads frf load" } else { "loads frf travel" },
+            &shown,
+            AxisKind::Log10,
+            AxisKind::Decimal,
+        );
     });
 }
 

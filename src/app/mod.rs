@@ -12,18 +12,22 @@
 
 mod bench;
 mod car_view;
+mod comfort_view;
 mod controls;
 mod engine;
 mod equations;
 pub mod experiments;
 mod export;
+mod frequency_view;
 mod hysteresis_view;
 mod iso_view;
 mod loads_view;
 mod modes_view;
 mod playback;
+mod plot_axis;
 mod plot_util;
 pub mod presets;
+mod road_marks;
 mod status;
 mod studies_view;
 mod sweep;
@@ -32,13 +36,14 @@ pub mod url_state;
 mod validation_view;
 mod views;
 
+pub use plot_axis::{drawn_plots, DrawnPlot};
 pub use sweep::SweepSettings;
 pub use views::View;
 
 use crate::analysis::recompute::{Analysis, Clock as _};
 use crate::{ParamId, Params};
 use engine::{AppClock, Engine, Outcome};
-use plot_util::{GHOST_COLOR, RUN_COLORS};
+use plot_util::{PINNED_COLOR, RUN_COLORS};
 use std::sync::Arc;
 use studies_view::{LoadedStudy, StudyRequest};
 use views::{Run, SweepPoint, ViewSettings};
@@ -533,7 +538,12 @@ impl FracrideApp {
             ..
         } = self;
         let cursor = &mut teaching.playback;
-        let runs = collect_runs(ghost.as_deref(), sweep, sweep_slots, current.as_deref());
+        let runs = drawing_order(collect_runs(
+            ghost.as_deref(),
+            sweep,
+            sweep_slots,
+            current.as_deref(),
+        ));
         if runs.is_empty() && view.draws_runs() {
             ui.label("No valid result yet: see the status line.");
             return;
@@ -553,8 +563,9 @@ impl FracrideApp {
     }
 }
 
-/// The runs the views draw: the ghost first (behind), then the sweep values or, without a
-/// sweep, the current run.
+/// The runs of the view: the pinned run first, then the sweep values or, without a sweep, the
+/// current run (the order of the exported columns and of the status line's warnings; the
+/// plots draw them in [`drawing_order`]).
 fn collect_runs<'a>(
     ghost: Option<&'a Analysis>,
     sweep: &SweepSettings,
@@ -566,7 +577,7 @@ fn collect_runs<'a>(
         runs.push(Run {
             name: "pinned".to_owned(),
             analysis,
-            color: GHOST_COLOR,
+            color: PINNED_COLOR,
             ghost: true,
         });
     }
@@ -590,6 +601,39 @@ fn collect_runs<'a>(
         });
     }
     runs
+}
+
+/// The runs as the plots draw them: the pinned run last, on top (a run pinned while sweeping is
+/// often one of the sweep values, and would vanish under its curve), named after the run it coincides with
+/// if its parameters equal one of them (`pinned = α 0.5`).
+fn drawing_order(runs: Vec<Run<'_>>) -> Vec<Run<'_>> {
+    let (mut pinned, mut drawn): (Vec<Run<'_>>, Vec<Run<'_>>) =
+        runs.into_iter().partition(|run| run.ghost);
+    for pin in &mut pinned {
+        if let Some(twin) = drawn
+            .iter()
+            .find(|run| run.analysis.params == pin.analysis.params)
+        {
+            pin.name = format!("{} = {}", pin.name, twin.name.replacen(" = ", " ", 1));
+        }
+    }
+    drawn.append(&mut pinned);
+    drawn
+}
+
+impl FracrideApp {
+    /// The names of the runs the plots draw, in drawing order (the last on top).
+    pub fn drawn_run_names(&self) -> Vec<String> {
+        drawing_order(collect_runs(
+            self.ghost.as_deref(),
+            &self.sweep,
+            &self.sweep_slots,
+            self.current.as_deref(),
+        ))
+        .into_iter()
+        .map(|run| run.name)
+        .collect()
+    }
 }
 
 impl eframe::App for FracrideApp {

@@ -1,8 +1,9 @@
 //! The modal view: the complex roots of det M(s) in the s-plane, how they move as α or β
 //! changes (a root locus), and the selected mode's shape drawn on the half car.
 
-use super::plot_util::{format_value, hover_label, plot, ENTRY_COLORS};
-use super::views::Run;
+use super::plot_axis::{record_plot, AxisKind, Scale};
+use super::plot_util::{format_value, hover_label, legend_row, plot, LegendEntry, ENTRY_COLORS};
+use super::views::{in_columns, Run};
 use crate::analysis::modes::{mode_name, root_locus, LocusPoint, Mode};
 use crate::model::half_car::Dof;
 use crate::{ParamId, Params};
@@ -102,16 +103,46 @@ impl ModesView {
             "β"
         };
         let height = (ui.available_height() - 150.0).clamp(200.0, 520.0);
-        ui.columns(2, |columns| {
-            columns[0].label(format!(
+        in_columns(ui, 2, |column, index| {
+            if index == 1 {
+                if let Some(mode) = modes.get(self.selected) {
+                    column.label(format!(
+                        "Shape of the {} mode: f_d = {} Hz, ζ = {} (body, axles and springs; deflections exaggerated)",
+                        mode_name(mode.dominant),
+                        format_value(mode.f_d_hz),
+                        format_value(mode.zeta)
+                    ));
+                    let time = if self.animate {
+                        column.ctx().request_repaint();
+                        column.input(|input| input.time)
+                    } else {
+                        0.0
+                    };
+                    draw_shape(column, &params, mode, time, height);
+                }
+                return;
+            }
+            column.label(format!(
                 "Roots of det M(s) in the s-plane; the traces follow {symbol} from 0.05 (open) to 1 (filled), the large markers are the current roots"
             ));
-            plot("modes s-plane", true)
+            let entries: Vec<LegendEntry> = Dof::ALL
+                .into_iter()
+                .filter(|&dof| modes.iter().any(|mode| mode.dominant == dof))
+                .map(|dof| LegendEntry::line(mode_name(dof), mode_color(dof)))
+                .collect();
+            legend_row(column, &entries);
+            let shown = plot("modes s-plane")
                 .height(height)
                 .x_axis_label("Re s (1/s)")
                 .y_axis_label("Im s / 2π = f_d (Hz)")
-                .label_formatter(hover_label("Re s", "1/s", "f_d".to_owned(), "Hz", false))
-                .show(&mut columns[0], |plot_ui| {
+                .label_formatter(hover_label(
+                    "Re s",
+                    Scale::si("1/s"),
+                    "f_d".to_owned(),
+                    Scale::si("Hz"),
+                    false,
+                ))
+                .show(column, |plot_ui| {
                     for dof in Dof::ALL {
                         let trace: Vec<[f64; 2]> = locus
                             .iter()
@@ -140,21 +171,7 @@ impl ModesView {
                         );
                     }
                 });
-            if let Some(mode) = modes.get(self.selected) {
-                columns[1].label(format!(
-                    "Shape of the {} mode: f_d = {} Hz, ζ = {} (body, axles and springs; deflections exaggerated)",
-                    mode_name(mode.dominant),
-                    format_value(mode.f_d_hz),
-                    format_value(mode.zeta)
-                ));
-                let time = if self.animate {
-                    columns[1].ctx().request_repaint();
-                    columns[1].input(|input| input.time)
-                } else {
-                    0.0
-                };
-                draw_shape(&mut columns[1], &params, mode, time, height);
-            }
+            record_plot(column, "modes s-plane", &shown, AxisKind::Decimal, AxisKind::Decimal);
         });
         modes_table(ui, modes);
     }

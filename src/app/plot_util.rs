@@ -1,11 +1,16 @@
 //! Helpers shared by the plots: colours, point reduction, number and axis formatting.
 
+use super::plot_axis::{grid_x, grid_y, tick_label, Scale};
 use egui::Color32;
-use egui_plot::{GridInput, GridMark, HoverPosition, Legend, Plot};
+use egui_plot::{GridInput, GridMark, HoverPosition, Plot};
 use std::ops::RangeInclusive;
 
-/// Colour of the pinned (ghost) run.
+/// Colour of secondary marks (natural frequencies).
 pub const GHOST_COLOR: Color32 = Color32::from_gray(150);
+
+/// Colour of the pinned run: a mid grey (legible on the light and the dark theme), drawn dashed and on top of the others, so that it
+/// stays visible where it coincides with a sweep curve.
+pub const PINNED_COLOR: Color32 = Color32::from_gray(120);
 
 /// Colours of the current run and of the sweep values, in order (colour-blind-safe Okabe–Ito).
 pub const RUN_COLORS: [Color32; 4] = [
@@ -107,70 +112,12 @@ pub fn format_value(value: f64) -> String {
 }
 
 /// `1.500` → `1.5`, `2.000` → `2`; integers are left alone.
-fn trim_zeros(number: &str) -> &str {
+pub fn trim_zeros(number: &str) -> &str {
     if number.contains('.') {
         number.trim_end_matches('0').trim_end_matches('.')
     } else {
         number
     }
-}
-
-/// Grid lines at 1, 2 and 5 times powers of ten. egui_plot's default uses powers of ten only,
-/// which leaves a short plot with a single labelled line.
-pub fn decimal_grid(input: GridInput) -> Vec<GridMark> {
-    let (lo, hi) = input.bounds;
-    let base = input.base_step_size;
-    if !(base > 0.0 && lo.is_finite() && hi.is_finite() && hi > lo) {
-        return Vec::new();
-    }
-    // Nested steps from the smallest 1, 2 or 5 times a power of ten that is at least `base`:
-    // 1 → 5 → 10 → 50 → 100, 2 → 10 → 50 → … or 5 → 10 → 50 → …, each a multiple of the one
-    // before, so that the labelled lines are evenly spaced (and halves of a decade can carry a
-    // label, which a short plot needs). Each mark gets the largest step it is a multiple of,
-    // which sets its line strength and whether it is labelled.
-    let decade = 10f64.powf(base.log10().floor());
-    let first = [1.0, 2.0, 5.0, 10.0]
-        .into_iter()
-        .map(|multiple| multiple * decade)
-        .find(|&step| step >= base)
-        .unwrap_or(10.0 * decade);
-    let mut steps = vec![first];
-    while steps.len() < 5 {
-        let last = steps[steps.len() - 1];
-        let mantissa = last / 10f64.powf(last.log10().floor());
-        let factor = if (mantissa - 5.0).abs() < 0.01 {
-            2.0
-        } else {
-            5.0
-        };
-        steps.push(last * factor);
-    }
-    let minor = steps[0];
-    if (hi - lo) / minor > 4000.0 {
-        return Vec::new();
-    }
-    let is_multiple = |value: f64, step: f64| {
-        let ratio = value / step;
-        (ratio - ratio.round()).abs() < 1e-6
-    };
-    ((lo / minor).ceil() as i64..=(hi / minor).floor() as i64)
-        .map(|i| {
-            let value = i as f64 * minor;
-            let step_size = steps
-                .iter()
-                .rev()
-                .copied()
-                .find(|&step| is_multiple(value, step))
-                .unwrap_or(minor);
-            GridMark { value, step_size }
-        })
-        .collect()
-}
-
-/// Tick labels for [`decimal_grid`] (egui_plot's default rounds to the decimals of a power of
-/// ten, which prints 0.5 as "0").
-pub fn decimal_tick_label(mark: GridMark, _range: &RangeInclusive<f64>) -> String {
-    format_value(mark.value)
 }
 
 /// Grid lines for an axis that shows `log10 f`: a strong line at each decade, faint ones at
@@ -212,13 +159,13 @@ pub fn log10_tick_label(mark: GridMark, _range: &RangeInclusive<f64>) -> String 
     }
 }
 
-/// A hover readout naming the curve and both coordinates with their units; `x_log10` undoes
-/// the `log10 f` of the FRF plot.
+/// A hover readout naming the curve and both coordinates in SI units, whatever the axes'
+/// display scales; `x_log10` undoes the `log10 f` of the FRF plots.
 pub fn hover_label(
     x_name: &'static str,
-    x_unit: &'static str,
+    x_scale: Scale,
     y_name: String,
-    y_unit: &'static str,
+    y_scale: Scale,
     x_log10: bool,
 ) -> impl Fn(&HoverPosition<'_>) -> Option<String> {
     move |position| {
@@ -233,7 +180,7 @@ pub fn hover_label(
         let x = if x_log10 {
             10f64.powf(point.x)
         } else {
-            point.x
+            x_scale.to_si(point.x)
         };
         let heading = if curve.is_empty() {
             String::new()
@@ -241,35 +188,112 @@ pub fn hover_label(
             format!("{curve}\n")
         };
         Some(format!(
-            "{heading}{x_name} = {} {x_unit}\n{y_name} = {} {y_unit}",
+            "{heading}{x_name} = {} {}\n{y_name} = {} {}",
             format_value(x),
-            format_value(point.y)
+            x_scale.si_unit,
+            format_value(y_scale.to_si(point.y)),
+            y_scale.si_unit
         ))
     }
 }
 
-/// A plot with the app's grid and, if `with_legend`, its legend (small, so that it hides
-/// little of a short plot).
-pub fn plot<'a>(id_salt: impl egui::AsIdSalt, with_legend: bool) -> Plot<'a> {
-    let plot = Plot::new(id_salt)
-        .x_grid_spacer(decimal_grid)
-        .y_grid_spacer(decimal_grid)
-        .x_axis_formatter(decimal_tick_label)
-        .y_axis_formatter(decimal_tick_label);
-    if with_legend {
-        plot.legend(legend())
-    } else {
-        plot
+/// A plot with the app's grids and tick labels (see `plot_axis`). Its legend is not drawn
+/// over the data: the views put a [`legend_row`] above their plots.
+pub fn plot<'a>(id_salt: impl egui::AsIdSalt) -> Plot<'a> {
+    Plot::new(id_salt)
+        .x_grid_spacer(grid_x)
+        .y_grid_spacer(grid_y)
+        .x_axis_formatter(tick_label)
+        .y_axis_formatter(tick_label)
+}
+
+/// How a legend entry's sample is drawn.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Swatch {
+    /// A line segment, dashed or solid.
+    Line {
+        /// Its colour.
+        color: Color32,
+        /// Its width, points.
+        width: f32,
+        /// Whether it is dashed.
+        dashed: bool,
+    },
+    /// A filled dot (markers).
+    Marker(Color32),
+    /// A shaded block (a frequency band).
+    Band(Color32),
+}
+
+/// One entry of a [`legend_row`].
+#[derive(Clone, Debug, PartialEq)]
+pub struct LegendEntry {
+    /// The text.
+    pub name: String,
+    /// The sample drawn before it.
+    pub swatch: Swatch,
+}
+
+impl LegendEntry {
+    /// A solid line's entry.
+    pub fn line(name: impl Into<String>, color: Color32) -> Self {
+        Self {
+            name: name.into(),
+            swatch: Swatch::Line {
+                color,
+                width: 1.6,
+                dashed: false,
+            },
+        }
+    }
+
+    /// A dashed line's entry.
+    pub fn dashed(name: impl Into<String>, color: Color32) -> Self {
+        Self {
+            name: name.into(),
+            swatch: Swatch::Line {
+                color,
+                width: 1.2,
+                dashed: true,
+            },
+        }
     }
 }
 
-/// The legend every plot uses, its entries in the order the curves are drawn (the sweep
-/// values ascending, not sorted as text).
-pub fn legend() -> Legend {
-    Legend::default()
-        .follow_insertion_order(true)
-        .background_alpha(0.6)
-        .text_style(egui::TextStyle::Small)
+/// The legend as a wrapped row of samples and names above a plot: it never hides data, however
+/// many curves a sweep draws (egui_plot's legend sits inside the plot frame).
+pub fn legend_row(ui: &mut egui::Ui, entries: &[LegendEntry]) {
+    ui.horizontal_wrapped(|ui| {
+        ui.spacing_mut().item_spacing.x = 4.0;
+        for entry in entries {
+            let (rect, _) =
+                ui.allocate_exact_size(egui::vec2(22.0, 12.0), egui::Sense::hover());
+            let painter = ui.painter();
+            let (left, right) = (rect.left_center(), rect.right_center());
+            match entry.swatch {
+                Swatch::Line {
+                    color,
+                    width,
+                    dashed,
+                } => {
+                    let stroke = egui::Stroke::new(width, color);
+                    if dashed {
+                        painter.extend(egui::Shape::dashed_line(&[left, right], stroke, 5.0, 3.0));
+                    } else {
+                        painter.line_segment([left, right], stroke);
+                    }
+                }
+                Swatch::Marker(color) => {
+                    painter.circle_filled(rect.center(), 4.0, color);
+                }
+                Swatch::Band(color) => {
+                    painter.rect_filled(rect.shrink2(egui::vec2(1.0, 2.0)), 1.0, color);
+                }
+            }
+            ui.label(egui::RichText::new(&entry.name).small());
+            ui.add_space(8.0);
+        }
+    });
 }
 
 #[cfg(test)]
@@ -291,24 +315,6 @@ mod tests {
         let x = [0.0, 1.0, 2.0, 3.0];
         let y = [9.0, 1.0, 2.0, 3.0];
         assert_eq!(envelope(&x, &y, 0.0, 2.0, 1), vec![[1.0, 1.0], [2.0, 2.0]]);
-    }
-
-    #[test]
-    fn decimal_grid_levels_nest() {
-        for base in [0.004, 0.0013, 0.03, 7.0] {
-            let marks = decimal_grid(GridInput {
-                bounds: (-1000.0 * base, 1000.0 * base),
-                base_step_size: base,
-            });
-            let mut steps: Vec<f64> = marks.iter().map(|mark| mark.step_size).collect();
-            steps.sort_by(f64::total_cmp);
-            steps.dedup();
-            assert!(steps[0] >= base);
-            for pair in steps.windows(2) {
-                let ratio = pair[1] / pair[0];
-                assert!((ratio - ratio.round()).abs() < 1e-9, "{steps:?}");
-            }
-        }
     }
 
     #[test]

@@ -1,7 +1,8 @@
 //! The paper's validation benchmark (§3.5, Figure 8): the 3-DOF free vibration through the same
 //! numerical inverse Laplace transform as the half car, against its analytic modal solution.
 
-use super::plot_util::{envelope, hover_label, plot, RUN_COLORS};
+use super::plot_axis::{max_abs, record_plot, AxisKind, Scale};
+use super::plot_util::{envelope, hover_label, legend_row, plot, LegendEntry, Swatch, RUN_COLORS};
 use crate::analysis::benchmark::{self, BenchmarkResult};
 use egui::{RichText, Ui};
 use egui_plot::{Line, MarkerShape, Points};
@@ -42,16 +43,30 @@ impl ValidationView {
             let name = format!("x{}", index + 1);
             let color = RUN_COLORS[index];
             ui.label(format!("Coordinate {name}"));
-            plot(("validation", index), true)
+            legend_row(
+                ui,
+                &[
+                    LegendEntry::line(format!("{name} numerical (inverse Laplace)"), color),
+                    LegendEntry {
+                        name: format!("{name} exact (modal sum)"),
+                        swatch: Swatch::Marker(marker_color(color)),
+                    },
+                ],
+            );
+            let scale = Scale::pick("m", max_abs(numerical.iter().chain(exact)));
+            let shown = plot(("validation", index))
                 .height(height)
                 .x_axis_label("t (s)")
-                .y_axis_label(format!("{name} (m)"))
-                .label_formatter(hover_label("t", "s", name.clone(), "m", false))
+                .y_axis_label(format!("{name} ({})", scale.unit()))
+                .label_formatter(hover_label("t", Scale::si("s"), name.clone(), scale, false))
                 .show(ui, |plot_ui| {
                     plot_ui.line(
                         Line::new(
                             format!("{name} numerical (inverse Laplace)"),
-                            envelope(&result.t_s, numerical, 0.0, T_END_S, 0),
+                            envelope(&result.t_s, numerical, 0.0, T_END_S, 0)
+                                .into_iter()
+                                .map(|[t, x]| [t, scale.apply(x)])
+                                .collect::<Vec<_>>(),
                         )
                         .color(color)
                         .width(1.6),
@@ -61,7 +76,7 @@ impl ValidationView {
                         .iter()
                         .zip(exact)
                         .step_by(MARKER_STRIDE)
-                        .map(|(&t, &x)| [t, x])
+                        .map(|(&t, &x)| [t, scale.apply(x)])
                         .collect();
                     plot_ui.points(
                         Points::new(format!("{name} exact (modal sum)"), markers)
@@ -71,6 +86,7 @@ impl ValidationView {
                             .color(marker_color(color)),
                     );
                 });
+            record_plot(ui, format!("validation {name}"), &shown, AxisKind::Decimal, AxisKind::Decimal);
         }
     }
 }

@@ -1,0 +1,167 @@
+//! The paper's ride comfort: the running a_v without frequency weighting, its maximum, and with
+//! a sweep the maximum against the swept value.
+
+use super::playback::{sample_at, Playback, CURSOR_COLOR, CURSOR_NAME};
+use super::plot_axis::{max_abs, record_plot, AxisKind, Scale};
+use super::plot_util::{
+    envelope, format_value, hover_label, legend_row, plot, LegendEntry, Swatch, EXCITATION_COLOR,
+};
+use super::views::{
+    cursor_entry, in_columns, longest_window_s, plot_columns, plot_height, run_entries, scale_y,
+    Run,
+};
+use egui::{RichText, Ui};
+use egui_plot::{Line, MarkerShape, Points};
+
+/// One point of the sweep's summary: the swept value and the run's maximum a_v.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SweepPoint {
+    /// The swept parameter's value.
+    pub value: f64,
+    /// Maximum running a_v, m/s².
+    pub max_av_mps2: f64,
+}
+
+/// Running a_v over time with its maximum and the shared time cursor marked; with a sweep,
+/// maximum a_v against the swept value.
+pub fn comfort_ui(
+    ui: &mut Ui,
+    runs: &[Run<'_>],
+    sweep: Option<(String, Vec<SweepPoint>)>,
+    cursor: &mut Playback,
+) {
+    if let Some(run) = runs.iter().find(|run| !run.ghost) {
+        let params = run.analysis.params;
+        ui.label(format!(
+            "a_v = sqrt(kx² (L θ'')² + kz² zc''²), kx = {}, kz = {}, L = {} m, running RMS over the preceding {} s (no frequency weighting, as in the paper).",
+            format_value(params.comfort_kx),
+            format_value(params.comfort_kz),
+            format_value(params.comfort_length_m),
+            format_value(run.analysis.comfort.window_s)
+        ));
+    }
+    for run in runs {
+        let comfort = &run.analysis.comfort;
+        ui.label(
+            RichText::new(format!(
+                "{}: max a_v = {} m/s² at t = {} s; overall RMS over [{}, {}] s = {} m/s²",
+                run.name,
+                format_value(comfort.max_av_mps2),
+                format_value(comfort.max_at_s),
+                format_value(comfort.interval_s.0),
+                format_value(comfort.interval_s.1),
+                format_value(comfort.overall_rms_mps2)
+            ))
+            .color(run.color),
+        );
+    }
+    let mut entries = run_entries(runs);
+    entries.push(LegendEntry {
+        name: "max a_v (diamond)".to_owned(),
+        swatch: Swatch::Marker(runs.first().map_or(EXCITATION_COLOR, |run| run.color)),
+    });
+    entries.push(cursor_entry());
+    legend_row(ui, &entries);
+    let count = if sweep.is_some() { 2 } else { 1 };
+    let height = plot_height(ui, count as f32 / plot_columns(ui) as f32);
+    let t_end = longest_window_s(runs).unwrap_or(0.0);
+    let scale = Scale::pick(
+        "m/s²",
+        runs.iter()
+            .map(|run| max_abs(&run.analysis.comfort.running_av_mps2))
+            .fold(0.0, f64::max),
+    );
+    in_columns(ui, count, |ui, index| {
+        if index == 0 {
+            av_plot(ui, runs, cursor, scale, height, t_end);
+        } else if let Some((axis, points)) = &sweep {
+            sweep_plot(ui, axis, points, height);
+        }
+    });
+}
+
+/// The running a_v of every run.
+fn av_plot(
+    ui: &mut Ui,
+    runs: &[Run<'_>],
+    cursor: &mut Playback,
+    scale: Scale,
+    height: f32,
+    t_end: f64,
+) {
+    ui.label("Running a_v");
+    let shown = plot("comfort")
+        .allow_drag(false)
+        .height(height)
+        .x_axis_label("t (s)")
+        .y_axis_label(format!("a_v ({})", scale.unit()))
+        .label_formatter(hover_label("t", Scale::si("s"), "a_v".to_owned(), scale, false))
+        .include_x(0.0)
+        .include_x(t_end)
+        .include_y(0.0)
+        .show(ui, |plot_ui| {
+            for run in runs {
+                let response = &run.analysis.response;
+                let comfort = &run.analysis.comfort;
+                let end = response.t_s.last().copied().unwrap_or(0.0);
+                let mut points = envelope(&response.t_s, &comfort.running_av_mps2, 0.0, end, 0);
+                scale_y(&mut points, scale);
+                plot_ui.line(run.line(run.name.clone(), points));
+                plot_ui.points(
+                    Points::new(
+                        format!("max a_v · {}", run.name),
+                        vec![[comfort.max_at_s, scale.apply(comfort.max_av_mps2)]],
+                    )
+                    .color(run.color)
+                    .shape(MarkerShape::Diamond)
+                    .radius(5.0),
+                );
+                if let (false, Some(av)) = (
+                    run.ghost,
+                    sample_at(response, &comfort.running_av_mps2, cursor.time_s),
+                ) {
+                    plot_ui.points(
+                        Points::new(CURSOR_NAME, vec![[cursor.time_s, scale.apply(av)]])
+                            .color(CURSOR_COLOR)
+                            .radius(4.0),
+                    );
+                }
+            }
+            if (0.0..=t_end).contains(&cursor.time_s) {
+                cursor.draw(plot_ui);
+            }
+        });
+    record_plot(ui, "comfort a_v", &shown, AxisKind::Decimal, AxisKind::Decimal);
+    cursor.follow(&shown, t_end);
+}
+
+/// Maximum a_v against the swept value.
+fn sweep_plot(ui: &mut Ui, axis: &str, points: &[SweepPoint], height: f32) {
+    ui.label("Maximum a_v against the swept value (red line and dots)");
+    let scale = Scale::pick("m/s²", max_abs(points.iter().map(|p| &p.max_av_mps2)));
+    let shown = plot("comfort sweep")
+        .height(height)
+        .x_axis_label(axis.to_owned())
+        .y_axis_label(format!("max a_v ({})", scale.unit()))
+        .label_formatter(hover_label(
+            "value",
+            Scale::si(""),
+            "max a_v".to_owned(),
+            scale,
+            false,
+        ))
+        .include_y(0.0)
+        .show(ui, |plot_ui| {
+            let series: Vec<[f64; 2]> = points
+                .iter()
+                .map(|p| [p.value, scale.apply(p.max_av_mps2)])
+                .collect();
+            plot_ui.line(Line::new("max a_v", series.clone()).color(EXCITATION_COLOR));
+            plot_ui.points(
+                Points::new("sweep values", series)
+                    .radius(4.0)
+                    .color(EXCITATION_COLOR),
+            );
+        });
+    record_plot(ui, "comfort sweep", &shown, AxisKind::Decimal, AxisKind::Decimal);
+}
