@@ -287,7 +287,7 @@ fn distinct_labels(labels: &[String]) -> Vec<String> {
 }
 
 #[test]
-fn the_default_time_plots_label_at_least_three_ticks_in_millimetres_and_milliradians() {
+fn the_default_time_plots_label_three_ticks_in_millimetres_and_milliradians() {
     let harness = harness();
     let plots = fracride::app::drawn_plots(&harness.ctx);
     for window in ["transient", "long-term"] {
@@ -303,8 +303,22 @@ fn the_default_time_plots_label_at_least_three_ticks_in_millimetres_and_millirad
             assert!(x.len() >= 3, "{name}: x ticks {:?}", plot.x_ticks);
         }
     }
-    // The amplitudes are millimetres and milliradians: the axis titles say so.
-    assert!(harness.query_by_label("zc (mm)").is_some() || harness.query_all_by_label_contains("(mm)").next().is_some());
+    // zc reaches about 5 mm and θ about 5 mrad: drawn in mm and mrad, the labels are numbers
+    // of a few units, not thousandths.
+    for dof in ["zc", "θ"] {
+        let name = format!("time {dof} long-term");
+        let plot = plots.iter().find(|plot| plot.name == name).expect("drawn");
+        let largest = plot
+            .y_ticks
+            .iter()
+            .map(|tick| tick.parse::<f64>().expect("a number").abs())
+            .fold(0.0, f64::max);
+        assert!(
+            (1.0..1000.0).contains(&largest),
+            "{name}: {:?}",
+            plot.y_ticks
+        );
+    }
 }
 
 #[test]
@@ -341,7 +355,11 @@ fn a_run_pinned_while_sweeping_is_drawn_last_and_named_after_its_twin() {
     assert_eq!(names.len(), 5, "{names:?}");
     // The default α is 0.5, one of the sweep's values: the pin coincides with that curve and
     // is drawn on top of it.
-    assert_eq!(names.last().map(String::as_str), Some("pinned = α 0.5"), "{names:?}");
+    assert_eq!(
+        names.last().map(String::as_str),
+        Some("pinned = α 0.5"),
+        "{names:?}"
+    );
     assert_eq!(names[..4], ["α = 0.3", "α = 0.5", "α = 0.7", "α = 1"]);
 }
 

@@ -30,6 +30,9 @@ const OVERHANG_M: f64 = 0.75;
 const ROAD_MARGIN_M: f64 = 1.2;
 /// Order from which a damper counts as viscous (drawn as a dashpot).
 const VISCOUS_ORDER: f64 = 1.0 - 1e-9;
+/// Width of the view below which the playback rate and the exaggeration sliders take a row
+/// each, points.
+const NARROW_CONTROLS_PT: f32 = 560.0;
 /// Width kept free for the legend at the view's left, points (on a view at least twice as
 /// wide; a narrower one draws the legend over the road).
 const LEGEND_WIDTH: f32 = 250.0;
@@ -101,9 +104,11 @@ pub fn car_ui(
     height: f32,
 ) -> bool {
     let t_end = analysis.params.t_end_s;
-    // Two wrapping rows: on a phone the sliders go below one another instead of widening the
-    // central panel beyond the screen.
-    ui.horizontal_wrapped(|ui| {
+    // Plain rows: a slider with its text is one composite widget, which a wrapping row does
+    // not move to the next line. On a phone each slider gets its own row instead, so that no
+    // row widens the central panel beyond the screen.
+    let narrow = ui.available_width() < NARROW_CONTROLS_PT;
+    ui.horizontal(|ui| {
         let label = if playback.playing { "Pause" } else { "Play" };
         if ui
             .button(label)
@@ -124,8 +129,7 @@ pub fn car_ui(
              phase portraits and on the a_v curve. Click or drag on a time plot to set it too.",
         );
     });
-    ui.horizontal_wrapped(|ui| {
-        ui.spacing_mut().slider_width = (ui.available_width() - 190.0).clamp(100.0, 200.0);
+    let rate = |ui: &mut Ui, playback: &mut Playback| {
         ui.add(
             egui::Slider::new(&mut playback.rate, RATE_RANGE.0..=RATE_RANGE.1)
                 .logarithmic(true)
@@ -133,6 +137,8 @@ pub fn car_ui(
                 .suffix(" × real time"),
         )
         .on_hover_text("Simulated seconds per second of animation (slow motion below 1)");
+    };
+    let exaggeration = |ui: &mut Ui, playback: &mut Playback| {
         ui.add(
             egui::Slider::new(&mut playback.exaggeration, 1.0..=20.0)
                 .logarithmic(true)
@@ -143,7 +149,22 @@ pub fn car_ui(
             "Factor on every drawn displacement (road, axles, bounce, pitch); the geometry at \
              rest is to scale",
         );
-    });
+    };
+    if narrow {
+        ui.horizontal(|ui| {
+            ui.spacing_mut().slider_width = (ui.available_width() - 200.0).clamp(80.0, 200.0);
+            rate(ui, playback);
+        });
+        ui.horizontal(|ui| {
+            ui.spacing_mut().slider_width = (ui.available_width() - 150.0).clamp(80.0, 200.0);
+            exaggeration(ui, playback);
+        });
+    } else {
+        ui.horizontal(|ui| {
+            rate(ui, playback);
+            exaggeration(ui, playback);
+        });
+    }
     let time_s = playback.clamped_time_s(t_end);
     let (rect, _) = ui.allocate_exact_size(
         Vec2::new(ui.available_width(), height.max(80.0)),
@@ -243,7 +264,9 @@ fn extremes<'v>(series: impl IntoIterator<Item = &'v f64>) -> (f64, f64) {
     series
         .into_iter()
         .filter(|value| value.is_finite())
-        .fold((0.0, 0.0), |(lo, hi), &value| (lo.min(value), hi.max(value)))
+        .fold((0.0, 0.0), |(lo, hi), &value| {
+            (lo.min(value), hi.max(value))
+        })
 }
 
 impl MotionRange {
@@ -272,7 +295,9 @@ impl MotionRange {
         let underside = body_rest + e * self.zc_m.0 - lean;
         let wheels_bottom = e * self.axle_m.0;
         let low = (e * self.road_m.0).min(wheels_bottom).min(underside);
-        let high = roof.max(WHEEL_RADIUS_M * 2.0 + e * self.axle_m.1).max(e * self.road_m.1);
+        let high = roof
+            .max(WHEEL_RADIUS_M * 2.0 + e * self.axle_m.1)
+            .max(e * self.road_m.1);
         (low.min(0.0), high)
     }
 }
@@ -322,7 +347,7 @@ impl Scene {
     }
 
     /// Screen position of world `(x, y)`; `y` is already exaggerated where it should be.
-    fn to_screen(&self, x_m: f64, y_m: f64) -> Pos2 {
+    fn to_screen(self, x_m: f64, y_m: f64) -> Pos2 {
         Pos2::new(
             self.rect.left() + ((x_m - self.x_left_m) as f32) * self.scale,
             self.ground_y - (y_m as f32) * self.scale,
@@ -648,7 +673,12 @@ fn narrow_legend(ui: &mut Ui, lines: &[String]) {
     ui.horizontal_wrapped(|ui| {
         for (text, symbol) in SYMBOLS {
             let (rect, _) = ui.allocate_exact_size(Vec2::new(28.0, 12.0), Sense::hover());
-            symbol(ui.painter(), rect.left_center(), rect.right_center(), stroke);
+            symbol(
+                ui.painter(),
+                rect.left_center(),
+                rect.right_center(),
+                stroke,
+            );
             ui.label(egui::RichText::new(text).small());
         }
     });

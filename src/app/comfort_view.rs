@@ -95,7 +95,13 @@ fn av_plot(
         .height(height)
         .x_axis_label("t (s)")
         .y_axis_label(format!("a_v ({})", scale.unit()))
-        .label_formatter(hover_label("t", Scale::si("s"), "a_v".to_owned(), scale, false))
+        .label_formatter(hover_label(
+            "t",
+            Scale::si("s"),
+            "a_v".to_owned(),
+            scale,
+            false,
+        ))
         .include_x(0.0)
         .include_x(t_end)
         .include_y(0.0)
@@ -131,7 +137,13 @@ fn av_plot(
                 cursor.draw(plot_ui);
             }
         });
-    record_plot(ui, "comfort a_v", &shown, AxisKind::Decimal, AxisKind::Decimal);
+    record_plot(
+        ui,
+        "comfort a_v",
+        &shown,
+        AxisKind::Decimal,
+        AxisKind::Decimal,
+    );
     cursor.follow(&shown, t_end);
 }
 
@@ -163,5 +175,11 @@ fn sweep_plot(ui: &mut Ui, axis: &str, points: &[SweepPoint], height: f32) {
                     .color(EXCITATION_COLOR),
             );
         });
-    record_plot(ui, "comfort sweep", &shown, AxisKind::Decimal, AxisKind::Decimal);
+    record_plot(
+        ui,
+        "comfort sweep",
+        &shown,
+        AxisKind::Decimal,
+        AxisKind::Decimal,
+    );
 }

@@ -7,7 +7,9 @@ use super::plot_util::{
     LegendEntry, Swatch, ENTRY_COLORS, GHOST_COLOR,
 };
 use super::road_marks::{draw_marks, mark_entries, runs_marks, spectrum_window_text};
-use super::views::{in_columns, labelled_drag, plot_columns, plot_height, run_entries, scale_y, symbol, Run};
+use super::views::{
+    in_columns, labelled_drag, plot_columns, plot_height, run_entries, scale_y, symbol, Run,
+};
 use crate::analysis::frf::FrfEntry;
 use crate::analysis::modes::mode_name;
 use crate::analysis::recompute::Analysis;
@@ -32,7 +34,13 @@ impl Default for SpectraSettings {
 /// frequencies marked.
 pub fn spectra_ui(ui: &mut Ui, settings: &mut SpectraSettings, runs: &[Run<'_>]) {
     ui.horizontal_wrapped(|ui| {
-        labelled_drag(ui, "Frequency axis up to", &mut settings.f_max_hz, 1.0..=500.0, " Hz");
+        labelled_drag(
+            ui,
+            "Frequency axis up to",
+            &mut settings.f_max_hz,
+            1.0..=500.0,
+            " Hz",
+        );
     });
     if let Some(run) = runs.iter().find(|run| !run.ghost) {
         ui.label(spectrum_window_text(
@@ -66,7 +74,13 @@ pub fn spectra_ui(ui: &mut Ui, settings: &mut SpectraSettings, runs: &[Run<'_>])
             .height(height)
             .x_axis_label("f (Hz)")
             .y_axis_label(format!("{name} ({})", scale.unit()))
-            .label_formatter(hover_label("f", Scale::si("Hz"), name.clone(), scale, false))
+            .label_formatter(hover_label(
+                "f",
+                Scale::si("Hz"),
+                name.clone(),
+                scale,
+                false,
+            ))
             .include_x(0.0)
             .include_y(0.0)
             .show(column, |plot_ui| {
@@ -163,7 +177,11 @@ pub fn frf_ui(ui: &mut Ui, settings: &mut FrfSettings, runs: &[Run<'_>]) {
         Scale::pick(
             "",
             runs.iter()
-                .flat_map(|run| selected.iter().map(|&entry| max_abs(&run.analysis.frf.amplitude(entry))))
+                .flat_map(|run| {
+                    selected
+                        .iter()
+                        .map(|&entry| max_abs(&run.analysis.frf.amplitude(entry)))
+                })
                 .fold(0.0, f64::max),
         )
     };

@@ -4,6 +4,7 @@
 
 use super::plot_axis::{max_abs, record_plot, AxisKind, Scale};
 use super::plot_util::{format_value, hover_label, legend_row, plot, LegendEntry, RUN_COLORS};
+use super::views::plot_columns;
 use crate::analysis::hysteresis::{
     hysteresis_loop, HysteresisError, HysteresisLoop, FIGURE_2_CASES,
 };
@@ -160,21 +161,31 @@ impl HysteresisView {
         ));
         // Room below the plots for the table's 13 rows.
         let height = (ui.available_height() - 340.0).max(180.0);
-        ui.columns(3, |columns| {
-            for (column, (varied, title)) in columns.iter_mut().zip(FIGURE_2_PANELS) {
-                column.label(title);
-                let curves: Vec<(String, Vec<[f64; 2]>, egui::Color32)> = loops
-                    .iter()
-                    .filter(|case| case.varied == varied)
-                    .zip(RUN_COLORS)
-                    .filter_map(|(case, color)| {
-                        let found = case.result.as_ref().ok()?;
-                        Some((case.name(), found.points(), color))
-                    })
-                    .collect();
-                loop_plot(column, ("figure 2", varied), &curves, height);
+        let panel = |column: &mut Ui, (varied, title): (&str, &str)| {
+            column.label(title);
+            let curves: Vec<(String, Vec<[f64; 2]>, egui::Color32)> = loops
+                .iter()
+                .filter(|case| case.varied == varied)
+                .zip(RUN_COLORS)
+                .filter_map(|(case, color)| {
+                    let found = case.result.as_ref().ok()?;
+                    Some((case.name(), found.points(), color))
+                })
+                .collect();
+            loop_plot(column, ("figure 2", varied), &curves, height);
+        };
+        // Three panels side by side, or stacked on a phone.
+        if plot_columns(ui) == 1 {
+            for item in FIGURE_2_PANELS {
+                panel(ui, item);
             }
-        });
+        } else {
+            ui.columns(3, |columns| {
+                for (column, item) in columns.iter_mut().zip(FIGURE_2_PANELS) {
+                    panel(column, item);
+                }
+            });
+        }
         ui.label(RichText::new("Energy dissipated per cycle: loop area against the closed form π c ω^α sin(απ/2) Y²").strong());
         egui::ScrollArea::vertical()
             .id_salt("figure 2 table")
@@ -294,7 +305,7 @@ impl HysteresisView {
 /// unit that suits the loops' size.
 fn loop_plot(
     ui: &mut Ui,
-    id_salt: impl egui::AsIdSalt + std::fmt::Debug,
+    id_salt: impl egui::AsIdSalt,
     curves: &[(String, Vec<[f64; 2]>, egui::Color32)],
     height: f32,
 ) {

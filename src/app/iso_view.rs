@@ -58,7 +58,10 @@ fn iso_ui_content(ui: &mut Ui, runs: &[Run<'_>], cursor: &mut Playback, height: 
         );
     }
     scale_line(ui, current.analysis.iso_comfort.total_mps2);
-    evaluation_table(ui, runs);
+    // A table wider than a phone scrolls sideways instead of widening the view.
+    egui::ScrollArea::horizontal()
+        .id_salt("iso evaluation scroll")
+        .show(ui, |ui| evaluation_table(ui, runs));
     in_columns(ui, 2, |column, index| {
         if index == 0 {
             running_plot(column, runs, cursor, height);
@@ -73,7 +76,10 @@ fn running_plot(ui: &mut Ui, runs: &[Run<'_>], cursor: &mut Playback, height: f3
     ui.label("Running RMS (1 s) of the ISO total, and the paper's unweighted a_v");
     let mut entries = Vec::new();
     for run in runs {
-        entries.push(LegendEntry::line(format!("ISO a_v · {}", run.name), run.color));
+        entries.push(LegendEntry::line(
+            format!("ISO a_v · {}", run.name),
+            run.color,
+        ));
         entries.push(LegendEntry::dashed(
             format!("paper a_v · {}", run.name),
             run.color.gamma_multiply(0.6),
@@ -96,7 +102,13 @@ fn running_plot(ui: &mut Ui, runs: &[Run<'_>], cursor: &mut Playback, height: f3
         .height(height)
         .x_axis_label("t (s)")
         .y_axis_label(format!("running RMS ({})", scale.unit()))
-        .label_formatter(hover_label("t", Scale::si("s"), "a".to_owned(), scale, false))
+        .label_formatter(hover_label(
+            "t",
+            Scale::si("s"),
+            "a".to_owned(),
+            scale,
+            false,
+        ))
         .include_x(0.0)
         .include_x(t_end)
         .include_y(0.0)
@@ -132,7 +144,13 @@ fn running_plot(ui: &mut Ui, runs: &[Run<'_>], cursor: &mut Playback, height: f3
                 cursor.draw(plot_ui);
             }
         });
-    record_plot(ui, "iso running", &shown, AxisKind::Decimal, AxisKind::Decimal);
+    record_plot(
+        ui,
+        "iso running",
+        &shown,
+        AxisKind::Decimal,
+        AxisKind::Decimal,
+    );
     cursor.follow(&shown, t_end);
 }
 
@@ -159,14 +177,28 @@ fn weightings_plot(ui: &mut Ui, height: f32) {
         .y_axis_label("|W| (–)")
         .x_grid_spacer(log10_grid)
         .x_axis_formatter(log10_tick_label)
-        .label_formatter(hover_label("f", Scale::si("Hz"), "|W|".to_owned(), Scale::si(""), true))
+        .label_formatter(hover_label(
+            "f",
+            Scale::si("Hz"),
+            "|W|".to_owned(),
+            Scale::si(""),
+            true,
+        ))
         .include_y(0.0)
         .show(ui, |plot_ui| {
-            for ((name, color), points) in names.iter().zip(WEIGHTING_COLORS).zip(weighting_curves()) {
+            for ((name, color), points) in
+                names.iter().zip(WEIGHTING_COLORS).zip(weighting_curves())
+            {
                 plot_ui.line(Line::new(name.clone(), points.clone()).color(color));
             }
         });
-    record_plot(ui, "iso weightings", &shown, AxisKind::Log10, AxisKind::Decimal);
+    record_plot(
+        ui,
+        "iso weightings",
+        &shown,
+        AxisKind::Log10,
+        AxisKind::Decimal,
+    );
 }
 
 /// `|W(f)|` of the three weightings on 301 points from 0.1 to 100 Hz, as `[log10 f, |W|]`:

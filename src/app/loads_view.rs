@@ -36,7 +36,10 @@ fn loads_ui_content(ui: &mut Ui, runs: &[Run<'_>], cursor: &mut Playback, height
          (positive: pressed harder onto the road; from Newton's law on the body and axles). A \
          dynamic load below −(static load), the dashed line, means the wheel leaves the road.",
     );
-    table(ui, runs);
+    // A table wider than a phone scrolls sideways instead of widening the view.
+    egui::ScrollArea::horizontal()
+        .id_salt("loads table scroll")
+        .show(ui, |ui| table(ui, runs));
     let mut entries = run_entries(runs);
     entries.push(LegendEntry::dashed(
         "lift-off: −(static load)",
@@ -67,7 +70,11 @@ fn output_plot(
 ) {
     // Skip t = 0 where the paper's rear input makes the load unbounded.
     let series = |run: &Run<'_>| -> f64 {
-        max_abs(run.analysis.derived[output as usize].get(1..).unwrap_or(&[]))
+        max_abs(
+            run.analysis.derived[output as usize]
+                .get(1..)
+                .unwrap_or(&[]),
+        )
     };
     let lift_off = lift_off_n(runs, output).filter(|_| output.is_tire_load());
     let largest = runs
@@ -159,7 +166,11 @@ fn frf_row(ui: &mut Ui, runs: &[Run<'_>], height: f32) {
         }
         let scale = Scale::pick(
             si_unit,
-            max_abs(curves.iter().flat_map(|curve| curve.3.iter().map(|p| &p[1]))),
+            max_abs(
+                curves
+                    .iter()
+                    .flat_map(|curve| curve.3.iter().map(|p| &p[1])),
+            ),
         );
         let unit = scale.unit();
         column.label(title);
@@ -191,7 +202,13 @@ fn frf_row(ui: &mut Ui, runs: &[Run<'_>], height: f32) {
             .y_axis_label(format!("|H| ({unit})"))
             .x_grid_spacer(log10_grid)
             .x_axis_formatter(log10_tick_label)
-            .label_formatter(hover_label("f", Scale::si("Hz"), "|H|".to_owned(), scale, true))
+            .label_formatter(hover_label(
+                "f",
+                Scale::si("Hz"),
+                "|H|".to_owned(),
+                scale,
+                true,
+            ))
             .include_y(0.0)
             .show(column, |plot_ui| {
                 for ((run, _, wheel, mut points), (name, color)) in curves.into_iter().zip(names) {
@@ -211,7 +228,11 @@ fn frf_row(ui: &mut Ui, runs: &[Run<'_>], height: f32) {
             });
         record_plot(
             column,
-            if loads { "loads frf load" } else { "loads frf travel" },
+            if loads {
+                "loads frf load"
+            } else {
+                "loads frf travel"
+            },
             &shown,
             AxisKind::Log10,
             AxisKind::Decimal,

@@ -156,9 +156,15 @@ impl ModesView {
                         // the name.
                         let color = mode_color(dof);
                         let name = mode_name(dof);
-                        plot_ui.line(Line::new(name, trace.clone()).color(color.gamma_multiply(0.5)));
+                        plot_ui
+                            .line(Line::new(name, trace.clone()).color(color.gamma_multiply(0.5)));
                         if let (Some(first), Some(last)) = (trace.first(), trace.last()) {
-                            plot_ui.points(Points::new(name, vec![*first]).color(color).filled(false).radius(4.0));
+                            plot_ui.points(
+                                Points::new(name, vec![*first])
+                                    .color(color)
+                                    .filled(false)
+                                    .radius(4.0),
+                            );
                             plot_ui.points(Points::new(name, vec![*last]).color(color).radius(4.0));
                         }
                     }
@@ -171,9 +177,18 @@ impl ModesView {
                         );
                     }
                 });
-            record_plot(column, "modes s-plane", &shown, AxisKind::Decimal, AxisKind::Decimal);
+            record_plot(
+                column,
+                "modes s-plane",
+                &shown,
+                AxisKind::Decimal,
+                AxisKind::Decimal,
+            );
         });
-        modes_table(ui, modes);
+        // A table wider than a phone scrolls sideways instead of widening the view.
+        egui::ScrollArea::horizontal()
+            .id_salt("modes table scroll")
+            .show(ui, |ui| modes_table(ui, modes));
     }
 }
 

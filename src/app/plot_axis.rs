@@ -240,12 +240,12 @@ impl Scale {
     }
 
     /// An SI value as drawn.
-    pub fn apply(&self, value_si: f64) -> f64 {
+    pub fn apply(self, value_si: f64) -> f64 {
         value_si * self.factor
     }
 
     /// A drawn value back in SI units (for the hover readout).
-    pub fn to_si(&self, drawn: f64) -> f64 {
+    pub fn to_si(self, drawn: f64) -> f64 {
         drawn / self.factor
     }
 }
@@ -299,7 +299,12 @@ fn drawn_labels(
 }
 
 /// The tick labels one axis draws over `bounds` at `value_per_pt`.
-pub fn axis_labels(kind: AxisKind, bounds: (f64, f64), value_per_pt: f64, along_x: bool) -> Vec<String> {
+pub fn axis_labels(
+    kind: AxisKind,
+    bounds: (f64, f64),
+    value_per_pt: f64,
+    along_x: bool,
+) -> Vec<String> {
     let input = GridInput {
         bounds,
         base_step_size: value_per_pt * GRID_SPACING_MIN_PT,
@@ -307,8 +312,17 @@ pub fn axis_labels(kind: AxisKind, bounds: (f64, f64), value_per_pt: f64, along_
     let range = bounds.0..=bounds.1;
     match kind {
         AxisKind::Decimal => {
-            let marks = if along_x { grid_x(input) } else { grid_y(input) };
-            drawn_labels(&marks, |mark| tick_label(mark, &range), value_per_pt, along_x)
+            let marks = if along_x {
+                grid_x(input)
+            } else {
+                grid_y(input)
+            };
+            drawn_labels(
+                &marks,
+                |mark| tick_label(mark, &range),
+                value_per_pt,
+                along_x,
+            )
         }
         AxisKind::Log10 => {
             let marks = super::plot_util::log10_grid(input);
@@ -347,7 +361,13 @@ fn registry_id() -> egui::Id {
 }
 
 /// Notes a drawn plot (its rect and the tick labels egui_plot drew) for [`drawn_plots`].
-pub fn record_plot<R>(ui: &egui::Ui, name: impl Into<String>, shown: &PlotResponse<R>, x: AxisKind, y: AxisKind) {
+pub fn record_plot<R>(
+    ui: &egui::Ui,
+    name: impl Into<String>,
+    shown: &PlotResponse<R>,
+    x: AxisKind,
+    y: AxisKind,
+) {
     let transform = &shown.transform;
     let bounds = transform.bounds();
     let [x_per_pt, y_per_pt] = transform.dvalue_dpos().map(f64::abs);

@@ -266,8 +266,7 @@ pub fn legend_row(ui: &mut egui::Ui, entries: &[LegendEntry]) {
     ui.horizontal_wrapped(|ui| {
         ui.spacing_mut().item_spacing.x = 4.0;
         for entry in entries {
-            let (rect, _) =
-                ui.allocate_exact_size(egui::vec2(22.0, 12.0), egui::Sense::hover());
+            let (rect, _) = ui.allocate_exact_size(egui::vec2(22.0, 12.0), egui::Sense::hover());
             let painter = ui.painter();
             let (left, right) = (rect.left_center(), rect.right_center());
             match entry.swatch {

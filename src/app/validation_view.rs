@@ -86,7 +86,13 @@ impl ValidationView {
                             .color(marker_color(color)),
                     );
                 });
-            record_plot(ui, format!("validation {name}"), &shown, AxisKind::Decimal, AxisKind::Decimal);
+            record_plot(
+                ui,
+                format!("validation {name}"),
+                &shown,
+                AxisKind::Decimal,
+                AxisKind::Decimal,
+            );
         }
     }
 }

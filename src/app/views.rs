@@ -18,9 +18,7 @@ use egui::{Color32, RichText, Ui};
 use egui_plot::{Line, LineStyle, MarkerShape, PlotPoints, Points};
 
 pub use super::comfort_view::{comfort_ui, SweepPoint};
-pub use super::frequency_view::{
-    frf_ui, settle_time_s, spectra_ui, FrfSettings, SpectraSettings,
-};
+pub use super::frequency_view::{frf_ui, settle_time_s, spectra_ui, FrfSettings, SpectraSettings};
 
 /// One curve family to draw: an analysis with its legend name and colour.
 #[derive(Clone, Debug)]
@@ -203,7 +201,6 @@ impl View {
         }
     }
 }
-
 
 /// Settings of every view (kept while switching tabs).
 #[derive(Clone, Debug, Default, PartialEq)]
@@ -420,13 +417,7 @@ pub fn time_ui(ui: &mut Ui, settings: &mut TimeSettings, runs: &[Run<'_>], curso
                     .include_x(t_max)
                     .x_axis_label("t (s)")
                     .y_axis_label(format!("{name} ({unit})"))
-                    .label_formatter(hover_label(
-                        "t",
-                        Scale::si("s"),
-                        name.clone(),
-                        scale,
-                        false,
-                    ))
+                    .label_formatter(hover_label("t", Scale::si("s"), name.clone(), scale, false))
                     .show(column, |plot_ui| {
                         let mut drawn_roads: Vec<&[f64]> = Vec::new();
                         for run in runs {
@@ -441,7 +432,8 @@ pub fn time_ui(ui: &mut Ui, settings: &mut TimeSettings, runs: &[Run<'_>], curso
                             );
                             scale_y(&mut points, scale);
                             plot_ui.line(run.line(run.name.clone(), points));
-                            let road = road_of(dof, run.analysis).filter(|_| show_road && !run.ghost);
+                            let road =
+                                road_of(dof, run.analysis).filter(|_| show_road && !run.ghost);
                             if let Some((road_name, road)) = road {
                                 // The same road under every sweep value is drawn once.
                                 if !drawn_roads.contains(&road) {
@@ -532,7 +524,11 @@ pub fn phase_ui(ui: &mut Ui, settings: &mut PhaseSettings, runs: &[Run<'_>], cur
                 runs.iter()
                     .map(|run| {
                         let series = run.analysis.response.series(dof, derivative);
-                        max_abs(series.get(phase_start(run, dof, settings.from_s)..).unwrap_or(&[]))
+                        max_abs(
+                            series
+                                .get(phase_start(run, dof, settings.from_s)..)
+                                .unwrap_or(&[]),
+                        )
                     })
                     .fold(0.0, f64::max)
             };
@@ -546,7 +542,13 @@ pub fn phase_ui(ui: &mut Ui, settings: &mut PhaseSettings, runs: &[Run<'_>], cur
                 .height(height)
                 .x_axis_label(format!("{x_name} ({})", x_scale.unit()))
                 .y_axis_label(format!("{y_name} ({})", y_scale.unit()))
-                .label_formatter(hover_label(symbol(dof), x_scale, y_name.clone(), y_scale, false))
+                .label_formatter(hover_label(
+                    symbol(dof),
+                    x_scale,
+                    y_name.clone(),
+                    y_scale,
+                    false,
+                ))
                 .show(column, |plot_ui| {
                     for run in runs {
                         let response = &run.analysis.response;
@@ -574,11 +576,14 @@ pub fn phase_ui(ui: &mut Ui, settings: &mut PhaseSettings, runs: &[Run<'_>], cur
                         ));
                         if let Some((x, v)) = state {
                             plot_ui.points(
-                                Points::new(CURSOR_NAME, vec![[x_scale.apply(x), y_scale.apply(v)]])
-                                    .shape(MarkerShape::Circle)
-                                    .radius(5.0)
-                                    .filled(true)
-                                    .color(CURSOR_COLOR),
+                                Points::new(
+                                    CURSOR_NAME,
+                                    vec![[x_scale.apply(x), y_scale.apply(v)]],
+                                )
+                                .shape(MarkerShape::Circle)
+                                .radius(5.0)
+                                .filled(true)
+                                .color(CURSOR_COLOR),
                             );
                         }
                     }
