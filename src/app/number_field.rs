@@ -20,6 +20,9 @@ use egui::{Id, Key, Response, TextEdit, Ui};
 /// The width of a field's number, points (the unit comes on top): room for `0.000123`.
 const NUMBER_WIDTH: f32 = 58.0;
 
+/// Points a field gives beyond its text: the cursor and the text's inner margin.
+const FIELD_SLACK: f32 = 22.0;
+
 /// The longest text a field takes: a pasted page does not become a field's content.
 const MAX_TYPED_CHARS: usize = 40;
 
@@ -38,19 +41,25 @@ pub fn number_field(ui: &mut Ui, id: Id, value: f64, unit: &str) -> FieldEdit {
     let typed: Option<String> = ui.data(|data| data.get_temp(typed_id));
     let shown = short_number(value);
     let mut text = typed.unwrap_or_else(|| shown.clone());
-    let unit_width = if unit.is_empty() {
-        0.0
-    } else {
-        let font = egui::TextStyle::Body.resolve(ui.style());
+    let font = egui::TextStyle::Body.resolve(ui.style());
+    let text_width = |text: String| {
         ui.painter()
-            .layout_no_wrap(format!(" {unit}"), font, egui::Color32::PLACEHOLDER)
+            .layout_no_wrap(text, font.clone(), egui::Color32::PLACEHOLDER)
             .size()
             .x
     };
+    let unit_width = if unit.is_empty() {
+        0.0
+    } else {
+        text_width(format!(" {unit}"))
+    };
+    // Wide enough for the number shown or typed (a stiffness has six digits), with room for
+    // the cursor, so that no digit is hidden behind the unit.
+    let number_width = NUMBER_WIDTH.max(text_width(text.clone()) + FIELD_SLACK);
     let mut edit = TextEdit::singleline(&mut text)
         .id(id)
         .char_limit(MAX_TYPED_CHARS)
-        .desired_width(NUMBER_WIDTH + unit_width);
+        .desired_width(number_width + unit_width);
     if !unit.is_empty() {
         edit = edit.suffix(format!(" {unit}"));
     }

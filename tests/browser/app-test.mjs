@@ -22,34 +22,49 @@ if (!url || !outDir) {
 
 const VIEWPORT = { width: 1280, height: 800 };
 const TABLET = { width: 768, height: 1024 };
-// Measured on the 1280×800 screenshot of the default layout: the α slider's rail (side panel,
-// first slider of the Suspension group), a rectangle inside the central plots, the tabs, the
-// car view's Play/Pause button and, in the toolbar, the theme switch and the parameter-panel
-// toggle (at tablet size the toolbar's first entry too).
-const ALPHA_RAIL = { y: 214, from: 30, to: 110 };
-const PIN_BUTTON = { x: 59, y: 112 };
-const PAUSE_BUTTON = { x: 451, y: 75 };
-const DARK_THEME = { x: 967, y: 12 };
+const PHONE = { width: 390, height: 844 };
+// Measured on the 1280×800 screenshot of the default layout: the α slider's rail and its
+// number field (side panel, first slider of the Suspension group), a rectangle inside the
+// central plots, the side panel below its message line, the tabs, the car view's Play/Pause
+// button and, in the toolbar, the theme switch and the parameter-panel toggle (at tablet
+// size the toolbar's first entry too).
+const ALPHA_RAIL = { y: 250, from: 30, to: 110 };
+const ALPHA_FIELD = { x: 160, y: 250 };
+const PIN_BUTTON = { x: 59, y: 148 };
+const PAUSE_BUTTON = { x: 463, y: 75 };
+const DARK_THEME = { x: 966, y: 12 };
 const PARAMETERS_TOGGLE = { x: 48, y: 12 };
 const EXPORT_CSV = { x: 817, y: 12 };
-const SAVE_PNG = { x: 902, y: 12 };
-const PLOTS = { x: 430, y: 90, width: 820, height: 640 };
+const SAVE_PNG = { x: 901, y: 12 };
+const PLOTS = { x: 440, y: 90, width: 820, height: 640 };
+const SIDE_PANEL = { x: 0, y: 60, width: 420, height: 720 };
 const TABS = {
-  time: { x: 448, y: 43 },
-  phase: { x: 504, y: 43 },
-  spectra: { x: 566, y: 43 },
-  frf: { x: 623, y: 43 },
-  comfort: { x: 687, y: 43 },
-  iso: { x: 764, y: 43 },
-  loads: { x: 831, y: 43 },
-  modes: { x: 892, y: 43 },
-  hysteresis: { x: 965, y: 43 },
-  validation: { x: 1047, y: 43 },
+  time: { x: 461, y: 43 },
+  phase: { x: 517, y: 43 },
+  spectra: { x: 579, y: 43 },
+  frf: { x: 637, y: 43 },
+  comfort: { x: 701, y: 43 },
+  iso: { x: 776, y: 43 },
+  loads: { x: 844, y: 43 },
+  modes: { x: 905, y: 43 },
+  hysteresis: { x: 968, y: 43 },
+  validation: { x: 1060, y: 43 },
 };
 
 // The app logs this once, with performance.now() at its first frame of a moving car.
 const MOVING_MARK = 'fracride_first_moving_frame_ms=';
 const MAX_MOVING_MS = 2000;
+
+const CHROMIUM_ARGS = [
+  '--headless',
+  '--no-sandbox',
+  '--disable-gpu',
+  '--disable-quic',
+  '--no-first-run',
+  '--disable-background-networking',
+  '--disable-component-update',
+  '--disable-sync',
+];
 
 const errors = [];
 const userDataDir = mkdtempSync(join(tmpdir(), 'fracride-chromium-'));
@@ -58,16 +73,7 @@ const context = await chromium.launchPersistentContext(userDataDir, {
   headless: true,
   viewport: VIEWPORT,
   acceptDownloads: true,
-  args: [
-    '--headless',
-    '--no-sandbox',
-    '--disable-gpu',
-    '--disable-quic',
-    '--no-first-run',
-    '--disable-background-networking',
-    '--disable-component-update',
-    '--disable-sync',
-  ],
+  args: CHROMIUM_ARGS,
 });
 
 function watch(page, name) {
@@ -160,11 +166,49 @@ try {
     console.log('browser test: dragging the α slider changed the plots');
   }
   const hash = await page.evaluate(() => window.location.hash);
-  if (!/^#alpha=[0-9.]+$/.test(hash)) {
-    errors.push(`after the α drag the URL fragment is ${JSON.stringify(hash)}, not #alpha=…`);
+  // The default run was pinned before the drag: the link names it by what differs (α).
+  if (!/^#alpha=[0-9.]+&pin=alpha:0\.5$/.test(hash)) {
+    errors.push(`after the α drag the URL fragment is ${JSON.stringify(hash)}, not #alpha=…&pin=alpha:0.5`);
   } else {
     console.log(`browser test: the URL followed the state: ${hash}`);
   }
+
+  // A refused typed value: its message goes to the panel's reserved line, so nothing below it
+  // moves, and the α slider it then drags still sits under the mouse.
+  // The mouse rests over the plots for both crops, so no hover highlight differs.
+  await page.mouse.move(1000, 600);
+  await page.waitForTimeout(300);
+  const panelBefore = await page.screenshot({ clip: SIDE_PANEL });
+  await page.mouse.click(ALPHA_FIELD.x, ALPHA_FIELD.y);
+  await page.keyboard.press('Control+A');
+  await page.keyboard.type('2');
+  await page.keyboard.press('Enter');
+  await page.waitForTimeout(600);
+  await page.screenshot({ path: join(outDir, 'screenshot-refused.png') });
+  await page.mouse.move(1000, 600);
+  await page.waitForTimeout(300);
+  const panelAfter = await page.screenshot({ clip: SIDE_PANEL });
+  if (!panelBefore.equals(panelAfter)) {
+    errors.push('a refused typed value changed the side panel below its message line (a control moved)');
+  }
+  const hashBeforeDrag = await page.evaluate(() => window.location.hash);
+  await page.mouse.move(ALPHA_RAIL.to, ALPHA_RAIL.y);
+  await page.mouse.down();
+  await page.mouse.move(ALPHA_RAIL.from + 20, ALPHA_RAIL.y, { steps: 8 });
+  await page.mouse.up();
+  await page.waitForTimeout(1000);
+  const hashAfterDrag = await page.evaluate(() => window.location.hash);
+  if (hashAfterDrag === hashBeforeDrag || !/^#alpha=[0-9.]+&pin=alpha:0\.5$/.test(hashAfterDrag)) {
+    errors.push(`after a refused value, dragging the α slider gave ${JSON.stringify(hashAfterDrag)} (before ${JSON.stringify(hashBeforeDrag)})`);
+  } else {
+    console.log(`browser test: a refused value moved no control; the α slider then dragged to ${hashAfterDrag}`);
+  }
+  // Back to the first drag's state, which the exports below are named after.
+  await page.mouse.click(ALPHA_FIELD.x, ALPHA_FIELD.y);
+  await page.keyboard.press('Control+A');
+  await page.keyboard.type(hash.match(/^#alpha=([0-9.]+)/)[1]);
+  await page.keyboard.press('Enter');
+  await page.waitForTimeout(800);
 
   // Exports: the time view's data as CSV and the window as PNG, both downloads named after
   // the view and the state.
@@ -212,6 +256,44 @@ try {
   await shared.screenshot({ path: join(outDir, 'screenshot-dark.png') });
   await shared.close();
 
+  // A link note moves no control either: the side panel of a page whose link has a bad entry
+  // equals that of a page without one (both show the defaults).
+  const panels = [];
+  for (const [name, fragment] of [['plain', ''], ['bad entry', '#beta=2']]) {
+    const linked = await context.newPage();
+    watch(linked, `link ${name}`);
+    await linked.goto(`${url}${fragment}`);
+    await waitForApp(linked);
+    await linked.waitForTimeout(1500);
+    panels.push(await linked.screenshot({ clip: SIDE_PANEL }));
+    await linked.close();
+  }
+  if (!panels[0].equals(panels[1])) {
+    errors.push('a link note changed the side panel (a control moved)');
+  }
+
+  // A 20 000-character link: a short grouped note saying that only 4096 bytes were read; an
+  // unknown study named with the valid ones; a link with a view and a sweep.
+  for (const [name, fragment, expected] of [
+    ['long', `#${'alpha=0.5&'.repeat(2000)}`, 'only its first 4096'],
+    ['unknown-study', '#study=nope', 'study=nope'],
+    ['view-sweep', '#view=frf&sweep=alpha:0.3,0.5,0.7,1', 'link restored #view=frf&sweep=alpha:0.3,0.5,0.7,1'],
+  ]) {
+    const linked = await context.newPage();
+    const linkedLines = watch(linked, `link ${name}`);
+    await linked.goto(`${url}${fragment}`);
+    await waitForApp(linked);
+    const found = await waitForLine(linked, linkedLines, expected, 10_000);
+    await linked.waitForTimeout(1200);
+    await linked.screenshot({ path: join(outDir, `screenshot-link-${name}.png`) });
+    if (!found) {
+      errors.push(`the ${name} link logged no line with ${JSON.stringify(expected)}`);
+    } else {
+      console.log(`browser test: ${name} link: ${found.slice(0, 160)}`);
+    }
+    await linked.close();
+  }
+
   // A tablet in portrait: the parameter panel starts collapsed; then opened from the toolbar.
   const tablet = await context.newPage();
   watch(tablet, 'tablet');
@@ -224,6 +306,40 @@ try {
   await tablet.waitForTimeout(800);
   await tablet.screenshot({ path: join(outDir, 'screenshot-tablet-parameters.png') });
   await tablet.close();
+
+  // A phone: one column of plots, the car fitted to the width, the drawer over the views.
+  const phone = await context.newPage();
+  watch(phone, 'phone');
+  await phone.setViewportSize(PHONE);
+  await phone.goto(url);
+  await waitForApp(phone);
+  await phone.waitForTimeout(1200);
+  await phone.screenshot({ path: join(outDir, 'screenshot-phone.png') });
+  await phone.mouse.click(PARAMETERS_TOGGLE.x, PARAMETERS_TOGGLE.y);
+  await phone.waitForTimeout(800);
+  await phone.screenshot({ path: join(outDir, 'screenshot-phone-parameters.png') });
+  await phone.close();
+
+  // A HiDPI screen (device pixel ratio 2): the canvas holds two device pixels per CSS pixel,
+  // so the layout in CSS pixels is the 1280×800 one, drawn sharp.
+  const hidpiBrowser = await chromium.launch({ executablePath: '/usr/bin/chromium', headless: true, args: CHROMIUM_ARGS });
+  const hidpiContext = await hidpiBrowser.newContext({ viewport: VIEWPORT, deviceScaleFactor: 2 });
+  const hidpi = await hidpiContext.newPage();
+  watch(hidpi, 'hidpi');
+  await hidpi.goto(url);
+  await waitForApp(hidpi);
+  await hidpi.waitForTimeout(1500);
+  const canvas = await hidpi.evaluate(() => {
+    const element = document.getElementById('the_canvas_id');
+    return { width: element.width, height: element.height, cssWidth: element.clientWidth, ratio: window.devicePixelRatio };
+  });
+  await hidpi.screenshot({ path: join(outDir, 'screenshot-hidpi.png') });
+  await hidpiBrowser.close();
+  if (canvas.ratio !== 2 || Math.abs(canvas.width - 2 * canvas.cssWidth) > 1) {
+    errors.push(`at device pixel ratio 2 the canvas is ${canvas.width} px for ${canvas.cssWidth} CSS px (ratio ${canvas.ratio})`);
+  } else {
+    console.log(`browser test: HiDPI canvas ${canvas.width}×${canvas.height} device pixels for ${canvas.cssWidth} CSS px`);
+  }
 
   // Every view, with a pinned ghost in the comparison (a panic in any of them fails the test).
   for (const [name, tab] of Object.entries(TABS)) {
