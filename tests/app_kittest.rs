@@ -434,6 +434,7 @@ fn a_refusal_moves_no_control() {
     harness.run();
     assert_eq!(harness.state().refused_message(), None);
     assert_eq!(rect_of(&harness, "Tire order β"), beta);
+}
 
 /// The app with the sweep on (four values of α at the defaults), all four runs computed.
 fn swept(harness: &mut Harness<'static, FracrideApp>) {
@@ -578,7 +579,6 @@ fn on_a_phone_the_parameter_drawer_spans_the_screen_and_its_sliders_fit() {
         .query_by_role_and_label(Role::Slider, "Suspension order α")
         .is_none());
 }
-
 
 /// Steps the harness until every run shows the current parameters.
 fn settle(harness: &mut Harness<'static, FracrideApp>) {

@@ -31,6 +31,9 @@ const GROUPS: [(ParamGroup, &str); 6] = [
 pub fn slider_label(spec: &ParamSpec) -> String {
     if spec.id == ParamId::Dt {
         "Sample rate fs".to_owned()
+    } else if spec.label.ends_with(spec.symbol) {
+        // A symbol that is a word ("Random road seed", symbol "seed") is not said twice.
+        spec.label.to_owned()
     } else {
         format!("{} {}", spec.label, spec.symbol)
     }

@@ -130,10 +130,15 @@ pub fn log10_grid(input: GridInput) -> Vec<GridMark> {
     let mut marks = Vec::new();
     for decade in (lo.floor() as i32)..=(hi.ceil() as i32) {
         let base = f64::from(decade);
-        marks.push(GridMark {
-            value: base,
-            step_size: 1.0,
-        });
+        // egui_plot draws a mark's label even outside the plot's bounds, where it lands on the
+        // neighbouring plot's axis (a stray `0.01` beside `20` of a time axis): only marks
+        // inside the bounds.
+        if (lo..=hi).contains(&base) {
+            marks.push(GridMark {
+                value: base,
+                step_size: 1.0,
+            });
+        }
         for multiple in 2..=9 {
             let value = base + f64::from(multiple).log10();
             if (lo..=hi).contains(&value) {
@@ -298,6 +303,24 @@ pub fn legend_row(ui: &mut egui::Ui, entries: &[LegendEntry]) {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn log_grid_marks_stay_inside_the_bounds() {
+        // 0.1 … 100 Hz with a little margin: no decade below 0.1 Hz or above 100 Hz.
+        let marks = log10_grid(GridInput {
+            bounds: (-1.05, 2.05),
+            base_step_size: 0.01,
+        });
+        assert!(marks
+            .iter()
+            .all(|mark| (-1.05..=2.05).contains(&mark.value)));
+        let decades: Vec<f64> = marks
+            .iter()
+            .filter(|mark| mark.step_size == 1.0)
+            .map(|mark| mark.value)
+            .collect();
+        assert_eq!(decades, vec![-1.0, 0.0, 1.0, 2.0]);
+    }
 
     #[test]
     fn envelope_keeps_the_extremes_of_a_long_record() {
