@@ -1,0 +1,275 @@
+//! The command table: every command's name, summary, flags and the function that runs it.
+//! Usage text, flag checking and dispatch are all read from here.
+
+use crate::error::CliError;
+use crate::flags::Flags;
+use crate::{bench, comfort, frequency, help, hysteresis, response, road, studies};
+use std::io::Write;
+
+/// One command of the CLI.
+pub struct Command {
+    /// What is typed after `fracride-cli`.
+    pub name: &'static str,
+    /// One line for the command list.
+    pub summary: &'static str,
+    /// Further lines for the command's own help (what the output holds).
+    pub details: &'static str,
+    /// The positional argument the command takes before its flags, if any (`study NAME`).
+    pub operand: Option<&'static str>,
+    /// Whether every model flag (the parameter table and the choices) is accepted.
+    pub model_flags: bool,
+    /// The command's own flags.
+    pub flags: &'static [Flag],
+    /// Runs the command, writing its result to the given output.
+    pub run: fn(&mut Flags, &mut dyn Write) -> Result<(), CliError>,
+}
+
+/// One flag of a command.
+pub struct Flag {
+    /// The name without the leading `--`.
+    pub name: &'static str,
+    /// What its value looks like (`HZ`, `N`, `alpha|beta`); `None` for a switch.
+    pub value: Option<&'static str>,
+    /// Whether the command refuses to run without it.
+    pub required: bool,
+    /// One line of help.
+    pub help: &'static str,
+}
+
+impl Flag {
+    /// An optional flag with a value.
+    const fn value(name: &'static str, value: &'static str, help: &'static str) -> Self {
+        Self {
+            name,
+            value: Some(value),
+            required: false,
+            help,
+        }
+    }
+
+    /// A flag with a value the command cannot do without.
+    const fn required(name: &'static str, value: &'static str, help: &'static str) -> Self {
+        Self {
+            name,
+            value: Some(value),
+            required: true,
+            help,
+        }
+    }
+
+    /// A switch: present or not, no value.
+    const fn switch(name: &'static str, help: &'static str) -> Self {
+        Self {
+            name,
+            value: None,
+            required: false,
+            help,
+        }
+    }
+
+    /// `--name VALUE`, `[--name VALUE]` or `[--name]`, as in a synopsis.
+    pub fn synopsis(&self) -> String {
+        let flag = match self.value {
+            Some(value) => format!("--{} {value}", self.name),
+            None => format!("--{}", self.name),
+        };
+        if self.required {
+            flag
+        } else {
+            format!("[{flag}]")
+        }
+    }
+}
+
+/// Every command, in the order of the help text.
+pub const COMMANDS: &[Command] = &[
+    Command {
+        name: "response",
+        summary: "CSV of the time response and its derived outputs, on any --road",
+        details:
+            "Columns t,zc,theta,z1,z2, their velocities (_v) and accelerations (_a), then the\n\
+                  suspension travels (travel1,2, m), dynamic tire loads (tire_load1,2, N) and the\n\
+                  ISO 2631 weighted accelerations (awz, awx, awry), SI units, 0..t-end inclusive.\n\
+                  The stepper gives the four coordinates and their derivatives only.",
+        operand: None,
+        model_flags: true,
+        flags: &[
+            Flag::value(
+                "method",
+                "laplace|stepper",
+                "laplace: inverse Laplace transform (default); stepper: the independent BDF2 \
+                 convolution-quadrature solution",
+            ),
+            Flag::value(
+                "substeps",
+                "N",
+                "stepper steps per output sample, [1, 64], default 4",
+            ),
+        ],
+        run: response::response_csv,
+    },
+    Command {
+        name: "bump",
+        summary: "the response CSV over one cosine bump; peaks of tire load and travel on stderr",
+        details:
+            "The response CSV with --road bump; size the bump with --bump-height M (negative:\n\
+                  a pothole) and --bump-length M.",
+        operand: None,
+        model_flags: true,
+        flags: &[],
+        run: response::bump_csv,
+    },
+    Command {
+        name: "road",
+        summary:
+            "JSON: exact RMS of every output on an ISO 8608 random road, and the realization's",
+        details: "The RMS of the seeded realization is taken over the window 0..t-end.",
+        operand: None,
+        model_flags: true,
+        flags: &[Flag::value(
+            "class",
+            "A..H",
+            "the ISO 8608 road class (the same as --road-class)",
+        )],
+        run: road::road_json,
+    },
+    Command {
+        name: "frf",
+        summary: "CSV f_hz and |H| of the eight FRF entries",
+        details:
+            "Columns f_hz,zc/z01,zc/z02,theta/z01,theta/z02,z1/z01,z1/z02,z2/z01,z2/z02 on a\n\
+                  logarithmic frequency grid.",
+        operand: None,
+        model_flags: true,
+        flags: &[
+            Flag::value("f-min", "HZ", "lowest frequency, Hz"),
+            Flag::value("f-max", "HZ", "highest frequency, Hz"),
+            Flag::value("points", "N", "number of frequencies, [2, 1000000]"),
+            Flag::switch(
+                "outputs",
+                "also travel1,2 (m/m) and tire_load1,2 (N/m) per unit input at z01, z02",
+            ),
+        ],
+        run: frequency::frf_csv,
+    },
+    Command {
+        name: "modes",
+        summary: "JSON: excitation frequency, FRF peaks, complex natural frequencies",
+        details: "Each root has s, f_d_hz, f_n_hz and zeta; --locus gives the roots as one order\n\
+                  varies instead.",
+        operand: None,
+        model_flags: true,
+        flags: &[
+            Flag::switch(
+                "shapes",
+                "each mode's shape (|phi|, phase in degrees per DOF)",
+            ),
+            Flag::value("locus", "alpha|beta", "the roots as this order varies"),
+            Flag::value("from", "X", "first order of the locus, (0, 1], default 0.1"),
+            Flag::value("to", "X", "last order of the locus, (0, 1], default 1"),
+            Flag::value("steps", "N", "orders in the locus, [2, 1000], default 19"),
+        ],
+        run: frequency::modes_json,
+    },
+    Command {
+        name: "validate",
+        summary: "CSV of the 3-DOF benchmark, numerical and exact (the paper's Fig. 8)",
+        details: "Columns t,x1,x2,x3,x1_exact,x2_exact,x3_exact; the largest error on stderr.",
+        operand: None,
+        model_flags: false,
+        flags: &[
+            Flag::value("t-end", "S", "end time, (0, 600] s, default 50"),
+            Flag::value("dt", "S", "time step, (0, 0.5] s, default 0.01"),
+        ],
+        run: studies::validate_csv,
+    },
+    Command {
+        name: "comfort",
+        summary: "JSON: maximum running a_v, overall RMS, interval (paper eq. 31)",
+        details:
+            "--iso gives ISO 2631-1 instead: weighted RMS, MTVV, VDV, crest factor per axis,\n\
+                  the overall total and the comfort scale's verdict.",
+        operand: None,
+        model_flags: true,
+        flags: &[
+            Flag::value("from", "S", "start of the interval, s, default 0"),
+            Flag::value("to", "S", "end of the interval, s, default t-end"),
+            Flag::switch("iso", "ISO 2631-1 weighted evaluation instead"),
+        ],
+        run: comfort::comfort_json,
+    },
+    Command {
+        name: "hysteresis",
+        summary: "CSV y,force of one steady fractional Kelvin loop; its energy on stderr",
+        details: "",
+        operand: None,
+        model_flags: false,
+        flags: &[
+            Flag::required("k", "N/M", "stiffness, [0, 1e9] N/m"),
+            Flag::required("c", "C", "fractional damping, [0, 1e9] N·s^α/m"),
+            Flag::required("order", "X", "fractional order, (0, 1]"),
+            Flag::required("freq-hz", "HZ", "excitation frequency, (0, 1e4] Hz"),
+            Flag::required("amplitude", "M", "displacement amplitude, (0, 1e3] m"),
+            Flag::switch("json", "the loop and its energies as JSON instead"),
+        ],
+        run: hysteresis::hysteresis_csv,
+    },
+    Command {
+        name: "bench",
+        summary: "JSON: median wall time of a full recompute and of its parts",
+        details: "",
+        operand: None,
+        model_flags: true,
+        flags: &[Flag::value(
+            "runs",
+            "N",
+            "recomputes to time, [1, 10000], default 50",
+        )],
+        run: bench::bench_json,
+    },
+    Command {
+        name: "study",
+        summary: "CSV files of one of the paper's studies into --out DIR",
+        details: "Time responses, a_v, spectra, FRF and maxima per study; `validation` and\n\
+                  `hysteresis` write the benchmark and the Kelvin loops.",
+        operand: Some("NAME"),
+        model_flags: false,
+        flags: &[
+            Flag::value(
+                "out",
+                "DIR",
+                "directory for the files, created if missing, default .",
+            ),
+            Flag::value(
+                "rear-input",
+                "paper|delayed",
+                "the rear wheel's road input, default paper",
+            ),
+            Flag::switch("list", "name the studies instead"),
+        ],
+        run: studies::study_csv,
+    },
+    Command {
+        name: "reproduce",
+        summary: "Markdown table: each of the paper's claims against this model (REPRODUCTION.md)",
+        details: "",
+        operand: None,
+        model_flags: false,
+        flags: &[],
+        run: studies::reproduce_markdown,
+    },
+    Command {
+        name: "help",
+        summary: "this text, or one command's flags (the same as COMMAND --help)",
+        details: "",
+        operand: Some("[COMMAND]"),
+        model_flags: false,
+        flags: &[],
+        run: help::help_text,
+    },
+];
+
+/// The command called `name`.
+pub fn find(name: &str) -> Option<&'static Command> {
+    COMMANDS.iter().find(|command| command.name == name)
+}

@@ -1,0 +1,130 @@
+//! `frf` and `modes`: the frequency response and the complex natural frequencies.
+
+use crate::error::CliError;
+use crate::flags::Flags;
+use crate::output::write_json;
+use fracride::analysis::outputs::Derived;
+use fracride::analysis::{frf, modes};
+use fracride::model::half_car::{Dof, HalfCar};
+use fracride::ParamId;
+use std::io::Write;
+
+/// `frf`: |H| of the eight FRF entries (and the derived outputs) on a log grid.
+pub fn frf_csv(flags: &mut Flags, out: &mut dyn Write) -> Result<(), CliError> {
+    let f_min = flags
+        .take_number("f-min", "(0, f-max)")?
+        .unwrap_or(frf::DEFAULT_F_MIN_HZ);
+    let f_max = flags
+        .take_number("f-max", "(f-min, ∞)")?
+        .unwrap_or(frf::DEFAULT_F_MAX_HZ);
+    let points = flags
+        .take_count("points", "[2, 1000000]")?
+        .unwrap_or(frf::DEFAULT_POINTS);
+    let with_outputs = flags.switch("outputs");
+    let params = flags.take_params()?;
+    let grid = frf::log_grid(f_min, f_max, points)?;
+    let result = frf::frf(&params, &grid)?;
+    let mut names: Vec<String> = frf::FrfEntry::ALL.iter().map(|e| e.key()).collect();
+    if with_outputs {
+        for output in Derived::ALL {
+            names.extend(["z01", "z02"].map(|input| format!("{}/{input}", output.key())));
+        }
+    }
+    writeln!(out, "f_hz,{}", names.join(","))?;
+    for (f, row) in result.f_hz.iter().zip(&result.h) {
+        let mut amplitudes: Vec<String> = row.iter().map(|h| h.norm().to_string()).collect();
+        if with_outputs {
+            let derived = fracride::analysis::outputs::derived_frf(&params, *f, row);
+            amplitudes.extend(derived.iter().map(|h| h.norm().to_string()));
+        }
+        writeln!(out, "{f},{}", amplitudes.join(","))?;
+    }
+    Ok(())
+}
+
+/// `modes`: FRF peaks and the complex natural frequencies, or their locus over one order.
+pub fn modes_json(flags: &mut Flags, out: &mut dyn Write) -> Result<(), CliError> {
+    let shapes = flags.switch("shapes");
+    let locus = flags.take_text("locus");
+    let from = flags.take_number("from", "(0, 1]")?;
+    let to = flags.take_number("to", "(0, 1]")?;
+    let steps = flags.take_count("steps", "[2, 1000]")?;
+    let params = flags.take_params()?;
+    let mode_json = |mode: &modes::Mode| {
+        let mut value = serde_json::json!({
+            "mode": modes::mode_name(mode.dominant),
+            "s": mode.s,
+            "f_d_hz": mode.f_d_hz,
+            "f_n_hz": mode.f_n_hz,
+            "zeta": mode.zeta,
+        });
+        if shapes {
+            let shape: serde_json::Map<String, serde_json::Value> = Dof::ALL
+                .iter()
+                .zip(mode.shape)
+                .map(|(dof, [re, im])| {
+                    (
+                        dof.key().to_owned(),
+                        serde_json::json!({
+                            "magnitude": re.hypot(im),
+                            "phase_deg": im.atan2(re).to_degrees(),
+                        }),
+                    )
+                })
+                .collect();
+            value["shape"] = serde_json::Value::Object(shape);
+        }
+        value
+    };
+    if let Some(order) = locus {
+        let id = match order.as_str() {
+            "alpha" => ParamId::Alpha,
+            "beta" => ParamId::Beta,
+            other => {
+                return Err(CliError::usage(format!(
+                    "--locus = '{other}' is not an order; valid: alpha, beta"
+                )))
+            }
+        };
+        let (from, to, steps) = (from.unwrap_or(0.1), to.unwrap_or(1.0), steps.unwrap_or(19));
+        if !(from > 0.0 && to <= 1.0 && from < to && (2..=1000).contains(&steps)) {
+            return Err(CliError::usage(format!(
+                "--from = {from}, --to = {to}, --steps = {steps}: need 0 < from < to ≤ 1 and 2 ≤ steps ≤ 1000"
+            )));
+        }
+        let values: Vec<f64> = (0..steps)
+            .map(|k| from + (to - from) * k as f64 / (steps - 1) as f64)
+            .collect();
+        let points: Vec<serde_json::Value> = modes::root_locus(&params, id, &values)?
+            .iter()
+            .map(|point| {
+                serde_json::json!({ order.as_str(): point.value, "roots": point.modes.iter().map(mode_json).collect::<Vec<_>>() })
+            })
+            .collect();
+        write_json(out, &serde_json::json!({ "locus": points }))?;
+        return Ok(());
+    }
+    let grid = frf::log_grid(
+        frf::DEFAULT_F_MIN_HZ,
+        frf::DEFAULT_F_MAX_HZ,
+        frf::DEFAULT_POINTS,
+    )?;
+    let result = frf::frf(&params, &grid)?;
+    let car = HalfCar::new(&params);
+    let mut peaks = serde_json::Map::new();
+    let mut seeds = Vec::new();
+    for (entry, name) in frf::FrfEntry::ALL.iter().enumerate() {
+        let entry_peaks = result.peaks(&car, entry);
+        seeds.extend(entry_peaks.iter().map(|p| p.f_hz));
+        peaks.insert(name.key(), serde_json::to_value(entry_peaks)?);
+    }
+    let roots = modes::natural_frequencies(&params, &seeds)?;
+    let roots: Vec<serde_json::Value> = roots.iter().map(mode_json).collect();
+    let json = serde_json::json!({
+        "excitation_hz": params.excitation_hz(),
+        "frf_peaks": peaks,
+        "roots": roots,
+    });
+    write_json(out, &json)?;
+    Ok(())
+}

@@ -1,0 +1,176 @@
+//! `response` and `bump`: the time response CSV and its derived outputs.
+
+use crate::error::CliError;
+use crate::flags::Flags;
+use fracride::analysis::iso2631::WeightedChannel;
+use fracride::analysis::outputs::{derived_series, static_tire_load_n, Derived};
+use fracride::analysis::random_road::realization_response;
+use fracride::analysis::{response, time_domain};
+use fracride::model::half_car::Dof;
+use fracride::model::iso8608::RandomRoad;
+use fracride::{Derivative, Params, RoadProfile};
+use std::io::Write;
+
+/// The time response of any road profile with its derived outputs.
+pub struct FullResponse {
+    /// The four coordinates, their derivatives and the weighted accelerations.
+    pub response: response::Response,
+    /// Travels and dynamic tire loads, in the order of `Derived::ALL`.
+    pub derived: [Vec<f64>; 4],
+}
+
+/// Solves `params` on its road: the random road by harmonic superposition, the others by the
+/// inverse Laplace transform.
+pub fn full_response(params: &Params) -> Result<FullResponse, CliError> {
+    let response = match params.road_profile {
+        RoadProfile::Random => {
+            let road = RandomRoad::new(params);
+            if let Some(note) = &road.truncation {
+                eprintln!("note: {note}");
+            }
+            realization_response(params, &road)?
+        }
+        RoadProfile::Sine | RoadProfile::Bump => response::simulate(params)?,
+    };
+    let derived = derived_series(&response, params);
+    Ok(FullResponse { response, derived })
+}
+
+/// `response`: the CSV by the chosen method.
+pub fn response_csv(flags: &mut Flags, out: &mut dyn Write) -> Result<(), CliError> {
+    let method = flags
+        .take_text("method")
+        .unwrap_or_else(|| "laplace".to_owned());
+    let substeps = flags.take_count("substeps", "[1, 64]")?;
+    let params = flags.take_params()?;
+    write_response(&params, &method, substeps, out)
+}
+
+/// The columns of a response CSV.
+struct ResponseTable {
+    t_s: Vec<f64>,
+    values: [[Vec<f64>; 3]; 4],
+    /// Further named columns (derived outputs, weighted accelerations).
+    extra: Vec<(String, Vec<f64>)>,
+    /// Channels unbounded at t = 0, for the note on stderr.
+    unbounded: Vec<String>,
+}
+
+/// The table of the inverse-Laplace response with every derived column.
+fn laplace_table(params: &Params) -> Result<ResponseTable, CliError> {
+    let FullResponse { response, derived } = full_response(params)?;
+    let unbounded = response
+        .unbounded_at_zero
+        .iter()
+        .map(|(dof, d)| format!("{}{}", dof.key(), d.suffix()))
+        .collect();
+    let extra = Derived::ALL
+        .iter()
+        .map(|output| output.key().to_owned())
+        .zip(derived)
+        .chain(
+            WeightedChannel::ALL
+                .iter()
+                .map(|channel| channel.key().to_owned())
+                .zip(response.weighted),
+        )
+        .collect();
+    Ok(ResponseTable {
+        t_s: response.t_s,
+        values: response.values,
+        extra,
+        unbounded,
+    })
+}
+
+/// The table of the BDF2 stepper: the four coordinates and their derivatives only.
+fn stepper_table(params: &Params, substeps: Option<usize>) -> Result<ResponseTable, CliError> {
+    let substeps = substeps.unwrap_or(4);
+    if !(1..=64).contains(&substeps) {
+        return Err(CliError::usage(format!(
+            "--substeps = {substeps} is outside its valid range [1, 64]"
+        )));
+    }
+    let result = time_domain::simulate_stepped(params, substeps, time_domain::Scheme::Bdf2)?;
+    Ok(ResponseTable {
+        t_s: result.t_s,
+        values: result.values,
+        extra: Vec::new(),
+        unbounded: Vec::new(),
+    })
+}
+
+/// The response CSV of `params` by `method`.
+fn write_response(
+    params: &Params,
+    method: &str,
+    substeps: Option<usize>,
+    out: &mut dyn Write,
+) -> Result<(), CliError> {
+    let table = match method {
+        "laplace" => laplace_table(params)?,
+        "stepper" => stepper_table(params, substeps)?,
+        other => {
+            return Err(CliError::usage(format!(
+                "--method = '{other}' is not a method; valid: laplace (inverse Laplace, default), stepper (BDF2 convolution quadrature)"
+            )))
+        }
+    };
+    let mut header = vec!["t".to_owned()];
+    for derivative in Derivative::ALL {
+        for dof in Dof::ALL {
+            header.push(format!("{}{}", dof.key(), derivative.suffix()));
+        }
+    }
+    header.extend(table.extra.iter().map(|(name, _)| name.clone()));
+    writeln!(out, "{}", header.join(","))?;
+    for (k, t) in table.t_s.iter().enumerate() {
+        let mut row = vec![t.to_string()];
+        for derivative in Derivative::ALL {
+            for dof in Dof::ALL {
+                row.push(table.values[dof as usize][derivative as usize][k].to_string());
+            }
+        }
+        row.extend(table.extra.iter().map(|(_, series)| series[k].to_string()));
+        writeln!(out, "{}", row.join(","))?;
+    }
+    if !table.unbounded.is_empty() {
+        eprintln!(
+            "note: {} unbounded at t = 0+ (the paper's rear road input jumps at t = 0); the t = 0 row holds the bounded part",
+            table.unbounded.join(", ")
+        );
+    }
+    Ok(())
+}
+
+/// `bump`: the response over one bump, with its peaks on stderr.
+pub fn bump_csv(flags: &mut Flags, out: &mut dyn Write) -> Result<(), CliError> {
+    let mut params = flags.take_unvalidated_params()?;
+    params.road_profile = RoadProfile::Bump;
+    params.validate()?;
+    let FullResponse { response, derived } = full_response(&params)?;
+    write_response(&params, "laplace", None, out)?;
+    for output in Derived::ALL {
+        let peak = derived[output as usize]
+            .iter()
+            .fold(0.0_f64, |m, v| m.max(v.abs()));
+        let reference = if output.is_tire_load() {
+            format!(
+                " ({:.0} % of the static load {:.0} N)",
+                100.0 * peak / static_tire_load_n(&params, output.wheel()),
+                static_tire_load_n(&params, output.wheel())
+            )
+        } else {
+            String::new()
+        };
+        eprintln!(
+            "peak {}: {peak:.4e} {}{reference}",
+            output.label(),
+            output.unit()
+        );
+    }
+    let bounce = response.series(Dof::Bounce, Derivative::Acceleration);
+    let peak = bounce.iter().fold(0.0_f64, |m, v| m.max(v.abs()));
+    eprintln!("peak body acceleration zc'': {peak:.4e} m/s²");
+    Ok(())
+}

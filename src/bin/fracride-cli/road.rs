@@ -1,0 +1,66 @@
+//! `road`: the ISO 8608 random road's exact statistics and the seeded realization's.
+
+use crate::error::CliError;
+use crate::flags::Flags;
+use crate::output::write_json;
+use fracride::analysis::random_road::statistics_rows;
+use fracride::analysis::recompute::Analyzer;
+use fracride::model::half_car::Dof;
+use fracride::model::iso8608;
+use fracride::{Derivative, RoadProfile};
+use std::io::Write;
+
+/// `road`: the random road's exact statistics and the realization's.
+pub fn road_json(flags: &mut Flags, out: &mut dyn Write) -> Result<(), CliError> {
+    flags.alias("class", "road-class")?;
+    let mut params = flags.take_unvalidated_params()?;
+    params.road_profile = RoadProfile::Random;
+    params.validate()?;
+    let analysis = Analyzer::new().analyze(&params)?;
+    for note in &analysis.notes {
+        eprintln!("note: {note}");
+    }
+    let exact = analysis
+        .random
+        .as_ref()
+        .ok_or_else(|| CliError::runtime("the random road gave no statistics"))?;
+    let rms = |x: &[f64]| (x.iter().map(|v| v * v).sum::<f64>() / x.len().max(1) as f64).sqrt();
+    let response = &analysis.response;
+    let mut realized: Vec<f64> = Vec::new();
+    for dof in Dof::ALL {
+        for derivative in Derivative::ALL {
+            realized.push(rms(response.series(dof, derivative)));
+        }
+    }
+    realized.extend(response.weighted.iter().map(|x| rms(x)));
+    realized.extend(analysis.derived.iter().map(|x| rms(x)));
+    realized.push(analysis.comfort.overall_rms_mps2);
+    realized.push(analysis.iso_comfort.total_mps2);
+    let rows: Vec<serde_json::Value> = statistics_rows(exact)
+        .into_iter()
+        .zip(realized)
+        .map(|((key, label, unit, value), realization)| {
+            serde_json::json!({
+                "output": key, "label": label, "unit": unit,
+                "exact_rms": value, "realization_rms": realization,
+            })
+        })
+        .collect();
+    let (low, high) = iso8608::BAND_CYCLES_PER_M;
+    let json = serde_json::json!({
+        "class": params.road_class.key(),
+        "gd_n0_m3": params.road_class.mean_gd_m3(),
+        "gd_n0_range_m3": params.road_class.gd_range_m3(),
+        "n0_cycles_per_m": iso8608::N0_CYCLES_PER_M,
+        "waviness": iso8608::WAVINESS,
+        "band_cycles_per_m": [low, high],
+        "speed_kmh": params.speed_kmh,
+        "road_rms_m": exact.road_rms_m,
+        "seed": params.road_seed,
+        "realization_window_s": params.t_end_s,
+        "iso_verdict": fracride::analysis::iso2631::verdict(exact.iso_total_mps2),
+        "outputs": rows,
+    });
+    write_json(out, &json)?;
+    Ok(())
+}

@@ -1,0 +1,309 @@
+//! `validate`, `study` and `reproduce`: the paper's benchmark, studies and claims.
+
+use crate::error::CliError;
+use crate::flags::Flags;
+use crate::output::write_csv_file;
+use fracride::analysis::recompute::Analyzer;
+use fracride::analysis::{benchmark, frf, hysteresis, reproduction, studies};
+use fracride::model::half_car::Dof;
+use fracride::{Derivative, RearInput};
+use std::io::Write;
+use std::path::{Path, PathBuf};
+
+const BENCHMARK_HEADER: &str = "t,x1,x2,x3,x1_exact,x2_exact,x3_exact";
+
+/// The benchmark's CSV rows, numerical then exact.
+fn benchmark_rows(result: &benchmark::BenchmarkResult) -> Vec<String> {
+    (0..result.t_s.len())
+        .map(|k| {
+            let mut row = vec![result.t_s[k].to_string()];
+            row.extend(result.numerical.iter().map(|x| x[k].to_string()));
+            row.extend(result.exact.iter().map(|x| x[k].to_string()));
+            row.join(",")
+        })
+        .collect()
+}
+
+/// `validate`: the 3-DOF benchmark as CSV, its largest error on stderr.
+pub fn validate_csv(flags: &mut Flags, out: &mut dyn Write) -> Result<(), CliError> {
+    let t_end = flags.take_number("t-end", "(0, 600] s")?.unwrap_or(50.0);
+    let dt = flags.take_number("dt", "(0, 0.5] s")?.unwrap_or(0.01);
+    if !(t_end > 0.0 && t_end <= 600.0) {
+        return Err(CliError::usage(format!(
+            "--t-end = {t_end} is outside its valid range (0, 600] s"
+        )));
+    }
+    if !(dt > 0.0 && dt <= 0.5) || t_end / dt > fracride::model::params::MAX_SAMPLES as f64 {
+        return Err(CliError::usage(format!(
+            "--dt = {dt} is outside its valid range (0, 0.5] s (and t-end/dt ≤ {})",
+            fracride::model::params::MAX_SAMPLES
+        )));
+    }
+    let result = benchmark::run(t_end, dt);
+    writeln!(out, "{BENCHMARK_HEADER}")?;
+    for row in benchmark_rows(&result) {
+        writeln!(out, "{row}")?;
+    }
+    eprintln!("max |x - x_exact| = {:.3e}", result.max_error);
+    Ok(())
+}
+
+/// What `study NAME` exports.
+enum Export {
+    /// The 3-DOF benchmark (Fig. 8).
+    Validation,
+    /// The fractional Kelvin loops (Fig. 2).
+    Hysteresis,
+    /// One of the parameter studies.
+    Study(&'static studies::Study),
+}
+
+/// `study NAME --out DIR`, or `study --list`.
+pub fn study_csv(flags: &mut Flags, out: &mut dyn Write) -> Result<(), CliError> {
+    if flags.switch("list") {
+        return list_studies(out);
+    }
+    let names: Vec<&str> = studies::STUDIES
+        .iter()
+        .map(|s| s.key)
+        .chain(["validation", "hysteresis"])
+        .collect();
+    let name = flags.operand().ok_or_else(|| {
+        CliError::usage(format!("study needs a name; one of: {}", names.join(", ")))
+    })?;
+    let export = match name {
+        "validation" => Export::Validation,
+        "hysteresis" => Export::Hysteresis,
+        key => Export::Study(studies::study(key).ok_or_else(|| {
+            CliError::usage(format!(
+                "unknown study '{key}'; one of: {}",
+                names.join(", ")
+            ))
+        })?),
+    };
+    let dir = PathBuf::from(flags.take_text("out").unwrap_or_else(|| ".".to_owned()));
+    let rear_input = match flags.take_text("rear-input") {
+        None => RearInput::PaperPhaseLead,
+        Some(key) => RearInput::from_key(&key).ok_or_else(|| {
+            CliError::usage(format!(
+                "--rear-input = '{key}' is not a rear-input model; valid: paper, delayed"
+            ))
+        })?,
+    };
+    std::fs::create_dir_all(&dir)
+        .map_err(|e| CliError::runtime(format!("cannot create {}: {e}", dir.display())))?;
+    match export {
+        Export::Validation => {
+            let result = benchmark::run(50.0, 0.01);
+            let rows = benchmark_rows(&result);
+            write_csv_file(&dir, "validation.csv", BENCHMARK_HEADER, &rows)?;
+            eprintln!("max |x - x_exact| = {:.3e}", result.max_error);
+        }
+        Export::Hysteresis => export_hysteresis(&dir)?,
+        Export::Study(study) => {
+            let result = studies::run_study(study, rear_input, &mut Analyzer::new())?;
+            export_study(&dir, &result)?;
+        }
+    }
+    Ok(())
+}
+
+/// `study --list`: one line per study.
+fn list_studies(out: &mut dyn Write) -> Result<(), CliError> {
+    for s in studies::STUDIES {
+        writeln!(
+            out,
+            "{:22} {} ({}): {} = {}",
+            s.key,
+            s.title,
+            s.figures,
+            s.swept_label(),
+            list_values(&s.values)
+        )?;
+    }
+    writeln!(
+        out,
+        "{:22} 3-DOF benchmark, numerical against analytic (Fig. 8)",
+        "validation"
+    )?;
+    writeln!(
+        out,
+        "{:22} fractional Kelvin loops for varied k, c and α (Fig. 2)",
+        "hysteresis"
+    )?;
+    Ok(())
+}
+
+/// The loops and energies of Fig. 2's cases.
+fn export_hysteresis(dir: &Path) -> Result<(), CliError> {
+    let mut rows = Vec::new();
+    let mut energies = Vec::new();
+    for (varied, k, c, order) in hysteresis::FIGURE_2_CASES {
+        // The cases are the crate's own constants: a refusal here is the library's failure.
+        let result = hysteresis::hysteresis_loop(k, c, order, 1.0, 0.01)
+            .map_err(|e| CliError::runtime(e.to_string()))?;
+        for (y, f) in result.displacement.iter().zip(&result.force) {
+            rows.push(format!("{varied},{k},{c},{order},{y},{f}"));
+        }
+        energies.push(format!(
+            "{varied},{k},{c},{order},{},{}",
+            result.energy_j, result.energy_closed_form_j
+        ));
+    }
+    write_csv_file(
+        dir,
+        "hysteresis_loops.csv",
+        "varied,k,c,order,y,force",
+        &rows,
+    )?;
+    write_csv_file(
+        dir,
+        "hysteresis_energy.csv",
+        "varied,k,c,order,energy_j,energy_closed_form_j",
+        &energies,
+    )
+}
+
+/// The swept values as `a, b, c`.
+fn list_values(values: &[f64]) -> String {
+    values
+        .iter()
+        .map(|v| v.to_string())
+        .collect::<Vec<_>>()
+        .join(", ")
+}
+
+/// Writes the five CSV files of one study: time responses, a_v, spectra, FRF, maxima.
+fn export_study(dir: &Path, result: &studies::StudyResult) -> Result<(), CliError> {
+    let key = result.study.key;
+    let runs = &result.runs;
+    let mut header = vec!["t".to_owned()];
+    for value in result.study.values.iter().take(runs.len()) {
+        for derivative in [Derivative::Displacement, Derivative::Velocity] {
+            for dof in Dof::ALL {
+                header.push(format!("{}{}@{value}", dof.key(), derivative.suffix()));
+            }
+        }
+    }
+    let t_s = &runs
+        .first()
+        .ok_or_else(|| CliError::runtime(format!("study {key} gave no runs")))?
+        .response
+        .t_s;
+    let rows: Vec<String> = (0..t_s.len())
+        .map(|k| {
+            let mut row = vec![t_s[k].to_string()];
+            for run in runs {
+                for derivative in [Derivative::Displacement, Derivative::Velocity] {
+                    for dof in Dof::ALL {
+                        row.push(run.response.series(dof, derivative)[k].to_string());
+                    }
+                }
+            }
+            row.join(",")
+        })
+        .collect();
+    write_csv_file(dir, &format!("{key}_time.csv"), &header.join(","), &rows)?;
+
+    let av_header = std::iter::once("t".to_owned())
+        .chain(result.study.values.iter().map(|v| format!("av@{v}")))
+        .collect::<Vec<_>>()
+        .join(",");
+    let rows: Vec<String> = (0..t_s.len())
+        .map(|k| {
+            std::iter::once(t_s[k].to_string())
+                .chain(
+                    runs.iter()
+                        .map(|run| run.comfort.running_av_mps2[k].to_string()),
+                )
+                .collect::<Vec<_>>()
+                .join(",")
+        })
+        .collect();
+    write_csv_file(dir, &format!("{key}_av.csv"), &av_header, &rows)?;
+
+    let mut rows = Vec::new();
+    for (run, value) in runs.iter().zip(&result.study.values) {
+        let [bounce, pitch] = &run.spectra;
+        for (k, f) in bounce.f_hz.iter().enumerate() {
+            rows.push(format!(
+                "{value},{f},{},{}",
+                bounce.amplitude[k],
+                pitch.amplitude.get(k).copied().unwrap_or(0.0)
+            ));
+        }
+    }
+    write_csv_file(
+        dir,
+        &format!("{key}_spectra.csv"),
+        "value,f_hz,zc_amplitude_m,theta_amplitude_rad",
+        &rows,
+    )?;
+
+    let entries: Vec<String> = frf::FrfEntry::ALL.iter().map(|e| e.key()).collect();
+    let mut rows = Vec::new();
+    for (run, value) in runs.iter().zip(&result.study.values) {
+        for (f, h) in run.frf.f_hz.iter().zip(&run.frf.h) {
+            let amplitudes: Vec<String> = h.iter().map(|v| v.norm().to_string()).collect();
+            rows.push(format!("{value},{f},{}", amplitudes.join(",")));
+        }
+    }
+    write_csv_file(
+        dir,
+        &format!("{key}_frf.csv"),
+        &format!("value,f_hz,{}", entries.join(",")),
+        &rows,
+    )?;
+
+    let rows: Vec<String> = result
+        .metrics
+        .iter()
+        .map(|m| {
+            format!(
+                "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}",
+                m.value,
+                m.excitation_hz,
+                m.max_av_mps2,
+                m.steady_av_mps2,
+                m.steady_amplitude[0],
+                m.steady_amplitude[1],
+                m.steady_amplitude[2],
+                m.steady_amplitude[3],
+                m.transient_peak[0],
+                m.transient_peak[1],
+                m.transient_peak[2],
+                m.transient_peak[3],
+                m.settling_s[0],
+                m.settling_s[1],
+                m.settling_s[2],
+                m.settling_s[3],
+                result.rear_input.key()
+            )
+        })
+        .collect();
+    write_csv_file(
+        dir,
+        &format!("{key}_maxima.csv"),
+        "value,excitation_hz,max_av_mps2,steady_av_mps2,zc_steady_m,theta_steady_rad,z1_steady_m,z2_steady_m,\
+         zc_transient_peak_m,theta_transient_peak_rad,z1_transient_peak_m,z2_transient_peak_m,\
+         zc_settling_s,theta_settling_s,z1_settling_s,z2_settling_s,rear_input",
+        &rows,
+    )?;
+    Ok(())
+}
+
+/// `reproduce`: the claims table of REPRODUCTION.md.
+pub fn reproduce_markdown(_flags: &mut Flags, out: &mut dyn Write) -> Result<(), CliError> {
+    let paper = reproduction::StudySet::compute(RearInput::PaperPhaseLead)?;
+    let delayed = reproduction::StudySet::compute(RearInput::Delayed)?;
+    let (paper_checks, delayed_checks) = (
+        reproduction::check_claims(&paper),
+        reproduction::check_claims(&delayed),
+    );
+    write!(
+        out,
+        "{}",
+        reproduction::report(&paper_checks, &delayed_checks)
+    )?;
+    Ok(())
+}
