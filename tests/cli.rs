@@ -1,5 +1,5 @@
-//! The CLI as a script sees it: output formats, and exit status 2 with one line on stderr for
-//! bad input.
+//! The CLI as a script sees it: output formats, help, and the exit statuses (2 for a usage
+//! error, 1 for a run-time failure, each with one line on stderr).
 
 use std::process::Command;
 
@@ -163,9 +163,6 @@ fn studies_export_their_data() {
     let (code, _, _) = cli(&["study", "hysteresis", "--out", dir.to_str().unwrap()]);
     assert_eq!(code, 0);
     std::fs::remove_dir_all(&dir).ok();
-    let (code, stdout, _) = cli(&["reproduce"]);
-    assert_eq!(code, 0);
-    assert!(stdout.starts_with("| claim |") && stdout.contains("`frf-natural-frequencies`"));
 }
 
 #[test]
@@ -233,6 +230,22 @@ fn bad_input_exits_2_with_one_line_naming_the_parameter() {
         (&["bump", "--t-end", "0.1"], "needs t-end of at least"),
         (&["modes", "--locus", "gamma"], "--locus = 'gamma'"),
         (&["study", "nonsense"], "unknown study 'nonsense'"),
+        (&[], "no command given"),
+        (&["study"], "study needs a name"),
+        (&["help", "nonsense"], "unknown command 'nonsense'"),
+        (&["response", "--t-end"], "--t-end needs a value"),
+        (&["response", "--iso"], "unknown flag --iso for response"),
+        (
+            &["validate", "--alpha", "0.5"],
+            "unknown flag --alpha for validate",
+        ),
+        (&["modes", "--shapes=yes"], "--shapes takes no value"),
+        (
+            &["frf", "--points", "5", "--points", "6"],
+            "--points is given twice",
+        ),
+        (&["hysteresis", "--k", "1"], "--c is required"),
+        (&["response", "extra"], "unexpected argument 'extra'"),
     ] {
         let (code, stdout, stderr) = cli(args);
         assert_eq!(code, 2, "{args:?}");
@@ -243,7 +256,7 @@ fn bad_input_exits_2_with_one_line_naming_the_parameter() {
 }
 
 #[test]
-fn issue_5_commands_run() {
+fn comfort_road_bump_and_mode_options_run() {
     let (code, stdout, _) = cli(&["comfort", "--iso", "--t-end", "5"]);
     assert_eq!(code, 0);
     let json: serde_json::Value = serde_json::from_str(&stdout).unwrap();
@@ -284,4 +297,178 @@ fn issue_5_commands_run() {
     assert_eq!(code, 0);
     let json: serde_json::Value = serde_json::from_str(&stdout).unwrap();
     assert_eq!(json["locus"].as_array().unwrap().len(), 4);
+}
+
+/// A cheap run of every command; the test below fails when a command in the help has none.
+const ONE_RUN_PER_COMMAND: &[&[&str]] = &[
+    &["response", "--t-end", "1"],
+    &["bump", "--t-end", "2"],
+    &["road", "--t-end", "5"],
+    &["frf", "--points", "3"],
+    &["modes"],
+    &["validate", "--t-end", "1"],
+    &["comfort", "--t-end", "2"],
+    &[
+        "hysteresis",
+        "--k",
+        "1",
+        "--c",
+        "1",
+        "--order",
+        "0.5",
+        "--freq-hz",
+        "1",
+        "--amplitude",
+        "1",
+    ],
+    &["bench", "--runs", "1", "--t-end", "1"],
+    &["study", "--list"],
+    &["reproduce"],
+    &["help"],
+];
+
+/// The command names of the general help's COMMANDS section.
+fn commands_in_help() -> Vec<String> {
+    let (code, stdout, _) = cli(&["--help"]);
+    assert_eq!(code, 0);
+    stdout
+        .lines()
+        .skip_while(|line| *line != "COMMANDS")
+        .skip(1)
+        .take_while(|line| !line.is_empty())
+        .filter(|line| line.starts_with("  ") && !line.starts_with("   "))
+        .filter_map(|line| line.split_whitespace().next())
+        .map(str::to_owned)
+        .collect()
+}
+
+#[test]
+fn every_command_in_the_help_runs() {
+    let commands = commands_in_help();
+    assert!(commands.len() >= 12, "{commands:?}");
+    for command in &commands {
+        let args = ONE_RUN_PER_COMMAND
+            .iter()
+            .find(|args| args[0] == command.as_str())
+            .unwrap_or_else(|| panic!("no test runs `{command}`"));
+        let (code, stdout, stderr) = cli(args);
+        assert_eq!(code, 0, "{args:?}: {stderr}");
+        assert!(!stdout.is_empty(), "{args:?}");
+        if command == "reproduce" {
+            assert!(
+                stdout.starts_with("| claim |") && stdout.contains("`frf-natural-frequencies`")
+            );
+        }
+    }
+}
+
+#[test]
+fn help_describes_every_command_and_the_exit_statuses() {
+    let (code, stdout, stderr) = cli(&["--help"]);
+    assert_eq!(code, 0);
+    assert!(stderr.is_empty());
+    for needle in [
+        "USAGE:",
+        "MODEL FLAGS",
+        "--alpha",
+        "EXIT STATUS",
+        "[--f-min HZ]",
+    ] {
+        assert!(stdout.contains(needle), "{needle}");
+    }
+    let (code, help_command, _) = cli(&["help"]);
+    assert_eq!(code, 0);
+    assert_eq!(help_command, stdout);
+}
+
+#[test]
+fn per_command_help_lists_that_commands_flags() {
+    let (code, frf, _) = cli(&["frf", "--help"]);
+    assert_eq!(code, 0);
+    for flag in [
+        "--f-min HZ",
+        "--f-max HZ",
+        "--points N",
+        "--outputs",
+        "--alpha",
+    ] {
+        assert!(frf.contains(flag), "{flag}: {frf}");
+    }
+    assert!(!frf.contains("--locus"), "modes' flags are not frf's");
+    let (code, same, _) = cli(&["help", "frf"]);
+    assert_eq!(code, 0);
+    assert_eq!(same, frf);
+    let (code, hysteresis, _) = cli(&["help", "hysteresis"]);
+    assert_eq!(code, 0);
+    for flag in [
+        "--k",
+        "--c",
+        "--order",
+        "--freq-hz",
+        "--amplitude",
+        "--json",
+    ] {
+        assert!(hysteresis.contains(flag), "{flag}");
+    }
+    assert!(hysteresis.contains("(required)"));
+    assert!(
+        !hysteresis.contains("MODEL FLAGS"),
+        "hysteresis takes no model flags"
+    );
+    let (code, study, _) = cli(&["study", "--help"]);
+    assert_eq!(code, 0);
+    assert!(study.contains("USAGE: fracride-cli study NAME"));
+    assert!(study.contains("--rear-input paper|delayed") && study.contains("--list"));
+}
+
+#[test]
+fn an_unknown_flag_or_command_suggests_the_closest() {
+    for (args, suggestion) in [
+        (&["response", "--alpah", "0.5"][..], "did you mean --alpha?"),
+        (&["frf", "--point", "5"], "did you mean --points?"),
+        (&["modes", "--shape"], "did you mean --shapes?"),
+        (&["respnse"], "did you mean 'response'?"),
+    ] {
+        let (code, stdout, stderr) = cli(args);
+        assert_eq!(code, 2, "{args:?}");
+        assert!(stdout.is_empty());
+        assert_eq!(stderr.lines().count(), 1, "{stderr}");
+        assert!(stderr.contains(suggestion), "{args:?}: {stderr}");
+    }
+    let (code, _, stderr) = cli(&["response", "--bogus", "1"]);
+    assert_eq!(code, 2);
+    assert!(!stderr.contains("did you mean"), "{stderr}");
+}
+
+#[test]
+fn version_prints_the_crate_version() {
+    let (code, stdout, _) = cli(&["--version"]);
+    assert_eq!(code, 0);
+    assert_eq!(
+        stdout,
+        format!("fracride-cli {}\n", env!("CARGO_PKG_VERSION"))
+    );
+}
+
+#[test]
+fn a_run_time_failure_exits_1_with_one_line() {
+    let file = std::env::temp_dir().join(format!("fracride-not-a-dir-{}", std::process::id()));
+    std::fs::write(&file, "a file, not a directory").unwrap();
+    let below_a_file = file.join("out");
+    for args in [
+        vec!["study", "speed", "--out", "/proc/forbidden-dir"],
+        vec![
+            "study",
+            "hysteresis",
+            "--out",
+            below_a_file.to_str().unwrap(),
+        ],
+    ] {
+        let (code, stdout, stderr) = cli(&args);
+        assert_eq!(code, 1, "{args:?}: {stderr}");
+        assert!(stdout.is_empty());
+        assert_eq!(stderr.lines().count(), 1, "{args:?}: {stderr}");
+        assert!(stderr.starts_with("error: cannot create"), "{stderr}");
+    }
+    std::fs::remove_file(&file).ok();
 }
