@@ -31,7 +31,8 @@ pub mod app;
 pub mod model;
 pub mod numerics;
 
-pub use analysis::response::{Derivative, Response};
+pub use analysis::response::Response;
+pub use model::half_car::Derivative;
 pub use model::params::{
     ChoiceId, ParamError, ParamId, Params, RearInput, RoadClass, RoadProfile, CHOICES, PARAMS,
 };

@@ -9,9 +9,9 @@
 //! is `−(k1 + h1 (iω)^β)(Z1 − Z01)`: the two agree only if the solver is right (tested).
 
 use crate::analysis::frf::frf_at;
-use crate::analysis::iso2631::weighted_accelerations;
-use crate::analysis::response::{Derivative, Response};
-use crate::model::half_car::{Dof, FractionalPowers, HalfCar, Wheel};
+use crate::analysis::response::Response;
+use crate::model::half_car::{Derivative, Dof, FractionalPowers, HalfCar, Wheel};
+use crate::model::iso2631_weighting::weighted_accelerations;
 use crate::model::params::{Params, RearInput, RoadClass};
 use num_complex::Complex64;
 use std::f64::consts::TAU;

@@ -7,10 +7,10 @@
 //! temporal PSD is `Gd(f/v)/v`). The realization superposes each harmonic's steady response:
 //! it is stationary from `t = 0` (no start-up transient) and its mean square tends to `σ²`.
 
-use crate::analysis::iso2631::WeightedChannel;
 use crate::analysis::outputs::{Derived, HarmonicResponse};
-use crate::analysis::response::{Derivative, Response};
-use crate::model::half_car::{Dof, HalfCar};
+use crate::analysis::response::Response;
+use crate::model::half_car::{Derivative, Dof, HalfCar};
+use crate::model::iso2631_weighting::WeightedChannel;
 use crate::model::iso8608::{displacement_psd_m3, RandomRoad, BAND_CYCLES_PER_M};
 use crate::model::params::{ParamError, Params};
 use num_complex::Complex64;

@@ -8,13 +8,14 @@
 
 use crate::analysis::comfort::{comfort, Comfort, DEFAULT_WINDOW_S};
 use crate::analysis::frf::{self, Frf, FrfError, FrfPeak};
-use crate::analysis::iso2631::{IsoComfort, WeightedChannel};
+use crate::analysis::iso2631::IsoComfort;
 use crate::analysis::modes::{natural_frequencies, Mode};
 use crate::analysis::outputs::{derived_series, TireContact};
 use crate::analysis::random_road::{random_statistics, realization_response, RandomStatistics};
-use crate::analysis::response::{Derivative, Response, ResponseSolver, SolveError};
+use crate::analysis::response::{Response, ResponseSolver, SolveError};
 use crate::analysis::spectrum::{amplitude_spectrum, steady_spectrum, Spectrum};
-use crate::model::half_car::{Dof, HalfCar};
+use crate::model::half_car::{Derivative, Dof, HalfCar};
+use crate::model::iso2631_weighting::WeightedChannel;
 use crate::model::iso8608::RandomRoad;
 use crate::model::params::{Params, RoadProfile};
 use crate::model::road::RoadSurface;

@@ -8,47 +8,14 @@
 //! before the FFT and added back in closed form, `c t^{−p−1} e^{−λt}/Γ(−p)`. The remainder
 //! decays at least like `s^{floor}` and inverts to near machine precision.
 
-use crate::analysis::iso2631::{weighted_accelerations, WeightedChannel};
-use crate::model::half_car::{Dof, FractionalPowers, HalfCar, Wheel};
+use crate::model::half_car::{Derivative, Dof, FractionalPowers, HalfCar, Wheel};
+use crate::model::iso2631_weighting::{weighted_accelerations, WeightedChannel};
 use crate::model::params::{ParamError, Params};
 use crate::model::road::LaplaceRoad;
 use crate::numerics::nilt::{Nilt, NiltGrid};
 use crate::numerics::series::{BasisCombination, ShiftedPowerBasis, SingularPart};
 use num_complex::Complex64;
 use rustfft::FftPlanner;
-
-/// Displacement, velocity or acceleration.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
-pub enum Derivative {
-    /// `x`, m or rad.
-    Displacement = 0,
-    /// `x'`, m/s or rad/s.
-    Velocity = 1,
-    /// `x''`, m/s² or rad/s².
-    Acceleration = 2,
-}
-
-impl Derivative {
-    /// All three, by order.
-    pub const ALL: [Self; 3] = [Self::Displacement, Self::Velocity, Self::Acceleration];
-
-    /// The suffix of CSV column names: `""`, `"_v"`, `"_a"`.
-    pub fn suffix(self) -> &'static str {
-        ["", "_v", "_a"][self as usize]
-    }
-
-    /// The unit for a degree of freedom, e.g. `m/s²` or `rad/s`.
-    pub fn unit(self, dof: Dof) -> &'static str {
-        match (dof == Dof::Pitch, self) {
-            (false, Self::Displacement) => "m",
-            (false, Self::Velocity) => "m/s",
-            (false, Self::Acceleration) => "m/s²",
-            (true, Self::Displacement) => "rad",
-            (true, Self::Velocity) => "rad/s",
-            (true, Self::Acceleration) => "rad/s²",
-        }
-    }
-}
 
 /// Settings of the inverse transform; the defaults serve every valid parameter set.
 #[derive(Clone, Copy, Debug, PartialEq)]

@@ -4,9 +4,8 @@
 
 use crate::analysis::frf::steady_state_gains;
 use crate::analysis::recompute::{Analysis, AnalysisError, Analyzer};
-use crate::model::half_car::{Dof, HalfCar};
+use crate::model::half_car::{Derivative, Dof, HalfCar};
 use crate::model::params::{ParamId, Params, RearInput};
-use crate::Derivative;
 use num_complex::Complex64;
 
 /// Which views the paper shows for a study (the app arranges these).

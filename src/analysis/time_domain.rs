@@ -9,8 +9,7 @@
 //! no FFT. Each step solves one 4×4 system; the memory of the fractional dampers costs `O(n)`
 //! per step, `O(N²)` in all.
 
-use crate::analysis::response::Derivative;
-use crate::model::half_car::{Dof, HalfCar, Wheel};
+use crate::model::half_car::{Derivative, Dof, HalfCar, Wheel};
 use crate::model::params::{ParamError, Params};
 use crate::model::road::WheelInputs;
 use crate::numerics::fractional::{bdf2_weights, grunwald_letnikov_weights};

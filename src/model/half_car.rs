@@ -53,6 +53,39 @@ impl Dof {
     }
 }
 
+/// Displacement, velocity or acceleration.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub enum Derivative {
+    /// `x`, m or rad.
+    Displacement = 0,
+    /// `x'`, m/s or rad/s.
+    Velocity = 1,
+    /// `x''`, m/s² or rad/s².
+    Acceleration = 2,
+}
+
+impl Derivative {
+    /// All three, by order.
+    pub const ALL: [Self; 3] = [Self::Displacement, Self::Velocity, Self::Acceleration];
+
+    /// The suffix of CSV column names: `""`, `"_v"`, `"_a"`.
+    pub fn suffix(self) -> &'static str {
+        ["", "_v", "_a"][self as usize]
+    }
+
+    /// The unit for a degree of freedom, e.g. `m/s²` or `rad/s`.
+    pub fn unit(self, dof: Dof) -> &'static str {
+        match (dof == Dof::Pitch, self) {
+            (false, Self::Displacement) => "m",
+            (false, Self::Velocity) => "m/s",
+            (false, Self::Acceleration) => "m/s²",
+            (true, Self::Displacement) => "rad",
+            (true, Self::Velocity) => "rad/s",
+            (true, Self::Acceleration) => "rad/s²",
+        }
+    }
+}
+
 /// Which road input drives a response.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum Wheel {

@@ -3,3 +3,4 @@
 pub mod fractional;
 pub mod nilt;
 pub mod series;
+pub mod signal;

@@ -1,0 +1,50 @@
+//! Pure functions on uniformly sampled signals: the cumulative trapezoidal integral and the
+//! running RMS of ISO 2631-1 (eq. 2), which both comfort measures use.
+
+/// The cumulative trapezoidal integral of `values` sampled every `dt`, starting at 0.
+pub fn cumulative_integral(values: &[f64], dt: f64) -> Vec<f64> {
+    let mut cumulative = Vec::with_capacity(values.len());
+    let mut total = 0.0;
+    for (k, value) in values.iter().enumerate() {
+        if k > 0 {
+            total += 0.5 * (values[k - 1] + value) * dt;
+        }
+        cumulative.push(total);
+    }
+    cumulative
+}
+
+/// How a running RMS treats its first `window` seconds, where the window reaches back before
+/// the record.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum RecordStart {
+    /// The mean over `[0, t]` (how the paper's time-dependent a_v is read here).
+    AverageSoFar,
+    /// The signal is zero before `t = 0` and the mean is over the whole window (ISO 2631-1
+    /// eq. 2 taken literally: a running RMS never exceeds the largest one of a stationary
+    /// signal).
+    ZeroBefore,
+}
+
+/// The running RMS of a signal given by its squares, sampled every `dt`: at each sample, the
+/// root of the mean square over the preceding `window_s` (ISO 2631-1's running RMS with
+/// linear integration, eq. 2); `start` says what it is while `t` is shorter than the window.
+pub fn running_rms(squared: &[f64], dt: f64, window_s: f64, start: RecordStart) -> Vec<f64> {
+    let cumulative = cumulative_integral(squared, dt);
+    let window_steps = ((window_s / dt).round() as usize).max(1);
+    (0..squared.len())
+        .map(|k| {
+            let first = k.saturating_sub(window_steps);
+            let span = match start {
+                RecordStart::AverageSoFar => (k - first) as f64 * dt,
+                RecordStart::ZeroBefore => window_steps as f64 * dt,
+            };
+            match (k > first, start) {
+                (true, _) => ((cumulative[k] - cumulative[first]) / span).max(0.0).sqrt(),
+                // At t = 0 the mean so far is the value itself; over a whole window, nothing.
+                (false, RecordStart::AverageSoFar) => squared[k].sqrt(),
+                (false, RecordStart::ZeroBefore) => 0.0,
+            }
+        })
+        .collect()
+}
