@@ -36,7 +36,6 @@ type ModulePath = Vec<String>;
 struct SourceFile {
     /// Path relative to the crate root, e.g. `src/model/params/mod.rs`.
     display: String,
-    module: ModulePath,
     uses: Vec<PathUse>,
 }
 
@@ -96,7 +95,10 @@ fn code_only(source: &str) -> String {
                     i += 1;
                 }
             }
-        } else if c == 'r' && (next == Some('"') || next == Some('#')) && !is_ident_char(prev(&chars, i)) {
+        } else if c == 'r'
+            && (next == Some('"') || next == Some('#'))
+            && !is_ident_char(prev(&chars, i))
+        {
             // Raw string r"…" or r#"…"#.
             let mut j = i + 1;
             let mut hashes = 0;
@@ -130,7 +132,10 @@ fn code_only(source: &str) -> String {
         } else if c == '\'' {
             // A character literal ('x', '\n', '\u{..}'); otherwise a lifetime.
             let end = if next == Some('\\') {
-                chars[i + 2..].iter().position(|&c| c == '\'').map(|p| i + 2 + p + 1)
+                chars[i + 2..]
+                    .iter()
+                    .position(|&c| c == '\'')
+                    .map(|p| i + 2 + p + 1)
             } else if chars.get(i + 2) == Some(&'\'') {
                 Some(i + 3)
             } else {
@@ -292,7 +297,9 @@ fn parse(display: String, module: ModulePath, source: &str) -> SourceFile {
                 let mut segments = vec![token.to_owned()];
                 let mut j = i + 1;
                 while tokens.get(j).is_some_and(|t| t == "::")
-                    && tokens.get(j + 1).is_some_and(|t| t.chars().all(is_ident_char))
+                    && tokens
+                        .get(j + 1)
+                        .is_some_and(|t| t.chars().all(is_ident_char))
                 {
                     segments.push(tokens[j + 1].clone());
                     j += 2;
@@ -310,11 +317,7 @@ fn parse(display: String, module: ModulePath, source: &str) -> SourceFile {
         }
         i += 1;
     }
-    SourceFile {
-        display,
-        module,
-        uses,
-    }
+    SourceFile { display, uses }
 }
 
 /// The library's files by module path, and the re-exports of each: item name → the full path
@@ -496,7 +499,9 @@ fn layer(module: &ModulePath) -> &str {
 }
 
 fn in_layers(module: &ModulePath, layers: &[&str]) -> bool {
-    module.first().is_some_and(|first| layers.contains(&first.as_str()))
+    module
+        .first()
+        .is_some_and(|first| layers.contains(&first.as_str()))
 }
 
 fn describe(library: &Library, components: &[Vec<ModulePath>]) -> String {
