@@ -7,6 +7,9 @@
 //! to the left at the speed v. The springs are zigzags, a viscous damper (order 1) is the
 //! classical dashpot, a fractional damper (order below 1) the springpot diamond, as in the
 //! fractional-viscoelasticity literature (Koeller 1984).
+//!
+//! This file is over 600 lines because the scene fitting (`MotionRange`, `vertical_extent_m`,
+//! `Scene`) and its test sit beside the drawing. They can move to a `car_scene.rs` of their own.
 
 use super::playback::{sample_at, Playback, RATE_RANGE};
 use super::plot_axis::record_drawing;

@@ -9,6 +9,10 @@
 //!
 //! The same struct runs natively (`eframe::run_native`), in the browser (`eframe::WebRunner`)
 //! and headless in the `egui_kittest` tests, which call [`FracrideApp::ui`].
+//!
+//! This file is over 600 lines because the frame loop, the refresh of the results cache and
+//! the status line sit together. The refresh (`refresh`, `SweepSlot`) and `status_ui` can move
+//! beside `status.rs`.
 
 mod bench;
 mod car_view;

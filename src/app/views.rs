@@ -2,6 +2,9 @@
 //! the pinned run) and never computes a response itself. This file holds what they share and
 //! the time and phase views; the frequency views are in `frequency_view`, the comfort view in
 //! `comfort_view`.
+//!
+//! This file is over 600 lines because the time and phase views still share it with the view
+//! list. They can move to files of their own, one view per file with one `ui` contract.
 
 use super::hysteresis_view::HysteresisView;
 use super::modes_view::ModesView;

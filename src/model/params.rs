@@ -5,6 +5,10 @@
 //! presets), label, symbol, unit, default (paper Table 1 and §4), the range in which the solver
 //! accepts it, and the narrower range a slider offers. Everything that lists parameters reads
 //! this table instead of keeping a copy of the list.
+//!
+//! This file is over 600 lines because it holds the parameter table, the choices, validation
+//! and errors together. The planned split is `params/` with `table.rs`, `choices.rs` and
+//! `validation.rs`; it keeps every public path through re-exports.
 
 use std::fmt;
 
