@@ -567,13 +567,13 @@ mod tests {
         let bound = note.bound.expect("the sinusoid names an amplitude");
         // A lift-off at 0.1 m puts the amplitude that avoids it below 0.1 m; the loads are
         // finite, so it is above zero. (Its exact value is checked against the solver in
-        // `tests/beyond_paper.rs`.)
+        // `tests/solver/beyond_paper.rs`.)
         assert!(bound.value > 0.0 && bound.value < 0.1, "{bound:?}");
         assert!(note
             .text
             .contains(&format!("A = {} m at 70 km/h", format_value(bound.value))));
         // The steady oscillation at 0.1 m stays within the static loads (checked against the
-        // settled time response in `tests/beyond_paper.rs`): the lift-off is the start-up's.
+        // settled time response in `tests/solver/beyond_paper.rs`): the lift-off is the start-up's.
         assert!(note.brief.ends_with("start-up only"), "{}", note.brief);
         // The time-domain note is not told twice.
         assert_eq!(

@@ -19,7 +19,7 @@
 //! [`MAX_FRAGMENT_BYTES`] of a fragment are read. The fragment's flags `bench`, `dev` and
 //! `study=NAME` belong to the app and are passed through, not reported.
 //!
-//! Plain Rust, no egui: tested natively (`tests/app_teaching.rs`).
+//! Plain Rust, no egui: tested natively (`tests/app/teaching.rs`).
 
 use super::sweep::{self, SweepSettings, MAX_VALUES};
 use super::View;

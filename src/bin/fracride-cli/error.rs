@@ -18,6 +18,9 @@ pub enum CliError {
     Usage(String),
     /// A computation that failed, or an I/O error.
     Runtime(String),
+    /// The reader of the output went away (`fracride-cli response | head`): nothing is wrong,
+    /// so the command stops quietly, as the Unix tools do.
+    OutputClosed,
 }
 
 impl CliError {
@@ -42,6 +45,7 @@ impl CliError {
                 eprintln!("error: {message}");
                 ExitCode::from(1)
             }
+            Self::OutputClosed => ExitCode::SUCCESS,
         }
     }
 }
@@ -87,6 +91,9 @@ impl From<AnalysisError> for CliError {
 
 impl From<std::io::Error> for CliError {
     fn from(error: std::io::Error) -> Self {
+        if error.kind() == std::io::ErrorKind::BrokenPipe {
+            return Self::OutputClosed;
+        }
         Self::runtime(error.to_string())
     }
 }

@@ -3,8 +3,6 @@
 //! way), the shared time cursor, presets and guided experiments, in the headless
 //! app where a widget is involved.
 
-#![cfg(feature = "app")]
-
 use egui::accesskit::Role;
 use egui_kittest::kittest::{NodeT as _, Queryable as _};
 use egui_kittest::Harness;

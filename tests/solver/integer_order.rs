@@ -1,9 +1,7 @@
 //! α = β = 1: the fractional model becomes an ordinary viscous half car, integrated here as
 //! an ODE by RK4. The inverse Laplace result must match it to 1e−6 of each quantity's peak.
 
-mod common;
-
-use common::{channels, integer_order_reference, relative_max_error};
+use crate::common::{channels, integer_order_reference, relative_max_error};
 use fracride::analysis::response::simulate;
 use fracride::{Params, RearInput};
 
@@ -26,7 +24,7 @@ fn check(rear_input: RearInput) {
         println!(
             "{:?} {name}: max error / peak = {error:.2e} at sample {}",
             rear_input,
-            common::argmax_error(&numerical[first..], &exact[first..]) + first
+            crate::common::argmax_error(&numerical[first..], &exact[first..]) + first
         );
         worst = worst.max(error);
     }

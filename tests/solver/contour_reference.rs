@@ -2,9 +2,7 @@
 //! same transforms: residues plus the branch-cut integral (see `common::contour_reference`).
 //! The target is 1e−6 of each quantity's peak, accelerations included, for both rear inputs.
 
-mod common;
-
-use common::{channels, contour_reference};
+use crate::common::{channels, contour_reference};
 use fracride::analysis::response::simulate;
 use fracride::{Params, RearInput};
 

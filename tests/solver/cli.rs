@@ -1,5 +1,6 @@
 //! The CLI as a script sees it: output formats, help, and the exit statuses (2 for a usage
-//! error, 1 for a run-time failure, each with one line on stderr).
+//! error, 1 for a run-time failure, each with one line on stderr; 0 and no message when the
+//! reader of the output goes away).
 
 use std::process::Command;
 
@@ -471,4 +472,26 @@ fn a_run_time_failure_exits_1_with_one_line() {
         assert!(stderr.starts_with("error: cannot create"), "{stderr}");
     }
     std::fs::remove_file(&file).ok();
+}
+
+#[test]
+fn a_closed_output_pipe_stops_the_command_quietly() {
+    // `fracride-cli response | head -2`: the reader leaves after two lines, long before the
+    // ~2 MB of CSV are written, and the command must neither report an error nor fail.
+    use std::io::{BufRead, BufReader};
+    use std::process::Stdio;
+    let mut child = Command::new(env!("CARGO_BIN_EXE_fracride-cli"))
+        .args(["response", "--t-end", "20", "--dt", "0.001"])
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .expect("the CLI runs");
+    let mut lines = BufReader::new(child.stdout.take().unwrap()).lines();
+    assert!(lines.next().unwrap().unwrap().starts_with("t"));
+    assert!(lines.next().is_some());
+    drop(lines);
+    let output = child.wait_with_output().unwrap();
+    let stderr = String::from_utf8_lossy(&output.stderr);
+    assert!(stderr.is_empty(), "{stderr}");
+    assert_eq!(output.status.code(), Some(0));
 }

@@ -1,5 +1,4 @@
 //! Shared helpers of the integration tests: independent references and error measures.
-#![allow(dead_code)] // each test binary uses its own subset
 
 use fracride::model::half_car::{Dof, HalfCar, Road};
 use fracride::{Derivative, Params, RearInput};

@@ -2,8 +2,6 @@
 //! reacts to its sliders and typed values, refuses out-of-range values without moving any
 //! control, renders every view and sweeps.
 
-#![cfg(feature = "app")]
-
 use egui::accesskit::Role;
 use egui_kittest::kittest::{NodeT as _, Queryable as _};
 use egui_kittest::Harness;

@@ -4,9 +4,7 @@
 //! tire load from Newton's law against the tire's own fractional law; the random road's
 //! realization against its exact frequency-domain statistics; mode shapes as null vectors.
 
-mod common;
-
-use common::{relative_max_error, viscous_reference};
+use crate::common::{relative_max_error, viscous_reference};
 use fracride::analysis::modes::{natural_frequencies, root_locus};
 use fracride::analysis::outputs::{derived_series, HarmonicResponse};
 use fracride::analysis::random_road::{

@@ -3,9 +3,7 @@
 //! parameters. The stepper's error must fall as its step halves, and the inverse Laplace
 //! result must lie within the stepper's own (Richardson) error estimate.
 
-mod common;
-
-use common::{channels, relative_max_error};
+use crate::common::{channels, relative_max_error};
 use fracride::analysis::response::simulate;
 use fracride::analysis::time_domain::{simulate_stepped, Scheme};
 use fracride::{Params, RearInput};

@@ -1,0 +1,8 @@
+//! The app's integration tests, headless (egui_kittest without a GPU), one test crate so that
+//! it compiles and links once: `kittest` drives the controls and views, `teaching` the URL
+//! state, the shared cursor, presets and guided experiments.
+
+#![cfg(feature = "app")]
+
+mod kittest;
+mod teaching;
