@@ -17,9 +17,10 @@ fn recompute(c: &mut Criterion) {
         b.iter(|| analyzer.analyze(black_box(&params)).expect("valid"))
     });
     let mut solver = ResponseSolver::new();
+    let valid = params.validate().expect("the defaults are valid");
     c.bench_function(
         "time response (12 channels + 3 ISO-weighted, 0-20 s at 200 Hz)",
-        |b| b.iter(|| solver.solve(black_box(&params)).expect("valid")),
+        |b| b.iter(|| solver.solve(black_box(&valid)).expect("valid")),
     );
     let grid = frf::log_grid(
         frf::DEFAULT_F_MIN_HZ,
@@ -28,7 +29,7 @@ fn recompute(c: &mut Criterion) {
     )
     .expect("valid grid");
     c.bench_function("FRF at 2000 frequencies", |b| {
-        b.iter(|| frf::frf(black_box(&params), &grid).expect("valid"))
+        b.iter(|| frf::frf(black_box(&valid), &grid))
     });
     for profile in [RoadProfile::Random, RoadProfile::Bump] {
         let params = Params {

@@ -34,5 +34,6 @@ pub mod numerics;
 pub use analysis::response::Response;
 pub use model::half_car::Derivative;
 pub use model::params::{
-    ChoiceId, ParamError, ParamId, Params, RearInput, RoadClass, RoadProfile, CHOICES, PARAMS,
+    ChoiceId, ParamError, ParamId, Params, RearInput, RoadClass, RoadProfile, ValidParams, CHOICES,
+    PARAMS,
 };

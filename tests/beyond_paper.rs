@@ -262,7 +262,7 @@ fn tire_load_by_newton_matches_the_tire_law() {
         ..Params::default()
     };
     let road = RandomRoad::new(&params);
-    let response = realization_response(&params, &road).unwrap();
+    let response = realization_response(&params.validate().unwrap(), &road);
     let derived = derived_series(&response, &params);
     let car = HalfCar::new(&params);
     let v = params.speed_mps();
@@ -290,8 +290,8 @@ fn random_statistics_converge() {
         road_profile: RoadProfile::Random,
         ..Params::default()
     };
-    let coarse = random_statistics_with(&params, 1001).unwrap();
-    let fine = random_statistics_with(&params, 8001).unwrap();
+    let coarse = random_statistics_with(&params.validate().unwrap(), 1001);
+    let fine = random_statistics_with(&params.validate().unwrap(), 8001);
     let change = (coarse.iso_total_mps2 / fine.iso_total_mps2 - 1.0)
         .abs()
         .max((coarse.derived[2] / fine.derived[2] - 1.0).abs())
@@ -317,10 +317,10 @@ fn realization_rms_tends_to_the_exact_statistics() {
         dt_s: 0.0025,
         ..Params::default()
     };
-    let exact = random_statistics(&params).unwrap();
+    let exact = random_statistics(&params.validate().unwrap());
     let road = RandomRoad::new(&params);
     assert!(road.truncation.is_none());
-    let response = realization_response(&params, &road).unwrap();
+    let response = realization_response(&params.validate().unwrap(), &road);
     let derived = derived_series(&response, &params);
     let rms = |x: &[f64]| (x.iter().map(|v| v * v).sum::<f64>() / x.len() as f64).sqrt();
     let checks = [
@@ -364,7 +364,7 @@ fn realization_matches_the_viscous_ode() {
         ..Params::default()
     };
     let road = RandomRoad::new(&params);
-    let response = realization_response(&params, &road).unwrap();
+    let response = realization_response(&params.validate().unwrap(), &road);
     let (v, wheelbase) = (params.speed_mps(), params.a_m + params.b_m);
     let height = |x: f64| -> (f64, f64) {
         road.harmonics
@@ -409,7 +409,7 @@ fn mode_shapes_are_null_vectors_and_the_locus_is_continuous() {
         ..Params::default()
     };
     let car = HalfCar::new(&params);
-    for mode in natural_frequencies(&params, &[]).unwrap() {
+    for mode in natural_frequencies(&params.validate().unwrap(), &[]) {
         let shape = Vector4::from_fn(|i, _| Complex64::new(mode.shape[i][0], mode.shape[i][1]));
         let m = car.dynamic_stiffness(mode.root());
         let residual = (m * shape).norm() / (m.norm() * shape.norm());

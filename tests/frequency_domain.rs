@@ -49,7 +49,7 @@ fn steady_amplitudes_equal_the_frf_prediction() {
 fn bounce_peak_near_the_papers_0_93_hz_and_wheel_hop_near_7_2_hz() {
     let params = Params::default();
     let grid = log_grid(0.1, 30.0, 2000).unwrap();
-    let response = frf(&params, &grid).unwrap();
+    let response = frf(&params.validate().unwrap(), &grid);
     let car = HalfCar::new(&params);
     let peaks = response.peaks(&car, 0); // |zc/z01|
     println!("|zc/z01| peaks: {peaks:?}");
@@ -127,7 +127,7 @@ fn roots_match_the_polynomial_in_the_square_root_of_s() {
         .map(|w| w * w)
         .collect();
     expected.sort_by(|a, b| a.im.total_cmp(&b.im));
-    let modes = natural_frequencies(&params, &[]).unwrap();
+    let modes = natural_frequencies(&params.validate().unwrap(), &[]);
     println!("companion roots: {expected:?}");
     assert_eq!(modes.len(), 4);
     assert_eq!(expected.len(), 4);

@@ -1,7 +1,7 @@
 //! Frequency response functions `H(ω) = M(iω)⁻¹F(ω)` (paper eq. 29) and their peaks.
 
 use crate::model::half_car::{Dof, HalfCar, Wheel};
-use crate::model::params::{ParamError, Params};
+use crate::model::params::{ParamError, Params, ValidParams};
 use num_complex::Complex64;
 use std::f64::consts::PI;
 
@@ -77,9 +77,6 @@ pub struct FrfPeak {
 /// Why an FRF could not be computed.
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
 pub enum FrfError {
-    /// A model parameter is out of range.
-    #[error(transparent)]
-    InvalidParams(#[from] ParamError),
     /// The frequency grid is empty or not increasing and positive.
     #[error("frequency grid f-min = {f_min} Hz, f-max = {f_max} Hz, points = {points}: need 0 < f-min < f-max and 2 ≤ points ≤ 1000000")]
     InvalidGrid {
@@ -132,14 +129,13 @@ pub fn frf_at(car: &HalfCar, f_hz: f64) -> [Complex64; 8] {
     })
 }
 
-/// `H(ω)` of `params` at the frequencies `f_hz`.
-pub fn frf(params: &Params, f_hz: &[f64]) -> Result<Frf, FrfError> {
-    params.validate()?;
+/// `H(ω)` of checked `params` at the frequencies `f_hz` (paper eqs. 17–26 at `s = iω`).
+pub fn frf(params: &ValidParams, f_hz: &[f64]) -> Frf {
     let car = HalfCar::new(params);
-    Ok(Frf {
+    Frf {
         f_hz: f_hz.to_vec(),
         h: f_hz.iter().map(|&f| frf_at(&car, f)).collect(),
-    })
+    }
 }
 
 impl Frf {
@@ -218,8 +214,9 @@ pub fn steady_state_gains(car: &HalfCar, params: &Params) -> [Complex64; 4] {
     std::array::from_fn(|dof| (h[2 * dof] + h[2 * dof + 1] * rear_factor) * params.amplitude_m)
 }
 
-/// The steady-state amplitudes `|g|` of [`steady_state_gains`] (m, rad).
+/// The steady-state amplitudes `|g|` of [`steady_state_gains`] (m, rad), for parameters not
+/// yet checked (the app's experiments try values of their own).
 pub fn steady_state_amplitudes(params: &Params) -> Result<[f64; 4], ParamError> {
-    params.validate()?;
-    Ok(steady_state_gains(&HalfCar::new(params), params).map(|gain| gain.norm()))
+    let params = params.validate()?;
+    Ok(steady_state_gains(&HalfCar::new(&params), &params).map(|gain| gain.norm()))
 }

@@ -7,7 +7,7 @@
 //! kinetic energy `m_i |φ_i|²`.
 
 use crate::model::half_car::{Dof, HalfCar};
-use crate::model::params::{ParamError, ParamId, Params};
+use crate::model::params::{ParamError, ParamId, Params, ValidParams};
 use nalgebra::{Matrix4, SymmetricEigen, Vector4};
 use num_complex::Complex64;
 use std::f64::consts::PI;
@@ -120,16 +120,15 @@ fn mode_shape(car: &HalfCar, root: Complex64) -> Vector4<Complex64> {
     }
 }
 
-/// The roots of `det M(s)` of `params` in the upper half plane, ascending in damped frequency,
-/// from the undamped modes and the extra `seeds_hz` (e.g. FRF peak frequencies).
-pub fn natural_frequencies(params: &Params, seeds_hz: &[f64]) -> Result<Vec<Mode>, ParamError> {
-    params.validate()?;
+/// The roots of `det M(s)` of checked `params` in the upper half plane, ascending in damped
+/// frequency, from the undamped modes and the extra `seeds_hz` (e.g. FRF peak frequencies).
+pub fn natural_frequencies(params: &ValidParams, seeds_hz: &[f64]) -> Vec<Mode> {
     let car = HalfCar::new(params);
     let extra: Vec<Complex64> = seeds_hz
         .iter()
         .map(|&f| Complex64::new(-0.1 * 2.0 * PI * f, 2.0 * PI * f))
         .collect();
-    Ok(modes_of(&car, roots_from(&car, &extra)))
+    modes_of(&car, roots_from(&car, &extra))
 }
 
 /// The roots at one value of a root locus.
@@ -155,8 +154,7 @@ pub fn root_locus(
         .map(|&value| {
             let mut stepped = *params;
             stepped.set(id, value);
-            stepped.validate()?;
-            let car = HalfCar::new(&stepped);
+            let car = HalfCar::new(stepped.validate()?.params());
             let roots = roots_from(&car, &previous);
             previous = roots.clone();
             Ok(LocusPoint {

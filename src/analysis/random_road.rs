@@ -12,7 +12,7 @@ use crate::analysis::response::Response;
 use crate::model::half_car::{Derivative, Dof, HalfCar};
 use crate::model::iso2631_weighting::WeightedChannel;
 use crate::model::iso8608::{displacement_psd_m3, RandomRoad, BAND_CYCLES_PER_M};
-use crate::model::params::{ParamError, Params};
+use crate::model::params::ValidParams;
 use num_complex::Complex64;
 use std::f64::consts::TAU;
 
@@ -37,13 +37,9 @@ pub struct RandomStatistics {
     pub road_rms_m: f64,
 }
 
-/// The exact stationary statistics of `params` on its random road class, integrated with
-/// `nodes` Simpson nodes (odd) in `ln n`.
-pub fn random_statistics_with(
-    params: &Params,
-    nodes: usize,
-) -> Result<RandomStatistics, ParamError> {
-    params.validate()?;
+/// The exact stationary statistics of checked `params` on its random road class, integrated
+/// with `nodes` Simpson nodes (odd) in `ln n`.
+pub fn random_statistics_with(params: &ValidParams, nodes: usize) -> RandomStatistics {
     let car = HalfCar::new(params);
     let v = params.speed_mps();
     let (low, high) = BAND_CYCLES_PER_M;
@@ -86,26 +82,25 @@ pub fn random_statistics_with(
     let iso_total = ((params.comfort_kx * weighted[1]).powi(2)
         + (params.comfort_kz * weighted[0]).powi(2))
     .sqrt();
-    Ok(RandomStatistics {
+    RandomStatistics {
         dof,
         weighted,
         derived,
         paper_av_mps2: paper_av,
         iso_total_mps2: iso_total,
         road_rms_m: road.sqrt(),
-    })
+    }
 }
 
 /// [`random_statistics_with`] with the default quadrature.
-pub fn random_statistics(params: &Params) -> Result<RandomStatistics, ParamError> {
+pub fn random_statistics(params: &ValidParams) -> RandomStatistics {
     random_statistics_with(params, QUADRATURE_NODES)
 }
 
-/// The time response to the realization `road` of `params`' random road: each harmonic's
-/// steady response, summed at the sample times. The weighted accelerations are filled too;
-/// the error estimates are zero (there is no inversion).
-pub fn realization_response(params: &Params, road: &RandomRoad) -> Result<Response, ParamError> {
-    params.validate()?;
+/// The time response to the realization `road` of checked `params`' random road: each
+/// harmonic's steady response, summed at the sample times. The weighted accelerations are
+/// filled too; the error estimates are zero (there is no inversion).
+pub fn realization_response(params: &ValidParams, road: &RandomRoad) -> Response {
     let car = HalfCar::new(params);
     let v = params.speed_mps();
     let len = params.sample_count();
@@ -159,7 +154,7 @@ pub fn realization_response(params: &Params, road: &RandomRoad) -> Result<Respon
             road_rear_m[k] += rear.re * c - rear.im * s;
         }
     }
-    Ok(Response {
+    Response {
         t_s,
         values,
         road_front_m,
@@ -169,7 +164,7 @@ pub fn realization_response(params: &Params, road: &RandomRoad) -> Result<Respon
         weighted_error_estimate: [0.0; 3],
         unbounded_at_zero: Vec::new(),
         grid: None,
-    })
+    }
 }
 
 /// Labels of the statistics' rows, for tables and CSV: `(key, label, unit, value)`.

@@ -167,13 +167,16 @@ impl Analyzer {
         self.analyze_with_clock(params, &SystemClock)
     }
 
-    /// The full recompute for `params`, timed with `clock`.
+    /// The full recompute for `params`, timed with `clock`. The parameters are checked once,
+    /// here; every part of the recompute takes the checked set.
     pub fn analyze_with_clock(
         &mut self,
         params: &Params,
         clock: &dyn Clock,
     ) -> Result<Analysis, AnalysisError> {
         let start = clock.now_ms();
+        let valid = params.validate().map_err(SolveError::from)?;
+        let params = &valid;
         let mut notes = Vec::new();
         let (response, random, surface) = match params.road_profile {
             RoadProfile::Random => {
@@ -182,8 +185,8 @@ impl Analyzer {
                     kind: NoteKind::RoadTruncated,
                     text,
                 }));
-                let response = realization_response(params, &road).map_err(SolveError::from)?;
-                let statistics = random_statistics(params).map_err(SolveError::from)?;
+                let response = realization_response(params, &road);
+                let statistics = random_statistics(params);
                 // The front wheel's input samples are the road at x = v t: the drawn surface's
                 // table, for free.
                 let surface = RoadSurface::random(params, road, response.road_front_m.clone());
@@ -222,7 +225,7 @@ impl Analyzer {
             frf::DEFAULT_F_MAX_HZ,
             frf::DEFAULT_POINTS,
         )?;
-        let frf = frf::frf(params, &grid)?;
+        let frf = frf::frf(params, &grid);
         let derived_frf = frf
             .f_hz
             .iter()
@@ -232,7 +235,7 @@ impl Analyzer {
         let car = HalfCar::new(params);
         let frf_peaks: Vec<Vec<FrfPeak>> = (0..8).map(|entry| frf.peaks(&car, entry)).collect();
         let seeds: Vec<f64> = frf_peaks.iter().flatten().map(|peak| peak.f_hz).collect();
-        let modes = natural_frequencies(params, &seeds).map_err(SolveError::from)?;
+        let modes = natural_frequencies(params, &seeds);
         let after_frf = clock.now_ms();
 
         let comfort = comfort(&response, params, DEFAULT_WINDOW_S, (0.0, params.t_end_s));
@@ -240,7 +243,7 @@ impl Analyzer {
         notes.extend(result_notes(params, &response, &tire_contact, &iso_comfort));
         let end = clock.now_ms();
         Ok(Analysis {
-            params: *params,
+            params: valid.into_params(),
             response,
             spectra,
             frf,

@@ -8,10 +8,10 @@
 //! before the FFT and added back in closed form, `c t^{−p−1} e^{−λt}/Γ(−p)`. The remainder
 //! decays at least like `s^{floor}` and inverts to near machine precision.
 
-use crate::model::half_car::{Derivative, Dof, FractionalPowers, HalfCar, Wheel};
+use crate::model::half_car::{Channel, Derivative, Dof, FractionalPowers, HalfCar, Wheel};
 use crate::model::iso2631_weighting::{weighted_accelerations, WeightedChannel};
-use crate::model::params::{ParamError, Params};
-use crate::model::road::LaplaceRoad;
+use crate::model::params::{ParamError, Params, ValidParams};
+use crate::model::road::{InputPiece, LaplaceRoad};
 use crate::numerics::nilt::{Nilt, NiltGrid};
 use crate::numerics::series::{BasisCombination, ShiftedPowerBasis, SingularPart};
 use num_complex::Complex64;
@@ -96,6 +96,11 @@ impl Response {
         &self.values[dof as usize][derivative as usize]
     }
 
+    /// One channel, named by a [`Channel`].
+    pub fn channel(&self, channel: Channel) -> &[f64] {
+        self.series(channel.dof, channel.derivative)
+    }
+
     /// The largest error estimate relative to the channel's peak over all channels, taking
     /// the peak over `t > 0` for channels unbounded at 0.
     pub fn worst_relative_error(&self) -> f64 {
@@ -150,6 +155,24 @@ struct DofPlan {
     combinations: [Vec<BasisCombination>; 3],
 }
 
+/// The singular parts of every coordinate and road piece, subtracted from the transforms
+/// before the FFT and added back in closed form, with the common basis of their terms.
+struct SingularPlan {
+    /// One plan per coordinate, in [`Dof::ALL`] order.
+    dofs: Vec<DofPlan>,
+    /// The shifted powers `(s+λ)^p` that all parts are combinations of.
+    basis: ShiftedPowerBasis,
+}
+
+/// The sample buffers of one solve: the twelve response channels at their
+/// [`Channel::index`], then the three ISO-weighted accelerations.
+const BUFFERS: usize = Channel::COUNT + WeightedChannel::ALL.len();
+
+/// The buffer of one ISO-weighted acceleration.
+fn weighted_buffer(channel: WeightedChannel) -> usize {
+    Channel::COUNT + channel as usize
+}
+
 impl ResponseSolver {
     /// A solver with default settings.
     pub fn new() -> Self {
@@ -161,201 +184,55 @@ impl ResponseSolver {
         }
     }
 
-    /// The time response for `params` (validated first) over a sinusoid or bump road; the
-    /// random road's stationary response comes from `analysis::random_road`.
-    pub fn solve(&mut self, params: &Params) -> Result<Response, SolveError> {
-        params.validate()?;
+    /// The time response for checked `params` over a sinusoid or bump road; the random road's
+    /// stationary response comes from `analysis::random_road`.
+    ///
+    /// In four phases: plan the singular parts of every channel ([`SingularPlan::new`]),
+    /// sample the remainders at the inversion nodes, sum the parts' closed-form originals,
+    /// then invert the remainders and add the closed forms back.
+    pub fn solve(&mut self, params: &ValidParams) -> Result<Response, SolveError> {
         let road = LaplaceRoad::new(params).ok_or(SolveError::NotLaplaceRoad)?;
         let settings = self.settings;
         let car = HalfCar::new(params);
         let pieces = road.pieces();
-        let len = params.sample_count();
         let grid = NiltGrid::covering_fraction(
             params.t_end_s,
             params.dt_s,
             settings.relative_error,
             settings.window_fraction,
         );
+        let plan = SingularPlan::new(&car, &road, &pieces, &settings);
 
-        // Expansions at s → ∞ of every displacement, fitted down to floor − 2 so that the
-        // velocity and acceleration remainders, s and s² times it, still fall like s^floor.
-        let floor = settings.floor - 2.0;
-        let transfer_series = car.transfer_asymptotics(floor - 1.0);
-        let road_series: Vec<_> = (0..pieces.len())
-            .map(|piece| road.asymptotics(piece, floor - 3.0))
-            .collect();
-        let mut plans: Vec<DofPlan> = (0..4)
-            .map(|dof| {
-                let displacement: Vec<SingularPart> = pieces
-                    .iter()
-                    .zip(&road_series)
-                    .map(|(piece, series)| {
-                        let expansion =
-                            transfer_series[piece.wheel as usize][dof].mul(series, floor - 1.0);
-                        SingularPart::fit(&expansion, settings.lambda, floor)
-                    })
-                    .collect();
-                let velocity: Vec<SingularPart> =
-                    displacement.iter().map(SingularPart::times_s).collect();
-                let acceleration = velocity.iter().map(SingularPart::times_s).collect();
-                DofPlan {
-                    parts: [displacement, velocity, acceleration],
-                    combinations: Default::default(),
-                }
-            })
-            .collect();
-        let basis =
-            ShiftedPowerBasis::new(plans.iter().flat_map(|plan| plan.parts.iter().flatten()));
-        for plan in &mut plans {
-            plan.combinations = [0, 1, 2].map(|d| {
-                plan.parts[d]
-                    .iter()
-                    .map(|part| BasisCombination::new(part, &basis))
-                    .collect()
-            });
-        }
-
-        // Samples of the remainders at the NILT nodes: R(s) = X(s) − part(s) per degree of
-        // freedom, then s R and s² R for velocity and acceleration. The ISO-weighted
-        // accelerations W(s) s² X(s) fall like s^{−3} faster than the accelerations and are
-        // inverted whole.
-        let nodes = grid.sample_count();
         let mut samples = std::mem::take(&mut self.samples);
-        samples.resize_with(CHANNELS, Vec::new);
-        for channel in &mut samples {
-            channel.resize(nodes, Complex64::new(0.0, 0.0));
-        }
-        let mut powers = vec![Complex64::new(0.0, 0.0); basis.len()];
-        let mut inputs = vec![Complex64::new(0.0, 0.0); pieces.len()];
-        let mut delays = vec![Complex64::new(1.0, 0.0); pieces.len()];
-        // `n` is the node number (it gives s), not just an index into `samples`.
-        #[allow(clippy::needless_range_loop)]
-        for n in 0..nodes {
-            let s = grid.node(n);
-            let fractional = FractionalPowers::new(s, car.alpha, car.beta);
-            let transfer = car.transfer_with(s, &fractional);
-            road.transforms(s, &mut inputs);
-            for (delay, piece) in delays.iter_mut().zip(&pieces) {
-                *delay = if piece.delay_s > 0.0 {
-                    (-s * piece.delay_s).exp()
-                } else {
-                    Complex64::new(1.0, 0.0)
-                };
-            }
-            let shifted = s + settings.lambda;
-            basis.fill_laplace(shifted, &mut powers);
-            let s_squared = s * s;
-            let mut accelerations = [Complex64::new(0.0, 0.0); 4];
-            for (dof, plan) in plans.iter().enumerate() {
-                let mut remainder = Complex64::new(0.0, 0.0);
-                let mut whole = Complex64::new(0.0, 0.0);
-                for (p, piece) in pieces.iter().enumerate() {
-                    let response = transfer[piece.wheel as usize][dof] * inputs[p];
-                    remainder +=
-                        delays[p] * (response - plan.combinations[0][p].combine_complex(&powers));
-                    whole += delays[p] * response;
-                }
-                samples[3 * dof][n] = remainder;
-                samples[3 * dof + 1][n] = s * remainder;
-                samples[3 * dof + 2][n] = s_squared * remainder;
-                accelerations[dof] = s_squared * whole;
-            }
-            let [bounce, pitch, _, _] = accelerations;
-            let weighted = weighted_accelerations(s, bounce, pitch, params);
-            for (channel, value) in samples[12..].iter_mut().zip(weighted) {
-                channel[n] = value;
-            }
-        }
+        plan.sample_remainders(
+            &car,
+            &road,
+            &pieces,
+            params,
+            &grid,
+            settings.lambda,
+            &mut samples,
+        );
 
-        // Invert, then add the closed-form parts back.
+        let t_s: Vec<f64> = (0..params.sample_count())
+            .map(|k| k as f64 * params.dt_s)
+            .collect();
+        let closed_forms = plan.closed_forms(&pieces, &t_s, settings.lambda);
+
         let mut nilt = match self.nilt.take() {
             Some(nilt) if *nilt.grid() == grid => nilt,
             _ => Nilt::new(grid, &mut self.planner),
         };
-        let t_s: Vec<f64> = (0..len).map(|k| k as f64 * params.dt_s).collect();
-        let mut values: [[Vec<f64>; 3]; 4] = Default::default();
-        let mut error_estimate = [[0.0; 3]; 4];
-        let mut unbounded_at_zero = Vec::new();
-        let mut basis_values = vec![0.0; basis.len()];
-        let mut closed_form = vec![vec![0.0; len]; 12];
-        // The closed-form originals t^{−p−1}e^{−λt}/Γ(−p) carry large coefficients (powers of
-        // λ and of the system's frequencies) that cancel against the remainder near t = 0.
-        // They are summed until their size (Σ|c_i b_i(t)|) has fallen below 1e−17 of the
-        // largest it took, far below the inversion's own rounding: past the first 1/λ seconds
-        // e^{−λt} decays faster than any t^q grows.
-        for (p, piece) in pieces.iter().enumerate() {
-            let mut largest = 0.0_f64;
-            for (k, &t) in t_s.iter().enumerate() {
-                let local = t - piece.delay_s;
-                if local <= 0.0 {
-                    continue;
-                }
-                basis.fill_time(local, settings.lambda, &mut basis_values);
-                let size = plans
-                    .iter()
-                    .flat_map(|plan| plan.combinations.iter())
-                    .map(|combination| combination[p].combine_abs(&basis_values))
-                    .fold(0.0_f64, f64::max);
-                largest = largest.max(size);
-                if size < 1e-17 * largest && settings.lambda * local > 1.0 {
-                    break;
-                }
-                for (dof, plan) in plans.iter().enumerate() {
-                    for derivative in 0..3 {
-                        closed_form[3 * dof + derivative][k] +=
-                            plan.combinations[derivative][p].combine_real(&basis_values);
-                    }
-                }
-            }
-        }
-        let non_finite = |name: String| SolveError::NonFinite { channel: name };
-        for (channel, closed) in closed_form.iter().enumerate() {
-            let (dof, derivative) = (channel / 3, channel % 3);
-            let parts = &plans[dof].parts[derivative];
-            let inverted = nilt.invert(&mut samples[channel], len);
-            let mut series = inverted.values;
-            // The remainder decays at least like s^floor (floor < −1), so by the initial-value
-            // theorem its original vanishes at t = 0; the FFT sum there is only noise.
-            series[0] = 0.0;
-            for (value, closed) in series.iter_mut().zip(closed) {
-                *value += closed;
-            }
-            // At t = 0 only the bounded terms of the undelayed pieces count (their right
-            // limit). A delayed piece starts at its delay, where a sample takes the left
-            // limit, zero.
-            for (part, piece) in parts.iter().zip(&pieces) {
-                if piece.delay_s == 0.0 {
-                    series[0] += part.value_at_zero();
-                }
-            }
-            if parts.iter().any(|part| part.is_unbounded_at_zero()) {
-                unbounded_at_zero.push((Dof::ALL[dof], Derivative::ALL[derivative]));
-            }
-            if series.iter().any(|v| !v.is_finite()) {
-                return Err(non_finite(format!(
-                    "{}{}",
-                    Dof::ALL[dof].key(),
-                    Derivative::ALL[derivative].suffix()
-                )));
-            }
-            error_estimate[dof][derivative] = inverted.error_estimate;
-            values[dof][derivative] = series;
-        }
-        let mut weighted: [Vec<f64>; 3] = Default::default();
-        let mut weighted_error_estimate = [0.0; 3];
-        for (index, channel) in WeightedChannel::ALL.into_iter().enumerate() {
-            let inverted = nilt.invert(&mut samples[12 + index], len);
-            let mut series = inverted.values;
-            // W(s) s² X(s) falls at least like s^{β−4}: its original vanishes at t = 0.
-            series[0] = 0.0;
-            if series.iter().any(|v| !v.is_finite()) {
-                return Err(non_finite(channel.key().to_owned()));
-            }
-            weighted[index] = series;
-            weighted_error_estimate[index] = inverted.error_estimate;
-        }
+        let assembled = plan.assemble(&mut nilt, &mut samples, &closed_forms, &pieces);
         self.nilt = Some(nilt);
         self.samples = samples;
+        let Assembled {
+            values,
+            error_estimate,
+            unbounded_at_zero,
+            weighted,
+            weighted_error_estimate,
+        } = assembled?;
         Ok(Response {
             road_front_m: t_s.iter().map(|&t| road.height(Wheel::Front, t)).collect(),
             road_rear_m: t_s.iter().map(|&t| road.height(Wheel::Rear, t)).collect(),
@@ -370,11 +247,234 @@ impl ResponseSolver {
     }
 }
 
-/// Transform channels per solve: 4 DOF × 3 derivatives, then the three ISO-weighted
-/// accelerations.
-const CHANNELS: usize = 15;
+/// The inverted channels of one solve, before the sample times and road heights join them.
+struct Assembled {
+    values: [[Vec<f64>; 3]; 4],
+    error_estimate: [[f64; 3]; 4],
+    unbounded_at_zero: Vec<(Dof, Derivative)>,
+    weighted: [Vec<f64>; 3],
+    weighted_error_estimate: [f64; 3],
+}
 
-/// The time response for `params` with default settings (plans a fresh FFT).
+impl SingularPlan {
+    /// Fits every displacement's expansion at `s → ∞` (transfer function times road input)
+    /// by terms `c (s+λ)^p` down to `floor − 2`, so that the velocity and acceleration
+    /// remainders, `s` and `s²` times it, still fall like `s^floor`; the velocity and
+    /// acceleration parts are `s` and `s²` times the displacement's.
+    fn new(
+        car: &HalfCar,
+        road: &LaplaceRoad,
+        pieces: &[InputPiece],
+        settings: &NiltSettings,
+    ) -> Self {
+        let floor = settings.floor - 2.0;
+        let transfer_series = car.transfer_asymptotics(floor - 1.0);
+        let road_series: Vec<_> = (0..pieces.len())
+            .map(|piece| road.asymptotics(piece, floor - 3.0))
+            .collect();
+        let mut dofs: Vec<DofPlan> = Dof::ALL
+            .into_iter()
+            .map(|dof| {
+                let displacement: Vec<SingularPart> = pieces
+                    .iter()
+                    .zip(&road_series)
+                    .map(|(piece, series)| {
+                        let expansion = transfer_series[piece.wheel as usize][dof as usize]
+                            .mul(series, floor - 1.0);
+                        SingularPart::fit(&expansion, settings.lambda, floor)
+                    })
+                    .collect();
+                let velocity: Vec<SingularPart> =
+                    displacement.iter().map(SingularPart::times_s).collect();
+                let acceleration = velocity.iter().map(SingularPart::times_s).collect();
+                DofPlan {
+                    parts: [displacement, velocity, acceleration],
+                    combinations: Default::default(),
+                }
+            })
+            .collect();
+        let basis =
+            ShiftedPowerBasis::new(dofs.iter().flat_map(|plan| plan.parts.iter().flatten()));
+        for plan in &mut dofs {
+            plan.combinations = Derivative::ALL.map(|derivative| {
+                plan.parts[derivative as usize]
+                    .iter()
+                    .map(|part| BasisCombination::new(part, &basis))
+                    .collect()
+            });
+        }
+        Self { dofs, basis }
+    }
+
+    /// Samples the remainders at the NILT nodes into `samples` (resized to [`BUFFERS`]
+    /// buffers of the grid's length): `R(s) = X(s) − part(s)` per degree of freedom, then
+    /// `s R` and `s² R` for velocity and acceleration (paper eqs. 17–28 give `X(s)`). The
+    /// ISO-weighted accelerations `W(s) s² X(s)` fall like `s^{−3}` faster than the
+    /// accelerations and are sampled whole.
+    #[allow(clippy::too_many_arguments)]
+    fn sample_remainders(
+        &self,
+        car: &HalfCar,
+        road: &LaplaceRoad,
+        pieces: &[InputPiece],
+        params: &Params,
+        grid: &NiltGrid,
+        lambda: f64,
+        samples: &mut Vec<Vec<Complex64>>,
+    ) {
+        let nodes = grid.sample_count();
+        samples.resize_with(BUFFERS, Vec::new);
+        for buffer in samples.iter_mut() {
+            buffer.resize(nodes, Complex64::new(0.0, 0.0));
+        }
+        let mut powers = vec![Complex64::new(0.0, 0.0); self.basis.len()];
+        let mut inputs = vec![Complex64::new(0.0, 0.0); pieces.len()];
+        let mut delays = vec![Complex64::new(1.0, 0.0); pieces.len()];
+        // `n` is the node number (it gives s), not just an index into `samples`.
+        #[allow(clippy::needless_range_loop)]
+        for n in 0..nodes {
+            let s = grid.node(n);
+            let fractional = FractionalPowers::new(s, car.alpha, car.beta);
+            let transfer = car.transfer_with(s, &fractional);
+            road.transforms(s, &mut inputs);
+            for (delay, piece) in delays.iter_mut().zip(pieces) {
+                *delay = if piece.delay_s > 0.0 {
+                    (-s * piece.delay_s).exp()
+                } else {
+                    Complex64::new(1.0, 0.0)
+                };
+            }
+            self.basis.fill_laplace(s + lambda, &mut powers);
+            let s_squared = s * s;
+            let mut accelerations = [Complex64::new(0.0, 0.0); 4];
+            for (dof, plan) in Dof::ALL.into_iter().zip(&self.dofs) {
+                let mut remainder = Complex64::new(0.0, 0.0);
+                let mut whole = Complex64::new(0.0, 0.0);
+                for (p, piece) in pieces.iter().enumerate() {
+                    let response = transfer[piece.wheel as usize][dof as usize] * inputs[p];
+                    remainder +=
+                        delays[p] * (response - plan.combinations[0][p].combine_complex(&powers));
+                    whole += delays[p] * response;
+                }
+                let at = |derivative| Channel { dof, derivative }.index();
+                samples[at(Derivative::Displacement)][n] = remainder;
+                samples[at(Derivative::Velocity)][n] = s * remainder;
+                samples[at(Derivative::Acceleration)][n] = s_squared * remainder;
+                accelerations[dof as usize] = s_squared * whole;
+            }
+            let [bounce, pitch, _, _] = accelerations;
+            let weighted = weighted_accelerations(s, bounce, pitch, params);
+            for (channel, value) in WeightedChannel::ALL.into_iter().zip(weighted) {
+                samples[weighted_buffer(channel)][n] = value;
+            }
+        }
+    }
+
+    /// The closed-form originals `c t^{−p−1} e^{−λt}/Γ(−p)` of every channel's parts at the
+    /// sample times `t_s`, by [`Channel::index`].
+    ///
+    /// They carry large coefficients (powers of λ and of the system's frequencies) that cancel
+    /// against the remainder near `t = 0`. They are summed until their size (`Σ|c_i b_i(t)|`)
+    /// has fallen below 1e−17 of the largest it took, far below the inversion's own rounding:
+    /// past the first `1/λ` seconds `e^{−λt}` decays faster than any `t^q` grows.
+    fn closed_forms(&self, pieces: &[InputPiece], t_s: &[f64], lambda: f64) -> Vec<Vec<f64>> {
+        let mut closed_forms = vec![vec![0.0; t_s.len()]; Channel::COUNT];
+        let mut basis_values = vec![0.0; self.basis.len()];
+        for (p, piece) in pieces.iter().enumerate() {
+            let mut largest = 0.0_f64;
+            for (k, &t) in t_s.iter().enumerate() {
+                let local = t - piece.delay_s;
+                if local <= 0.0 {
+                    continue;
+                }
+                self.basis.fill_time(local, lambda, &mut basis_values);
+                let size = self
+                    .dofs
+                    .iter()
+                    .flat_map(|plan| plan.combinations.iter())
+                    .map(|combination| combination[p].combine_abs(&basis_values))
+                    .fold(0.0_f64, f64::max);
+                largest = largest.max(size);
+                if size < 1e-17 * largest && lambda * local > 1.0 {
+                    break;
+                }
+                for channel in Channel::ALL {
+                    let combination =
+                        &self.dofs[channel.dof as usize].combinations[channel.derivative as usize];
+                    closed_forms[channel.index()][k] += combination[p].combine_real(&basis_values);
+                }
+            }
+        }
+        closed_forms
+    }
+
+    /// Inverts the sampled remainders, adds the closed forms back and the parts' values at
+    /// `t = 0`, and inverts the weighted accelerations; fails on a non-finite result.
+    fn assemble(
+        &self,
+        nilt: &mut Nilt,
+        samples: &mut [Vec<Complex64>],
+        closed_forms: &[Vec<f64>],
+        pieces: &[InputPiece],
+    ) -> Result<Assembled, SolveError> {
+        let len = closed_forms[0].len();
+        let non_finite = |name: String| SolveError::NonFinite { channel: name };
+        let mut values: [[Vec<f64>; 3]; 4] = Default::default();
+        let mut error_estimate = [[0.0; 3]; 4];
+        let mut unbounded_at_zero = Vec::new();
+        for channel in Channel::ALL {
+            let (dof, derivative) = (channel.dof as usize, channel.derivative as usize);
+            let parts = &self.dofs[dof].parts[derivative];
+            let inverted = nilt.invert(&mut samples[channel.index()], len);
+            let mut series = inverted.values;
+            // The remainder decays at least like s^floor (floor < −1), so by the initial-value
+            // theorem its original vanishes at t = 0; the FFT sum there is only noise.
+            series[0] = 0.0;
+            for (value, closed) in series.iter_mut().zip(&closed_forms[channel.index()]) {
+                *value += closed;
+            }
+            // At t = 0 only the bounded terms of the undelayed pieces count (their right
+            // limit). A delayed piece starts at its delay, where a sample takes the left
+            // limit, zero.
+            for (part, piece) in parts.iter().zip(pieces) {
+                if piece.delay_s == 0.0 {
+                    series[0] += part.value_at_zero();
+                }
+            }
+            if parts.iter().any(|part| part.is_unbounded_at_zero()) {
+                unbounded_at_zero.push((channel.dof, channel.derivative));
+            }
+            if series.iter().any(|v| !v.is_finite()) {
+                return Err(non_finite(channel.key()));
+            }
+            error_estimate[dof][derivative] = inverted.error_estimate;
+            values[dof][derivative] = series;
+        }
+        let mut weighted: [Vec<f64>; 3] = Default::default();
+        let mut weighted_error_estimate = [0.0; 3];
+        for channel in WeightedChannel::ALL {
+            let inverted = nilt.invert(&mut samples[weighted_buffer(channel)], len);
+            let mut series = inverted.values;
+            // W(s) s² X(s) falls at least like s^{β−4}: its original vanishes at t = 0.
+            series[0] = 0.0;
+            if series.iter().any(|v| !v.is_finite()) {
+                return Err(non_finite(channel.key().to_owned()));
+            }
+            weighted[channel as usize] = series;
+            weighted_error_estimate[channel as usize] = inverted.error_estimate;
+        }
+        Ok(Assembled {
+            values,
+            error_estimate,
+            unbounded_at_zero,
+            weighted,
+            weighted_error_estimate,
+        })
+    }
+}
+
+/// The time response for `params` with default settings (plans a fresh FFT): the one-call
+/// entry point, which checks `params` first.
 pub fn simulate(params: &Params) -> Result<Response, SolveError> {
-    ResponseSolver::new().solve(params)
+    ResponseSolver::new().solve(&params.validate()?)
 }

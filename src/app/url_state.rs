@@ -195,7 +195,7 @@ pub fn parse_fragment(fragment: &str) -> Restored {
             let _ = apply_entry(&mut pinned, key, value);
         }
         match pinned.validate() {
-            Ok(()) => Some(pinned),
+            Ok(_) => Some(pinned),
             Err(error) => {
                 ignored.push(Ignored {
                     entry: entry.to_owned(),

@@ -86,6 +86,48 @@ impl Derivative {
     }
 }
 
+/// One of the twelve response channels: a coordinate and one of its derivatives.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub struct Channel {
+    /// The coordinate.
+    pub dof: Dof,
+    /// Displacement, velocity or acceleration.
+    pub derivative: Derivative,
+}
+
+impl Channel {
+    /// How many there are: four coordinates, three derivatives each.
+    pub const COUNT: usize = 12;
+
+    /// All twelve in the order of [`Channel::index`]: each coordinate's displacement,
+    /// velocity and acceleration in turn.
+    pub const ALL: [Self; Self::COUNT] = {
+        let mut all = [Self {
+            dof: Dof::Bounce,
+            derivative: Derivative::Displacement,
+        }; Self::COUNT];
+        let mut index = 0;
+        while index < Self::COUNT {
+            all[index] = Self {
+                dof: Dof::ALL[index / 3],
+                derivative: Derivative::ALL[index % 3],
+            };
+            index += 1;
+        }
+        all
+    };
+
+    /// The channel's position in [`Channel::ALL`], `3 · dof + derivative`.
+    pub const fn index(self) -> usize {
+        3 * self.dof as usize + self.derivative as usize
+    }
+
+    /// Short machine name, `zc`, `zc_v`, `theta_a`, ….
+    pub fn key(self) -> String {
+        format!("{}{}", self.dof.key(), self.derivative.suffix())
+    }
+}
+
 /// Which road input drives a response.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum Wheel {
@@ -455,6 +497,14 @@ impl Road {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn channels_are_listed_at_their_index() {
+        for (index, channel) in Channel::ALL.into_iter().enumerate() {
+            assert_eq!(channel.index(), index);
+        }
+        assert_eq!(Channel::ALL[5].key(), "theta_a");
+    }
 
     #[test]
     fn elimination_solves_the_full_system() {

@@ -178,11 +178,11 @@ pub fn contour_reference(params: &Params, times: &[f64]) -> Vec<[[f64; 3]; 4]> {
             })
         })
     };
-    let roots: Vec<Complex64> = natural_frequencies(params, &[])
-        .expect("valid parameters")
-        .iter()
-        .map(|m| m.root())
-        .collect();
+    let roots: Vec<Complex64> =
+        natural_frequencies(&params.validate().expect("valid parameters"), &[])
+            .iter()
+            .map(|m| m.root())
+            .collect();
     assert_eq!(roots.len(), 4, "all four roots found");
     let omega = params.excitation_omega_rad_s();
     let mut poles = roots.clone();

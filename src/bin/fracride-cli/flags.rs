@@ -6,7 +6,7 @@
 
 use crate::commands::Command;
 use crate::error::CliError;
-use fracride::{Params, CHOICES, PARAMS};
+use fracride::{Params, ValidParams, CHOICES, PARAMS};
 use std::collections::{BTreeMap, BTreeSet};
 
 /// A command's parsed arguments: its operand, `--name value` / `--name=value` pairs and
@@ -150,11 +150,9 @@ impl Flags {
     }
 
     /// Reads the model flags (every row of the parameter table and of the choices) and
-    /// validates.
-    pub fn take_params(&mut self) -> Result<Params, CliError> {
-        let params = self.take_unvalidated_params()?;
-        params.validate()?;
-        Ok(params)
+    /// checks them, once, for every command that solves.
+    pub fn take_params(&mut self) -> Result<ValidParams, CliError> {
+        Ok(self.take_unvalidated_params()?.validate()?)
     }
 
     /// Reads the model flags without validating, for commands that fix a choice first.

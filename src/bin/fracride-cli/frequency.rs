@@ -23,7 +23,7 @@ pub fn frf_csv(flags: &mut Flags, out: &mut dyn Write) -> Result<(), CliError> {
     let with_outputs = flags.switch("outputs");
     let params = flags.take_params()?;
     let grid = frf::log_grid(f_min, f_max, points)?;
-    let result = frf::frf(&params, &grid)?;
+    let result = frf::frf(&params, &grid);
     let mut names: Vec<String> = frf::FrfEntry::ALL.iter().map(|e| e.key()).collect();
     if with_outputs {
         for output in Derived::ALL {
@@ -109,7 +109,7 @@ pub fn modes_json(flags: &mut Flags, out: &mut dyn Write) -> Result<(), CliError
         frf::DEFAULT_F_MAX_HZ,
         frf::DEFAULT_POINTS,
     )?;
-    let result = frf::frf(&params, &grid)?;
+    let result = frf::frf(&params, &grid);
     let car = HalfCar::new(&params);
     let mut peaks = serde_json::Map::new();
     let mut seeds = Vec::new();
@@ -118,7 +118,7 @@ pub fn modes_json(flags: &mut Flags, out: &mut dyn Write) -> Result<(), CliError
         seeds.extend(entry_peaks.iter().map(|p| p.f_hz));
         peaks.insert(name.key(), serde_json::to_value(entry_peaks)?);
     }
-    let roots = modes::natural_frequencies(&params, &seeds)?;
+    let roots = modes::natural_frequencies(&params, &seeds);
     let roots: Vec<serde_json::Value> = roots.iter().map(mode_json).collect();
     let json = serde_json::json!({
         "excitation_hz": params.excitation_hz(),

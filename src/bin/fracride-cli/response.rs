@@ -8,7 +8,7 @@ use fracride::analysis::random_road::realization_response;
 use fracride::analysis::{response, time_domain};
 use fracride::model::half_car::Dof;
 use fracride::model::iso8608::RandomRoad;
-use fracride::{Derivative, Params, RoadProfile};
+use fracride::{Derivative, RoadProfile, ValidParams};
 use std::io::Write;
 
 /// The time response of any road profile with its derived outputs.
@@ -21,16 +21,16 @@ pub struct FullResponse {
 
 /// Solves `params` on its road: the random road by harmonic superposition, the others by the
 /// inverse Laplace transform.
-pub fn full_response(params: &Params) -> Result<FullResponse, CliError> {
+pub fn full_response(params: &ValidParams) -> Result<FullResponse, CliError> {
     let response = match params.road_profile {
         RoadProfile::Random => {
             let road = RandomRoad::new(params);
             if let Some(note) = &road.truncation {
                 eprintln!("note: {note}");
             }
-            realization_response(params, &road)?
+            realization_response(params, &road)
         }
-        RoadProfile::Sine | RoadProfile::Bump => response::simulate(params)?,
+        RoadProfile::Sine | RoadProfile::Bump => response::ResponseSolver::new().solve(params)?,
     };
     let derived = derived_series(&response, params);
     Ok(FullResponse { response, derived })
@@ -57,7 +57,7 @@ struct ResponseTable {
 }
 
 /// The table of the inverse-Laplace response with every derived column.
-fn laplace_table(params: &Params) -> Result<ResponseTable, CliError> {
+fn laplace_table(params: &ValidParams) -> Result<ResponseTable, CliError> {
     let FullResponse { response, derived } = full_response(params)?;
     let unbounded = response
         .unbounded_at_zero
@@ -84,7 +84,7 @@ fn laplace_table(params: &Params) -> Result<ResponseTable, CliError> {
 }
 
 /// The table of the BDF2 stepper: the four coordinates and their derivatives only.
-fn stepper_table(params: &Params, substeps: Option<usize>) -> Result<ResponseTable, CliError> {
+fn stepper_table(params: &ValidParams, substeps: Option<usize>) -> Result<ResponseTable, CliError> {
     let substeps = substeps.unwrap_or(4);
     if !(1..=64).contains(&substeps) {
         return Err(CliError::usage(format!(
@@ -102,7 +102,7 @@ fn stepper_table(params: &Params, substeps: Option<usize>) -> Result<ResponseTab
 
 /// The response CSV of `params` by `method`.
 fn write_response(
-    params: &Params,
+    params: &ValidParams,
     method: &str,
     substeps: Option<usize>,
     out: &mut dyn Write,
@@ -147,7 +147,7 @@ fn write_response(
 pub fn bump_csv(flags: &mut Flags, out: &mut dyn Write) -> Result<(), CliError> {
     let mut params = flags.take_unvalidated_params()?;
     params.road_profile = RoadProfile::Bump;
-    params.validate()?;
+    let params = params.validate()?;
     let FullResponse { response, derived } = full_response(&params)?;
     write_response(&params, "laplace", None, out)?;
     for output in Derived::ALL {

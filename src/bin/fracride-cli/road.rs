@@ -15,7 +15,6 @@ pub fn road_json(flags: &mut Flags, out: &mut dyn Write) -> Result<(), CliError>
     flags.alias("class", "road-class")?;
     let mut params = flags.take_unvalidated_params()?;
     params.road_profile = RoadProfile::Random;
-    params.validate()?;
     let analysis = Analyzer::new().analyze(&params)?;
     for note in &analysis.notes {
         eprintln!("note: {note}");

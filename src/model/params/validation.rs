@@ -1,0 +1,149 @@
+//! Checking a parameter set once, where it enters: [`Params::validate`] returns a
+//! [`ValidParams`], and the solver's entry points take that type instead of checking again.
+
+use super::error::ParamError;
+use super::table::{MAX_SAMPLES, PARAMS, SAMPLES_PER_PERIOD_MIN};
+use super::{Params, RoadProfile};
+
+/// A parameter set that passed every check of [`Params::validate`]: each parameter in its
+/// valid range, the sampling fine enough for the fastest frequency of the response, the run
+/// not too long.
+///
+/// The solver's entry points (`ResponseSolver::solve`, `frf`, `natural_frequencies`, the
+/// random road's statistics and realization) take this type, so a set is checked once where
+/// it enters (the CLI's flags, the app's recompute, [`TryFrom`]) and never again. It
+/// dereferences to [`Params`] for reading; there is no way to change a value without checking
+/// again.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ValidParams(Params);
+
+impl ValidParams {
+    /// The checked parameters.
+    pub fn params(&self) -> &Params {
+        &self.0
+    }
+
+    /// The parameters, to change and check again.
+    pub fn into_params(self) -> Params {
+        self.0
+    }
+}
+
+impl std::ops::Deref for ValidParams {
+    type Target = Params;
+
+    fn deref(&self) -> &Params {
+        &self.0
+    }
+}
+
+impl TryFrom<Params> for ValidParams {
+    type Error = ParamError;
+
+    fn try_from(params: Params) -> Result<Self, ParamError> {
+        params.validate()
+    }
+}
+
+impl From<ValidParams> for Params {
+    fn from(valid: ValidParams) -> Self {
+        valid.0
+    }
+}
+
+impl Params {
+    /// Checks every parameter against its range, then the sampling against the fastest
+    /// frequency of the response (excitation, wheel hop) and the size of the run; on success
+    /// the checked copy that the solver's entry points take.
+    ///
+    /// # Errors
+    /// The first failed check, naming the parameter, its value and its valid range.
+    pub fn validate(&self) -> Result<ValidParams, ParamError> {
+        for spec in PARAMS {
+            let value = self.get(spec.id);
+            if !spec.valid.contains(value) {
+                return Err(ParamError::OutOfRange {
+                    key: spec.key,
+                    value,
+                    range: spec.valid,
+                    unit: spec.unit,
+                });
+            }
+        }
+        let samples = self.t_end_s / self.dt_s;
+        if samples > MAX_SAMPLES as f64 {
+            return Err(ParamError::TooManySamples { samples });
+        }
+        let (front_hop_hz, rear_hop_hz) = self.wheel_hop_estimate_hz();
+        // The road's own fastest content: the sinusoid's frequency, or for the bump the
+        // frequency of its cosine, v/L_b. (A random road's realization leaves out what dt
+        // cannot resolve and says so; see `analysis::random_road`.)
+        let road = match self.road_profile {
+            RoadProfile::Sine => Some((self.excitation_hz(), "road excitation")),
+            RoadProfile::Bump => Some((1.0 / self.bump_duration_s(), "bump (v / bump length)")),
+            RoadProfile::Random => None,
+        };
+        if self.road_profile == RoadProfile::Bump {
+            let needed = self.rear_delay_s() + self.bump_duration_s();
+            if self.t_end_s < needed {
+                return Err(ParamError::WindowTooShort {
+                    t_end: self.t_end_s,
+                    needed,
+                    what: "the rear wheel to cross the bump ((a+b)/v + L_b/v)",
+                });
+            }
+        }
+        for (freq_hz, what) in road.into_iter().chain([
+            (front_hop_hz, "front wheel-hop mode"),
+            (rear_hop_hz, "rear wheel-hop mode"),
+        ]) {
+            let max_dt = 1.0 / (SAMPLES_PER_PERIOD_MIN * freq_hz);
+            if self.dt_s > max_dt {
+                return Err(ParamError::SamplingTooCoarse {
+                    dt: self.dt_s,
+                    max_dt,
+                    freq_hz,
+                    what,
+                });
+            }
+        }
+        Ok(ValidParams(*self))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn defaults_are_valid() {
+        let valid = Params::default().validate().unwrap();
+        assert_eq!(*valid.params(), Params::default());
+        assert_eq!(ValidParams::try_from(Params::default()), Ok(valid));
+    }
+
+    #[test]
+    fn validation_names_the_parameter_and_its_range() {
+        let mut p = Params {
+            alpha: 1.5,
+            ..Params::default()
+        };
+        let message = p.validate().unwrap_err().to_string();
+        assert!(
+            message.contains("alpha = 1.5") && message.contains("(0, 1]"),
+            "{message}"
+        );
+        p = Params::default();
+        p.h2 = -1.0;
+        assert!(p.validate().unwrap_err().to_string().contains("h2 = -1"));
+        p = Params::default();
+        p.k1_n_per_m = f64::NAN;
+        assert!(p.validate().unwrap_err().to_string().contains("k1 = NaN"));
+        p = Params::default();
+        p.dt_s = 0.05;
+        assert!(matches!(
+            p.validate(),
+            Err(ParamError::SamplingTooCoarse { .. })
+        ));
+    }
+}
