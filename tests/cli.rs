@@ -22,7 +22,7 @@ fn response_csv_has_the_documented_header_and_rows() {
     let mut lines = stdout.lines();
     assert_eq!(
         lines.next(),
-        Some("t,zc,theta,z1,z2,zc_v,theta_v,z1_v,z2_v,zc_a,theta_a,z1_a,z2_a,travel1,travel2,tire_load1,tire_load2,awz,awx,awry")
+        Some("t_s,zc_m,theta_rad,z1_m,z2_m,zc_v_mps,theta_v_radps,z1_v_mps,z2_v_mps,zc_a_mps2,theta_a_radps2,z1_a_mps2,z2_a_mps2,travel1_m,travel2_m,tire_load1_n,tire_load2_n,awz_mps2,awx_mps2,awry_radps2")
     );
     let rows: Vec<&str> = lines.collect();
     assert_eq!(rows.len(), 101, "0 to t_end inclusive");
@@ -71,7 +71,7 @@ fn frf_modes_validate_comfort_hysteresis_run() {
     let (code, stdout, _) = cli(&["frf", "--points", "5"]);
     assert_eq!(code, 0);
     assert!(
-        stdout.starts_with("f_hz,zc/z01,zc/z02,theta/z01,theta/z02,z1/z01,z1/z02,z2/z01,z2/z02\n")
+        stdout.starts_with("f_hz,h_zc_z01_mpm,h_zc_z02_mpm,h_theta_z01_radpm,h_theta_z02_radpm,h_z1_z01_mpm,h_z1_z02_mpm,h_z2_z01_mpm,h_z2_z02_mpm\n")
     );
     assert_eq!(stdout.lines().count(), 6);
     let (code, stdout, _) = cli(&["modes"]);
@@ -82,7 +82,7 @@ fn frf_modes_validate_comfort_hysteresis_run() {
     assert!(json["frf_peaks"]["zc/z01"][0]["f_hz"].as_f64().is_some());
     let (code, stdout, stderr) = cli(&["validate", "--t-end", "5"]);
     assert_eq!(code, 0);
-    assert!(stdout.starts_with("t,x1,x2,x3,x1_exact,x2_exact,x3_exact\n"));
+    assert!(stdout.starts_with("t_s,x1_m,x2_m,x3_m,x1_exact_m,x2_exact_m,x3_exact_m\n"));
     assert!(stderr.contains("max |x - x_exact|"));
     let (code, stdout, _) = cli(&["comfort", "--t-end", "5", "--from", "2"]);
     assert_eq!(code, 0);
@@ -103,7 +103,7 @@ fn frf_modes_validate_comfort_hysteresis_run() {
         "0.01",
     ]);
     assert_eq!(code, 0);
-    assert!(stdout.starts_with("y,force\n") && stderr.contains("loop energy"));
+    assert!(stdout.starts_with("y_m,force_n\n") && stderr.contains("loop energy"));
     let (code, stdout, _) = cli(&[
         "hysteresis",
         "--k",
@@ -148,6 +148,12 @@ fn studies_export_their_data() {
         let text = std::fs::read_to_string(dir.join(format!("wavelength_{suffix}.csv"))).unwrap();
         assert!(text.lines().count() > 4, "{suffix}");
     }
+    let time = std::fs::read_to_string(dir.join("wavelength_time.csv")).unwrap();
+    assert!(
+        time.starts_with("t_s,zc_m@1,theta_rad@1,"),
+        "{}",
+        &time[..80]
+    );
     let maxima = std::fs::read_to_string(dir.join("wavelength_maxima.csv")).unwrap();
     // Four runs, excitation v/l at 70 km/h for l = 1, 3, 5, 10 m.
     let f: Vec<f64> = maxima
@@ -275,7 +281,7 @@ fn comfort_road_bump_and_mode_options_run() {
 
     let (code, stdout, stderr) = cli(&["bump", "--speed-kmh", "30", "--t-end", "4"]);
     assert_eq!(code, 0, "{stderr}");
-    assert!(stdout.starts_with("t,zc,"));
+    assert!(stdout.starts_with("t_s,zc_m,"));
     assert!(stderr.contains("peak front dynamic tire load"));
 
     let (code, stdout, _) = cli(&["frf", "--points", "3", "--outputs"]);
@@ -284,7 +290,7 @@ fn comfort_road_bump_and_mode_options_run() {
         .lines()
         .next()
         .unwrap()
-        .ends_with(",tire_load2/z01,tire_load2/z02"));
+        .ends_with(",h_tire_load2_z01_npm,h_tire_load2_z02_npm"));
 
     let (code, stdout, _) = cli(&["modes", "--shapes"]);
     assert_eq!(code, 0);

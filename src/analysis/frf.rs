@@ -15,7 +15,7 @@ pub struct FrfEntry {
 }
 
 impl FrfEntry {
-    /// The eight entries in the CLI's column order: `zc/z01, zc/z02, theta/z01, …`.
+    /// The eight entries in the order of the FRF's columns: `zc/z01, zc/z02, theta/z01, …`.
     pub const ALL: [Self; 8] = {
         let mut all = [Self {
             dof: Dof::Bounce,
@@ -37,7 +37,7 @@ impl FrfEntry {
         all
     };
 
-    /// Column name, e.g. `zc/z01`.
+    /// Short name, e.g. `zc/z01` (the CSV column is [`crate::analysis::csv::frf_name`]).
     pub fn key(self) -> String {
         let input = match self.wheel {
             Wheel::Front => "z01",

@@ -2,6 +2,7 @@
 
 pub mod benchmark;
 pub mod comfort;
+pub mod csv;
 pub mod frf;
 pub mod hysteresis;
 pub mod iso2631;

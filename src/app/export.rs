@@ -6,17 +6,12 @@ use super::hysteresis_view::HysteresisSettings;
 use super::url_state;
 use super::View;
 use crate::analysis::benchmark;
+use crate::analysis::csv::{self, Column, Csv};
 use crate::analysis::frf::FrfEntry;
 use crate::analysis::hysteresis::hysteresis_loop;
-use crate::analysis::iso2631::WeightedChannel;
-use crate::analysis::outputs::Derived;
 use crate::analysis::recompute::Analysis;
 use crate::model::half_car::Dof;
-use crate::{Derivative, Params};
-use std::fmt::Write as _;
-
-/// One column: its header and its values.
-type Column = (String, Vec<f64>);
+use crate::Params;
 
 /// The validation view's window and step (as the view draws it), s.
 const VALIDATION_WINDOW: (f64, f64) = (50.0, 0.01);
@@ -42,111 +37,23 @@ pub fn file_stem(view: View, params: &Params) -> String {
     stem
 }
 
-/// The CSV of what `view` draws: the runs' columns (each header prefixed with the run's name
-/// when there are several), one row per sample, empty cells where a run has fewer samples.
-/// The hysteresis and validation views export their own data.
+/// The CSV of what `view` draws, in the columns of [`crate::analysis::csv`]: the runs'
+/// columns (each suffixed `@run` when there are several), one row per sample, empty cells
+/// where a run has fewer samples. The hysteresis and validation views export their own data.
 pub fn view_csv(view: View, runs: &[(&str, &Analysis)], hysteresis: &HysteresisSettings) -> String {
+    let several = runs.len() > 1;
     let mut columns: Vec<Column> = Vec::new();
-    let prefix = |name: &str| {
-        if runs.len() > 1 {
-            format!("{name} ")
-        } else {
-            String::new()
-        }
-    };
+    for (name, analysis) in runs {
+        let of_run = |column: Column| {
+            if several {
+                column.of_run(name)
+            } else {
+                column
+            }
+        };
+        columns.extend(run_columns(view, analysis).into_iter().map(of_run));
+    }
     match view {
-        View::Time | View::Phase => {
-            for (name, analysis) in runs {
-                columns.extend(time_columns(&prefix(name), analysis));
-            }
-        }
-        View::Spectra => {
-            for (name, analysis) in runs {
-                let p = prefix(name);
-                let [bounce, pitch] = &analysis.spectra;
-                columns.push((format!("{p}f_hz"), bounce.f_hz.clone()));
-                columns.push((format!("{p}zc_amplitude_m"), bounce.amplitude.clone()));
-                columns.push((format!("{p}theta_amplitude_rad"), pitch.amplitude.clone()));
-            }
-        }
-        View::Frf => {
-            for (name, analysis) in runs {
-                let p = prefix(name);
-                columns.push((format!("{p}f_hz"), analysis.frf.f_hz.clone()));
-                for (index, entry) in FrfEntry::ALL.iter().enumerate() {
-                    let unit = entry.unit().replace('/', "_per_");
-                    columns.push((
-                        format!("{p}|H {}| ({unit})", entry.key()),
-                        analysis.frf.amplitude(index),
-                    ));
-                }
-            }
-        }
-        View::Comfort => {
-            for (name, analysis) in runs {
-                let p = prefix(name);
-                columns.push((format!("{p}t_s"), analysis.response.t_s.clone()));
-                columns.push((
-                    format!("{p}a_v_mps2"),
-                    analysis.comfort.running_av_mps2.clone(),
-                ));
-            }
-        }
-        View::Iso => {
-            for (name, analysis) in runs {
-                let p = prefix(name);
-                columns.push((format!("{p}t_s"), analysis.response.t_s.clone()));
-                for (channel, series) in
-                    WeightedChannel::ALL.iter().zip(&analysis.response.weighted)
-                {
-                    let unit = channel.unit().replace("/s²", "ps2");
-                    columns.push((format!("{p}{}_{unit}", channel.key()), series.clone()));
-                }
-                columns.push((
-                    format!("{p}iso_running_total_mps2"),
-                    analysis.iso_comfort.running_total_mps2.clone(),
-                ));
-            }
-        }
-        View::Loads => {
-            for (name, analysis) in runs {
-                let p = prefix(name);
-                columns.push((format!("{p}t_s"), analysis.response.t_s.clone()));
-                for (output, series) in Derived::ALL.iter().zip(&analysis.derived) {
-                    columns.push((
-                        format!("{p}{}_{}", output.key(), output.unit()),
-                        series.clone(),
-                    ));
-                }
-            }
-        }
-        View::Modes => {
-            // One row per mode: root, frequencies, damping and the shape's real and imaginary
-            // parts per coordinate.
-            for (name, analysis) in runs {
-                let p = prefix(name);
-                let modes = &analysis.modes;
-                let column = |f: &dyn Fn(&crate::analysis::modes::Mode) -> f64| {
-                    modes.iter().map(f).collect::<Vec<f64>>()
-                };
-                columns.push((format!("{p}re_s_per_s"), column(&|m| m.s[0])));
-                columns.push((format!("{p}im_s_per_s"), column(&|m| m.s[1])));
-                columns.push((format!("{p}f_n_hz"), column(&|m| m.f_n_hz)));
-                columns.push((format!("{p}f_d_hz"), column(&|m| m.f_d_hz)));
-                columns.push((format!("{p}zeta"), column(&|m| m.zeta)));
-                for dof in Dof::ALL {
-                    let key = dof.key();
-                    columns.push((
-                        format!("{p}shape_{key}_re"),
-                        column(&|m| m.shape[dof as usize][0]),
-                    ));
-                    columns.push((
-                        format!("{p}shape_{key}_im"),
-                        column(&|m| m.shape[dof as usize][1]),
-                    ));
-                }
-            }
-        }
         View::Hysteresis => {
             if let Ok(found) = hysteresis_loop(
                 hysteresis.k_n_per_m,
@@ -155,85 +62,95 @@ pub fn view_csv(view: View, runs: &[(&str, &Analysis)], hysteresis: &HysteresisS
                 hysteresis.freq_hz,
                 hysteresis.amplitude_m,
             ) {
-                columns.push(("y_m".to_owned(), found.displacement));
-                columns.push(("force_n".to_owned(), found.force));
+                columns.push(Column::new("y", "m", found.displacement));
+                columns.push(Column::new("force", "N", found.force));
             }
         }
         View::Validation => {
             let result = benchmark::run(VALIDATION_WINDOW.0, VALIDATION_WINDOW.1);
-            columns.push(("t_s".to_owned(), result.t_s));
-            for (index, values) in result.numerical.into_iter().enumerate() {
-                columns.push((format!("x{}_m", index + 1), values));
-            }
-            for (index, values) in result.exact.into_iter().enumerate() {
-                columns.push((format!("x{}_exact_m", index + 1), values));
-            }
+            columns.extend(csv::benchmark_columns(&result));
         }
+        _ => {}
     }
-    to_csv(&columns)
+    Csv(&columns).to_string()
 }
 
-/// Time, the twelve response channels and both road inputs of one run.
-fn time_columns(prefix: &str, analysis: &Analysis) -> Vec<Column> {
+/// The columns one run contributes to `view`'s CSV (none for the views that export data of
+/// their own).
+fn run_columns(view: View, analysis: &Analysis) -> Vec<Column> {
     let response = &analysis.response;
-    let mut columns = vec![(format!("{prefix}t_s"), response.t_s.clone())];
-    for derivative in Derivative::ALL {
-        for dof in Dof::ALL {
-            let name = ["zc", "theta", "z1", "z2"][dof as usize];
-            let suffix = ["", "_v", "_a"][derivative as usize];
-            let unit = derivative
-                .unit(dof)
-                .replace("/s²", "ps2")
-                .replace("/s", "ps");
-            columns.push((
-                format!("{prefix}{name}{suffix}_{unit}"),
-                response.series(dof, derivative).to_vec(),
+    match view {
+        View::Time | View::Phase => {
+            let mut columns = vec![csv::time_column(&response.t_s)];
+            columns.extend(csv::channel_columns(|dof, derivative| {
+                response.series(dof, derivative)
+            }));
+            columns.push(Column::new("road_z01", "m", response.road_front_m.clone()));
+            columns.push(Column::new("road_z02", "m", response.road_rear_m.clone()));
+            columns.extend(csv::derived_columns(&analysis.derived));
+            columns
+        }
+        View::Spectra => {
+            let [bounce, pitch] = &analysis.spectra;
+            vec![
+                Column::new("f", "Hz", bounce.f_hz.clone()),
+                Column::new("zc_amplitude", "m", bounce.amplitude.clone()),
+                Column::new("theta_amplitude", "rad", pitch.amplitude.clone()),
+            ]
+        }
+        View::Frf => {
+            let mut columns = vec![Column::new("f", "Hz", analysis.frf.f_hz.clone())];
+            for (index, &entry) in FrfEntry::ALL.iter().enumerate() {
+                columns.push(Column {
+                    name: csv::frf_name(entry),
+                    values: analysis.frf.amplitude(index),
+                });
+            }
+            columns
+        }
+        View::Comfort => vec![
+            csv::time_column(&response.t_s),
+            Column::new("a_v", "m/s²", analysis.comfort.running_av_mps2.clone()),
+        ],
+        View::Iso => {
+            let mut columns = vec![csv::time_column(&response.t_s)];
+            columns.extend(csv::weighted_columns(&response.weighted));
+            columns.push(Column::new(
+                "iso_running_total",
+                "m/s²",
+                analysis.iso_comfort.running_total_mps2.clone(),
             ));
+            columns
         }
-    }
-    columns.push((format!("{prefix}road_z01_m"), response.road_front_m.clone()));
-    columns.push((format!("{prefix}road_z02_m"), response.road_rear_m.clone()));
-    for (output, series) in Derived::ALL.iter().zip(&analysis.derived) {
-        columns.push((
-            format!("{prefix}{}_{}", output.key(), output.unit()),
-            series.clone(),
-        ));
-    }
-    columns
-}
-
-/// Comma-separated, a header line, full precision (Rust's shortest round-trip form).
-fn to_csv(columns: &[Column]) -> String {
-    let mut text = String::new();
-    let headers: Vec<String> = columns
-        .iter()
-        .map(|(header, _)| {
-            if header.contains(',') {
-                format!("\"{header}\"")
-            } else {
-                header.clone()
-            }
-        })
-        .collect();
-    text.push_str(&headers.join(","));
-    text.push('\n');
-    let rows = columns
-        .iter()
-        .map(|(_, values)| values.len())
-        .max()
-        .unwrap_or(0);
-    for row in 0..rows {
-        for (index, (_, values)) in columns.iter().enumerate() {
-            if index > 0 {
-                text.push(',');
-            }
-            if let Some(value) = values.get(row) {
-                let _ = write!(text, "{value}");
-            }
+        View::Loads => {
+            let mut columns = vec![csv::time_column(&response.t_s)];
+            columns.extend(csv::derived_columns(&analysis.derived));
+            columns
         }
-        text.push('\n');
+        View::Modes => {
+            // One row per mode: root, frequencies, damping and the shape's real and imaginary
+            // parts per coordinate.
+            let modes = &analysis.modes;
+            let column = |f: &dyn Fn(&crate::analysis::modes::Mode) -> f64| {
+                modes.iter().map(f).collect::<Vec<f64>>()
+            };
+            let mut columns = vec![
+                Column::new("re_s", "rad/s", column(&|m| m.s[0])),
+                Column::new("im_s", "rad/s", column(&|m| m.s[1])),
+                Column::new("f_n", "Hz", column(&|m| m.f_n_hz)),
+                Column::new("f_d", "Hz", column(&|m| m.f_d_hz)),
+                Column::new("zeta", "", column(&|m| m.zeta)),
+            ];
+            for dof in Dof::ALL {
+                let key = dof.key();
+                let part = |index: usize| column(&|m| m.shape[dof as usize][index]);
+                columns.push(Column::new(&format!("shape_{key}_re"), "", part(0)));
+                columns.push(Column::new(&format!("shape_{key}_im"), "", part(1)));
+            }
+            columns
+        }
+        View::Hysteresis | View::Validation => Vec::new(),
     }
-    text
 }
 
 /// The screenshot as a PNG file.
@@ -313,14 +230,5 @@ mod tests {
             file_stem(View::Frf, &params),
             "fracride-frf-alpha-0.7_speed-kmh-100"
         );
-    }
-
-    #[test]
-    fn csv_rows_follow_the_longest_column_with_empty_cells() {
-        let columns = vec![
-            ("a".to_owned(), vec![1.0, 2.0]),
-            ("b, with comma".to_owned(), vec![0.5]),
-        ];
-        assert_eq!(to_csv(&columns), "a,\"b, with comma\"\n1,0.5\n2,\n");
     }
 }

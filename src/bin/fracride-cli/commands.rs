@@ -87,9 +87,10 @@ pub const COMMANDS: &[Command] = &[
         name: "response",
         summary: "CSV of the time response and its derived outputs, on any --road",
         details:
-            "Columns t,zc,theta,z1,z2, their velocities (_v) and accelerations (_a), then the\n\
-                  suspension travels (travel1,2, m), dynamic tire loads (tire_load1,2, N) and the\n\
-                  ISO 2631 weighted accelerations (awz, awx, awry), SI units, 0..t-end inclusive.\n\
+            "Columns t_s,zc_m,theta_rad,z1_m,z2_m, their velocities (zc_v_mps, …) and\n\
+                  accelerations (zc_a_mps2, …), then the suspension travels (travel1_m, travel2_m),\n\
+                  dynamic tire loads (tire_load1_n, tire_load2_n) and the ISO 2631 weighted\n\
+                  accelerations (awz_mps2, awx_mps2, awry_radps2), 0..t-end inclusive.\n\
                   The stepper gives the four coordinates and their derivatives only.",
         operand: None,
         model_flags: true,
@@ -137,7 +138,7 @@ pub const COMMANDS: &[Command] = &[
         name: "frf",
         summary: "CSV f_hz and |H| of the eight FRF entries",
         details:
-            "Columns f_hz,zc/z01,zc/z02,theta/z01,theta/z02,z1/z01,z1/z02,z2/z01,z2/z02 on a\n\
+            "Columns f_hz,h_zc_z01_mpm,h_zc_z02_mpm,h_theta_z01_radpm,…,h_z2_z02_mpm on a\n\
                   logarithmic frequency grid.",
         operand: None,
         model_flags: true,
@@ -174,7 +175,7 @@ pub const COMMANDS: &[Command] = &[
     Command {
         name: "validate",
         summary: "CSV of the 3-DOF benchmark, numerical and exact (the paper's Fig. 8)",
-        details: "Columns t,x1,x2,x3,x1_exact,x2_exact,x3_exact; the largest error on stderr.",
+        details: "Columns t_s,x1_m,x2_m,x3_m,x1_exact_m,x2_exact_m,x3_exact_m; the largest error on stderr.",
         operand: None,
         model_flags: false,
         flags: &[
@@ -200,7 +201,7 @@ pub const COMMANDS: &[Command] = &[
     },
     Command {
         name: "hysteresis",
-        summary: "CSV y,force of one steady fractional Kelvin loop; its energy on stderr",
+        summary: "CSV y_m,force_n of one steady fractional Kelvin loop; its energy on stderr",
         details: "",
         operand: None,
         model_flags: false,

@@ -3,6 +3,7 @@
 use crate::error::CliError;
 use crate::flags::Flags;
 use crate::output::write_json;
+use fracride::analysis::csv::{self, Column, Csv};
 use fracride::analysis::outputs::Derived;
 use fracride::analysis::{frf, modes};
 use fracride::model::half_car::{Dof, HalfCar};
@@ -24,21 +25,34 @@ pub fn frf_csv(flags: &mut Flags, out: &mut dyn Write) -> Result<(), CliError> {
     let params = flags.take_params()?;
     let grid = frf::log_grid(f_min, f_max, points)?;
     let result = frf::frf(&params, &grid);
-    let mut names: Vec<String> = frf::FrfEntry::ALL.iter().map(|e| e.key()).collect();
+    let mut columns = vec![Column::new("f", "Hz", result.f_hz.clone())];
+    for (index, &entry) in frf::FrfEntry::ALL.iter().enumerate() {
+        columns.push(Column {
+            name: csv::frf_name(entry),
+            values: result.amplitude(index),
+        });
+    }
     if with_outputs {
-        for output in Derived::ALL {
-            names.extend(["z01", "z02"].map(|input| format!("{}/{input}", output.key())));
+        let derived: Vec<_> = result
+            .f_hz
+            .iter()
+            .zip(&result.h)
+            .map(|(&f, row)| fracride::analysis::outputs::derived_frf(&params, f, row))
+            .collect();
+        // `derived_frf` gives each output per unit front road height, then per unit rear.
+        for (index, output) in Derived::ALL.iter().enumerate() {
+            for (wheel, input) in ["z01", "z02"].into_iter().enumerate() {
+                let unit = format!("{}/m", output.unit());
+                let values = derived.iter().map(|h| h[2 * index + wheel].norm());
+                columns.push(Column::new(
+                    &format!("h_{}_{input}", output.key()),
+                    &unit,
+                    values.collect(),
+                ));
+            }
         }
     }
-    writeln!(out, "f_hz,{}", names.join(","))?;
-    for (f, row) in result.f_hz.iter().zip(&result.h) {
-        let mut amplitudes: Vec<String> = row.iter().map(|h| h.norm().to_string()).collect();
-        if with_outputs {
-            let derived = fracride::analysis::outputs::derived_frf(&params, *f, row);
-            amplitudes.extend(derived.iter().map(|h| h.norm().to_string()));
-        }
-        writeln!(out, "{f},{}", amplitudes.join(","))?;
-    }
+    write!(out, "{}", Csv(&columns))?;
     Ok(())
 }
 

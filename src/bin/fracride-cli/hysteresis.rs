@@ -22,7 +22,7 @@ pub fn hysteresis_csv(flags: &mut Flags, out: &mut dyn Write) -> Result<(), CliE
     if json {
         writeln!(out, "{}", serde_json::to_string_pretty(&result)?)?;
     } else {
-        writeln!(out, "y,force")?;
+        writeln!(out, "y_m,force_n")?;
         for (y, f) in result.displacement.iter().zip(&result.force) {
             writeln!(out, "{y},{f}")?;
         }

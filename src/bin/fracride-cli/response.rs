@@ -2,13 +2,14 @@
 
 use crate::error::CliError;
 use crate::flags::Flags;
-use fracride::analysis::iso2631::WeightedChannel;
+use fracride::analysis::csv::{self, Column, Csv};
 use fracride::analysis::outputs::{derived_series, static_tire_load_n, Derived};
 use fracride::analysis::random_road::realization_response;
 use fracride::analysis::{response, time_domain};
-use fracride::model::half_car::Dof;
+use fracride::model::half_car::{Channel, Dof};
 use fracride::model::iso8608::RandomRoad;
-use fracride::{Derivative, RoadProfile, ValidParams};
+use fracride::model::params::ValidParams;
+use fracride::{Derivative, RoadProfile};
 use std::io::Write;
 
 /// The time response of any road profile with its derived outputs.
@@ -46,41 +47,29 @@ pub fn response_csv(flags: &mut Flags, out: &mut dyn Write) -> Result<(), CliErr
     write_response(&params, &method, substeps, out)
 }
 
-/// The columns of a response CSV.
+/// The columns of a response CSV, and the channels unbounded at `t = 0` for the note on
+/// stderr.
 struct ResponseTable {
-    t_s: Vec<f64>,
-    values: [[Vec<f64>; 3]; 4],
-    /// Further named columns (derived outputs, weighted accelerations).
-    extra: Vec<(String, Vec<f64>)>,
-    /// Channels unbounded at t = 0, for the note on stderr.
+    columns: Vec<Column>,
     unbounded: Vec<String>,
 }
 
-/// The table of the inverse-Laplace response with every derived column.
+/// The table of the inverse-Laplace response with every derived column: time, the twelve
+/// channels, travels and tire loads, the weighted accelerations.
 fn laplace_table(params: &ValidParams) -> Result<ResponseTable, CliError> {
     let FullResponse { response, derived } = full_response(params)?;
     let unbounded = response
         .unbounded_at_zero
         .iter()
-        .map(|(dof, d)| format!("{}{}", dof.key(), d.suffix()))
+        .map(|&(dof, derivative)| Channel { dof, derivative }.key())
         .collect();
-    let extra = Derived::ALL
-        .iter()
-        .map(|output| output.key().to_owned())
-        .zip(derived)
-        .chain(
-            WeightedChannel::ALL
-                .iter()
-                .map(|channel| channel.key().to_owned())
-                .zip(response.weighted),
-        )
-        .collect();
-    Ok(ResponseTable {
-        t_s: response.t_s,
-        values: response.values,
-        extra,
-        unbounded,
-    })
+    let mut columns = vec![csv::time_column(&response.t_s)];
+    columns.extend(csv::channel_columns(|dof, derivative| {
+        response.series(dof, derivative)
+    }));
+    columns.extend(csv::derived_columns(&derived));
+    columns.extend(csv::weighted_columns(&response.weighted));
+    Ok(ResponseTable { columns, unbounded })
 }
 
 /// The table of the BDF2 stepper: the four coordinates and their derivatives only.
@@ -92,10 +81,12 @@ fn stepper_table(params: &ValidParams, substeps: Option<usize>) -> Result<Respon
         )));
     }
     let result = time_domain::simulate_stepped(params, substeps, time_domain::Scheme::Bdf2)?;
+    let mut columns = vec![csv::time_column(&result.t_s)];
+    columns.extend(csv::channel_columns(|dof, derivative| {
+        result.series(dof, derivative)
+    }));
     Ok(ResponseTable {
-        t_s: result.t_s,
-        values: result.values,
-        extra: Vec::new(),
+        columns,
         unbounded: Vec::new(),
     })
 }
@@ -116,24 +107,7 @@ fn write_response(
             )))
         }
     };
-    let mut header = vec!["t".to_owned()];
-    for derivative in Derivative::ALL {
-        for dof in Dof::ALL {
-            header.push(format!("{}{}", dof.key(), derivative.suffix()));
-        }
-    }
-    header.extend(table.extra.iter().map(|(name, _)| name.clone()));
-    writeln!(out, "{}", header.join(","))?;
-    for (k, t) in table.t_s.iter().enumerate() {
-        let mut row = vec![t.to_string()];
-        for derivative in Derivative::ALL {
-            for dof in Dof::ALL {
-                row.push(table.values[dof as usize][derivative as usize][k].to_string());
-            }
-        }
-        row.extend(table.extra.iter().map(|(_, series)| series[k].to_string()));
-        writeln!(out, "{}", row.join(","))?;
-    }
+    write!(out, "{}", Csv(&table.columns))?;
     if !table.unbounded.is_empty() {
         eprintln!(
             "note: {} unbounded at t = 0+ (the paper's rear road input jumps at t = 0); the t = 0 row holds the bounded part",

@@ -2,27 +2,14 @@
 
 use crate::error::CliError;
 use crate::flags::Flags;
-use crate::output::write_csv_file;
+use crate::output::{write_csv_file, write_text_csv_file};
+use fracride::analysis::csv::{self, Column, Csv};
 use fracride::analysis::recompute::Analyzer;
 use fracride::analysis::{benchmark, frf, hysteresis, reproduction, studies};
 use fracride::model::half_car::Dof;
 use fracride::{Derivative, RearInput};
 use std::io::Write;
 use std::path::{Path, PathBuf};
-
-const BENCHMARK_HEADER: &str = "t,x1,x2,x3,x1_exact,x2_exact,x3_exact";
-
-/// The benchmark's CSV rows, numerical then exact.
-fn benchmark_rows(result: &benchmark::BenchmarkResult) -> Vec<String> {
-    (0..result.t_s.len())
-        .map(|k| {
-            let mut row = vec![result.t_s[k].to_string()];
-            row.extend(result.numerical.iter().map(|x| x[k].to_string()));
-            row.extend(result.exact.iter().map(|x| x[k].to_string()));
-            row.join(",")
-        })
-        .collect()
-}
 
 /// `validate`: the 3-DOF benchmark as CSV, its largest error on stderr.
 pub fn validate_csv(flags: &mut Flags, out: &mut dyn Write) -> Result<(), CliError> {
@@ -40,10 +27,7 @@ pub fn validate_csv(flags: &mut Flags, out: &mut dyn Write) -> Result<(), CliErr
         )));
     }
     let result = benchmark::run(t_end, dt);
-    writeln!(out, "{BENCHMARK_HEADER}")?;
-    for row in benchmark_rows(&result) {
-        writeln!(out, "{row}")?;
-    }
+    write!(out, "{}", Csv(&csv::benchmark_columns(&result)))?;
     eprintln!("max |x - x_exact| = {:.3e}", result.max_error);
     Ok(())
 }
@@ -95,8 +79,7 @@ pub fn study_csv(flags: &mut Flags, out: &mut dyn Write) -> Result<(), CliError>
     match export {
         Export::Validation => {
             let result = benchmark::run(50.0, 0.01);
-            let rows = benchmark_rows(&result);
-            write_csv_file(&dir, "validation.csv", BENCHMARK_HEADER, &rows)?;
+            write_csv_file(&dir, "validation.csv", &csv::benchmark_columns(&result))?;
             eprintln!("max |x - x_exact| = {:.3e}", result.max_error);
         }
         Export::Hysteresis => export_hysteresis(&dir)?,
@@ -150,16 +133,16 @@ fn export_hysteresis(dir: &Path) -> Result<(), CliError> {
             result.energy_j, result.energy_closed_form_j
         ));
     }
-    write_csv_file(
+    write_text_csv_file(
         dir,
         "hysteresis_loops.csv",
-        "varied,k,c,order,y,force",
+        "varied,k_npm,c,order,y_m,force_n",
         &rows,
     )?;
-    write_csv_file(
+    write_text_csv_file(
         dir,
         "hysteresis_energy.csv",
-        "varied,k,c,order,energy_j,energy_closed_form_j",
+        "varied,k_npm,c,order,energy_j,energy_closed_form_j",
         &energies,
     )
 }
@@ -173,87 +156,77 @@ fn list_values(values: &[f64]) -> String {
         .join(", ")
 }
 
-/// Writes the five CSV files of one study: time responses, a_v, spectra, FRF, maxima.
+/// Writes the five CSV files of one study: time responses, a_v, spectra, FRF, maxima. The
+/// time and a_v files hold one column per run and quantity, `zc_m@0.3`; the others one row
+/// per run and frequency (or run), the run's swept value first.
 fn export_study(dir: &Path, result: &studies::StudyResult) -> Result<(), CliError> {
     let key = result.study.key;
     let runs = &result.runs;
-    let mut header = vec!["t".to_owned()];
-    for value in result.study.values.iter().take(runs.len()) {
+    let first = runs
+        .first()
+        .ok_or_else(|| CliError::runtime(format!("study {key} gave no runs")))?;
+    let run_names: Vec<String> = result.study.values.iter().map(f64::to_string).collect();
+
+    let mut columns = vec![csv::time_column(&first.response.t_s)];
+    for (run, name) in runs.iter().zip(&run_names) {
         for derivative in [Derivative::Displacement, Derivative::Velocity] {
             for dof in Dof::ALL {
-                header.push(format!("{}{}@{value}", dof.key(), derivative.suffix()));
+                let column = Column {
+                    name: csv::channel_name(dof, derivative),
+                    values: run.response.series(dof, derivative).to_vec(),
+                };
+                columns.push(column.of_run(name));
             }
         }
     }
-    let t_s = &runs
-        .first()
-        .ok_or_else(|| CliError::runtime(format!("study {key} gave no runs")))?
-        .response
-        .t_s;
-    let rows: Vec<String> = (0..t_s.len())
-        .map(|k| {
-            let mut row = vec![t_s[k].to_string()];
-            for run in runs {
-                for derivative in [Derivative::Displacement, Derivative::Velocity] {
-                    for dof in Dof::ALL {
-                        row.push(run.response.series(dof, derivative)[k].to_string());
-                    }
-                }
-            }
-            row.join(",")
-        })
-        .collect();
-    write_csv_file(dir, &format!("{key}_time.csv"), &header.join(","), &rows)?;
+    write_csv_file(dir, &format!("{key}_time.csv"), &columns)?;
 
-    let av_header = std::iter::once("t".to_owned())
-        .chain(result.study.values.iter().map(|v| format!("av@{v}")))
-        .collect::<Vec<_>>()
-        .join(",");
-    let rows: Vec<String> = (0..t_s.len())
-        .map(|k| {
-            std::iter::once(t_s[k].to_string())
-                .chain(
-                    runs.iter()
-                        .map(|run| run.comfort.running_av_mps2[k].to_string()),
-                )
-                .collect::<Vec<_>>()
-                .join(",")
-        })
-        .collect();
-    write_csv_file(dir, &format!("{key}_av.csv"), &av_header, &rows)?;
+    let mut columns = vec![csv::time_column(&first.response.t_s)];
+    for (run, name) in runs.iter().zip(&run_names) {
+        let running = run.comfort.running_av_mps2.clone();
+        columns.push(Column::new("a_v", "m/s²", running).of_run(name));
+    }
+    write_csv_file(dir, &format!("{key}_av.csv"), &columns)?;
 
-    let mut rows = Vec::new();
+    let mut columns = [
+        Column::new("value", "", Vec::new()),
+        Column::new("f", "Hz", Vec::new()),
+        Column::new("zc_amplitude", "m", Vec::new()),
+        Column::new("theta_amplitude", "rad", Vec::new()),
+    ];
     for (run, value) in runs.iter().zip(&result.study.values) {
         let [bounce, pitch] = &run.spectra;
         for (k, f) in bounce.f_hz.iter().enumerate() {
-            rows.push(format!(
-                "{value},{f},{},{}",
+            let row = [
+                *value,
+                *f,
                 bounce.amplitude[k],
-                pitch.amplitude.get(k).copied().unwrap_or(0.0)
-            ));
+                pitch.amplitude.get(k).copied().unwrap_or(0.0),
+            ];
+            for (column, cell) in columns.iter_mut().zip(row) {
+                column.values.push(cell);
+            }
         }
     }
-    write_csv_file(
-        dir,
-        &format!("{key}_spectra.csv"),
-        "value,f_hz,zc_amplitude_m,theta_amplitude_rad",
-        &rows,
-    )?;
+    write_csv_file(dir, &format!("{key}_spectra.csv"), &columns)?;
 
-    let entries: Vec<String> = frf::FrfEntry::ALL.iter().map(|e| e.key()).collect();
-    let mut rows = Vec::new();
+    let mut columns = vec![
+        Column::new("value", "", Vec::new()),
+        Column::new("f", "Hz", Vec::new()),
+    ];
+    columns.extend(frf::FrfEntry::ALL.iter().map(|&entry| Column {
+        name: csv::frf_name(entry),
+        values: Vec::new(),
+    }));
     for (run, value) in runs.iter().zip(&result.study.values) {
         for (f, h) in run.frf.f_hz.iter().zip(&run.frf.h) {
-            let amplitudes: Vec<String> = h.iter().map(|v| v.norm().to_string()).collect();
-            rows.push(format!("{value},{f},{}", amplitudes.join(",")));
+            let row = [*value, *f].into_iter().chain(h.iter().map(|v| v.norm()));
+            for (column, cell) in columns.iter_mut().zip(row) {
+                column.values.push(cell);
+            }
         }
     }
-    write_csv_file(
-        dir,
-        &format!("{key}_frf.csv"),
-        &format!("value,f_hz,{}", entries.join(",")),
-        &rows,
-    )?;
+    write_csv_file(dir, &format!("{key}_frf.csv"), &columns)?;
 
     let rows: Vec<String> = result
         .metrics
@@ -281,7 +254,7 @@ fn export_study(dir: &Path, result: &studies::StudyResult) -> Result<(), CliErro
             )
         })
         .collect();
-    write_csv_file(
+    write_text_csv_file(
         dir,
         &format!("{key}_maxima.csv"),
         "value,excitation_hz,max_av_mps2,steady_av_mps2,zc_steady_m,theta_steady_rad,z1_steady_m,z2_steady_m,\
