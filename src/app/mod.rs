@@ -16,18 +16,12 @@
 
 mod bench;
 mod car_view;
-mod comfort_view;
 mod controls;
 mod engine;
 mod equations;
 pub mod experiments;
 mod export;
-mod frequency_view;
-mod hysteresis_view;
-mod iso_view;
 mod link;
-mod loads_view;
-mod modes_view;
 mod number_field;
 mod playback;
 mod plot_axis;
@@ -39,7 +33,6 @@ mod studies_view;
 mod sweep;
 mod teach;
 pub mod url_state;
-mod validation_view;
 mod views;
 #[cfg(target_arch = "wasm32")]
 mod web_canvas;
@@ -54,7 +47,9 @@ use engine::{AppClock, Engine, Outcome};
 use plot_util::{PINNED_COLOR, RUN_COLORS};
 use std::sync::Arc;
 use studies_view::{LoadedStudy, StudyRequest};
-use views::{Run, SweepPoint, ViewSettings};
+// The CSV export names the hysteresis view's settings by this path.
+use views::hysteresis as hysteresis_view;
+use views::{drawing_order, Run, SweepPoint, Views};
 
 /// How the app was started.
 #[derive(Clone, Debug, Default, PartialEq, Eq)]
@@ -113,7 +108,7 @@ impl SweepSlot {
 pub struct FracrideApp {
     params: Params,
     view: View,
-    views: ViewSettings,
+    views: Views,
     sweep: SweepSettings,
     /// The pinned run, drawn grey behind the others.
     ghost: Option<Arc<Analysis>>,
@@ -154,7 +149,7 @@ impl FracrideApp {
         let mut app = Self {
             params: Params::default(),
             view: View::default(),
-            views: ViewSettings::default(),
+            views: Views::default(),
             sweep,
             ghost: None,
             engine: Engine::default(),
@@ -623,18 +618,8 @@ impl FracrideApp {
             ui.label("No valid result yet: see the status line.");
             return;
         }
-        match view {
-            View::Time => views::time_ui(ui, &mut views.time, &runs, cursor),
-            View::Phase => views::phase_ui(ui, &mut views.phase, &runs, cursor),
-            View::Spectra => views::spectra_ui(ui, &mut views.spectra, &runs),
-            View::Frf => views::frf_ui(ui, &mut views.frf, &runs),
-            View::Comfort => views::comfort_ui(ui, &runs, sweep_points, cursor),
-            View::Iso => iso_view::iso_ui(ui, &runs, cursor),
-            View::Loads => loads_view::loads_ui(ui, &runs, cursor),
-            View::Modes => views.modes.ui(ui, &runs),
-            View::Hysteresis => views.hysteresis.ui(ui),
-            View::Validation => views.validation.ui(ui),
-        }
+        views.comfort.sweep = sweep_points;
+        views.get_mut(*view).ui(ui, &runs, cursor);
     }
 }
 
@@ -676,24 +661,6 @@ fn collect_runs<'a>(
         });
     }
     runs
-}
-
-/// The runs as the plots draw them: the pinned run last, on top (a run pinned while sweeping is
-/// often one of the sweep values, and would vanish under its curve), named after the run it coincides with
-/// if its parameters equal one of them (`pinned = α 0.5`).
-fn drawing_order(runs: Vec<Run<'_>>) -> Vec<Run<'_>> {
-    let (mut pinned, mut drawn): (Vec<Run<'_>>, Vec<Run<'_>>) =
-        runs.into_iter().partition(|run| run.ghost);
-    for pin in &mut pinned {
-        if let Some(twin) = drawn
-            .iter()
-            .find(|run| run.analysis.params == pin.analysis.params)
-        {
-            pin.name = format!("{} = {}", pin.name, twin.name.replacen(" = ", " ", 1));
-        }
-    }
-    drawn.append(&mut pinned);
-    drawn
 }
 
 impl FracrideApp {

@@ -1,14 +1,16 @@
 //! The ISO 2631-1 comfort view: the weighted accelerations, their evaluation values, the
 //! overall total with the comfort scale's verdict, and the weighting curves themselves.
 
-use super::playback::Playback;
-use super::plot_axis::{max_abs, record_plot, AxisKind, Scale};
-use super::plot_util::{
-    envelope, format_value, hover_label, legend_row, log10_grid, log10_tick_label, plot,
-    LegendEntry,
-};
-use super::views::{cursor_entry, in_columns, longest_window_s, scale_y, Run};
+use super::central_view::CentralView;
+use super::layout::in_columns;
+use super::run::{cursor_entry, longest_window_s, Run};
+use super::time_plot::{time_curve, TimePlot};
 use crate::analysis::iso2631::{WeightedChannel, Weighting, COMFORT_SCALE};
+use crate::app::playback::Playback;
+use crate::app::plot_axis::{max_abs, record_plot, AxisKind, Scale};
+use crate::app::plot_util::{
+    format_value, hover_label, legend_row, log10_grid, log10_tick_label, plot, LegendEntry,
+};
 use egui::{Color32, RichText, Ui};
 use egui_plot::{Line, LineStyle};
 
@@ -19,12 +21,17 @@ const WEIGHTING_COLORS: [Color32; 3] = [
     Color32::from_rgb(44, 160, 44),
 ];
 
-/// The ISO view.
-pub fn iso_ui(ui: &mut Ui, runs: &[Run<'_>], cursor: &mut Playback) {
-    // A vertical scroll keeps every plot full height under the car strip on a short window.
-    // The plot row takes what the window leaves below the text and tables (about 260 pt).
-    let height = (ui.available_height() - 260.0).clamp(200.0, 420.0);
-    egui::ScrollArea::vertical().show(ui, |ui| iso_ui_content(ui, runs, cursor, height));
+/// The ISO view (it has no settings).
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct IsoView;
+
+impl CentralView for IsoView {
+    fn ui(&mut self, ui: &mut Ui, runs: &[Run<'_>], cursor: &mut Playback) {
+        // A vertical scroll keeps every plot full height under the car strip on a short window.
+        // The plot row takes what the window leaves below the text and tables (about 260 pt).
+        let height = (ui.available_height() - 260.0).clamp(200.0, 420.0);
+        egui::ScrollArea::vertical().show(ui, |ui| iso_ui_content(ui, runs, cursor, height));
+    }
 }
 
 fn iso_ui_content(ui: &mut Ui, runs: &[Run<'_>], cursor: &mut Playback, height: f32) {
@@ -97,61 +104,32 @@ fn running_plot(ui: &mut Ui, runs: &[Run<'_>], cursor: &mut Playback, height: f3
             })
             .fold(0.0, f64::max),
     );
-    let shown = plot("iso running")
-        .allow_drag(false)
-        .height(height)
-        .x_axis_label("t (s)")
-        .y_axis_label(format!("running RMS ({})", scale.unit()))
-        .label_formatter(hover_label(
-            "t",
-            Scale::si("s"),
-            "a".to_owned(),
-            scale,
-            false,
-        ))
-        .include_x(0.0)
-        .include_x(t_end)
-        .include_y(0.0)
-        .show(ui, |plot_ui| {
-            for run in runs {
-                let response = &run.analysis.response;
-                let end = response.t_s.last().copied().unwrap_or(0.0);
-                let mut iso = envelope(
-                    &response.t_s,
-                    &run.analysis.iso_comfort.running_total_mps2,
-                    0.0,
-                    end,
-                    0,
-                );
-                scale_y(&mut iso, scale);
-                plot_ui.line(run.line(format!("ISO a_v · {}", run.name), iso));
-                let mut paper = envelope(
-                    &response.t_s,
-                    &run.analysis.comfort.running_av_mps2,
-                    0.0,
-                    end,
-                    0,
-                );
-                scale_y(&mut paper, scale);
-                plot_ui.line(
-                    Line::new(format!("paper a_v · {}", run.name), paper)
-                        .color(run.color.gamma_multiply(0.6))
-                        .style(LineStyle::dashed_dense())
-                        .width(1.0),
-                );
-            }
-            if (0.0..=t_end).contains(&cursor.time_s) {
-                cursor.draw(plot_ui);
-            }
-        });
-    record_plot(
-        ui,
-        "iso running",
-        &shown,
-        AxisKind::Decimal,
-        AxisKind::Decimal,
-    );
-    cursor.follow(&shown, t_end);
+    let plot = TimePlot {
+        record_name: "iso running".to_owned(),
+        window: (0.0, t_end),
+        t_end,
+        y_name: "a".to_owned(),
+        y_axis: format!("running RMS ({})", scale.unit()),
+        scale,
+        height,
+        from_zero: true,
+    };
+    plot.show(ui, "iso running", cursor, |plot_ui| {
+        for run in runs {
+            let response = &run.analysis.response;
+            let iso = &run.analysis.iso_comfort.running_total_mps2;
+            let iso = time_curve(response, iso, (0.0, t_end), 0, scale);
+            plot_ui.line(run.line(format!("ISO a_v · {}", run.name), iso));
+            let paper = &run.analysis.comfort.running_av_mps2;
+            let paper = time_curve(response, paper, (0.0, t_end), 0, scale);
+            plot_ui.line(
+                Line::new(format!("paper a_v · {}", run.name), paper)
+                    .color(run.color.gamma_multiply(0.6))
+                    .style(LineStyle::dashed_dense())
+                    .width(1.0),
+            );
+        }
+    });
 }
 
 /// The three weighting curves of ISO 2631-1.

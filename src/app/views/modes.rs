@@ -1,10 +1,15 @@
 //! The modal view: the complex roots of det M(s) in the s-plane, how they move as α or β
 //! changes (a root locus), and the selected mode's shape drawn on the half car.
 
-use super::plot_axis::{record_plot, AxisKind, Scale};
-use super::plot_util::{format_value, hover_label, legend_row, plot, LegendEntry, ENTRY_COLORS};
-use super::views::{in_columns, Run};
+use super::central_view::CentralView;
+use super::layout::in_columns;
+use super::run::Run;
 use crate::analysis::modes::{mode_name, root_locus, LocusPoint, Mode};
+use crate::app::playback::Playback;
+use crate::app::plot_axis::{record_plot, AxisKind, Scale};
+use crate::app::plot_util::{
+    format_value, hover_label, legend_row, plot, LegendEntry, ENTRY_COLORS,
+};
 use crate::model::half_car::Dof;
 use crate::{ParamId, Params};
 use egui::{Color32, RichText, Stroke, Ui};
@@ -42,10 +47,10 @@ fn mode_color(dof: Dof) -> Color32 {
     ENTRY_COLORS[2 * dof as usize]
 }
 
-impl ModesView {
+impl CentralView for ModesView {
     /// The view for the current run (the locus is recomputed only when its parameters or the
     /// order change).
-    pub fn ui(&mut self, ui: &mut Ui, runs: &[Run<'_>]) {
+    fn ui(&mut self, ui: &mut Ui, runs: &[Run<'_>], _cursor: &mut Playback) {
         let Some(current) = runs.iter().find(|run| !run.ghost) else {
             return;
         };

@@ -1,14 +1,16 @@
 //! Suspension travel and dynamic tire load against time: what packaging (bump stops) and
 //! safety (road holding) limit.
 
-use super::playback::Playback;
-use super::plot_axis::{max_abs, record_plot, AxisKind, Scale};
-use super::plot_util::{
-    envelope, format_value, hover_label, legend_row, log10_grid, log10_tick_label, plot,
-    LegendEntry,
-};
-use super::views::{cursor_entry, in_columns, longest_window_s, run_entries, scale_y, Run};
+use super::central_view::CentralView;
+use super::layout::{in_columns, scale_y};
+use super::run::{cursor_entry, longest_window_s, run_entries, Run};
+use super::time_plot::{time_curve, TimePlot};
 use crate::analysis::outputs::{static_tire_load_n, Derived};
+use crate::app::playback::Playback;
+use crate::app::plot_axis::{max_abs, record_plot, AxisKind, Scale};
+use crate::app::plot_util::{
+    format_value, hover_label, legend_row, log10_grid, log10_tick_label, plot, LegendEntry,
+};
 use egui::{RichText, Ui};
 use egui_plot::{HLine, Line, LineStyle};
 
@@ -21,12 +23,17 @@ fn scale(output: Derived) -> (f64, &'static str) {
     }
 }
 
-/// The loads view.
-pub fn loads_ui(ui: &mut Ui, runs: &[Run<'_>], cursor: &mut Playback) {
-    // A vertical scroll keeps every plot full height under the car strip on a short window.
-    // Three plot rows share what the window leaves below the table (about 200 pt).
-    let height = ((ui.available_height() - 200.0) / 3.0).clamp(180.0, 300.0);
-    egui::ScrollArea::vertical().show(ui, |ui| loads_ui_content(ui, runs, cursor, height));
+/// The loads view (it has no settings).
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct LoadsView;
+
+impl CentralView for LoadsView {
+    fn ui(&mut self, ui: &mut Ui, runs: &[Run<'_>], cursor: &mut Playback) {
+        // A vertical scroll keeps every plot full height under the car strip on a short window.
+        // Three plot rows share what the window leaves below the table (about 200 pt).
+        let height = ((ui.available_height() - 200.0) / 3.0).clamp(180.0, 300.0);
+        egui::ScrollArea::vertical().show(ui, |ui| loads_ui_content(ui, runs, cursor, height));
+    }
 }
 
 fn loads_ui_content(ui: &mut Ui, runs: &[Run<'_>], cursor: &mut Playback, height: f32) {
@@ -84,50 +91,33 @@ fn output_plot(
     let scale = Scale::pick(output.unit(), largest);
     let unit = scale.unit();
     ui.label(output.label());
-    let name = output.key().to_owned();
-    let shown = plot(("loads", output as usize))
-        .allow_drag(false)
-        .height(height)
-        .x_axis_label("t (s)")
-        .y_axis_label(format!("{} ({unit})", output.key()))
-        .label_formatter(hover_label("t", Scale::si("s"), name, scale, false))
-        .include_x(0.0)
-        .include_x(t_end)
-        .show(ui, |plot_ui| {
-            for run in runs {
-                let response = &run.analysis.response;
-                let end = response.t_s.last().copied().unwrap_or(0.0);
-                let mut points = envelope(
-                    &response.t_s,
-                    &run.analysis.derived[output as usize],
-                    0.0,
-                    end,
-                    1,
-                );
-                scale_y(&mut points, scale);
-                plot_ui.line(run.line(run.name.clone(), points));
-            }
-            if let Some(lift_off) = lift_off {
-                plot_ui.hline(
-                    HLine::new(
-                        format!("lift-off −{} {unit}", format_value(-scale.apply(lift_off))),
-                        scale.apply(lift_off),
-                    )
-                    .style(LineStyle::dashed_loose()),
-                );
-            }
-            if (0.0..=t_end).contains(&cursor.time_s) {
-                cursor.draw(plot_ui);
-            }
-        });
-    record_plot(
-        ui,
-        format!("loads {}", output.key()),
-        &shown,
-        AxisKind::Decimal,
-        AxisKind::Decimal,
-    );
-    cursor.follow(&shown, t_end);
+    let plot = TimePlot {
+        record_name: format!("loads {}", output.key()),
+        window: (0.0, t_end),
+        t_end,
+        y_name: output.key().to_owned(),
+        y_axis: format!("{} ({unit})", output.key()),
+        scale,
+        height,
+        from_zero: false,
+    };
+    plot.show(ui, ("loads", output as usize), cursor, |plot_ui| {
+        for run in runs {
+            let response = &run.analysis.response;
+            let series = &run.analysis.derived[output as usize];
+            let points = time_curve(response, series, (0.0, t_end), 1, scale);
+            plot_ui.line(run.line(run.name.clone(), points));
+        }
+        if let Some(lift_off) = lift_off {
+            plot_ui.hline(
+                HLine::new(
+                    format!("lift-off −{} {unit}", format_value(-scale.apply(lift_off))),
+                    scale.apply(lift_off),
+                )
+                .style(LineStyle::dashed_loose()),
+            );
+        }
+    });
 }
 
 /// The derived outputs' FRF per unit road height at the front (solid) and rear (dashed) wheel.

@@ -1,14 +1,14 @@
 //! The paper's ride comfort: the running a_v without frequency weighting, its maximum, and with
 //! a sweep the maximum against the swept value.
 
-use super::playback::{sample_at, Playback, CURSOR_COLOR, CURSOR_NAME};
-use super::plot_axis::{max_abs, record_plot, AxisKind, Scale};
-use super::plot_util::{
-    envelope, format_value, hover_label, legend_row, plot, LegendEntry, Swatch, EXCITATION_COLOR,
-};
-use super::views::{
-    cursor_entry, in_columns, longest_window_s, plot_columns, plot_height, run_entries, scale_y,
-    Run,
+use super::central_view::CentralView;
+use super::layout::{in_columns, plot_columns, plot_height};
+use super::run::{cursor_entry, longest_window_s, run_entries, Run};
+use super::time_plot::{time_curve, TimePlot};
+use crate::app::playback::{sample_at, Playback, CURSOR_COLOR, CURSOR_NAME};
+use crate::app::plot_axis::{max_abs, record_plot, AxisKind, Scale};
+use crate::app::plot_util::{
+    format_value, hover_label, legend_row, plot, LegendEntry, Swatch, EXCITATION_COLOR,
 };
 use egui::{RichText, Ui};
 use egui_plot::{Line, MarkerShape, Points};
@@ -22,12 +22,26 @@ pub struct SweepPoint {
     pub max_av_mps2: f64,
 }
 
-/// Running a_v over time with its maximum and the shared time cursor marked; with a sweep,
-/// maximum a_v against the swept value.
-pub fn comfort_ui(
+/// The paper's comfort view.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct ComfortView {
+    /// The sweep's summary, set before each frame's drawing: the swept parameter's axis title
+    /// and a point per sweep value; `None` without a sweep.
+    pub sweep: Option<(String, Vec<SweepPoint>)>,
+}
+
+impl CentralView for ComfortView {
+    /// Running a_v over time with its maximum and the shared time cursor marked; with a sweep,
+    /// maximum a_v against the swept value.
+    fn ui(&mut self, ui: &mut Ui, runs: &[Run<'_>], cursor: &mut Playback) {
+        comfort_ui(ui, runs, self.sweep.as_ref(), cursor);
+    }
+}
+
+fn comfort_ui(
     ui: &mut Ui,
     runs: &[Run<'_>],
-    sweep: Option<(String, Vec<SweepPoint>)>,
+    sweep: Option<&(String, Vec<SweepPoint>)>,
     cursor: &mut Playback,
 ) {
     if let Some(run) = runs.iter().find(|run| !run.ghost) {
@@ -74,7 +88,7 @@ pub fn comfort_ui(
     in_columns(ui, count, |ui, index| {
         if index == 0 {
             av_plot(ui, runs, cursor, scale, height, t_end);
-        } else if let Some((axis, points)) = &sweep {
+        } else if let Some((axis, points)) = sweep {
             sweep_plot(ui, axis, points, height);
         }
     });
@@ -90,61 +104,44 @@ fn av_plot(
     t_end: f64,
 ) {
     ui.label("Running a_v");
-    let shown = plot("comfort")
-        .allow_drag(false)
-        .height(height)
-        .x_axis_label("t (s)")
-        .y_axis_label(format!("a_v ({})", scale.unit()))
-        .label_formatter(hover_label(
-            "t",
-            Scale::si("s"),
-            "a_v".to_owned(),
-            scale,
-            false,
-        ))
-        .include_x(0.0)
-        .include_x(t_end)
-        .include_y(0.0)
-        .show(ui, |plot_ui| {
-            for run in runs {
-                let response = &run.analysis.response;
-                let comfort = &run.analysis.comfort;
-                let end = response.t_s.last().copied().unwrap_or(0.0);
-                let mut points = envelope(&response.t_s, &comfort.running_av_mps2, 0.0, end, 0);
-                scale_y(&mut points, scale);
-                plot_ui.line(run.line(run.name.clone(), points));
+    let plot = TimePlot {
+        record_name: "comfort a_v".to_owned(),
+        window: (0.0, t_end),
+        t_end,
+        y_name: "a_v".to_owned(),
+        y_axis: format!("a_v ({})", scale.unit()),
+        scale,
+        height,
+        from_zero: true,
+    };
+    let cursor_s = cursor.time_s;
+    plot.show(ui, "comfort", cursor, |plot_ui| {
+        for run in runs {
+            let response = &run.analysis.response;
+            let comfort = &run.analysis.comfort;
+            let points = time_curve(response, &comfort.running_av_mps2, (0.0, t_end), 0, scale);
+            plot_ui.line(run.line(run.name.clone(), points));
+            plot_ui.points(
+                Points::new(
+                    format!("max a_v · {}", run.name),
+                    vec![[comfort.max_at_s, scale.apply(comfort.max_av_mps2)]],
+                )
+                .color(run.color)
+                .shape(MarkerShape::Diamond)
+                .radius(5.0),
+            );
+            if let (false, Some(av)) = (
+                run.ghost,
+                sample_at(response, &comfort.running_av_mps2, cursor_s),
+            ) {
                 plot_ui.points(
-                    Points::new(
-                        format!("max a_v · {}", run.name),
-                        vec![[comfort.max_at_s, scale.apply(comfort.max_av_mps2)]],
-                    )
-                    .color(run.color)
-                    .shape(MarkerShape::Diamond)
-                    .radius(5.0),
+                    Points::new(CURSOR_NAME, vec![[cursor_s, scale.apply(av)]])
+                        .color(CURSOR_COLOR)
+                        .radius(4.0),
                 );
-                if let (false, Some(av)) = (
-                    run.ghost,
-                    sample_at(response, &comfort.running_av_mps2, cursor.time_s),
-                ) {
-                    plot_ui.points(
-                        Points::new(CURSOR_NAME, vec![[cursor.time_s, scale.apply(av)]])
-                            .color(CURSOR_COLOR)
-                            .radius(4.0),
-                    );
-                }
             }
-            if (0.0..=t_end).contains(&cursor.time_s) {
-                cursor.draw(plot_ui);
-            }
-        });
-    record_plot(
-        ui,
-        "comfort a_v",
-        &shown,
-        AxisKind::Decimal,
-        AxisKind::Decimal,
-    );
-    cursor.follow(&shown, t_end);
+        }
+    });
 }
 
 /// Maximum a_v against the swept value.

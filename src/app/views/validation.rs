@@ -1,9 +1,14 @@
 //! The paper's validation benchmark (§3.5, Figure 8): the 3-DOF free vibration through the same
 //! numerical inverse Laplace transform as the half car, against its analytic modal solution.
 
-use super::plot_axis::{max_abs, record_plot, AxisKind, Scale};
-use super::plot_util::{envelope, hover_label, legend_row, plot, LegendEntry, Swatch, RUN_COLORS};
+use super::central_view::CentralView;
+use super::run::Run;
 use crate::analysis::benchmark::{self, BenchmarkResult};
+use crate::app::playback::Playback;
+use crate::app::plot_axis::{max_abs, record_plot, AxisKind, Scale};
+use crate::app::plot_util::{
+    envelope, hover_label, legend_row, plot, LegendEntry, Swatch, RUN_COLORS,
+};
 use egui::{RichText, Ui};
 use egui_plot::{Line, MarkerShape, Points};
 
@@ -20,9 +25,10 @@ pub struct ValidationView {
     result: Option<BenchmarkResult>,
 }
 
-impl ValidationView {
-    /// The three coordinates, numerical (lines) against exact (markers), and the maximum error.
-    pub fn ui(&mut self, ui: &mut Ui) {
+impl CentralView for ValidationView {
+    /// The three coordinates, numerical (lines) against exact (markers), and the maximum error
+    /// (the benchmark stands on its own: no run is drawn).
+    fn ui(&mut self, ui: &mut Ui, _runs: &[Run<'_>], _cursor: &mut Playback) {
         let result = self
             .result
             .get_or_insert_with(|| benchmark::run(T_END_S, DT_S));

@@ -2,12 +2,15 @@
 //! displacement loop of `F = k y + c D^α y` under `y = Y sin ωt`, with its own k, c, α; and
 //! the paper's Figure 2: the loops for varied k, c and α with their energies.
 
-use super::plot_axis::{max_abs, record_plot, AxisKind, Scale};
-use super::plot_util::{format_value, hover_label, legend_row, plot, LegendEntry, RUN_COLORS};
-use super::views::plot_columns;
+use super::central_view::CentralView;
+use super::layout::plot_columns;
+use super::run::Run;
 use crate::analysis::hysteresis::{
     hysteresis_loop, HysteresisError, HysteresisLoop, FIGURE_2_CASES,
 };
+use crate::app::playback::Playback;
+use crate::app::plot_axis::{max_abs, record_plot, AxisKind, Scale};
+use crate::app::plot_util::{format_value, hover_label, legend_row, plot, LegendEntry, RUN_COLORS};
 use egui::{RichText, Slider, Ui};
 use egui_plot::Line;
 
@@ -98,6 +101,22 @@ const FIGURE_2_PANELS: [(&str, &str); 3] = [
     ("alpha", "(c) varied order α"),
 ];
 
+impl CentralView for HysteresisView {
+    /// The Figure 2 switch, then Figure 2 or the element set by hand (the element stands on
+    /// its own: no run is drawn).
+    fn ui(&mut self, ui: &mut Ui, _runs: &[Run<'_>], _cursor: &mut Playback) {
+        ui.checkbox(
+            &mut self.figure_2,
+            "The paper's Figure 2: loops for varied k, c and α",
+        );
+        if self.figure_2 {
+            self.figure_2_ui(ui);
+        } else {
+            self.single_ui(ui);
+        }
+    }
+}
+
 impl HysteresisView {
     fn loops(&mut self) -> &[NamedLoop] {
         let settings = self.settings;
@@ -125,19 +144,6 @@ impl HysteresisView {
         self.computed
             .as_ref()
             .map_or(&[], |(_, loops)| loops.as_slice())
-    }
-
-    /// The Figure 2 switch, then Figure 2 or the element set by hand.
-    pub fn ui(&mut self, ui: &mut Ui) {
-        ui.checkbox(
-            &mut self.figure_2,
-            "The paper's Figure 2: loops for varied k, c and α",
-        );
-        if self.figure_2 {
-            self.figure_2_ui(ui);
-        } else {
-            self.single_ui(ui);
-        }
     }
 
     /// The three panels of Figure 2 and the table of loop energies against the closed form.

@@ -1,0 +1,297 @@
+//! The FRF view: the frequency response functions with their peaks, the natural frequencies
+//! and the road's frequencies marked, and the modes and peaks listed.
+
+use super::central_view::CentralView;
+use super::channels::symbol;
+use super::layout::in_columns;
+use super::run::Run;
+use crate::analysis::frf::FrfEntry;
+use crate::analysis::modes::mode_name;
+use crate::analysis::recompute::Analysis;
+use crate::app::playback::Playback;
+use crate::app::plot_axis::{max_abs, record_plot, AxisKind, Scale};
+use crate::app::plot_util::{
+    format_value, hover_label, legend_row, log10_grid, log10_tick_label, plot, LegendEntry, Swatch,
+    ENTRY_COLORS, GHOST_COLOR,
+};
+use crate::app::road_marks::{draw_marks, mark_entries, runs_marks};
+use crate::model::half_car::Dof;
+use egui::{RichText, Ui};
+use egui_plot::{Line, LineStyle, MarkerShape, PlotPoints, Points, VLine};
+
+/// The FRF view and its settings.
+#[derive(Clone, Debug, PartialEq)]
+pub struct FrfView {
+    /// Which of the eight entries are drawn.
+    pub entries: [bool; 8],
+    /// Plot log10 |H| instead of |H|.
+    pub log_amplitude: bool,
+}
+
+impl Default for FrfView {
+    fn default() -> Self {
+        let mut entries = [false; 8];
+        entries[0] = true;
+        entries[2] = true;
+        Self {
+            entries,
+            log_amplitude: false,
+        }
+    }
+}
+
+/// Line styles that tell FRF entries apart when the colour already tells the runs apart.
+const ENTRY_STYLES: [LineStyle; 3] = [
+    LineStyle::Solid,
+    LineStyle::Dashed { length: 8.0 },
+    LineStyle::Dotted { spacing: 5.0 },
+];
+
+/// The unit of the linear |H| axis: `m/m` for the displacement entries, `rad/m` for pitch,
+/// both with the scale's prefix.
+fn frf_unit(scale: &Scale, selected: &[usize]) -> String {
+    let pitch = selected
+        .iter()
+        .filter(|&&entry| FrfEntry::ALL[entry].dof == Dof::Pitch)
+        .count();
+    match (pitch, selected.len() - pitch) {
+        (0, _) => scale.unit_of("m/m"),
+        (_, 0) => scale.unit_of("rad/m"),
+        _ => format!("{}; pitch {}", scale.unit_of("m/m"), scale.unit_of("rad/m")),
+    }
+}
+
+impl CentralView for FrfView {
+    /// |H| of the selected FRF entries on a logarithmic frequency axis, with the peaks, the
+    /// natural frequencies and the road's frequencies marked, and the modes and peaks listed.
+    fn ui(&mut self, ui: &mut Ui, runs: &[Run<'_>], _cursor: &mut Playback) {
+        ui.horizontal_wrapped(|ui| {
+            for (entry, shown) in FrfEntry::ALL.iter().zip(self.entries.iter_mut()) {
+                ui.checkbox(shown, entry.key()).on_hover_text(format!(
+                    "|H| of {} per unit {} road input ({})",
+                    symbol(entry.dof),
+                    ["front", "rear"][entry.wheel as usize],
+                    entry.unit()
+                ));
+            }
+            ui.separator();
+            ui.checkbox(&mut self.log_amplitude, "log |H|");
+        });
+        let selected: Vec<usize> = (0..8).filter(|&i| self.entries[i]).collect();
+        let live_runs = runs.iter().filter(|run| !run.ghost).count();
+        let primary = runs.iter().find(|run| !run.ghost);
+        let f_range = runs
+            .iter()
+            .filter_map(|run| {
+                let f = &run.analysis.frf.f_hz;
+                Some((*f.first()?, *f.last()?))
+            })
+            .reduce(|a, b| (a.0.min(b.0), a.1.max(b.1)))
+            .unwrap_or((0.1, 30.0));
+        let marks = runs_marks(runs, f_range.0, f_range.1);
+        let marker_color = ui.visuals().strong_text_color();
+        let log_y = self.log_amplitude;
+        let scale = if log_y {
+            Scale::si("")
+        } else {
+            Scale::pick(
+                "",
+                runs.iter()
+                    .flat_map(|run| {
+                        selected
+                            .iter()
+                            .map(|&entry| max_abs(&run.analysis.frf.amplitude(entry)))
+                    })
+                    .fold(0.0, f64::max),
+            )
+        };
+        let unit = frf_unit(&scale, &selected);
+        let y_title = if log_y {
+            format!("|H| ({}), log scale", frf_unit(&Scale::si(""), &selected))
+        } else {
+            format!("|H| ({unit})")
+        };
+        // Curves' names, colours and styles, once for the legend row and the plot.
+        let mut curves: Vec<(usize, usize, String, egui::Color32, LineStyle)> = Vec::new();
+        for (index, run) in runs.iter().enumerate() {
+            for (order, &entry) in selected.iter().enumerate() {
+                let key = FrfEntry::ALL[entry].key();
+                let (name, color, style) = if live_runs <= 1 && !run.ghost {
+                    (key.clone(), ENTRY_COLORS[entry], LineStyle::Solid)
+                } else {
+                    (
+                        format!("{} · {key}", run.name),
+                        run.color,
+                        if run.ghost {
+                            run.style()
+                        } else {
+                            ENTRY_STYLES[order % ENTRY_STYLES.len()]
+                        },
+                    )
+                };
+                curves.push((index, entry, name, color, style));
+            }
+        }
+        let mut entries: Vec<LegendEntry> = curves
+            .iter()
+            .map(|(index, _, name, color, style)| LegendEntry {
+                name: name.clone(),
+                swatch: Swatch::Line {
+                    color: *color,
+                    width: runs[*index].width(),
+                    dashed: *style != LineStyle::Solid,
+                },
+            })
+            .collect();
+        if primary.is_some() {
+            entries.push(LegendEntry {
+                name: "FRF peaks".to_owned(),
+                swatch: Swatch::Marker(marker_color),
+            });
+            entries.push(LegendEntry::dashed("natural frequencies f_n", GHOST_COLOR));
+        }
+        entries.extend(mark_entries(&marks));
+        legend_row(ui, &entries);
+        let to_y = move |amplitude: f64| {
+            if log_y {
+                amplitude.max(1e-300).log10()
+            } else {
+                scale.apply(amplitude)
+            }
+        };
+        let height = (ui.available_height() * 0.62).max(200.0);
+        let mut frf_plot = plot("frf")
+            .height(height)
+            .x_axis_label("f (Hz), logarithmic")
+            .y_axis_label(y_title)
+            .x_grid_spacer(log10_grid)
+            .x_axis_formatter(log10_tick_label)
+            .label_formatter(hover_label(
+                "f",
+                Scale::si("Hz"),
+                if log_y {
+                    "log10 |H|".to_owned()
+                } else {
+                    "|H|".to_owned()
+                },
+                scale,
+                true,
+            ));
+        if log_y {
+            frf_plot = frf_plot
+                .y_grid_spacer(log10_grid)
+                .y_axis_formatter(log10_tick_label);
+        }
+        let shown = frf_plot.show(ui, |plot_ui| {
+            draw_marks(plot_ui, &marks, true);
+            if let Some(run) = primary {
+                for mode in &run.analysis.modes {
+                    plot_ui.vline(
+                        VLine::new("natural frequencies f_n", mode.f_n_hz.log10())
+                            .color(GHOST_COLOR)
+                            .style(LineStyle::Dotted { spacing: 4.0 })
+                            .width(1.0),
+                    );
+                }
+            }
+            for (index, entry, name, color, style) in &curves {
+                let run = &runs[*index];
+                let amplitude = run.analysis.frf.amplitude(*entry);
+                let points: PlotPoints<'_> = run
+                    .analysis
+                    .frf
+                    .f_hz
+                    .iter()
+                    .zip(&amplitude)
+                    .map(|(&f, &h)| [f.log10(), to_y(h)])
+                    .collect();
+                plot_ui.line(
+                    Line::new(name.clone(), points)
+                        .color(*color)
+                        .style(*style)
+                        .width(run.width()),
+                );
+            }
+            if let Some(run) = primary {
+                let peaks: PlotPoints<'_> = selected
+                    .iter()
+                    .filter_map(|&entry| run.analysis.frf_peaks.get(entry))
+                    .flatten()
+                    .map(|peak| [peak.f_hz.log10(), to_y(peak.amplitude)])
+                    .collect();
+                plot_ui.points(
+                    Points::new("FRF peaks", peaks)
+                        .shape(MarkerShape::Circle)
+                        .radius(4.0)
+                        .color(marker_color)
+                        .filled(false),
+                );
+            }
+        });
+        let y_kind = if log_y {
+            AxisKind::Log10
+        } else {
+            AxisKind::Decimal
+        };
+        record_plot(ui, "frf", &shown, AxisKind::Log10, y_kind);
+        if let Some(run) = primary {
+            egui::ScrollArea::vertical()
+                .id_salt("frf tables")
+                .show(ui, |ui| {
+                    in_columns(ui, 2, |column, index| {
+                        if index == 0 {
+                            modes_table(column, run.analysis, &run.name);
+                        } else {
+                            peaks_table(column, run.analysis, &selected);
+                        }
+                    });
+                });
+        }
+    }
+}
+
+/// The time for a mode's envelope to fall to e⁻³ (5 %): 3/(ζ ω_n), s.
+pub fn settle_time_s(zeta: f64, f_n_hz: f64) -> f64 {
+    3.0 / (zeta * 2.0 * std::f64::consts::PI * f_n_hz)
+}
+
+fn modes_table(ui: &mut Ui, analysis: &Analysis, run_name: &str) {
+    ui.label(RichText::new(format!("Complex natural frequencies ({run_name})")).strong());
+    egui::Grid::new("modes").striped(true).show(ui, |ui| {
+        for heading in ["mode", "f_n (Hz)", "f_d (Hz)", "ζ", "3/(ζω_n) (s)"] {
+            ui.label(RichText::new(heading).strong());
+        }
+        ui.end_row();
+        for mode in &analysis.modes {
+            ui.label(mode_name(mode.dominant));
+            ui.label(format_value(mode.f_n_hz));
+            ui.label(format_value(mode.f_d_hz));
+            ui.label(format_value(mode.zeta));
+            ui.label(format_value(settle_time_s(mode.zeta, mode.f_n_hz)));
+            ui.end_row();
+        }
+    });
+}
+
+fn peaks_table(ui: &mut Ui, analysis: &Analysis, selected: &[usize]) {
+    ui.label(RichText::new("FRF peaks of the selected entries").strong());
+    egui::Grid::new("peaks").striped(true).show(ui, |ui| {
+        for heading in ["entry", "f (Hz)", "|H|"] {
+            ui.label(RichText::new(heading).strong());
+        }
+        ui.end_row();
+        for &entry in selected {
+            let Some(peaks) = analysis.frf_peaks.get(entry) else {
+                continue;
+            };
+            let key = FrfEntry::ALL[entry].key();
+            let unit = FrfEntry::ALL[entry].unit();
+            for peak in peaks {
+                ui.label(key.as_str());
+                ui.label(format_value(peak.f_hz));
+                ui.label(format!("{} {unit}", format_value(peak.amplitude)));
+                ui.end_row();
+            }
+        }
+    });
+}

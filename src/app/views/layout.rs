@@ -1,0 +1,69 @@
+//! The layout the views share: plots in one or two columns, the height of a plot, and the
+//! labelled number fields of their settings rows, and a curve scaled to its axis.
+
+use crate::app::plot_axis::Scale;
+use egui::Ui;
+
+/// Width of the central area below which the plots stack in one column, points (a phone held
+/// upright is 390 wide; two plots side by side would leave each too narrow to read).
+pub const ONE_COLUMN_BELOW_PT: f32 = 600.0;
+
+/// How many plots fit side by side in `ui`: two, or one on a narrow screen.
+pub fn plot_columns(ui: &Ui) -> usize {
+    if ui.available_width() < ONE_COLUMN_BELOW_PT {
+        1
+    } else {
+        2
+    }
+}
+
+/// Lays out `count` cells (`cell(ui, index)`) in rows of [`plot_columns`] columns.
+pub fn in_columns(ui: &mut Ui, count: usize, mut cell: impl FnMut(&mut Ui, usize)) {
+    let columns = plot_columns(ui);
+    if columns == 1 {
+        for index in 0..count {
+            cell(ui, index);
+        }
+        return;
+    }
+    for row in (0..count).step_by(columns) {
+        ui.columns(columns, |cells| {
+            for (offset, cell_ui) in cells.iter_mut().enumerate() {
+                if row + offset < count {
+                    cell(cell_ui, row + offset);
+                }
+            }
+        });
+    }
+}
+
+/// Height of one plot when `rows` plots share the available height.
+pub fn plot_height(ui: &Ui, rows: f32) -> f32 {
+    // About 22 points per row go to its caption and spacing.
+    ((ui.available_height() - 22.0 * rows) / rows).max(130.0)
+}
+
+/// A labelled number field (the label is its accessible name).
+pub fn labelled_drag(
+    ui: &mut Ui,
+    label: &str,
+    value: &mut f64,
+    range: std::ops::RangeInclusive<f64>,
+    suffix: &str,
+) {
+    let label = ui.label(label);
+    ui.add(
+        egui::DragValue::new(value)
+            .range(range)
+            .speed(0.05)
+            .suffix(suffix.to_owned()),
+    )
+    .labelled_by(label.id);
+}
+
+/// Multiplies the y of every point by the scale's factor.
+pub fn scale_y(points: &mut [[f64; 2]], scale: Scale) {
+    for point in points {
+        point[1] = scale.apply(point[1]);
+    }
+}

@@ -1,0 +1,187 @@
+//! The central views, one file each. Every view is a small struct that keeps its own settings
+//! and draws the runs it is handed through one contract, [`CentralView`]; none computes a
+//! response itself. This file holds the list of views (the tabs) and the struct that keeps
+//! every view with its settings while the tabs are switched.
+//!
+//! What the views share lives beside them: the runs they draw (`run`), the contract
+//! (`central_view`), the column layout and number fields (`layout`), the names of the
+//! channels (`channels`) and the plot against time with the shared cursor (`time_plot`).
+
+mod central_view;
+mod channels;
+mod comfort;
+mod frf;
+pub(super) mod hysteresis;
+mod iso;
+mod layout;
+mod loads;
+mod modes;
+mod phase;
+mod run;
+mod spectra;
+mod time;
+mod time_plot;
+mod validation;
+
+pub use central_view::CentralView;
+pub use comfort::{ComfortView, SweepPoint};
+pub use frf::{settle_time_s, FrfView};
+pub use hysteresis::HysteresisView;
+pub use iso::IsoView;
+pub use loads::LoadsView;
+pub use modes::ModesView;
+pub use phase::PhaseView;
+pub use run::{drawing_order, Run};
+pub use spectra::SpectraView;
+pub use time::TimeView;
+pub use validation::ValidationView;
+
+/// The views of the central area.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum View {
+    /// Time responses, transient and long-term windows.
+    #[default]
+    Time,
+    /// Displacement against velocity.
+    Phase,
+    /// FFT amplitude spectra of the steady part.
+    Spectra,
+    /// Frequency response functions with peaks and natural frequencies.
+    Frf,
+    /// Running a_v.
+    Comfort,
+    /// ISO 2631-1 weighted comfort.
+    Iso,
+    /// Suspension travel and tire load.
+    Loads,
+    /// Complex roots, root locus, mode shapes.
+    Modes,
+    /// The fractional Kelvin element's force–displacement loop.
+    Hysteresis,
+    /// The 3-DOF validation benchmark (Figure 8).
+    Validation,
+}
+
+impl View {
+    /// All views, in tab order.
+    pub const ALL: [Self; 10] = [
+        Self::Time,
+        Self::Phase,
+        Self::Spectra,
+        Self::Frf,
+        Self::Comfort,
+        Self::Iso,
+        Self::Loads,
+        Self::Modes,
+        Self::Hysteresis,
+        Self::Validation,
+    ];
+
+    /// The view's stable name in a link (`view=frf`); never changes with the tab's text.
+    pub fn key(self) -> &'static str {
+        match self {
+            Self::Time => "time",
+            Self::Phase => "phase",
+            Self::Spectra => "spectra",
+            Self::Frf => "frf",
+            Self::Comfort => "comfort",
+            Self::Iso => "iso",
+            Self::Loads => "loads",
+            Self::Modes => "modes",
+            Self::Hysteresis => "hysteresis",
+            Self::Validation => "validation",
+        }
+    }
+
+    /// The view of a stable name (see [`View::key`]).
+    pub fn from_key(key: &str) -> Option<Self> {
+        Self::ALL.into_iter().find(|view| view.key() == key)
+    }
+
+    /// Whether the view draws the half car's runs (the hysteresis and validation views stand
+    /// on their own).
+    pub fn draws_runs(self) -> bool {
+        !matches!(self, Self::Hysteresis | Self::Validation)
+    }
+
+    /// The tab's text: short, so that all tabs fit one row at 1280 px.
+    pub fn label(self) -> &'static str {
+        match self {
+            Self::Time => "Time",
+            Self::Phase => "Phase",
+            Self::Spectra => "Spectra",
+            Self::Frf => "FRF",
+            Self::Comfort => "Paper a_v",
+            Self::Iso => "ISO 2631",
+            Self::Loads => "Loads",
+            Self::Modes => "Modes",
+            Self::Hysteresis => "Hysteresis",
+            Self::Validation => "Validation",
+        }
+    }
+
+    /// The tab's tooltip: what the view shows.
+    pub fn description(self) -> &'static str {
+        match self {
+            Self::Time => "Bounce, pitch and both axles against time, transient and long-term",
+            Self::Phase => "Phase portraits: each coordinate's velocity against its displacement",
+            Self::Spectra => "FFT amplitude spectra of bounce and pitch",
+            Self::Frf => {
+                "Frequency response functions with their peaks and the natural frequencies"
+            }
+            Self::Comfort => "The paper's ride comfort: running a_v without frequency weighting",
+            Self::Iso => "ISO 2631-1 comfort: Wk/Wd/We-weighted accelerations, MTVV, VDV, verdict",
+            Self::Loads => {
+                "Suspension travel and dynamic tire load, in time and per unit road input"
+            }
+            Self::Modes => "Complex natural frequencies, their root locus in α or β, mode shapes",
+            Self::Hysteresis => "The fractional Kelvin element's force–displacement loop",
+            Self::Validation => {
+                "The 3-DOF benchmark (paper Figure 8) against its analytic solution"
+            }
+        }
+    }
+}
+
+/// Every central view with its settings (kept while switching tabs).
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Views {
+    /// Time view.
+    pub time: TimeView,
+    /// Phase view.
+    pub phase: PhaseView,
+    /// Spectra view.
+    pub spectra: SpectraView,
+    /// FRF view.
+    pub frf: FrfView,
+    /// The paper's comfort view.
+    pub comfort: ComfortView,
+    /// ISO 2631 view.
+    pub iso: IsoView,
+    /// Loads view.
+    pub loads: LoadsView,
+    /// Modal view.
+    pub modes: ModesView,
+    /// Hysteresis view.
+    pub hysteresis: HysteresisView,
+    /// Validation view.
+    pub validation: ValidationView,
+}
+
+impl Views {
+    /// The view behind a tab.
+    pub fn get_mut(&mut self, view: View) -> &mut dyn CentralView {
+        match view {
+            View::Time => &mut self.time,
+            View::Phase => &mut self.phase,
+            View::Spectra => &mut self.spectra,
+            View::Frf => &mut self.frf,
+            View::Comfort => &mut self.comfort,
+            View::Iso => &mut self.iso,
+            View::Loads => &mut self.loads,
+            View::Modes => &mut self.modes,
+            View::Hysteresis => &mut self.hysteresis,
+            View::Validation => &mut self.validation,
+        }
+    }
+}

@@ -1,0 +1,97 @@
+//! The runs the views draw: an analysis with its legend name, colour and line style, in the
+//! order the plots draw them.
+
+use crate::analysis::recompute::Analysis;
+use crate::app::playback::{CURSOR_COLOR, CURSOR_NAME};
+use crate::app::plot_util::{LegendEntry, Swatch};
+use egui::Color32;
+use egui_plot::{Line, LineStyle, PlotPoints};
+
+/// One curve family to draw: an analysis with its legend name and colour.
+#[derive(Clone, Debug)]
+pub struct Run<'a> {
+    /// Legend name, e.g. `current`, `α = 0.3` or `pinned = α 0.5`.
+    pub name: String,
+    /// What to draw.
+    pub analysis: &'a Analysis,
+    /// Line colour.
+    pub color: Color32,
+    /// Whether this is the pinned run (drawn dashed and thicker, on top of the others).
+    pub ghost: bool,
+}
+
+impl Run<'_> {
+    /// Line width: thicker for the pinned run, whose dashes leave gaps.
+    pub fn width(&self) -> f32 {
+        if self.ghost {
+            2.4
+        } else {
+            1.6
+        }
+    }
+
+    /// Line style: the pinned run is dashed, so that the curve under it shows through.
+    pub fn style(&self) -> LineStyle {
+        if self.ghost {
+            LineStyle::Dashed { length: 9.0 }
+        } else {
+            LineStyle::Solid
+        }
+    }
+
+    /// The run's curve through `points`, named `name`, in its colour, width and style.
+    pub fn line<'p>(&self, name: impl Into<String>, points: impl Into<PlotPoints<'p>>) -> Line<'p> {
+        Line::new(name, points)
+            .color(self.color)
+            .width(self.width())
+            .style(self.style())
+    }
+
+    /// The run's legend entry.
+    pub fn legend_entry(&self) -> LegendEntry {
+        LegendEntry {
+            name: self.name.clone(),
+            swatch: Swatch::Line {
+                color: self.color,
+                width: self.width(),
+                dashed: self.ghost,
+            },
+        }
+    }
+}
+
+/// The legend entries of all runs, in drawing order.
+pub fn run_entries(runs: &[Run<'_>]) -> Vec<LegendEntry> {
+    runs.iter().map(Run::legend_entry).collect()
+}
+
+/// The legend entry of the time cursor's line.
+pub fn cursor_entry() -> LegendEntry {
+    LegendEntry::line(CURSOR_NAME, CURSOR_COLOR)
+}
+
+/// The longest time window among the runs, s (`None` without runs): the extent of every
+/// time plot and of the shared cursor.
+pub fn longest_window_s(runs: &[Run<'_>]) -> Option<f64> {
+    runs.iter()
+        .map(|run| run.analysis.params.t_end_s)
+        .reduce(f64::max)
+}
+
+/// The runs as the plots draw them: the pinned run last, on top (a run pinned while sweeping is
+/// often one of the sweep values, and would vanish under its curve), named after the run it
+/// coincides with if its parameters equal one of them (`pinned = α 0.5`).
+pub fn drawing_order(runs: Vec<Run<'_>>) -> Vec<Run<'_>> {
+    let (mut pinned, mut drawn): (Vec<Run<'_>>, Vec<Run<'_>>) =
+        runs.into_iter().partition(|run| run.ghost);
+    for pin in &mut pinned {
+        if let Some(twin) = drawn
+            .iter()
+            .find(|run| run.analysis.params == pin.analysis.params)
+        {
+            pin.name = format!("{} = {}", pin.name, twin.name.replacen(" = ", " ", 1));
+        }
+    }
+    drawn.append(&mut pinned);
+    drawn
+}

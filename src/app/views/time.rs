@@ -1,0 +1,189 @@
+//! The time view: the four degrees of freedom against time, in a transient and a long-term
+//! window, with the road overlaid on request.
+
+use super::central_view::CentralView;
+use super::channels::{channel_name, derivative_label, first_sample, symbol};
+use super::layout::{in_columns, labelled_drag, plot_height};
+use super::run::{cursor_entry, longest_window_s, run_entries, Run};
+use super::time_plot::{time_curve, TimePlot};
+use crate::analysis::recompute::Analysis;
+use crate::app::playback::Playback;
+use crate::app::plot_axis::{max_abs, Scale};
+use crate::app::plot_util::{format_value, legend_row, LegendEntry};
+use crate::model::half_car::Dof;
+use crate::Derivative;
+use egui::{RichText, Ui};
+use egui_plot::{Line, LineStyle};
+
+/// The time view and its settings.
+#[derive(Clone, Debug, PartialEq)]
+pub struct TimeView {
+    /// Which derivative is plotted.
+    pub derivative: Derivative,
+    /// Overlay the road input on the displacement plots.
+    pub show_road: bool,
+    /// Length of the transient window, s.
+    pub transient_s: f64,
+}
+
+impl Default for TimeView {
+    fn default() -> Self {
+        Self {
+            derivative: Derivative::Displacement,
+            show_road: false,
+            transient_s: 3.0,
+        }
+    }
+}
+
+/// The road under a degree of freedom on the time plots: z01 under bounce and the front axle,
+/// z02 under the rear axle.
+fn road_of(dof: Dof, analysis: &Analysis) -> Option<(&'static str, &[f64])> {
+    let response = &analysis.response;
+    match dof {
+        Dof::Bounce | Dof::FrontAxle => Some(("road z01", &response.road_front_m)),
+        Dof::RearAxle => Some(("road z02", &response.road_rear_m)),
+        Dof::Pitch => None,
+    }
+}
+
+/// The display scale of one degree of freedom's time plots: from the largest value drawn over
+/// the whole record (both windows share it), roads included when overlaid.
+fn time_scale(runs: &[Run<'_>], dof: Dof, derivative: Derivative, with_road: bool) -> Scale {
+    let mut largest = 0.0_f64;
+    for run in runs {
+        let first = first_sample(run.analysis, dof, derivative);
+        let series = run.analysis.response.series(dof, derivative);
+        largest = largest.max(max_abs(series.get(first..).unwrap_or(&[])));
+        if let (true, Some((_, road))) = (with_road, road_of(dof, run.analysis)) {
+            largest = largest.max(max_abs(road));
+        }
+    }
+    Scale::pick(derivative.unit(dof), largest)
+}
+
+impl CentralView for TimeView {
+    /// The four degrees of freedom against time, in a transient and a long-term window, with
+    /// the shared time cursor (a click or a drag on a plot sets it).
+    fn ui(&mut self, ui: &mut Ui, runs: &[Run<'_>], cursor: &mut Playback) {
+        let Some(t_end) = longest_window_s(runs) else {
+            return;
+        };
+        ui.horizontal_wrapped(|ui| {
+            for derivative in Derivative::ALL {
+                ui.selectable_value(
+                    &mut self.derivative,
+                    derivative,
+                    derivative_label(derivative),
+                );
+            }
+            ui.separator();
+            ui.add_enabled(
+                self.derivative == Derivative::Displacement,
+                egui::Checkbox::new(&mut self.show_road, "Road input overlay"),
+            )
+            .on_hover_text(
+                "Front road z01 on bounce and front axle, rear road z02 on the rear axle",
+            );
+            ui.separator();
+            labelled_drag(
+                ui,
+                "Transient window",
+                &mut self.transient_s,
+                0.2..=60.0,
+                " s",
+            );
+        });
+        let derivative = self.derivative;
+        let show_road = self.show_road && derivative == Derivative::Displacement;
+        let skipped: Vec<&str> = Dof::ALL
+            .into_iter()
+            .filter(|&dof| {
+                runs.iter()
+                    .any(|run| first_sample(run.analysis, dof, derivative) > 0)
+            })
+            .map(symbol)
+            .collect();
+        if !skipped.is_empty() {
+            ui.label(
+                RichText::new(format!(
+                    "{} is unbounded at t = 0 (the paper's rear input jumps there): sample 0 is not plotted.",
+                    skipped
+                        .iter()
+                        .map(|s| format!("{s}{}", ["", "'", "''"][derivative as usize]))
+                        .collect::<Vec<_>>()
+                        .join(", ")
+                ))
+                .small(),
+            );
+        }
+        let mut entries = run_entries(runs);
+        if show_road {
+            for run in runs.iter().filter(|run| !run.ghost) {
+                entries.push(LegendEntry::dashed(
+                    format!("road z01 / z02 under {}", run.name),
+                    run.color.gamma_multiply(0.6),
+                ));
+            }
+        }
+        entries.push(cursor_entry());
+        legend_row(ui, &entries);
+        let height = plot_height(ui, 4.0);
+        let windows = [
+            ("transient", 0.0, self.transient_s.min(t_end)),
+            ("long-term", 0.0, t_end),
+        ];
+        egui::ScrollArea::vertical().show(ui, |ui| {
+            for dof in Dof::ALL {
+                let name = channel_name(dof, derivative);
+                let scale = time_scale(runs, dof, derivative, show_road);
+                let unit = scale.unit();
+                in_columns(ui, windows.len(), |column, index| {
+                    let (window, t_min, t_max) = windows[index];
+                    column.label(format!(
+                        "{} · {window} [{}, {}] s",
+                        dof.label(),
+                        t_min,
+                        format_value(t_max)
+                    ));
+                    let plot = TimePlot {
+                        record_name: format!("time {} {window}", symbol(dof)),
+                        window: (t_min, t_max),
+                        t_end,
+                        y_name: name.clone(),
+                        y_axis: format!("{name} ({unit})"),
+                        scale,
+                        height,
+                        from_zero: false,
+                    };
+                    plot.show(column, ("time", dof as usize, window), cursor, |plot_ui| {
+                        let mut drawn_roads: Vec<&[f64]> = Vec::new();
+                        for run in runs {
+                            let response = &run.analysis.response;
+                            let first = first_sample(run.analysis, dof, derivative);
+                            let series = response.series(dof, derivative);
+                            let points = time_curve(response, series, (t_min, t_max), first, scale);
+                            plot_ui.line(run.line(run.name.clone(), points));
+                            let road =
+                                road_of(dof, run.analysis).filter(|_| show_road && !run.ghost);
+                            if let Some((road_name, road)) = road {
+                                // The same road under every sweep value is drawn once.
+                                if !drawn_roads.contains(&road) {
+                                    drawn_roads.push(road);
+                                    let points =
+                                        time_curve(response, road, (t_min, t_max), 0, scale);
+                                    plot_ui.line(
+                                        Line::new(format!("{road_name} · {}", run.name), points)
+                                            .color(run.color.gamma_multiply(0.6))
+                                            .style(LineStyle::dashed_dense())
+                                            .width(1.0),
+                                    );
+                                }
+                            }
+                        }
+                    });
+                });
+            }
+        });
+    }
+}
