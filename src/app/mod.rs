@@ -15,6 +15,7 @@
 //! beside `status.rs`.
 
 mod bench;
+mod car_scene;
 mod car_view;
 mod controls;
 mod engine;
