@@ -9,6 +9,7 @@
 //! - `model` imports only `numerics` and `model`;
 //! - `analysis` imports only `numerics`, `model` and `analysis`;
 //! - no two files of these three folders import each other, directly or through others;
+//! - nor do two files of the app (`src/app`);
 //! - only the app (`src/app`, `src/main.rs`) names the user-interface crates.
 //!
 //! A module's `pub use` of items from its own submodules declares its public face and is not
@@ -48,6 +49,8 @@ struct PathUse {
     in_use: bool,
     /// A `pub use` (re-export).
     public: bool,
+    /// The name a `use … as name` gives the item.
+    alias: Option<String>,
 }
 
 fn rust_files(dir: &Path, files: &mut Vec<PathBuf>) {
@@ -198,7 +201,13 @@ fn tokens(code: &str) -> Vec<String> {
 }
 
 /// Expands a use tree starting at `tokens[*i]` into full paths, prefixed by `prefix`.
-fn use_tree(tokens: &[String], i: &mut usize, prefix: &[String], paths: &mut Vec<Vec<String>>) {
+/// Each path comes with the name an `as` gives it.
+fn use_tree(
+    tokens: &[String],
+    i: &mut usize,
+    prefix: &[String],
+    paths: &mut Vec<(Vec<String>, Option<String>)>,
+) {
     let mut path = prefix.to_vec();
     loop {
         match tokens.get(*i).map(String::as_str) {
@@ -215,7 +224,7 @@ fn use_tree(tokens: &[String], i: &mut usize, prefix: &[String], paths: &mut Vec
             }
             Some("*") => {
                 *i += 1;
-                paths.push(path);
+                paths.push((path, None));
                 return;
             }
             Some("self") if !path.is_empty() => {
@@ -229,12 +238,15 @@ fn use_tree(tokens: &[String], i: &mut usize, prefix: &[String], paths: &mut Vec
                     continue;
                 }
                 if tokens.get(*i).is_some_and(|t| t == "as") {
+                    let alias = tokens.get(*i + 1).cloned();
                     *i += 2;
+                    paths.push((path, alias));
+                    return;
                 }
             }
             _ => {}
         }
-        paths.push(path);
+        paths.push((path, None));
         return;
     }
 }
@@ -276,12 +288,13 @@ fn parse(display: String, module: ModulePath, source: &str) -> SourceFile {
                 let mut paths = Vec::new();
                 use_tree(&tokens, &mut j, &[], &mut paths);
                 let scope = scope();
-                for segments in paths {
+                for (segments, alias) in paths {
                     uses.push(PathUse {
                         scope: scope.clone(),
                         segments,
                         in_use: true,
                         public,
+                        alias,
                     });
                 }
                 while tokens.get(j).is_some_and(|t| t != ";") {
@@ -309,6 +322,7 @@ fn parse(display: String, module: ModulePath, source: &str) -> SourceFile {
                     segments,
                     in_use: false,
                     public: false,
+                    alias: None,
                 });
                 i = j;
                 continue;
@@ -391,7 +405,8 @@ impl Library {
     }
 
     /// The file defining what `path` names: the deepest module file on the path, followed
-    /// through that file's re-exports of the item.
+    /// through that file's imports of the item (a re-export, or a private `use`, which the
+    /// module's children see as well), under the name an `as` gives it.
     fn defining_file(&self, path: &[String], hops: usize) -> ModulePath {
         let module = (0..=path.len())
             .rev()
@@ -402,11 +417,15 @@ impl Library {
             return module;
         };
         if hops < 8 {
-            for written in self.files[&module].uses.iter().filter(|u| u.public) {
+            let imports = self.files[&module]
+                .uses
+                .iter()
+                .filter(|u| u.in_use && u.scope == module);
+            for written in imports {
                 let Some(target) = self.absolute(written) else {
                     continue;
                 };
-                if target.last() == Some(item) {
+                if written.alias.as_ref().or(target.last()) == Some(item) {
                     let mut through = target.clone();
                     through.extend(path[module.len() + 1..].iter().cloned());
                     return self.defining_file(&through, hops + 1);
@@ -532,21 +551,25 @@ fn the_core_has_no_cycle_between_files() {
         "files of the core that import each other:\n{}",
         describe(&library, &found)
     );
+}
 
-    // The app is restructured separately: its cycles are reported, not refused.
+#[test]
+fn the_app_has_no_cycle_between_files() {
+    let library = Library::read();
+    let graph = library.graph();
     let app: BTreeSet<ModulePath> = library
         .files
         .keys()
         .filter(|m| in_layers(m, &["app"]))
         .cloned()
         .collect();
-    let app_cycles = cycles(&graph, &app);
-    if !app_cycles.is_empty() {
-        println!(
-            "files of src/app that import each other:\n{}",
-            describe(&library, &app_cycles)
-        );
-    }
+    assert!(app.len() > 20, "found only {} app files", app.len());
+    let found = cycles(&graph, &app);
+    assert!(
+        found.is_empty(),
+        "files of src/app that import each other:\n{}",
+        describe(&library, &found)
+    );
 }
 
 #[test]

@@ -7,6 +7,7 @@
 //! message goes to a line of fixed height at the top of the panel ([`message_line`]), so that
 //! no control moves when it appears.
 
+pub use super::number_field::slider_label;
 use super::number_field::{number_field, Quantity};
 use super::sweep::{self, SweepSettings, MAX_VALUES};
 use crate::model::params::{ChoiceSpec, ParamGroup, ParamSpec, CHOICES, PARAMS};
@@ -26,18 +27,6 @@ const GROUPS: [(ParamGroup, &str); 6] = [
     (ParamGroup::Simulation, "Simulation"),
     (ParamGroup::Comfort, "Ride comfort"),
 ];
-
-/// The accessible name and visible text of a parameter's slider, e.g. `Suspension order α`.
-pub fn slider_label(spec: &ParamSpec) -> String {
-    if spec.id == ParamId::Dt {
-        "Sample rate fs".to_owned()
-    } else if spec.label.ends_with(spec.symbol) {
-        // A symbol that is a word ("Random road seed", symbol "seed") is not said twice.
-        spec.label.to_owned()
-    } else {
-        format!("{} {}", spec.label, spec.symbol)
-    }
-}
 
 /// All parameter groups with their sliders, a reset per group and a Reset All.
 /// `refused` receives the message of a refused typed value (and is cleared by an accepted one);

@@ -3,8 +3,8 @@
 //! no control (the toolbar, the tabs and the sliders stay where they are), with Dismiss always
 //! at its top and its lines in a scrolled area of bounded height.
 
+use super::console::log_line;
 use super::studies_view::{self, StudyRequest};
-use super::teach::log_line;
 use super::url_state::{self, Ignored, IgnoredReason, LinkState};
 use super::FracrideApp;
 use crate::Params;

@@ -17,6 +17,7 @@
 mod bench;
 mod car_scene;
 mod car_view;
+mod console;
 mod controls;
 mod engine;
 mod equations;

@@ -10,7 +10,6 @@
 //! world writes numbers; the one form it cannot tell from a thousands separator, a single comma
 //! followed by exactly three digits (`1,500`), is refused with a message rather than guessed.
 
-use super::controls::slider_label;
 use super::url_state::short_number;
 use crate::model::params::ParamSpec;
 use crate::ParamId;
@@ -233,6 +232,18 @@ fn decimal_point(text: &str) -> Result<String, &'static str> {
         return Err("is ambiguous (a decimal comma or a thousands separator?): write 1.5 or 1500");
     }
     Ok(text.replacen(',', ".", 1))
+}
+
+/// The accessible name and visible text of a parameter's slider, e.g. `Suspension order α`.
+pub fn slider_label(spec: &ParamSpec) -> String {
+    if spec.id == ParamId::Dt {
+        "Sample rate fs".to_owned()
+    } else if spec.label.ends_with(spec.symbol) {
+        // A symbol that is a word ("Random road seed", symbol "seed") is not said twice.
+        spec.label.to_owned()
+    } else {
+        format!("{} {}", spec.label, spec.symbol)
+    }
 }
 
 #[cfg(test)]

@@ -8,7 +8,6 @@
 //! therefore pick the label step from the plot's size in points and hand egui_plot a
 //! `step_size` that passes its test for exactly the marks that should carry a label.
 
-use super::plot_util::trim_zeros;
 use egui_plot::{GridInput, GridMark, PlotResponse};
 use std::ops::RangeInclusive;
 
@@ -263,7 +262,7 @@ pub fn max_abs<'v>(values: impl IntoIterator<Item = &'v f64>) -> f64 {
 pub enum AxisKind {
     /// [`grid_x`]/[`grid_y`] with [`tick_label`].
     Decimal,
-    /// `log10` of the value, labelled with the value (see `plot_util::log10_grid`).
+    /// `log10` of the value, labelled with the value (see [`log10_grid`]).
     Log10,
 }
 
@@ -325,10 +324,10 @@ pub fn axis_labels(
             )
         }
         AxisKind::Log10 => {
-            let marks = super::plot_util::log10_grid(input);
+            let marks = log10_grid(input);
             drawn_labels(
                 &marks,
-                |mark| super::plot_util::log10_tick_label(mark, &range),
+                |mark| log10_tick_label(mark, &range),
                 value_per_pt,
                 along_x,
             )
@@ -411,6 +410,78 @@ pub fn drawn_plots(ctx: &egui::Context) -> Vec<DrawnPlot> {
     ctx.data(|data| data.get_temp::<Registry>(registry_id()))
         .map(|registry| registry.plots)
         .unwrap_or_default()
+}
+
+/// A number with four significant digits (trailing zeros dropped), in scientific notation when
+/// very small or large: `3.889`, `0.3`, `22741`, `1.5e-5`.
+pub fn format_value(value: f64) -> String {
+    if value == 0.0 || !value.is_finite() {
+        return format!("{value}");
+    }
+    let magnitude = value.abs().log10().floor() as i32;
+    if (-3..5).contains(&magnitude) {
+        let decimals = (3 - magnitude).max(0) as usize;
+        trim_zeros(&format!("{value:.decimals$}")).to_owned()
+    } else {
+        let formatted = format!("{value:.3e}");
+        match formatted.split_once('e') {
+            Some((mantissa, exponent)) => format!("{}e{exponent}", trim_zeros(mantissa)),
+            None => formatted,
+        }
+    }
+}
+
+/// `1.500` → `1.5`, `2.000` → `2`; integers are left alone.
+pub fn trim_zeros(number: &str) -> &str {
+    if number.contains('.') {
+        number.trim_end_matches('0').trim_end_matches('.')
+    } else {
+        number
+    }
+}
+
+/// Grid lines for an axis that shows `log10 f`: a strong line at each decade, faint ones at
+/// 2…9 times it (egui_plot has no logarithmic axis, so the FRF plots `log10 f`).
+pub fn log10_grid(input: GridInput) -> Vec<GridMark> {
+    let (lo, hi) = input.bounds;
+    if !(lo.is_finite() && hi.is_finite()) || hi - lo > 12.0 {
+        return Vec::new();
+    }
+    let mut marks = Vec::new();
+    for decade in (lo.floor() as i32)..=(hi.ceil() as i32) {
+        let base = f64::from(decade);
+        // egui_plot draws a mark's label even outside the plot's bounds, where it lands on the
+        // neighbouring plot's axis (a stray `0.01` beside `20` of a time axis): only marks
+        // inside the bounds.
+        if (lo..=hi).contains(&base) {
+            marks.push(GridMark {
+                value: base,
+                step_size: 1.0,
+            });
+        }
+        for multiple in 2..=9 {
+            let value = base + f64::from(multiple).log10();
+            if (lo..=hi).contains(&value) {
+                marks.push(GridMark {
+                    value,
+                    step_size: 0.1,
+                });
+            }
+        }
+    }
+    marks
+}
+
+/// Tick labels for a `log10 f` axis: the frequency itself at decades and at 2 and 5 times them.
+pub fn log10_tick_label(mark: GridMark, _range: &RangeInclusive<f64>) -> String {
+    let mantissa = 10f64.powf(mark.value - mark.value.floor());
+    let labelled =
+        mark.step_size >= 1.0 || (mantissa - 2.0).abs() < 1e-6 || (mantissa - 5.0).abs() < 1e-6;
+    if labelled {
+        format_value(10f64.powf(mark.value))
+    } else {
+        String::new()
+    }
 }
 
 #[cfg(test)]

@@ -1,9 +1,10 @@
 //! Helpers shared by the plots: colours, point reduction, number and axis formatting.
 
 use super::plot_axis::{grid_x, grid_y, tick_label, Scale};
+// Number formatting and the log10 axes belong to the axes; the plots find them here as well.
+pub use super::plot_axis::{format_value, log10_grid, log10_tick_label};
 use egui::Color32;
-use egui_plot::{GridInput, GridMark, HoverPosition, Plot};
-use std::ops::RangeInclusive;
+use egui_plot::{HoverPosition, Plot};
 
 /// Colour of secondary marks (natural frequencies).
 pub const GHOST_COLOR: Color32 = Color32::from_gray(150);
@@ -90,78 +91,6 @@ pub fn thinned_pairs(a: &[f64], b: &[f64], range: std::ops::Range<usize>) -> Vec
     let start = range.start.min(end);
     let stride = (end - start).div_ceil(MAX_PARAMETRIC_POINTS).max(1);
     (start..end).step_by(stride).map(|k| [a[k], b[k]]).collect()
-}
-
-/// A number with four significant digits (trailing zeros dropped), in scientific notation when
-/// very small or large: `3.889`, `0.3`, `22741`, `1.5e-5`.
-pub fn format_value(value: f64) -> String {
-    if value == 0.0 || !value.is_finite() {
-        return format!("{value}");
-    }
-    let magnitude = value.abs().log10().floor() as i32;
-    if (-3..5).contains(&magnitude) {
-        let decimals = (3 - magnitude).max(0) as usize;
-        trim_zeros(&format!("{value:.decimals$}")).to_owned()
-    } else {
-        let formatted = format!("{value:.3e}");
-        match formatted.split_once('e') {
-            Some((mantissa, exponent)) => format!("{}e{exponent}", trim_zeros(mantissa)),
-            None => formatted,
-        }
-    }
-}
-
-/// `1.500` → `1.5`, `2.000` → `2`; integers are left alone.
-pub fn trim_zeros(number: &str) -> &str {
-    if number.contains('.') {
-        number.trim_end_matches('0').trim_end_matches('.')
-    } else {
-        number
-    }
-}
-
-/// Grid lines for an axis that shows `log10 f`: a strong line at each decade, faint ones at
-/// 2…9 times it (egui_plot has no logarithmic axis, so the FRF plots `log10 f`).
-pub fn log10_grid(input: GridInput) -> Vec<GridMark> {
-    let (lo, hi) = input.bounds;
-    if !(lo.is_finite() && hi.is_finite()) || hi - lo > 12.0 {
-        return Vec::new();
-    }
-    let mut marks = Vec::new();
-    for decade in (lo.floor() as i32)..=(hi.ceil() as i32) {
-        let base = f64::from(decade);
-        // egui_plot draws a mark's label even outside the plot's bounds, where it lands on the
-        // neighbouring plot's axis (a stray `0.01` beside `20` of a time axis): only marks
-        // inside the bounds.
-        if (lo..=hi).contains(&base) {
-            marks.push(GridMark {
-                value: base,
-                step_size: 1.0,
-            });
-        }
-        for multiple in 2..=9 {
-            let value = base + f64::from(multiple).log10();
-            if (lo..=hi).contains(&value) {
-                marks.push(GridMark {
-                    value,
-                    step_size: 0.1,
-                });
-            }
-        }
-    }
-    marks
-}
-
-/// Tick labels for a `log10 f` axis: the frequency itself at decades and at 2 and 5 times them.
-pub fn log10_tick_label(mark: GridMark, _range: &RangeInclusive<f64>) -> String {
-    let mantissa = 10f64.powf(mark.value - mark.value.floor());
-    let labelled =
-        mark.step_size >= 1.0 || (mantissa - 2.0).abs() < 1e-6 || (mantissa - 5.0).abs() < 1e-6;
-    if labelled {
-        format_value(10f64.powf(mark.value))
-    } else {
-        String::new()
-    }
 }
 
 /// A hover readout naming the curve and both coordinates in SI units, whatever the axes'
@@ -303,6 +232,7 @@ pub fn legend_row(ui: &mut egui::Ui, entries: &[LegendEntry]) {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use egui_plot::GridInput;
 
     #[test]
     fn log_grid_marks_stay_inside_the_bounds() {

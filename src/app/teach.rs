@@ -5,6 +5,7 @@
 //! An `impl FracrideApp` of its own, so that `mod.rs` only calls in at a few places.
 
 use super::car_view::car_ui;
+use super::console::log_line;
 use super::equations::equations_ui;
 use super::experiments::{Experiment, EXPERIMENTS};
 use super::export;
@@ -565,21 +566,19 @@ fn write_fragment(fragment: &str) {
     } else {
         format!("#{fragment}")
     };
-    let _ = history.replace_state_with_url(&wasm_bindgen::JsValue::NULL, "", Some(&url));
+    // A refused update (browsers rate-limit replaceState) leaves the previous URL: the next
+    // change of state writes the fragment again, and "Copy link" never reads the URL.
+    if history
+        .replace_state_with_url(&wasm_bindgen::JsValue::NULL, "", Some(&url))
+        .is_err()
+    {
+        log_line("fracride: the URL could not be updated");
+    }
 }
 
 /// Natively there is no URL: the state is shared with "Copy link" (`fracride --link`).
 #[cfg(not(target_arch = "wasm32"))]
 fn write_fragment(_fragment: &str) {}
-
-/// One line for the browser console (the browser test reads them); natively nothing, the
-/// note is on screen.
-pub(super) fn log_line(line: &str) {
-    #[cfg(target_arch = "wasm32")]
-    web_sys::console::log_1(&line.into());
-    #[cfg(not(target_arch = "wasm32"))]
-    let _ = line;
-}
 
 /// Logs the time from navigation start to the first frame of a moving car (the browser test
 /// asserts it is under 2 s with a warm cache).

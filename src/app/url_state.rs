@@ -27,7 +27,7 @@ use crate::model::params::{ChoiceId, CHOICES, PARAMS};
 use crate::{ParamId, Params};
 
 mod ignored;
-use ignored::quote;
+use ignored::{group_line, group_thousands, quote};
 pub use ignored::{Ignored, IgnoredReason};
 
 /// The most significant digits a written number carries: a slider's 0.623456789 becomes
@@ -465,6 +465,45 @@ fn trim_zeros(text: &str) -> String {
         text.trim_end_matches('0').trim_end_matches('.').to_owned()
     } else {
         text.to_owned()
+    }
+}
+
+impl Restored {
+    /// The note's lines when something of the link was not used: the cap first, then one line
+    /// per kind of reason (with a count and the first few entries), then an invalid set.
+    pub fn note_lines(&self) -> Vec<String> {
+        let mut lines = Vec::new();
+        if let Some(length) = self.truncated_from {
+            lines.push(format!(
+                "the link is {} characters long; only its first {MAX_FRAGMENT_BYTES} were read \
+                 (up to the last whole entry)",
+                group_thousands(length)
+            ));
+        }
+        let mut kinds: Vec<Vec<&Ignored>> = Vec::new();
+        for ignored in &self.ignored {
+            let kind = std::mem::discriminant(&ignored.reason);
+            match kinds
+                .iter_mut()
+                .find(|group| std::mem::discriminant(&group[0].reason) == kind)
+            {
+                Some(group) => group.push(ignored),
+                None => kinds.push(vec![ignored]),
+            }
+        }
+        lines.extend(kinds.iter().map(|group| group_line(group)));
+        if let Some(error) = &self.invalid_set {
+            lines.push(format!(
+                "the link's parameters together are not valid ({error}): opened the defaults"
+            ));
+        }
+        lines
+    }
+
+    /// The whole note on one line (`Link: …; …`), for the console; `None` when all was used.
+    pub fn note(&self) -> Option<String> {
+        let lines = self.note_lines();
+        (!lines.is_empty()).then(|| format!("Link: {}", lines.join("; ")))
     }
 }
 

@@ -2,7 +2,6 @@
 //! reason, with a count and the first few entries, so that a long or repetitive link gives a
 //! short note.
 
-use super::{Restored, MAX_FRAGMENT_BYTES};
 use crate::app::sweep::MAX_VALUES;
 use crate::app::View;
 use crate::model::params::ValidRange;
@@ -149,47 +148,8 @@ impl fmt::Display for Ignored {
     }
 }
 
-impl Restored {
-    /// The note's lines when something of the link was not used: the cap first, then one line
-    /// per kind of reason (with a count and the first few entries), then an invalid set.
-    pub fn note_lines(&self) -> Vec<String> {
-        let mut lines = Vec::new();
-        if let Some(length) = self.truncated_from {
-            lines.push(format!(
-                "the link is {} characters long; only its first {MAX_FRAGMENT_BYTES} were read \
-                 (up to the last whole entry)",
-                group_thousands(length)
-            ));
-        }
-        let mut kinds: Vec<Vec<&Ignored>> = Vec::new();
-        for ignored in &self.ignored {
-            let kind = std::mem::discriminant(&ignored.reason);
-            match kinds
-                .iter_mut()
-                .find(|group| std::mem::discriminant(&group[0].reason) == kind)
-            {
-                Some(group) => group.push(ignored),
-                None => kinds.push(vec![ignored]),
-            }
-        }
-        lines.extend(kinds.iter().map(|group| group_line(group)));
-        if let Some(error) = &self.invalid_set {
-            lines.push(format!(
-                "the link's parameters together are not valid ({error}): opened the defaults"
-            ));
-        }
-        lines
-    }
-
-    /// The whole note on one line (`Link: …; …`), for the console; `None` when all was used.
-    pub fn note(&self) -> Option<String> {
-        let lines = self.note_lines();
-        (!lines.is_empty()).then(|| format!("Link: {}", lines.join("; ")))
-    }
-}
-
 /// One note line for entries ignored for the same kind of reason.
-fn group_line(group: &[&Ignored]) -> String {
+pub fn group_line(group: &[&Ignored]) -> String {
     let [single] = group else {
         let (what, own_reason) = group[0].reason.group();
         let more = if group.len() > NAMED_PER_LINE {
@@ -256,7 +216,7 @@ fn view_keys() -> String {
 }
 
 /// `20000` as `20 000`: a long count read at a glance.
-fn group_thousands(count: usize) -> String {
+pub fn group_thousands(count: usize) -> String {
     let digits = count.to_string();
     let mut grouped = String::new();
     for (i, digit) in digits.chars().enumerate() {
