@@ -2,8 +2,8 @@
 //! the parameters. In the browser a file is downloaded (a Blob behind a temporary link);
 //! natively it is written to the current directory.
 
-use super::hysteresis_view::HysteresisSettings;
 use super::url_state;
+use super::views::HysteresisSettings;
 use super::View;
 use crate::analysis::benchmark;
 use crate::analysis::csv::{self, Column, Csv};

@@ -39,7 +39,7 @@ impl FracrideApp {
         }
         let mut lines = restored.note_lines();
         if let Some(pinned) = restored.pin {
-            match self.engine.get_or_compute(&pinned) {
+            match self.results.engine.get_or_compute(&pinned) {
                 Ok(analysis) => self.ghost = Some(analysis),
                 Err(error) => lines.push(format!("no pinned run: it cannot be computed ({error})")),
             }

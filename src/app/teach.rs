@@ -133,7 +133,7 @@ impl FracrideApp {
         self.refused = None;
         self.ghost = setup
             .ghost
-            .and_then(|params| self.engine.get_or_compute(&params).ok());
+            .and_then(|params| self.results.engine.get_or_compute(&params).ok());
         match setup.sweep {
             Some((param, values)) => {
                 self.sweep.enabled = true;
@@ -340,8 +340,8 @@ impl FracrideApp {
             self.teaching.playback.playing = !self.teaching.playback.playing;
         }
         let t_end = self
-            .current
-            .as_ref()
+            .results
+            .current()
             .map_or(self.params.t_end_s, |analysis| analysis.params.t_end_s);
         let frame_s = f64::from(ctx.input(|input| input.stable_dt));
         if self.teaching.playback.advance(frame_s, t_end) {
@@ -358,13 +358,14 @@ impl FracrideApp {
         // In sweep mode the views draw the sweep values, not the current run: the car drives
         // the first of them.
         let first_sweep = self
-            .sweep_slots
-            .first()
+            .results
+            .sweep_runs()
+            .next()
             .filter(|_| self.sweep.enabled)
-            .and_then(|slot| Some((slot.shown.clone()?, self.sweep.label(slot.value))));
+            .and_then(|(value, shown)| Some((shown?.clone(), self.sweep.label(value))));
         let (analysis, run_name) = match first_sweep {
             Some((analysis, name)) => (analysis, Some(name)),
-            None => match self.current.clone() {
+            None => match self.results.current().cloned() {
                 Some(analysis) => (analysis, None),
                 None => return,
             },
@@ -388,7 +389,7 @@ impl FracrideApp {
     pub(super) fn teaching_windows(&mut self, ctx: &egui::Context) {
         let mut start = None;
         let mut reveal = false;
-        let current = self.current.clone();
+        let current = self.results.current().cloned();
         egui::Window::new("Guided experiments")
             .open(&mut self.teaching.experiments_open)
             // Over the right-hand long-term plots: the car and the transient plots stay in view.
@@ -470,12 +471,7 @@ impl FracrideApp {
     }
 
     fn export_csv(&mut self) {
-        let runs = super::collect_runs(
-            self.ghost.as_deref(),
-            &self.sweep,
-            &self.sweep_slots,
-            self.current.as_deref(),
-        );
+        let runs = self.results.runs(self.ghost.as_deref(), &self.sweep);
         let named: Vec<(&str, &crate::analysis::recompute::Analysis)> = runs
             .iter()
             .map(|run| (run.name.as_str(), run.analysis))

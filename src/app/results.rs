@@ -1,0 +1,317 @@
+//! The results the views draw: the current run and one run per sweep value, brought up to
+//! date from the results cache (`engine::Engine`) within a frame's recompute budget, and the
+//! status line that reports on them.
+
+use super::engine::AppClock;
+use super::engine::{Engine, Outcome};
+use super::plot_util::{PINNED_COLOR, RUN_COLORS};
+use super::status;
+use super::sweep::SweepSettings;
+use super::views::{Run, SweepPoint};
+use crate::analysis::recompute::{Analysis, Clock as _};
+use crate::{ParamId, Params};
+use std::sync::Arc;
+
+/// Time a frame may spend on recomputes before it leaves the rest to the next frames, ms. One
+/// recompute always runs; a full recompute takes about 9 ms in the browser, so this keeps a
+/// frame with four sweep curves near 16 ms while a slider is dragged (the older curves stay on
+/// screen until their turn comes). Natively a recompute takes about 5 ms.
+const RECOMPUTE_BUDGET_MS: f64 = 5.0;
+
+/// What one sweep value shows.
+#[derive(Clone, Debug, Default)]
+struct SweepSlot {
+    /// The swept parameter's value of the shown result.
+    value: f64,
+    /// The latest result for this slot (possibly for slightly older parameters while a drag is
+    /// being caught up with).
+    shown: Option<Arc<Analysis>>,
+    /// Why the latest parameters of this slot could not be computed.
+    error: Option<String>,
+}
+
+impl SweepSlot {
+    /// Takes the outcome for `target`, one of `sweep`'s parameter sets.
+    fn update(&mut self, outcome: Outcome, sweep: &SweepSettings, target: &Params) {
+        let value = target.get(sweep.param);
+        match outcome {
+            Ok(analysis) => {
+                self.value = value;
+                self.shown = Some(analysis);
+                self.error = None;
+            }
+            Err(error) => {
+                self.shown = None;
+                self.error = Some(format!("{}: {error}", sweep.label(value)));
+            }
+        }
+    }
+}
+
+/// The runs computed for the current parameters and the sweep values, and the cache they come
+/// from.
+#[derive(Debug, Default)]
+pub struct Results {
+    /// The results cache, keyed by parameters.
+    pub engine: Engine,
+    /// The latest valid result for the current parameters (or the last valid one before them).
+    current: Option<Arc<Analysis>>,
+    /// Why the current parameters could not be computed.
+    current_error: Option<String>,
+    sweep_slots: Vec<SweepSlot>,
+    /// Whether some runs still wait for their recompute.
+    pending: bool,
+    /// Where the next frame starts looking for missing runs (see [`Results::refresh`]).
+    next_job: usize,
+}
+
+impl Results {
+    /// The result shown for the current parameters.
+    pub fn current(&self) -> Option<&Arc<Analysis>> {
+        self.current.as_ref()
+    }
+
+    /// Each sweep value's shown result (`None` while it has none), with the value it is for.
+    pub fn sweep_runs(&self) -> impl Iterator<Item = (f64, Option<&Arc<Analysis>>)> {
+        self.sweep_slots
+            .iter()
+            .map(|slot| (slot.value, slot.shown.as_ref()))
+    }
+
+    /// Whether every run shows the result for the current parameters.
+    pub fn settled(&self) -> bool {
+        !self.pending
+    }
+
+    /// How many sweep curves the views draw (0 when the sweep is off).
+    pub fn sweep_curve_count(&self, sweep: &SweepSettings) -> usize {
+        if sweep.enabled {
+            self.sweep_slots
+                .iter()
+                .filter(|slot| slot.shown.is_some())
+                .count()
+        } else {
+            0
+        }
+    }
+
+    /// Brings the current result and the sweep results up to date with the parameters.
+    ///
+    /// Every run that is not cached is a job; a frame runs the first missing job and then more
+    /// only while the frame is younger than [`RECOMPUTE_BUDGET_MS`]. The first job looked at
+    /// rotates from frame to frame, so that while a slider is dragged (every job missing in
+    /// every frame) the four sweep curves take turns instead of the first one starving the
+    /// others. In sweep mode the current run is drawn only in the status line, so it is one
+    /// job among the others; without a sweep it is the only one.
+    pub fn refresh(
+        &mut self,
+        ctx: &egui::Context,
+        params: &Params,
+        sweep: &SweepSettings,
+        start_ms: f64,
+    ) {
+        let targets = if sweep.enabled {
+            sweep.targets(params)
+        } else {
+            Vec::new()
+        };
+        self.sweep_slots
+            .resize_with(targets.len(), SweepSlot::default);
+        let jobs = targets.len() + 1;
+        let mut computed = false;
+        let mut pending = false;
+        for step in 0..jobs {
+            let job = (self.next_job + step) % jobs;
+            let target = targets.get(job).copied().unwrap_or(*params);
+            let outcome = match self.engine.cached(&target) {
+                Some(outcome) => outcome,
+                None if !computed || AppClock.now_ms() - start_ms < RECOMPUTE_BUDGET_MS => {
+                    computed = true;
+                    self.engine.get_or_compute(&target)
+                }
+                None => {
+                    pending = true;
+                    continue;
+                }
+            };
+            match self.sweep_slots.get_mut(job) {
+                Some(slot) => slot.update(outcome, sweep, &target),
+                None => match outcome {
+                    Ok(analysis) => {
+                        self.current = Some(analysis);
+                        self.current_error = None;
+                    }
+                    Err(error) => self.current_error = Some(error.to_string()),
+                },
+            }
+        }
+        self.next_job = (self.next_job + 1) % jobs;
+        self.pending = pending;
+        if pending {
+            ctx.request_repaint();
+        }
+    }
+
+    /// The status line: the current run's summary, then one line per kind of warning of the
+    /// runs drawn (`ghost` is the pinned run), the sweep values not computed, and whether some
+    /// curves still show older parameters.
+    pub fn status_ui(&self, ui: &mut egui::Ui, ghost: Option<&Analysis>, sweep: &SweepSettings) {
+        let error_color = ui.visuals().error_fg_color;
+        let warn_color = ui.visuals().warn_fg_color;
+        if let Some(analysis) = &self.current {
+            // One row whatever the width (the full text on hover): wrapped, its length, which
+            // varies with the timings, would move the views' bottom edge.
+            ui.add(egui::Label::new(status::summary(analysis)).truncate());
+        }
+        // The warnings of what the views draw: the sweep values, or the current run.
+        let runs: Vec<(String, Vec<status::Warning>)> = self
+            .runs(ghost, sweep)
+            .iter()
+            .filter(|run| !run.ghost)
+            .map(|run| (run.name.clone(), status::warnings(run.analysis)))
+            .collect();
+        let groups = status::group(&runs);
+        let sweep_errors: Vec<&String> = if sweep.enabled {
+            self.sweep_slots
+                .iter()
+                .filter_map(|slot| slot.error.as_ref())
+                .collect()
+        } else {
+            Vec::new()
+        };
+        let catching_up = sweep.enabled && self.pending;
+        if self.current_error.is_none()
+            && groups.is_empty()
+            && sweep_errors.is_empty()
+            && !catching_up
+        {
+            return;
+        }
+        // One line per kind, in at most three lines' height: however many runs warn, the views
+        // keep their space, and the details open on a click (scrolling within this area).
+        // A line is as tall as its toggle (the interaction height), not just its text.
+        let row = ui
+            .spacing()
+            .interact_size
+            .y
+            .max(ui.text_style_height(&egui::TextStyle::Body))
+            + ui.spacing().item_spacing.y;
+        egui::ScrollArea::vertical()
+            .id_salt("status warnings")
+            .max_height(3.0 * row)
+            .auto_shrink([false, true])
+            .show(ui, |ui| {
+                if let Some(error) = &self.current_error {
+                    status::expandable_line(
+                        ui,
+                        ui.make_persistent_id("not recomputed"),
+                        "Not recomputed: the views show the last valid result",
+                        Some(error_color),
+                        std::slice::from_ref(error),
+                    );
+                }
+                for group in &groups {
+                    let details: Vec<String> = group
+                        .runs
+                        .iter()
+                        .map(|(name, warning)| {
+                            if sweep.enabled {
+                                format!("{name}: {}", warning.text)
+                            } else {
+                                warning.text.clone()
+                            }
+                        })
+                        .collect();
+                    status::expandable_line(
+                        ui,
+                        ui.make_persistent_id(("warning", group.kind)),
+                        &group.headline(sweep.enabled),
+                        group.kind.is_alarm().then_some(warn_color),
+                        &details,
+                    );
+                }
+                if let Some(first) = sweep_errors.first() {
+                    let count = sweep_errors.len();
+                    status::expandable_line(
+                        ui,
+                        ui.make_persistent_id("sweep errors"),
+                        &format!(
+                            "{count} sweep value{} not computed: {first}{}",
+                            if count == 1 { "" } else { "s" },
+                            if count > 1 { " …" } else { "" }
+                        ),
+                        Some(error_color),
+                        &sweep_errors
+                            .iter()
+                            .map(|error| format!("Sweep value not computed: {error}"))
+                            .collect::<Vec<_>>(),
+                    );
+                }
+                if catching_up {
+                    ui.weak("Catching up…")
+                        .on_hover_text("Some curves still show the previous parameters");
+                }
+            });
+    }
+
+    /// The sweep summary for the comfort view: axis title and (value, max a_v) points.
+    pub fn sweep_points(&self, sweep: &SweepSettings) -> Option<(String, Vec<SweepPoint>)> {
+        if !sweep.enabled {
+            return None;
+        }
+        let spec = sweep.param.spec();
+        let axis = if spec.id == ParamId::Dt {
+            "Δt (s)".to_owned()
+        } else if spec.unit.is_empty() {
+            format!("{} {}", spec.label, spec.symbol)
+        } else {
+            format!("{} {} ({})", spec.label, spec.symbol, spec.unit)
+        };
+        let points = self
+            .sweep_slots
+            .iter()
+            .filter_map(|slot| {
+                slot.shown.as_ref().map(|analysis| SweepPoint {
+                    value: slot.value,
+                    max_av_mps2: analysis.comfort.max_av_mps2,
+                })
+            })
+            .collect();
+        Some((axis, points))
+    }
+
+    /// The runs of the view (`ghost` is the pinned run): the pinned run first, then the sweep values or, without a sweep, the
+    /// current run (the order of the exported columns and of the status line's warnings; the
+    /// plots draw them in [`drawing_order`]).
+    pub fn runs<'a>(&'a self, ghost: Option<&'a Analysis>, sweep: &SweepSettings) -> Vec<Run<'a>> {
+        let mut runs = Vec::new();
+        if let Some(analysis) = ghost {
+            runs.push(Run {
+                name: "pinned".to_owned(),
+                analysis,
+                color: PINNED_COLOR,
+                ghost: true,
+            });
+        }
+        if sweep.enabled {
+            for (slot, color) in self.sweep_slots.iter().zip(RUN_COLORS) {
+                if let Some(analysis) = slot.shown.as_deref() {
+                    runs.push(Run {
+                        name: sweep.label(slot.value),
+                        analysis,
+                        color,
+                        ghost: false,
+                    });
+                }
+            }
+        } else if let Some(analysis) = self.current.as_deref() {
+            runs.push(Run {
+                name: "current".to_owned(),
+                analysis,
+                color: RUN_COLORS[0],
+                ghost: false,
+            });
+        }
+        runs
+    }
+}
