@@ -1,95 +1,27 @@
-//! The opened link: its state restored (see [`super::url_state`]), and the note about what of
-//! it was not used. The note is a small overlay at the bottom of the views, so that it moves
+//! The opened link: its fragment parsed (see [`super::url_state`]), and the note about what
+//! of it was not used. The note is a small overlay at the bottom of the views, so that it moves
 //! no control (the toolbar, the tabs and the sliders stay where they are), with Dismiss always
 //! at its top and its lines in a scrolled area of bounded height.
 
-use super::console::log_line;
 use super::studies_view::{self, StudyRequest};
-use super::url_state::{self, Ignored, IgnoredReason, LinkState};
-use super::FracrideApp;
-use crate::Params;
+use super::url_state::{self, Ignored, IgnoredReason, Restored};
 use egui::{Align2, Context, Key, Rect, RichText};
 
-impl FracrideApp {
-    /// Restores the state of a link's fragment (`alpha=0.7&view=frf&sweep=…&pin=…`, with or
-    /// without `#`, see [`url_state`]): the usable entries over the defaults, the view, the
-    /// sweep and the pinned run (computed here, drawn as the ghost); what was ignored goes to
-    /// the note ([`FracrideApp::link_note`]).
-    pub fn apply_link(&mut self, fragment: &str) {
-        let mut restored = url_state::parse_fragment(fragment);
-        if let Some(name) = &restored.flags.study {
-            if StudyRequest::from_key(name).is_none() {
-                restored.ignored.push(Ignored {
-                    entry: format!("study={name}"),
-                    reason: IgnoredReason::UnknownStudy {
-                        known: studies_view::study_keys(),
-                    },
-                });
-            }
-        }
-        if restored.has_entries {
-            self.params = restored.params;
-        }
-        if let Some(view) = restored.view {
-            self.view = view;
-        }
-        let restored_sweep = restored.sweep.is_some();
-        if let Some(sweep) = restored.sweep.take() {
-            self.sweep = sweep;
-        }
-        let mut lines = restored.note_lines();
-        if let Some(pinned) = restored.pin {
-            match self.results.engine.get_or_compute(&pinned) {
-                Ok(analysis) => self.ghost = Some(analysis),
-                Err(error) => lines.push(format!("no pinned run: it cannot be computed ({error})")),
-            }
-        }
-        self.teaching.link_note.set(lines);
-        self.teaching.flags = restored.flags.clone();
-        if restored.has_entries
-            || restored.view.is_some()
-            || restored_sweep
-            || restored.pin.is_some()
-        {
-            log_line(&format!(
-                "fracride: link restored #{}",
-                self.state_fragment()
-            ));
-        }
-        if let Some(note) = self.teaching.link_note.text() {
-            log_line(&format!("fracride: {note}"));
+/// A link's fragment parsed (see [`url_state::parse_fragment`]), with a study name that is
+/// not one of the known studies among the ignored entries.
+pub fn parse_link(fragment: &str) -> Restored {
+    let mut restored = url_state::parse_fragment(fragment);
+    if let Some(name) = &restored.flags.study {
+        if StudyRequest::from_key(name).is_none() {
+            restored.ignored.push(Ignored {
+                entry: format!("study={name}"),
+                reason: IgnoredReason::UnknownStudy {
+                    known: studies_view::study_keys(),
+                },
+            });
         }
     }
-
-    /// The note about the entries of the opened link that were ignored, if any, on one line.
-    pub fn link_note(&self) -> Option<String> {
-        self.teaching.link_note.text()
-    }
-
-    /// The note about the opened link, over the bottom of `views` (the views' area).
-    pub(super) fn link_note_ui(&mut self, ctx: &egui::Context, views: egui::Rect) {
-        self.teaching.link_note.ui(ctx, views);
-    }
-
-    /// What a link to the current state holds.
-    pub(super) fn link_state(&self) -> LinkState {
-        LinkState {
-            params: self.params,
-            view: self.view,
-            sweep: self.sweep.enabled.then(|| self.sweep.clone()),
-            pin: self.ghost.as_ref().map(|ghost| ghost.params),
-        }
-    }
-
-    /// The fragment that describes the current state (what "Copy link" shares, without `#`).
-    pub fn state_fragment(&self) -> String {
-        url_state::link_fragment(&self.link_state())
-    }
-
-    /// The parameters of the pinned run (the grey ghost), if a run is pinned.
-    pub fn pinned_params(&self) -> Option<&Params> {
-        self.ghost.as_ref().map(|ghost| &ghost.params)
-    }
+    restored
 }
 
 /// The note's widest extent, points.

@@ -16,6 +16,7 @@ mod car_scene;
 mod car_view;
 mod console;
 mod controls;
+mod drawer;
 mod engine;
 mod equations;
 pub mod experiments;
@@ -43,10 +44,15 @@ pub use views::View;
 
 use crate::analysis::recompute::{Analysis, Clock as _};
 use crate::Params;
+use console::log_line;
 use engine::AppClock;
+use experiments::Experiment;
+use presets::Preset;
 use results::Results;
 use std::sync::Arc;
 use studies_view::{LoadedStudy, StudyRequest};
+use teach::{Request, Teaching};
+use url_state::LinkState;
 use views::{drawing_order, Views};
 
 /// How the app was started.
@@ -82,7 +88,7 @@ pub struct FracrideApp {
     /// The study loaded from the Studies menu, while the sweep is still the study's.
     study: Option<LoadedStudy>,
     /// The car view, time cursor, link, export and guided experiments (see `teach`).
-    teaching: teach::Teaching,
+    teaching: Teaching,
 }
 
 impl Default for FracrideApp {
@@ -109,7 +115,7 @@ impl FracrideApp {
             results: Results::default(),
             refused: None,
             // The bench measures the sliders' frames, not the animation's.
-            teaching: teach::Teaching::new(options.animate && bench.is_none()),
+            teaching: Teaching::new(options.animate && bench.is_none()),
             bench,
             study: None,
         };
@@ -169,49 +175,6 @@ impl FracrideApp {
         &self.sweep
     }
 
-    /// Keeps the loaded study's caption in step with the sweep: drops the study once the sweep
-    /// is no longer its, and computes its findings once all four runs show the current
-    /// parameters (once per parameter change, not every frame).
-    fn update_study(&mut self) {
-        let Some(loaded) = &mut self.study else {
-            return;
-        };
-        let study = loaded.study;
-        if !self.sweep.enabled
-            || self.sweep.param != study.swept[0]
-            || self.sweep.count != sweep::MAX_VALUES
-        {
-            self.study = None;
-            return;
-        }
-        let targets = self.sweep.targets(&self.params);
-        if loaded.is_current(&targets) {
-            return;
-        }
-        // Shared handles, so that the cache below may compute the default case meanwhile.
-        let runs: Vec<Arc<Analysis>> = self
-            .results
-            .sweep_runs()
-            .zip(&targets)
-            .filter_map(|((_, shown), target)| {
-                shown.filter(|analysis| analysis.params == *target).cloned()
-            })
-            .collect();
-        let runs: Vec<&Analysis> = runs.iter().map(Arc::as_ref).collect();
-        if runs.len() != targets.len() {
-            return;
-        }
-        let default = self.results.engine.get_or_compute(&Params {
-            rear_input: self.params.rear_input,
-            ..Params::default()
-        });
-        let default = match &default {
-            Ok(analysis) => Ok(analysis.as_ref()),
-            Err(error) => Err(error.to_string()),
-        };
-        loaded.update(targets, &runs, default);
-    }
-
     /// The parameters the sliders show.
     pub fn params(&self) -> &Params {
         &self.params
@@ -259,10 +222,24 @@ impl FracrideApp {
         }
         self.results.engine.begin_frame();
 
-        egui::Panel::top("toolbar").show(ui, |ui| self.toolbar_ui(ui));
-        if self.controls_visible(ui.ctx()) {
-            if self.narrow(ui.ctx()) {
-                self.controls_drawer(ui.ctx());
+        let request = egui::Panel::top("toolbar")
+            .show(ui, |ui| self.teaching.toolbar_ui(ui, &self.params))
+            .inner;
+        if let Some(request) = request {
+            self.carry_out(request, ui.ctx());
+        }
+        if self.teaching.controls_visible(ui.ctx()) {
+            if drawer::narrow(ui.ctx()) {
+                let open = drawer::show(ui.ctx(), |ui, phone| {
+                    if phone {
+                        ui.spacing_mut().slider_width =
+                            drawer::phone_slider_width(ui, &self.params);
+                    }
+                    self.side_panel_ui(ui);
+                });
+                if !open {
+                    self.teaching.set_controls_open(false);
+                }
             } else {
                 egui::Panel::left("controls")
                     .resizable(true)
@@ -273,21 +250,37 @@ impl FracrideApp {
         // After the controls, so that this frame already draws what they changed.
         self.results
             .refresh(ui.ctx(), &self.params, &self.sweep, start_ms);
-        self.update_study();
+        if let Some(loaded) = &mut self.study {
+            if !loaded.keep_in_step(&self.sweep, &self.params, &mut self.results) {
+                self.study = None;
+            }
+        }
         egui::Panel::bottom("status").show(ui, |ui| {
             self.results
                 .status_ui(ui, self.ghost.as_deref(), &self.sweep);
         });
-        self.advance_playback(ui.ctx());
+        let t_end_s = self
+            .results
+            .current()
+            .map_or(self.params.t_end_s, |analysis| analysis.params.t_end_s);
+        self.teaching.advance_playback(ui.ctx(), t_end_s);
         let views = egui::CentralPanel::default()
             .show(ui, |ui| self.central_ui(ui))
             .response
             .rect;
-        self.teaching_windows(ui.ctx());
-        self.sync_url(ui.ctx());
-        self.finish_screenshot();
-        self.message_ui(ui.ctx());
-        self.link_note_ui(ui.ctx(), views);
+        let current = self.results.current().cloned();
+        let request = self
+            .teaching
+            .windows_ui(ui.ctx(), &self.params, current.as_deref());
+        if let Some(request) = request {
+            self.carry_out(request, ui.ctx());
+        }
+        if self.bench.is_none() {
+            self.teaching.sync_url(ui.ctx(), &self.link_state());
+        }
+        self.teaching.finish_screenshot();
+        self.teaching.message_ui(ui.ctx());
+        self.teaching.link_note_ui(ui.ctx(), views);
 
         if let Some(bench) = &mut self.bench {
             let ui_ms = clock.now_ms() - start_ms;
@@ -360,7 +353,9 @@ impl FracrideApp {
             ));
         }
         ui.separator();
-        self.car_strip_ui(ui);
+        if self.teaching.car_strip_shown(self.view) {
+            self.car_strip_ui(ui);
+        }
         let sweep_points = self.results.sweep_points(&self.sweep);
         // Split the borrow: the runs borrow the results while the view settings are edited.
         let Self {
@@ -384,6 +379,188 @@ impl FracrideApp {
 }
 
 impl FracrideApp {
+    /// The car strip above the views. In sweep mode the views draw the sweep values, not the
+    /// current run: the car drives the first of them.
+    fn car_strip_ui(&mut self, ui: &mut egui::Ui) {
+        let first_sweep = self
+            .results
+            .sweep_runs()
+            .next()
+            .filter(|_| self.sweep.enabled)
+            .and_then(|(value, shown)| Some((shown?.clone(), self.sweep.label(value))));
+        let (analysis, run_name) = match first_sweep {
+            Some((analysis, name)) => (analysis, Some(name)),
+            None => match self.results.current().cloned() {
+                Some(analysis) => (analysis, None),
+                None => return,
+            },
+        };
+        self.teaching
+            .car_strip_ui(ui, &analysis, run_name.as_deref());
+    }
+
+    /// Carries out what the user asked for in the toolbar or a teaching window.
+    fn carry_out(&mut self, request: Request, ctx: &egui::Context) {
+        match request {
+            Request::Preset(key) => {
+                self.apply_preset(key);
+            }
+            Request::Experiment(key) => {
+                self.start_experiment(key);
+            }
+            Request::CopyLink => {
+                let link = self.teaching.share_link(&self.link_state());
+                ctx.copy_text(link.clone());
+                self.teaching.show_message(format!("Copied {link}"));
+            }
+            Request::ExportCsv => self.export_csv(),
+            Request::SavePng => {
+                let name = format!("{}.png", export::file_stem(self.view, &self.params));
+                self.teaching.request_screenshot(ctx, name);
+            }
+        }
+    }
+
+    fn export_csv(&mut self) {
+        let runs = self.results.runs(self.ghost.as_deref(), &self.sweep);
+        let named: Vec<(&str, &Analysis)> = runs
+            .iter()
+            .map(|run| (run.name.as_str(), run.analysis))
+            .collect();
+        let csv = export::view_csv(self.view, &named, &self.views.hysteresis.settings);
+        let name = format!("{}.csv", export::file_stem(self.view, &self.params));
+        let outcome = export::save(&name, csv.as_bytes(), "text/csv");
+        self.teaching
+            .show_message(outcome.unwrap_or_else(|error| error));
+    }
+
+    /// Applies a preset by its key; returns whether the key is known.
+    pub fn apply_preset(&mut self, key: &str) -> bool {
+        match Preset::from_key(key) {
+            Some(preset) => {
+                self.params = preset.applied_to(&self.params);
+                self.refused = None;
+                true
+            }
+            None => false,
+        }
+    }
+
+    /// Opens a guided experiment by its key: sets its state and shows its question; returns
+    /// whether the key is known.
+    pub fn start_experiment(&mut self, key: &str) -> bool {
+        let Some(experiment) = Experiment::from_key(key) else {
+            return false;
+        };
+        let setup = experiment.setup();
+        self.params = setup.params;
+        self.view = setup.view;
+        self.study = None;
+        self.refused = None;
+        self.ghost = setup
+            .ghost
+            .and_then(|params| self.results.engine.get_or_compute(&params).ok());
+        match setup.sweep {
+            Some((param, values)) => {
+                self.sweep.enabled = true;
+                self.sweep.param = param;
+                self.sweep.count = values.len().min(sweep::MAX_VALUES);
+                for (slot, value) in self.sweep.values.iter_mut().zip(values) {
+                    *slot = value;
+                }
+                self.sweep.both_axles = false;
+            }
+            None => self.sweep.enabled = false,
+        }
+        self.teaching.open_experiment(experiment);
+        true
+    }
+
+    /// Restores the state of a link's fragment (`alpha=0.7&view=frf&sweep=…&pin=…`, with or
+    /// without `#`, see [`url_state`]): the usable entries over the defaults, the view, the
+    /// sweep and the pinned run (computed here, drawn as the ghost); what was ignored goes to
+    /// the note ([`FracrideApp::link_note`]).
+    pub fn apply_link(&mut self, fragment: &str) {
+        let mut restored = link::parse_link(fragment);
+        if restored.has_entries {
+            self.params = restored.params;
+        }
+        if let Some(view) = restored.view {
+            self.view = view;
+        }
+        let restored_sweep = restored.sweep.is_some();
+        if let Some(sweep) = restored.sweep.take() {
+            self.sweep = sweep;
+        }
+        let mut lines = restored.note_lines();
+        if let Some(pinned) = restored.pin {
+            match self.results.engine.get_or_compute(&pinned) {
+                Ok(analysis) => self.ghost = Some(analysis),
+                Err(error) => lines.push(format!("no pinned run: it cannot be computed ({error})")),
+            }
+        }
+        self.teaching.set_link(lines, restored.flags.clone());
+        if restored.has_entries
+            || restored.view.is_some()
+            || restored_sweep
+            || restored.pin.is_some()
+        {
+            log_line(&format!(
+                "fracride: link restored #{}",
+                self.state_fragment()
+            ));
+        }
+        if let Some(note) = self.teaching.link_note() {
+            log_line(&format!("fracride: {note}"));
+        }
+    }
+
+    /// The note about the entries of the opened link that were ignored, if any, on one line.
+    pub fn link_note(&self) -> Option<String> {
+        self.teaching.link_note()
+    }
+
+    /// What a link to the current state holds.
+    fn link_state(&self) -> LinkState {
+        LinkState {
+            params: self.params,
+            view: self.view,
+            sweep: self.sweep.enabled.then(|| self.sweep.clone()),
+            pin: self.ghost.as_ref().map(|ghost| ghost.params),
+        }
+    }
+
+    /// The fragment that describes the current state (what "Copy link" shares, without `#`).
+    pub fn state_fragment(&self) -> String {
+        url_state::link_fragment(&self.link_state())
+    }
+
+    /// The parameters of the pinned run (the grey ghost), if a run is pinned.
+    pub fn pinned_params(&self) -> Option<&Params> {
+        self.ghost.as_ref().map(|ghost| &ghost.params)
+    }
+
+    /// The shown view (what Export CSV and Save PNG are named after).
+    pub fn view(&self) -> View {
+        self.view
+    }
+
+    /// The shared time cursor, s.
+    pub fn time_cursor_s(&self) -> f64 {
+        self.teaching.playback.time_s
+    }
+
+    /// Sets the shared time cursor (and pauses the animation).
+    pub fn set_time_cursor_s(&mut self, time_s: f64) {
+        self.teaching.playback.time_s = time_s;
+        self.teaching.playback.playing = false;
+    }
+
+    /// Whether the animation runs.
+    pub fn playing(&self) -> bool {
+        self.teaching.playback.playing
+    }
+
     /// The names of the runs the plots draw, in drawing order (the last on top).
     pub fn drawn_run_names(&self) -> Vec<String> {
         drawing_order(self.results.runs(self.ghost.as_deref(), &self.sweep))

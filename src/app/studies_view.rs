@@ -3,12 +3,15 @@
 //! sweep runs, and their figures of merit).
 
 use super::plot_util::format_value;
+use super::results::Results;
+use super::sweep::{SweepSettings, MAX_VALUES};
 use super::views::View;
 use crate::analysis::recompute::Analysis;
 use crate::analysis::reproduction::{check_claims, ClaimCheck, StudySet};
 use crate::analysis::studies::{run_metrics, RunMetrics, Study, StudyResult, StudyView, STUDIES};
 use crate::Params;
 use egui::{Color32, RichText, Ui};
+use std::sync::Arc;
 
 /// What the Studies menu asks the app to load.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -140,10 +143,49 @@ impl LoadedStudy {
             .is_some_and(|findings| findings.targets == targets)
     }
 
+    /// Keeps the caption in step with the sweep: returns `false` once the sweep is no longer
+    /// the study's (the study is then dropped), and computes the findings once all four runs
+    /// show the current parameters (once per parameter change, not every frame).
+    pub fn keep_in_step(
+        &mut self,
+        sweep: &SweepSettings,
+        params: &Params,
+        results: &mut Results,
+    ) -> bool {
+        if !sweep.enabled || sweep.param != self.study.swept[0] || sweep.count != MAX_VALUES {
+            return false;
+        }
+        let targets = sweep.targets(params);
+        if self.is_current(&targets) {
+            return true;
+        }
+        // Shared handles, so that the cache below may compute the default case meanwhile.
+        let runs: Vec<Arc<Analysis>> = results
+            .sweep_runs()
+            .zip(&targets)
+            .filter_map(|((_, shown), target)| {
+                shown.filter(|analysis| analysis.params == *target).cloned()
+            })
+            .collect();
+        if runs.len() == targets.len() {
+            let runs: Vec<&Analysis> = runs.iter().map(Arc::as_ref).collect();
+            let default = results.engine.get_or_compute(&Params {
+                rear_input: params.rear_input,
+                ..Params::default()
+            });
+            let default = match &default {
+                Ok(analysis) => Ok(analysis.as_ref()),
+                Err(error) => Err(error.to_string()),
+            };
+            self.update(targets, &runs, default);
+        }
+        true
+    }
+
     /// Computes the findings from the four runs (in the order of `targets`) and the default
     /// case's analysis (for the natural frequencies); `default` is `Err` with its message if
     /// that analysis failed.
-    pub fn update(
+    fn update(
         &mut self,
         targets: Vec<Params>,
         runs: &[&Analysis],

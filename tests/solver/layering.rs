@@ -1,6 +1,7 @@
 //! The import graph between the files of the library, read from their source.
 //!
-//! Every `use` declaration and every `crate::`/`super::`/`self::` path in code is resolved to
+//! Every `use` declaration and every path in code (`crate::…`, `super::…`, `self::…`, or from
+//! a submodule's name) is resolved to
 //! the file that defines the item (through `pub use` re-exports), which gives a graph of
 //! files. The solver core must stay layered and acyclic so that each floor can be read,
 //! tested and reused without the ones above it:
@@ -327,6 +328,32 @@ fn parse(display: String, module: ModulePath, source: &str) -> SourceFile {
                 i = j;
                 continue;
             }
+            // A path from a plain name in code (`teach::Teaching`): it names a file when the
+            // name is a submodule of the scope.
+            _ if is_ident_char(token.chars().next().unwrap_or(' '))
+                && tokens.get(i + 1).is_some_and(|t| t == "::")
+                && (i == 0 || (tokens[i - 1] != "::" && tokens[i - 1] != "$")) =>
+            {
+                let mut segments = vec![token.to_owned()];
+                let mut j = i + 1;
+                while tokens.get(j).is_some_and(|t| t == "::")
+                    && tokens
+                        .get(j + 1)
+                        .is_some_and(|t| t.chars().all(is_ident_char))
+                {
+                    segments.push(tokens[j + 1].clone());
+                    j += 2;
+                }
+                uses.push(PathUse {
+                    scope: scope(),
+                    segments,
+                    in_use: false,
+                    public: false,
+                    alias: None,
+                });
+                i = j;
+                continue;
+            }
             _ => {}
         }
         i += 1;
@@ -386,15 +413,16 @@ impl Library {
                     rest = &rest[1..];
                 }
             }
-            Some(first) if written.in_use => {
-                // A plain name in a `use` is a submodule of the current module, or a crate.
+            Some(first) => {
+                // A plain name is a submodule of the current module, or (in a `use`) a crate,
+                // or (in code) an imported or local name, whose `use` is counted where it is.
                 let mut child = base.clone();
                 child.push(first.to_owned());
                 if !self.is_module(&child) {
                     return None;
                 }
             }
-            _ => return None,
+            None => return None,
         }
         base.extend(rest.iter().cloned());
         Some(base)
@@ -627,4 +655,6 @@ fn paths_resolve_to_the_defining_file() {
     // `crate::model::params::Params` names a folder module's `mod.rs`.
     assert!(comfort.contains(&module("model::params")));
     assert!(library.files.contains_key(&module("model::params")));
+    // A path in code from a submodule's name (`drawer::narrow(…)` in the app's `mod.rs`).
+    assert!(graph[&module("app")].contains(&module("app::drawer")));
 }
