@@ -21,6 +21,7 @@ fn main() -> eframe::Result {
             .and_then(|index| args.get(index + 1))
             .cloned(),
         animate: true,
+        compute: fracride::app::ComputeMode::Worker,
     };
     let native_options = eframe::NativeOptions {
         viewport: egui::ViewportBuilder::default()
@@ -57,6 +58,7 @@ fn main() {
         study: flags.study,
         link: Some(hash),
         animate: true,
+        compute: fracride::app::ComputeMode::Worker,
     };
 
     wasm_bindgen_futures::spawn_local(async move {

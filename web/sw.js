@@ -1,11 +1,14 @@
 // Offline support for fracride: network first (a rebuilt app is picked up at once), the cache
 // when the network fails. index.html does not register this worker when the URL has #dev.
-const CACHE = 'fracride-v1';
+const CACHE = 'fracride-v2';
 const FILES = [
   './',
   './index.html',
   './fracride.js',
   './fracride_bg.wasm',
+  './compute-worker.js',
+  './fracride-worker.js',
+  './fracride-worker_bg.wasm',
   './manifest.json',
   './favicon.svg',
 ];

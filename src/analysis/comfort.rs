@@ -15,7 +15,7 @@ use crate::numerics::signal::{cumulative_integral, running_rms, RecordStart};
 pub const DEFAULT_WINDOW_S: f64 = 1.0;
 
 /// The paper's comfort measure over one response.
-#[derive(Clone, Debug, PartialEq, serde::Serialize)]
+#[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Comfort {
     /// Running a_v at every sample, m/s².
     pub running_av_mps2: Vec<f64>,

@@ -57,7 +57,7 @@ impl FrfEntry {
 }
 
 /// `H(ω)` on a frequency grid.
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Frf {
     /// Frequencies, Hz.
     pub f_hz: Vec<f64>,
@@ -66,7 +66,7 @@ pub struct Frf {
 }
 
 /// A local maximum of `|H|`.
-#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize)]
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct FrfPeak {
     /// Frequency of the maximum, Hz (refined between grid points).
     pub f_hz: f64,

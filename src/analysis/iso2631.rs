@@ -19,7 +19,7 @@ pub use crate::model::iso2631_weighting::{WeightedChannel, Weighting};
 pub const PITCH_AXIS_FACTOR_M_PER_RAD: f64 = 0.4;
 
 /// The evaluation values of one weighted signal over an interval.
-#[derive(Clone, Copy, Debug, Default, PartialEq, serde::Serialize)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Evaluation {
     /// Weighted RMS `a_w` (basic method, §6.1).
     pub rms: f64,
@@ -140,7 +140,7 @@ pub fn verdict(total_mps2: f64) -> String {
 }
 
 /// ISO 2631-1 comfort of one run.
-#[derive(Clone, Debug, PartialEq, serde::Serialize)]
+#[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct IsoComfort {
     /// The evaluation values of each [`WeightedChannel`], in [`WeightedChannel::ALL`] order.
     pub channels: [Evaluation; 3],

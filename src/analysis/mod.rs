@@ -15,3 +15,4 @@ pub mod response;
 pub mod spectrum;
 pub mod studies;
 pub mod time_domain;
+pub mod wire;

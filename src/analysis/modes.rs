@@ -13,7 +13,7 @@ use num_complex::Complex64;
 use std::f64::consts::PI;
 
 /// One complex natural frequency.
-#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize)]
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Mode {
     /// The root `s` (upper half plane), 1/s.
     pub s: [f64; 2],
@@ -27,12 +27,22 @@ pub struct Mode {
     /// as `[re, im]` per degree of freedom.
     pub shape: [[f64; 2]; 4],
     /// The degree of freedom with the largest kinetic-energy share.
-    #[serde(serialize_with = "serialize_dof")]
+    #[serde(serialize_with = "serialize_dof", deserialize_with = "deserialize_dof")]
     pub dominant: Dof,
 }
 
+/// The dominant degree of freedom by its mode's name (as the JSON of `modes` shows it).
 fn serialize_dof<S: serde::Serializer>(dof: &Dof, serializer: S) -> Result<S::Ok, S::Error> {
     serializer.serialize_str(mode_name(*dof))
+}
+
+/// The inverse of [`serialize_dof`].
+fn deserialize_dof<'de, D: serde::Deserializer<'de>>(deserializer: D) -> Result<Dof, D::Error> {
+    let name = <std::borrow::Cow<'de, str> as serde::Deserialize>::deserialize(deserializer)?;
+    Dof::ALL
+        .into_iter()
+        .find(|&dof| mode_name(dof) == name)
+        .ok_or_else(|| serde::de::Error::custom(format!("no mode is named {name:?}")))
 }
 
 /// The usual name of the mode dominated by `dof`.

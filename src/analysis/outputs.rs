@@ -99,7 +99,7 @@ pub fn static_tire_load_n(params: &Params, wheel: Wheel) -> f64 {
 }
 
 /// How one tire's dynamic load compared with its static load over a record.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct WheelContact {
     /// The wheel.
     pub wheel: Wheel,
@@ -132,7 +132,7 @@ impl WheelContact {
 
 /// Both tires' contact with the road over a record: whether and when either would leave it,
 /// and how much rougher the road could be before one does.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct TireContact {
     /// Front, rear.
     pub wheels: [WheelContact; 2],

@@ -21,7 +21,7 @@ use std::f64::consts::TAU;
 const QUADRATURE_NODES: usize = 1001;
 
 /// Exact RMS values of every output on the random road (the standard's whole band).
-#[derive(Clone, Debug, PartialEq, serde::Serialize)]
+#[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct RandomStatistics {
     /// `dof[dof][derivative]`, SI units.
     pub dof: [[f64; 3]; 4],

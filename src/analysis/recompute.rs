@@ -22,7 +22,7 @@ use crate::model::road::RoadSurface;
 use rustfft::FftPlanner;
 
 /// How long each part of a recompute took, ms (wall clock; zero where no clock exists).
-#[derive(Clone, Copy, Debug, Default, PartialEq, serde::Serialize)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Timings {
     /// Inverse Laplace transform of the 12 response channels.
     pub response_ms: f64,
@@ -35,7 +35,7 @@ pub struct Timings {
 }
 
 /// The complete result for one parameter set.
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Analysis {
     /// The parameters it was computed for.
     pub params: Params,
@@ -73,7 +73,9 @@ pub struct Analysis {
 }
 
 /// What a [`Note`] is about, so that a caller can group the notes of several results.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+#[derive(
+    Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord, serde::Serialize, serde::Deserialize,
+)]
 pub enum NoteKind {
     /// The random road's realization leaves out the top of ISO 8608's band.
     RoadTruncated,
@@ -88,7 +90,7 @@ pub enum NoteKind {
 
 /// A note on a result: its kind and a sentence (lower case, no final full stop, so that it
 /// can follow a prefix).
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Note {
     /// What it is about.
     pub kind: NoteKind,

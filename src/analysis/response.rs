@@ -64,7 +64,7 @@ pub enum SolveError {
 }
 
 /// The response of all four degrees of freedom on `t = 0, dt, …, t_end`.
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Response {
     /// Sample times, s.
     pub t_s: Vec<f64>,

@@ -5,7 +5,7 @@ use num_complex::Complex64;
 use rustfft::FftPlanner;
 
 /// A single-sided amplitude spectrum.
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Spectrum {
     /// Bin frequencies `k/(N·dt)`, Hz.
     pub f_hz: Vec<f64>,

@@ -14,6 +14,8 @@
 mod bench;
 mod car_scene;
 mod car_view;
+#[cfg(not(target_arch = "wasm32"))]
+mod compute_thread;
 mod console;
 mod controls;
 mod drawer;
@@ -37,6 +39,8 @@ pub mod url_state;
 mod views;
 #[cfg(target_arch = "wasm32")]
 mod web_canvas;
+#[cfg(target_arch = "wasm32")]
+mod web_worker;
 
 pub use plot_axis::{drawn_plots, DrawnPlot};
 pub use sweep::SweepSettings;
@@ -46,6 +50,7 @@ use crate::analysis::recompute::{Analysis, Clock as _};
 use crate::Params;
 use console::log_line;
 use engine::AppClock;
+pub use engine::ComputeMode;
 use experiments::Experiment;
 use presets::Preset;
 use results::Results;
@@ -69,6 +74,9 @@ pub struct StartOptions {
     /// Start the car moving (the app does; the headless tests do not, since a running
     /// animation asks for frames forever).
     pub animate: bool,
+    /// Where the recomputes run: in a compute worker (the app), or in the frame (the headless
+    /// tests, whose frames then depend on their inputs alone).
+    pub compute: ComputeMode,
 }
 
 /// The whole app state.
@@ -78,7 +86,9 @@ pub struct FracrideApp {
     view: View,
     views: Views,
     sweep: SweepSettings,
-    /// The pinned run, drawn grey behind the others.
+    /// The pinned run's parameters.
+    pinned: Option<Params>,
+    /// The pinned run's result once computed, drawn grey behind the others.
     ghost: Option<Arc<Analysis>>,
     /// The current run and the sweep runs, and the cache they come from.
     results: Results,
@@ -89,6 +99,8 @@ pub struct FracrideApp {
     study: Option<LoadedStudy>,
     /// The car view, time cursor, link, export and guided experiments (see `teach`).
     teaching: Teaching,
+    /// Whether the next frame makes the compute worker panic (a `dev` link's `crash-worker`).
+    crash_worker: bool,
 }
 
 impl Default for FracrideApp {
@@ -111,13 +123,15 @@ impl FracrideApp {
             view: View::default(),
             views: Views::default(),
             sweep,
+            pinned: None,
             ghost: None,
-            results: Results::default(),
+            results: Results::new(options.compute),
             refused: None,
             // The bench measures the sliders' frames, not the animation's.
             teaching: Teaching::new(options.animate && bench.is_none()),
             bench,
             study: None,
+            crash_worker: false,
         };
         if let Some(key) = &options.study {
             // An unknown name gets the link's note (the web passes it in the link as well).
@@ -220,7 +234,10 @@ impl FracrideApp {
             bench.drive(&mut self.params);
             self.view = View::Time;
         }
-        self.results.engine.begin_frame();
+        self.results.engine.begin_frame(ui.ctx());
+        if std::mem::take(&mut self.crash_worker) {
+            self.results.engine.crash_worker();
+        }
 
         let request = egui::Panel::top("toolbar")
             .show(ui, |ui| self.teaching.toolbar_ui(ui, &self.params))
@@ -248,8 +265,18 @@ impl FracrideApp {
             }
         }
         // After the controls, so that this frame already draws what they changed.
+        let extra: Vec<Params> = self
+            .pinned
+            .into_iter()
+            .chain(
+                self.study
+                    .as_ref()
+                    .map(|_| studies_view::baseline(&self.params)),
+            )
+            .collect();
         self.results
-            .refresh(ui.ctx(), &self.params, &self.sweep, start_ms);
+            .refresh(ui.ctx(), &self.params, &self.sweep, &extra, start_ms);
+        self.update_ghost();
         if let Some(loaded) = &mut self.study {
             if !loaded.keep_in_step(&self.sweep, &self.params, &mut self.results) {
                 self.study = None;
@@ -314,8 +341,10 @@ impl FracrideApp {
                 controls::compare_ui(ui, &mut self.sweep, self.ghost.is_some(), &mut self.refused);
             if request.pin {
                 self.ghost = self.results.current().cloned();
+                self.pinned = self.ghost.as_ref().map(|ghost| ghost.params);
             }
             if request.unpin {
+                self.pinned = None;
                 self.ghost = None;
             }
             ui.separator();
@@ -457,9 +486,7 @@ impl FracrideApp {
         self.view = setup.view;
         self.study = None;
         self.refused = None;
-        self.ghost = setup
-            .ghost
-            .and_then(|params| self.results.engine.get_or_compute(&params).ok());
+        self.pin(setup.ghost);
         match setup.sweep {
             Some((param, values)) => {
                 self.sweep.enabled = true;
@@ -492,14 +519,12 @@ impl FracrideApp {
         if let Some(sweep) = restored.sweep.take() {
             self.sweep = sweep;
         }
-        let mut lines = restored.note_lines();
-        if let Some(pinned) = restored.pin {
-            match self.results.engine.get_or_compute(&pinned) {
-                Ok(analysis) => self.ghost = Some(analysis),
-                Err(error) => lines.push(format!("no pinned run: it cannot be computed ({error})")),
-            }
+        if restored.pin.is_some() {
+            self.pin(restored.pin);
         }
-        self.teaching.set_link(lines, restored.flags.clone());
+        self.crash_worker = restored.flags.dev && restored.flags.crash_worker;
+        self.teaching
+            .set_link(restored.note_lines(), restored.flags.clone());
         if restored.has_entries
             || restored.view.is_some()
             || restored_sweep
@@ -526,7 +551,7 @@ impl FracrideApp {
             params: self.params,
             view: self.view,
             sweep: self.sweep.enabled.then(|| self.sweep.clone()),
-            pin: self.ghost.as_ref().map(|ghost| ghost.params),
+            pin: self.pinned,
         }
     }
 
@@ -537,7 +562,39 @@ impl FracrideApp {
 
     /// The parameters of the pinned run (the grey ghost), if a run is pinned.
     pub fn pinned_params(&self) -> Option<&Params> {
-        self.ghost.as_ref().map(|ghost| &ghost.params)
+        self.pinned.as_ref()
+    }
+
+    /// Pins the run of `params` (or unpins): it is drawn once computed.
+    fn pin(&mut self, params: Option<Params>) {
+        self.pinned = params;
+        self.ghost = None;
+        self.update_ghost();
+    }
+
+    /// Takes the pinned run's result from the cache once it is there; a pinned run that
+    /// cannot be computed is unpinned, with a message that says why.
+    fn update_ghost(&mut self) {
+        let Some(pinned) = self.pinned else {
+            return;
+        };
+        if self
+            .ghost
+            .as_ref()
+            .is_some_and(|ghost| ghost.params == pinned)
+        {
+            return;
+        }
+        match self.results.engine.cached(&pinned) {
+            Some(Ok(analysis)) => self.ghost = Some(analysis),
+            Some(Err(error)) => {
+                self.pinned = None;
+                self.ghost = None;
+                self.teaching
+                    .show_message(format!("No pinned run: it cannot be computed ({error})"));
+            }
+            None => {}
+        }
     }
 
     /// The shown view (what Export CSV and Save PNG are named after).

@@ -3,7 +3,7 @@
 //! status line that reports on them.
 
 use super::engine::AppClock;
-use super::engine::{Engine, Outcome};
+use super::engine::{ComputeMode, Engine, Outcome};
 use super::plot_util::{PINNED_COLOR, RUN_COLORS};
 use super::status;
 use super::sweep::SweepSettings;
@@ -11,12 +11,6 @@ use super::views::{Run, SweepPoint};
 use crate::analysis::recompute::{Analysis, Clock as _};
 use crate::{ParamId, Params};
 use std::sync::Arc;
-
-/// Time a frame may spend on recomputes before it leaves the rest to the next frames, ms. One
-/// recompute always runs; a full recompute takes about 9 ms in the browser, so this keeps a
-/// frame with four sweep curves near 16 ms while a slider is dragged (the older curves stay on
-/// screen until their turn comes). Natively a recompute takes about 5 ms.
-const RECOMPUTE_BUDGET_MS: f64 = 5.0;
 
 /// What one sweep value shows.
 #[derive(Clone, Debug, Default)]
@@ -66,6 +60,14 @@ pub struct Results {
 }
 
 impl Results {
+    /// No results yet; their recomputes run as `mode` says.
+    pub fn new(mode: ComputeMode) -> Self {
+        Self {
+            engine: Engine::new(mode),
+            ..Self::default()
+        }
+    }
+
     /// The result shown for the current parameters.
     pub fn current(&self) -> Option<&Arc<Analysis>> {
         self.current.as_ref()
@@ -95,19 +97,21 @@ impl Results {
         }
     }
 
-    /// Brings the current result and the sweep results up to date with the parameters.
+    /// Brings the current result and the sweep results up to date with the parameters, and
+    /// has the `extra` parameter sets (the pinned run, a study's baseline) computed after them.
     ///
-    /// Every run that is not cached is a job; a frame runs the first missing job and then more
-    /// only while the frame is younger than [`RECOMPUTE_BUDGET_MS`]. The first job looked at
-    /// rotates from frame to frame, so that while a slider is dragged (every job missing in
-    /// every frame) the four sweep curves take turns instead of the first one starving the
-    /// others. In sweep mode the current run is drawn only in the status line, so it is one
-    /// job among the others; without a sweep it is the only one.
+    /// Every run that is not cached is a job; the engine starts them while it can (see
+    /// [`Engine::can_start`]: in the worker one at a time, in place within the frame's budget).
+    /// The first job looked at rotates from frame to frame, so that while a slider is dragged
+    /// (every job missing in every frame) the four sweep curves take turns instead of the
+    /// first one starving the others. In sweep mode the current run is drawn only in the status
+    /// line, so it is one job among the others; without a sweep it is the only one.
     pub fn refresh(
         &mut self,
         ctx: &egui::Context,
         params: &Params,
         sweep: &SweepSettings,
+        extra: &[Params],
         start_ms: f64,
     ) {
         let targets = if sweep.enabled {
@@ -118,21 +122,14 @@ impl Results {
         self.sweep_slots
             .resize_with(targets.len(), SweepSlot::default);
         let jobs = targets.len() + 1;
-        let mut computed = false;
+        let mut started = false;
         let mut pending = false;
         for step in 0..jobs {
             let job = (self.next_job + step) % jobs;
             let target = targets.get(job).copied().unwrap_or(*params);
-            let outcome = match self.engine.cached(&target) {
-                Some(outcome) => outcome,
-                None if !computed || AppClock.now_ms() - start_ms < RECOMPUTE_BUDGET_MS => {
-                    computed = true;
-                    self.engine.get_or_compute(&target)
-                }
-                None => {
-                    pending = true;
-                    continue;
-                }
+            let Some(outcome) = self.outcome(&target, &mut started, start_ms) else {
+                pending = true;
+                continue;
             };
             match self.sweep_slots.get_mut(job) {
                 Some(slot) => slot.update(outcome, sweep, &target),
@@ -145,11 +142,31 @@ impl Results {
                 },
             }
         }
+        for target in extra {
+            pending |= self.outcome(target, &mut started, start_ms).is_none();
+        }
         self.next_job = (self.next_job + 1) % jobs;
         self.pending = pending;
-        if pending {
+        // In place, the next frame computes the rest; the worker wakes the UI itself.
+        if pending && !self.engine.busy() {
             ctx.request_repaint();
         }
+    }
+
+    /// The outcome for `target` if it is cached (or computed in place now), else `None`, the
+    /// recompute started if the engine can start one; `started` says whether this frame has.
+    fn outcome(&mut self, target: &Params, started: &mut bool, start_ms: f64) -> Option<Outcome> {
+        if let Some(outcome) = self.engine.cached(target) {
+            return Some(outcome);
+        }
+        if self
+            .engine
+            .can_start(*started, AppClock.now_ms() - start_ms)
+        {
+            *started = true;
+            self.engine.start(target);
+        }
+        self.engine.cached(target)
     }
 
     /// The status line: the current run's summary, then one line per kind of warning of the
@@ -161,7 +178,13 @@ impl Results {
         if let Some(analysis) = &self.current {
             // One row whatever the width (the full text on hover): wrapped, its length, which
             // varies with the timings, would move the views' bottom edge.
-            ui.add(egui::Label::new(status::summary(analysis)).truncate());
+            let summary = status::summary(analysis);
+            let summary = if self.pending {
+                format!("Computing the new parameters… Shown: {summary}")
+            } else {
+                summary
+            };
+            ui.add(egui::Label::new(summary).truncate());
         }
         // The warnings of what the views draw: the sweep values, or the current run.
         let runs: Vec<(String, Vec<status::Warning>)> = self
@@ -180,7 +203,9 @@ impl Results {
             Vec::new()
         };
         let catching_up = sweep.enabled && self.pending;
+        let crash = self.engine.crash();
         if self.current_error.is_none()
+            && crash.is_none()
             && groups.is_empty()
             && sweep_errors.is_empty()
             && !catching_up
@@ -201,6 +226,15 @@ impl Results {
             .max_height(3.0 * row)
             .auto_shrink([false, true])
             .show(ui, |ui| {
+                if let Some(crash) = crash {
+                    status::expandable_line(
+                        ui,
+                        ui.make_persistent_id("worker crashed"),
+                        "The compute worker stopped and was restarted",
+                        Some(warn_color),
+                        &[format!("Why it stopped: {crash}")],
+                    );
+                }
                 if let Some(error) = &self.current_error {
                     status::expandable_line(
                         ui,

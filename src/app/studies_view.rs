@@ -127,6 +127,15 @@ pub struct LoadedStudy {
     findings: Option<Findings>,
 }
 
+/// The default case with the rear-input model of `params`: a loaded study's findings compare
+/// against its natural frequencies.
+pub fn baseline(params: &Params) -> Params {
+    Params {
+        rear_input: params.rear_input,
+        ..Params::default()
+    }
+}
+
 impl LoadedStudy {
     /// A study just loaded (its findings come once its four runs are computed).
     pub fn new(study: &'static Study) -> Self {
@@ -169,13 +178,13 @@ impl LoadedStudy {
             .collect();
         if runs.len() == targets.len() {
             let runs: Vec<&Analysis> = runs.iter().map(Arc::as_ref).collect();
-            let default = results.engine.get_or_compute(&Params {
-                rear_input: params.rear_input,
-                ..Params::default()
-            });
+            // The app has the baseline computed while a study is loaded.
+            let Some(default) = results.engine.cached(&baseline(params)) else {
+                return true;
+            };
             let default = match &default {
                 Ok(analysis) => Ok(analysis.as_ref()),
-                Err(error) => Err(error.to_string()),
+                Err(error) => Err(error.clone()),
             };
             self.update(targets, &runs, default);
         }

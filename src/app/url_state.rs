@@ -16,7 +16,7 @@
 //! Reading a link never fails: an entry that cannot be used is ignored (what it would set
 //! keeps its default) and reported with the reason, one note line per kind of reason; a set
 //! that fails [`Params::validate`] as a whole opens the defaults. Only the first
-//! [`MAX_FRAGMENT_BYTES`] of a fragment are read. The fragment's flags `bench`, `dev` and
+//! [`MAX_FRAGMENT_BYTES`] of a fragment are read. The fragment's flags `bench`, `dev`, `crash-worker` and
 //! `study=NAME` belong to the app and are passed through, not reported.
 //!
 //! Plain Rust, no egui: tested natively (`tests/app/teaching.rs`).
@@ -47,6 +47,9 @@ pub struct Flags {
     pub dev: bool,
     /// `study=NAME`: load one of the paper's studies.
     pub study: Option<String>,
+    /// `crash-worker` (with `dev`): make the compute worker panic once, to check that the app
+    /// reports it, starts a new worker and goes on.
+    pub crash_worker: bool,
 }
 
 /// What a link describes: the parameters, the view, the sweep and the pinned run.
@@ -120,6 +123,7 @@ pub fn parse_fragment(fragment: &str) -> Restored {
         match entry.split_once('=') {
             None if entry == "bench" => flags.bench = true,
             None if entry == "dev" => flags.dev = true,
+            None if entry == "crash-worker" => flags.crash_worker = true,
             None if entry == "pin" && !seen.contains(&"pin") => {
                 seen.push("pin");
                 pin = Some((entry, Vec::new()));

@@ -12,7 +12,9 @@ use nalgebra::{Matrix4, Vector4};
 use num_complex::Complex64;
 
 /// Index of each degree of freedom in `X`.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+#[derive(
+    Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord, serde::Serialize, serde::Deserialize,
+)]
 pub enum Dof {
     /// Body bounce zc, m.
     Bounce = 0,
@@ -54,7 +56,9 @@ impl Dof {
 }
 
 /// Displacement, velocity or acceleration.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+#[derive(
+    Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord, serde::Serialize, serde::Deserialize,
+)]
 pub enum Derivative {
     /// `x`, m or rad.
     Displacement = 0,
@@ -129,7 +133,7 @@ impl Channel {
 }
 
 /// Which road input drives a response.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, serde::Serialize, serde::Deserialize)]
 pub enum Wheel {
     /// The front wheel's input z01.
     Front = 0,

@@ -31,7 +31,7 @@ pub fn band_rms_m(class: RoadClass, band: (f64, f64)) -> f64 {
 }
 
 /// One harmonic of the road: `amplitude cos(2π n x + phase)`.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Harmonic {
     /// Spatial frequency n, cycles/m.
     pub n_cycles_per_m: f64,
@@ -42,7 +42,7 @@ pub struct Harmonic {
 }
 
 /// A seeded realization of a random road.
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct RandomRoad {
     /// The harmonics, by increasing frequency.
     pub harmonics: Vec<Harmonic>,

@@ -10,7 +10,7 @@ use crate::numerics::series::{reciprocal, PowerSeries};
 use num_complex::Complex64;
 
 /// The height of the road along its length.
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct RoadSurface {
     profile: RoadProfile,
     amplitude_m: f64,
@@ -23,7 +23,7 @@ pub struct RoadSurface {
 /// The random road's realization with its heights at evenly spaced positions (the front
 /// wheel's input samples), so that drawing it every frame costs an interpolation per point
 /// instead of a sum over its harmonics; outside them the sum.
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 struct TabulatedRoad {
     road: RandomRoad,
     step_m: f64,

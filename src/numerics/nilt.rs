@@ -22,7 +22,7 @@ use std::sync::Arc;
 pub const QD_ORDER: usize = 3;
 
 /// The sampling of one inversion: output grid, period and abscissa.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct NiltGrid {
     /// FFT length N (the period `2T` holds `N` output steps).
     pub fft_len: usize,

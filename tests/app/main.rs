@@ -1,8 +1,10 @@
 //! The app's integration tests, headless (egui_kittest without a GPU), one test crate so that
 //! it compiles and links once: `kittest` drives the controls and views, `teaching` the URL
-//! state, the shared cursor, presets and guided experiments.
+//! state, the shared cursor, presets and guided experiments, `worker` the recomputes off the
+//! UI thread.
 
 #![cfg(feature = "app")]
 
 mod kittest;
 mod teaching;
+mod worker;
