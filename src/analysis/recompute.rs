@@ -14,7 +14,7 @@ use crate::analysis::outputs::{derived_series, TireContact};
 use crate::analysis::random_road::{random_statistics, realization_response, RandomStatistics};
 use crate::analysis::response::{Response, ResponseSolver, SolveError};
 use crate::analysis::spectrum::{amplitude_spectrum, steady_spectrum, Spectrum};
-use crate::model::half_car::{Derivative, Dof, HalfCar};
+use crate::model::half_car::{Channel, Derivative, Dof, HalfCar};
 use crate::model::iso2631_weighting::WeightedChannel;
 use crate::model::iso8608::RandomRoad;
 use crate::model::params::{Params, RoadProfile};
@@ -70,6 +70,29 @@ pub struct Analysis {
     pub notes: Vec<Note>,
     /// Time spent on each part.
     pub timings: Timings,
+}
+
+impl Analysis {
+    /// A fingerprint of the result: for every response channel (by its key), the derived
+    /// series and every FRF entry, the sum of squares of its values, and the paper's peak
+    /// a_v. Two builds of the same parameters (the web worker's wasm and a native build)
+    /// agree on it to rounding, which the browser test checks against `fracride-cli digest`.
+    pub fn digest(&self) -> std::collections::BTreeMap<String, f64> {
+        let energy = |values: &[f64]| values.iter().map(|v| v * v).sum::<f64>();
+        let mut digest = std::collections::BTreeMap::new();
+        for channel in Channel::ALL {
+            digest.insert(channel.key(), energy(self.response.channel(channel)));
+        }
+        for (index, series) in self.derived.iter().enumerate() {
+            digest.insert(format!("derived{index}"), energy(series));
+        }
+        for entry in 0..8 {
+            let sum = self.frf.h.iter().map(|h| h[entry].norm_sqr()).sum::<f64>();
+            digest.insert(format!("frf{entry}"), sum);
+        }
+        digest.insert("max_av_mps2".to_owned(), self.comfort.max_av_mps2);
+        digest
+    }
 }
 
 /// What a [`Note`] is about, so that a caller can group the notes of several results.

@@ -1,9 +1,13 @@
 //! Bench mode (`#bench` in the URL, `--bench` natively): the app drags the front suspension
 //! stiffness k2 through a fixed sequence, one value per frame, with a four-value α sweep shown
 //! (the heaviest case: every frame invalidates all four sweep runs), and then logs one JSON
-//! line with the median and 95th percentile of the frame and recompute times.
+//! line with the median and 95th percentile of the frame and recompute times, and of the
+//! latency: from the frame that set a slider value to the first frame that shows a result for
+//! it (one latency per sweep curve that shows a new result; values superseded before their
+//! result came are never shown and count nowhere).
 
 use crate::Params;
+use std::collections::VecDeque;
 
 /// Frames measured after the warm-up.
 pub const FRAMES: usize = 120;
@@ -27,8 +31,14 @@ pub struct Bench {
     ui_ms: Vec<f64>,
     /// Wall time between frame starts, ms.
     interval_ms: Vec<f64>,
-    /// Wall time of each full recompute, ms.
+    /// Wall time of each full recompute, ms (where it ran: in the worker, in the app).
     recompute_ms: Vec<f64>,
+    /// From setting a value to the first frame that shows its result, ms.
+    latency_ms: Vec<f64>,
+    /// The recently driven values of k2 and when each was set, ms.
+    driven: VecDeque<(f64, f64)>,
+    /// The k2 of each run shown in the last frame.
+    shown_k2: Vec<f64>,
     last_start_ms: Option<f64>,
     finished: bool,
 }
@@ -39,27 +49,55 @@ impl Bench {
         self.finished
     }
 
-    /// Moves the driven slider to this frame's value: k2 swings between 0.6 and 1.6 times the
-    /// paper's 22741 N/m.
-    pub fn drive(&self, params: &mut Params) {
+    /// Moves the driven slider to this frame's value (set at `now_ms`): k2 swings between 0.6
+    /// and 1.6 times the paper's 22741 N/m.
+    pub fn drive(&mut self, params: &mut Params, now_ms: f64) {
         let phase = self.frame as f64 / CYCLE_FRAMES * std::f64::consts::TAU;
         params.k2_n_per_m = 22741.0 * 1.6_f64.powf(phase.sin());
+        if self
+            .driven
+            .back()
+            .is_none_or(|&(k2, _)| k2 != params.k2_n_per_m)
+        {
+            self.driven.push_back((params.k2_n_per_m, now_ms));
+            // A cycle's worth: older values are long superseded.
+            if self.driven.len() > 2 * CYCLE_FRAMES as usize {
+                self.driven.pop_front();
+            }
+        }
     }
 
     /// Records one frame; returns the JSON line once the last frame is in.
     ///
     /// `frame_cpu_ms` is eframe's measurement of the previous frame (absent in headless tests),
     /// `start_ms`/`ui_ms` when this frame's `ui` began and how long it took, `recomputes_ms`
-    /// the recomputes it ran.
+    /// the recomputes that finished in it, `shown` the parameters of the runs it drew.
     pub fn record(
         &mut self,
         frame_cpu_ms: Option<f64>,
         start_ms: f64,
         ui_ms: f64,
         recomputes_ms: &[f64],
+        shown: &[Params],
     ) -> Option<String> {
         if self.finished {
             return None;
+        }
+        self.shown_k2.resize(shown.len(), f64::NAN);
+        for (last, params) in self.shown_k2.iter_mut().zip(shown) {
+            let k2 = params.k2_n_per_m;
+            if k2 == *last {
+                continue;
+            }
+            *last = k2;
+            let set_ms = self
+                .driven
+                .iter()
+                .find(|&&(driven, _)| driven == k2)
+                .map(|&(_, set_ms)| set_ms);
+            if let (true, Some(set_ms)) = (self.frame >= WARMUP, set_ms) {
+                self.latency_ms.push(start_ms + ui_ms - set_ms);
+            }
         }
         if self.frame >= WARMUP {
             self.frame_ms.extend(frame_cpu_ms);
@@ -90,6 +128,7 @@ impl Bench {
                 "ui_ms": stats(&self.ui_ms),
                 "frame_interval_ms": stats(&self.interval_ms),
                 "recompute_ms": stats(&self.recompute_ms),
+                "latency_ms": stats(&self.latency_ms),
             }
         });
         Some(line.to_string())

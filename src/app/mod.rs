@@ -101,6 +101,9 @@ pub struct FracrideApp {
     teaching: Teaching,
     /// Whether the next frame makes the compute worker panic (a `dev` link's `crash-worker`).
     crash_worker: bool,
+    /// Whether the first result's digest has been logged (the browser test compares it with
+    /// a native build's).
+    digest_logged: bool,
 }
 
 impl Default for FracrideApp {
@@ -132,6 +135,7 @@ impl FracrideApp {
             bench,
             study: None,
             crash_worker: false,
+            digest_logged: false,
         };
         if let Some(key) = &options.study {
             // An unknown name gets the link's note (the web passes it in the link as well).
@@ -230,8 +234,8 @@ impl FracrideApp {
         let start_ms = clock.now_ms();
         #[cfg(target_arch = "wasm32")]
         web_canvas::fit_to_device_pixels(ui.ctx());
-        if let Some(bench) = self.bench.as_ref().filter(|bench| !bench.finished()) {
-            bench.drive(&mut self.params);
+        if let Some(bench) = self.bench.as_mut().filter(|bench| !bench.finished()) {
+            bench.drive(&mut self.params, start_ms);
             self.view = View::Time;
         }
         self.results.engine.begin_frame(ui.ctx());
@@ -277,6 +281,16 @@ impl FracrideApp {
         self.results
             .refresh(ui.ctx(), &self.params, &self.sweep, &extra, start_ms);
         self.update_ghost();
+        if !self.digest_logged {
+            if let Some(analysis) = self.results.current() {
+                let digest = serde_json::json!({
+                    "fragment": url_state::fragment(&analysis.params),
+                    "digest": analysis.digest(),
+                });
+                log_line(&format!("fracride_digest={digest}"));
+                self.digest_logged = true;
+            }
+        }
         if let Some(loaded) = &mut self.study {
             if !loaded.keep_in_step(&self.sweep, &self.params, &mut self.results) {
                 self.study = None;
@@ -311,11 +325,18 @@ impl FracrideApp {
 
         if let Some(bench) = &mut self.bench {
             let ui_ms = clock.now_ms() - start_ms;
+            let shown: Vec<Params> = self
+                .results
+                .runs(None, &self.sweep)
+                .iter()
+                .map(|run| run.analysis.params)
+                .collect();
             if let Some(line) = bench.record(
                 frame_cpu_ms,
                 start_ms,
                 ui_ms,
                 self.results.engine.frame_recompute_ms(),
+                &shown,
             ) {
                 bench::emit(&line);
                 // Natively the bench is a command (`fracride --bench`): it ends once it has

@@ -7,12 +7,18 @@
 // screenshot, opens a shared link with one bad entry and checks the restored state and the note,
 // takes screenshots in the dark theme and at tablet portrait size (768×1024), opens three of the
 // paper's studies by URL (#study=NAME) and saves a screenshot of each, then runs the #bench mode
-// and saves its JSON line.
+// and saves its JSON line. It also prints the gzipped sizes of the two wasm files (the app and
+// its compute worker), compares the worker's first result with a native build's
+// (`fracride-cli digest`), and makes the worker panic (`#dev&crash-worker`) to check that the
+// app reports it and goes on.
 
 import { chromium } from 'playwright-core';
+import { execFileSync } from 'node:child_process';
 import { mkdtempSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
-import { join } from 'node:path';
+import { dirname, join } from 'node:path';
+import { fileURLToPath } from 'node:url';
+import { gzipSync } from 'node:zlib';
 
 const [url, outDir] = process.argv.slice(2);
 if (!url || !outDir) {
@@ -54,6 +60,12 @@ const TABS = {
 // The app logs this once, with performance.now() at its first frame of a moving car.
 const MOVING_MARK = 'fracride_first_moving_frame_ms=';
 const MAX_MOVING_MS = 2000;
+// The app logs this once, with the digest of its first result (see `Analysis::digest`).
+const DIGEST_MARK = 'fracride_digest=';
+// The worker's wasm and a native build round differently in the last bits of libm's functions;
+// their digests (sums of squares over thousands of samples) agree far closer than this.
+const DIGEST_TOLERANCE = 1e-9;
+const ROOT = join(dirname(fileURLToPath(import.meta.url)), '..', '..');
 
 const CHROMIUM_ARGS = [
   '--headless',
@@ -119,6 +131,34 @@ async function waitForLine(page, lines, text, timeoutMs = 30_000) {
   return line;
 }
 
+// The gzipped size of each wasm file, as a static host serves them compressed.
+const sizes = {};
+for (const name of ['fracride_bg.wasm', 'fracride-worker_bg.wasm']) {
+  const bytes = readFileSync(join(ROOT, 'dist', name));
+  sizes[name] = { bytes: bytes.length, gzip_bytes: gzipSync(bytes, { level: 9 }).length };
+}
+writeFileSync(join(outDir, 'wasm-size.json'), `${JSON.stringify(sizes)}\n`);
+console.log(`browser test: wasm sizes ${JSON.stringify(sizes)}`);
+
+// Compares the worker's first result (the page's default case) with the native CLI's.
+function checkDigest(line) {
+  const { fragment, digest } = JSON.parse(line.slice(line.indexOf(DIGEST_MARK) + DIGEST_MARK.length));
+  if (fragment !== '') {
+    errors.push(`the first result was not the default case: ${fragment}`);
+    return;
+  }
+  const native = JSON.parse(execFileSync('cargo', ['run', '--quiet', '--bin', 'fracride-cli', '--', 'digest'], { cwd: ROOT }).toString());
+  let worst = 0;
+  for (const [key, value] of Object.entries(native)) {
+    const difference = Math.abs(digest[key] - value) / Math.max(Math.abs(value), 1e-300);
+    if (!(difference <= DIGEST_TOLERANCE)) {
+      errors.push(`the worker's ${key} is ${digest[key]}, natively ${value}`);
+    }
+    worst = Math.max(worst, difference);
+  }
+  console.log(`browser test: the worker's result equals the native one on ${Object.keys(native).length} channel digests (largest relative difference ${worst.toExponential(1)})`);
+}
+
 let exitCode = 0;
 try {
   const page = await context.newPage();
@@ -126,6 +166,12 @@ try {
   await page.goto(url);
   await waitForApp(page);
   const cold = await waitForLine(page, lines, MOVING_MARK);
+  const digestLine = await waitForLine(page, lines, DIGEST_MARK);
+  if (digestLine) {
+    checkDigest(digestLine);
+  } else {
+    errors.push('the app logged no digest of its first result');
+  }
   // Reload with the wasm in the cache (HTTP cache and the service worker): the page must show a
   // moving car within MAX_MOVING_MS of navigation.
   await page.waitForTimeout(1000);
@@ -359,6 +405,23 @@ try {
     await study.screenshot({ path: join(outDir, `screenshot-study-${name}.png`) });
     await study.close();
   }
+
+  // A worker that panics: the page says so, starts a new worker, and the car moves.
+  const crashing = await context.newPage();
+  const crashLines = [];
+  crashing.on('console', (message) => crashLines.push(message.text()));
+  crashing.on('pageerror', (error) => errors.push(`crash-worker: page error: ${error.message}`));
+  await crashing.goto(`${url}#dev&crash-worker`);
+  await waitForApp(crashing);
+  const stopped = await waitForLine(crashing, crashLines, 'the compute worker stopped');
+  const recovered = await waitForLine(crashing, crashLines, MOVING_MARK);
+  if (!stopped || !recovered) {
+    errors.push(`a panicking worker was not reported and replaced: ${crashLines.join(' | ').slice(0, 400)}`);
+  } else {
+    console.log(`browser test: ${stopped.slice(0, 160)}; the car then moved`);
+  }
+  await crashing.screenshot({ path: join(outDir, 'screenshot-crash-worker.png') });
+  await crashing.close();
 
   const bench = await context.newPage();
   const benchLines = watch(bench, 'bench');

@@ -1,4 +1,4 @@
-//! `bench`: how long a full recompute takes.
+//! `bench`: how long a full recompute takes; `digest`: a fingerprint of its result.
 
 use crate::error::CliError;
 use crate::flags::Flags;
@@ -48,4 +48,11 @@ pub fn bench_json(flags: &mut Flags, out: &mut dyn Write) -> Result<(), CliError
     });
     write_json(out, &json)?;
     Ok(())
+}
+
+/// `digest`: the fingerprint of a full recompute (see `Analysis::digest`), as JSON.
+pub fn digest_json(flags: &mut Flags, out: &mut dyn Write) -> Result<(), CliError> {
+    let params = flags.take_params()?;
+    let analysis = Analyzer::new().analyze(&params)?;
+    write_json(out, &serde_json::json!(analysis.digest()))
 }

@@ -229,6 +229,15 @@ pub const COMMANDS: &[Command] = &[
         run: bench::bench_json,
     },
     Command {
+        name: "digest",
+        summary: "JSON: sums of squares of every channel of a full recompute, to compare builds",
+        details: "",
+        operand: None,
+        model_flags: true,
+        flags: &[],
+        run: bench::digest_json,
+    },
+    Command {
         name: "study",
         summary: "CSV files of one of the paper's studies into --out DIR",
         details: "Time responses, a_v, spectra, FRF and maxima per study; `validation` and\n\
