@@ -49,9 +49,14 @@ pub struct Reply {
 pub enum WorkerEvent {
     /// The reply to a request.
     Reply(Reply),
-    /// The worker stopped (it panicked, or its code failed to load), with the reason: the
-    /// request it was working on has no reply.
-    Crashed(String),
+    /// The worker stopped (it panicked, or its code failed to load): the request it was
+    /// working on, if any, has no reply.
+    Crashed {
+        /// Why it stopped.
+        reason: String,
+        /// The `id` of the request it was working on.
+        request_id: Option<u64>,
+    },
 }
 
 /// Why a message could not be read or written.

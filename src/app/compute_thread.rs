@@ -1,18 +1,31 @@
-//! The native compute worker: a thread that serves the engine's requests (see
-//! [`crate::analysis::wire`]) and wakes the UI when a reply is ready. A panic in a recompute is
-//! caught and reported as a crash; the thread then goes on with a fresh analyzer.
+//! The native compute worker: a thread that works through the engine's queue of requests (see
+//! [`crate::analysis::wire`]), newest queue first, and wakes the UI when a reply is ready. A
+//! panic in a recompute is caught and reported as a crash.
 
 use crate::analysis::recompute::{Analyzer, SystemClock};
 use crate::analysis::wire::{serve, Reply, Request, WorkerEvent};
+use std::collections::VecDeque;
 use std::panic::{catch_unwind, AssertUnwindSafe};
 use std::sync::mpsc::{channel, Receiver, Sender};
+use std::sync::{Arc, Condvar, Mutex, PoisonError};
 
-/// The thread and the channels to it.
+/// What the UI and the thread share.
+#[derive(Default)]
+struct Shared {
+    /// Encoded requests waiting, by id, first to be served first.
+    queue: VecDeque<(u64, Vec<u8>)>,
+    /// The request being served.
+    in_flight: Option<u64>,
+    /// Set when the UI lets the thread go.
+    closed: bool,
+}
+
+type SharedQueue = Arc<(Mutex<Shared>, Condvar)>;
+
+/// The thread and what it shares with the UI.
 pub struct ComputeWorker {
-    requests: Sender<Vec<u8>>,
+    shared: SharedQueue,
     events: Receiver<WorkerEvent>,
-    /// Set when a request could not be sent: the thread is gone.
-    gone: bool,
     ctx: egui::Context,
 }
 
@@ -20,51 +33,81 @@ impl ComputeWorker {
     /// Starts the thread; `ctx` is repainted whenever a reply is ready. Fails where the
     /// system refuses a thread.
     pub fn start(ctx: &egui::Context) -> Result<Self, String> {
-        let (requests, inbox) = channel::<Vec<u8>>();
+        let shared = SharedQueue::default();
         let (outbox, events) = channel();
-        let wake = ctx.clone();
+        let (served, wake) = (Arc::clone(&shared), ctx.clone());
         std::thread::Builder::new()
             .name("fracride compute".to_owned())
-            .spawn(move || serve_requests(&inbox, &outbox, &wake))
+            .spawn(move || serve_queue(&served, &outbox, &wake))
             .map_err(|error| format!("the compute thread could not be started: {error}"))?;
         Ok(Self {
-            requests,
+            shared,
             events,
-            gone: false,
             ctx: ctx.clone(),
         })
     }
 
-    /// Sends one encoded request. If the thread is gone, its absence is reported as a crash
-    /// (and [`ComputeWorker::restart`] starts a new one).
-    pub fn send(&mut self, request: Vec<u8>) {
-        if self.requests.send(request).is_err() {
-            self.gone = true;
-            self.ctx.request_repaint();
-        }
+    fn lock(&self) -> std::sync::MutexGuard<'_, Shared> {
+        // A panic while the lock is held cannot leave `Shared` half-written.
+        self.shared.0.lock().unwrap_or_else(PoisonError::into_inner)
+    }
+
+    /// Replaces the waiting requests (the one in flight runs on).
+    pub fn set_queue(&mut self, requests: Vec<(u64, Vec<u8>)>) {
+        self.lock().queue = requests.into();
+        self.shared.1.notify_one();
+    }
+
+    /// The `id` of the request being served, if any.
+    pub fn in_flight(&self) -> Option<u64> {
+        self.lock().in_flight
+    }
+
+    /// Whether a request is being served or waits.
+    pub fn busy(&self) -> bool {
+        let shared = self.lock();
+        shared.in_flight.is_some() || !shared.queue.is_empty()
     }
 
     /// What has arrived since the last call.
     pub fn take_events(&mut self) -> Vec<WorkerEvent> {
-        let mut events: Vec<WorkerEvent> = self.events.try_iter().collect();
-        if std::mem::take(&mut self.gone) {
-            events.push(WorkerEvent::Crashed(
-                "the compute thread is gone".to_owned(),
-            ));
-        }
-        events
+        self.events.try_iter().collect()
     }
 
-    /// A new thread in place of the old one (which ends once it sees its channel closed).
+    /// A new thread in place of the old one, which ends after its current request.
     pub fn restart(&mut self) -> Result<(), String> {
+        self.lock().closed = true;
+        self.shared.1.notify_one();
         *self = Self::start(&self.ctx)?;
         Ok(())
     }
 }
 
-fn serve_requests(inbox: &Receiver<Vec<u8>>, outbox: &Sender<WorkerEvent>, wake: &egui::Context) {
+impl Drop for ComputeWorker {
+    fn drop(&mut self) {
+        self.lock().closed = true;
+        self.shared.1.notify_one();
+    }
+}
+
+fn serve_queue(shared: &SharedQueue, outbox: &Sender<WorkerEvent>, wake: &egui::Context) {
+    let (lock, ready) = &**shared;
     let mut analyzer = Analyzer::new();
-    for bytes in inbox {
+    loop {
+        let (id, bytes) = {
+            let mut state = lock.lock().unwrap_or_else(PoisonError::into_inner);
+            state.in_flight = None;
+            loop {
+                if state.closed {
+                    return;
+                }
+                if let Some(next) = state.queue.pop_front() {
+                    state.in_flight = Some(next.0);
+                    break next;
+                }
+                state = ready.wait(state).unwrap_or_else(PoisonError::into_inner);
+            }
+        };
         let event = match Request::decode(&bytes) {
             Ok(request) => {
                 match catch_unwind(AssertUnwindSafe(|| {
@@ -73,12 +116,15 @@ fn serve_requests(inbox: &Receiver<Vec<u8>>, outbox: &Sender<WorkerEvent>, wake:
                     Ok(reply) => WorkerEvent::Reply(reply),
                     Err(payload) => {
                         analyzer = Analyzer::new();
-                        WorkerEvent::Crashed(panic_message(payload.as_ref()))
+                        WorkerEvent::Crashed {
+                            reason: panic_message(payload.as_ref()),
+                            request_id: Some(id),
+                        }
                     }
                 }
             }
             Err(error) => WorkerEvent::Reply(Reply {
-                id: 0,
+                id,
                 params: None,
                 outcome: Err(error.to_string()),
                 compute_ms: 0.0,
@@ -93,9 +139,10 @@ fn serve_requests(inbox: &Receiver<Vec<u8>>, outbox: &Sender<WorkerEvent>, wake:
 
 /// The text of a panic's payload (a `&str` or a `String`, as `panic!` makes them).
 fn panic_message(payload: &(dyn std::any::Any + Send)) -> String {
-    payload
+    let text = payload
         .downcast_ref::<&str>()
         .map(|text| (*text).to_owned())
         .or_else(|| payload.downcast_ref::<String>().cloned())
-        .unwrap_or_else(|| "a panic without a message".to_owned())
+        .unwrap_or_else(|| "a panic without a message".to_owned());
+    format!("the compute thread panicked: {text}")
 }

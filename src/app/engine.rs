@@ -5,10 +5,12 @@
 //! run or sweeping a parameter whose values include the current one costs no recompute.
 //!
 //! In the app the recomputes run off the UI thread, in a compute worker (a Web Worker in the
-//! browser, a thread natively): one request at a time is in flight, so while a slider is
-//! dragged the worker never works through a backlog of stale parameter sets; the next request
-//! is always for the newest ones. The headless tests compute in place instead, within the
-//! frame, so that every frame they draw is determined by their inputs alone.
+//! browser, a thread natively). Each frame hands it the list of what is missing, newest
+//! parameters first, which replaces the list of the frame before: one request is in flight
+//! and the rest wait, so while a slider is dragged the worker never works through a backlog of
+//! stale parameter sets, and it never idles while work waits (the next request goes out as
+//! soon as a reply arrives, between frames). The headless tests compute in place instead,
+//! within the frame, so that every frame they draw is determined by their inputs alone.
 
 #[cfg(not(target_arch = "wasm32"))]
 use super::compute_thread::ComputeWorker;
@@ -81,13 +83,9 @@ impl std::fmt::Debug for Backend {
     }
 }
 
-/// The request in flight.
-#[derive(Clone, Copy, Debug)]
-struct InFlight {
-    id: u64,
-    /// `None` for the developer's forced panic.
-    params: Option<Params>,
-}
+/// How many sent requests the engine remembers the parameters of (to name the one a crash
+/// took down): more than any frame's list.
+const SENT_MEMORY: usize = 64;
 
 /// Runs full recomputes on demand and remembers the most recent ones, keyed by their parameters.
 #[derive(Debug)]
@@ -95,8 +93,11 @@ pub struct Engine {
     backend: Backend,
     /// Most recently used first.
     entries: VecDeque<(Params, Outcome)>,
-    in_flight: Option<InFlight>,
+    /// The ids of recent requests and their parameters (`None`: the forced panic).
+    sent: VecDeque<(u64, Option<Params>)>,
     next_id: u64,
+    /// Whether the next list starts with a request to panic (see [`Engine::crash_worker`]).
+    crash_requested: bool,
     /// Wall time of each recompute finished since the last [`Engine::begin_frame`], ms.
     frame_recompute_ms: Vec<f64>,
     /// Why the compute worker last stopped, for the status line.
@@ -120,8 +121,9 @@ impl Engine {
                 ComputeMode::Worker => Backend::Worker(None),
             },
             entries: VecDeque::new(),
-            in_flight: None,
+            sent: VecDeque::new(),
             next_id: 0,
+            crash_requested: false,
             frame_recompute_ms: Vec::new(),
             crash: None,
             crashes: 0,
@@ -138,9 +140,7 @@ impl Engine {
     }
 
     fn insert(&mut self, params: Params, outcome: Outcome) {
-        self.entries.retain(|(key, _)| *key != params);
-        self.entries.push_front((params, outcome));
-        self.entries.truncate(CAPACITY);
+        insert(&mut self.entries, params, outcome);
     }
 
     /// Starts a new frame: takes the worker's replies into the cache and restarts a crashed
@@ -164,24 +164,26 @@ impl Engine {
         for event in events {
             match event {
                 WorkerEvent::Reply(reply) => {
-                    if self.in_flight.is_some_and(|sent| sent.id == reply.id) {
-                        self.in_flight = None;
-                    }
                     self.frame_recompute_ms.push(reply.compute_ms);
                     if let Some(params) = reply.params {
                         self.insert(params, reply.outcome.map(|analysis| Arc::new(*analysis)));
                     }
                 }
-                WorkerEvent::Crashed(reason) => {
+                WorkerEvent::Crashed { reason, request_id } => {
                     log_line(&format!(
                         "fracride: the compute worker stopped ({reason}); starting a new one"
                     ));
-                    if let Some(params) = self.in_flight.and_then(|sent| sent.params) {
+                    let params = self
+                        .sent
+                        .iter()
+                        .find(|&&(id, _)| Some(id) == request_id)
+                        .and_then(|&(_, params)| params);
+                    if let Some(params) = params {
                         let message = format!("the computation stopped the worker: {reason}");
                         self.insert(params, Err(message));
                     }
-                    self.in_flight = None;
                     self.crash = Some(reason);
+                    self.crash_requested = false;
                     crashed = true;
                 }
             }
@@ -205,72 +207,85 @@ impl Engine {
         ));
         self.crash = Some(format!("{reason}; computing on the page instead"));
         self.backend = Backend::InPlace(Box::default());
-        self.in_flight = None;
     }
 
-    /// Whether a recompute may start now: in place, the first of a frame always and more while
-    /// the frame is younger than [`INLINE_BUDGET_MS`]; in the worker, when it is idle.
-    pub fn can_start(&self, started_this_frame: bool, frame_elapsed_ms: f64) -> bool {
-        match &self.backend {
-            Backend::InPlace(_) => !started_this_frame || frame_elapsed_ms < INLINE_BUDGET_MS,
-            Backend::Worker(_) => self.in_flight.is_none(),
-        }
-    }
-
-    /// Starts the recompute of `params`: in place it is cached when this returns, in the
-    /// worker once its reply has arrived (see [`Engine::begin_frame`]).
-    pub fn start(&mut self, params: &Params) {
+    /// Has what is missing computed, most wanted first: in place now, the first always and
+    /// the others while the frame (started at `frame_start_ms`) is younger than
+    /// [`INLINE_BUDGET_MS`]; in the worker from now on, in place of the previous list.
+    pub fn want(&mut self, missing: &[Params], frame_start_ms: f64) {
         match &mut self.backend {
             Backend::InPlace(analyzer) => {
                 let clock = AppClock;
-                let start = clock.now_ms();
-                let outcome = analyzer
-                    .analyze_with_clock(params, &clock)
-                    .map(Arc::new)
-                    .map_err(|error| error.to_string());
-                self.frame_recompute_ms.push(clock.now_ms() - start);
-                self.insert(*params, outcome);
+                for (index, params) in missing.iter().enumerate() {
+                    let start = clock.now_ms();
+                    if index > 0 && start - frame_start_ms >= INLINE_BUDGET_MS {
+                        break;
+                    }
+                    let outcome = analyzer
+                        .analyze_with_clock(params, &clock)
+                        .map(Arc::new)
+                        .map_err(|error| error.to_string());
+                    self.frame_recompute_ms.push(clock.now_ms() - start);
+                    insert(&mut self.entries, *params, outcome);
+                }
             }
-            Backend::Worker(_) => self.send(Task::Analyze(*params), Some(*params)),
+            Backend::Worker(Some(worker)) => {
+                let in_flight = worker.in_flight().and_then(|busy| {
+                    self.sent
+                        .iter()
+                        .find(|&&(id, _)| id == busy)
+                        .and_then(|&(_, params)| params)
+                });
+                let mut tasks: Vec<(Task, Option<Params>)> = Vec::new();
+                if self.crash_requested {
+                    tasks.push((Task::Panic, None));
+                }
+                tasks.extend(
+                    missing
+                        .iter()
+                        .filter(|&&params| Some(params) != in_flight)
+                        .map(|&params| (Task::Analyze(params), Some(params))),
+                );
+                let mut queue = Vec::with_capacity(tasks.len());
+                for (task, params) in tasks {
+                    self.next_id += 1;
+                    let request = Request {
+                        id: self.next_id,
+                        task,
+                    };
+                    match request.encode() {
+                        Ok(bytes) => {
+                            queue.push((request.id, bytes));
+                            self.sent.push_back((request.id, params));
+                        }
+                        Err(error) => {
+                            if let Some(params) = params {
+                                insert(&mut self.entries, params, Err(error.to_string()));
+                            }
+                        }
+                    }
+                }
+                let excess = self.sent.len().saturating_sub(SENT_MEMORY);
+                self.sent.drain(..excess);
+                worker.set_queue(queue);
+            }
+            // Not started yet: the first frame's `begin_frame` starts it.
+            Backend::Worker(None) => {}
         }
     }
 
     /// Makes the compute worker panic, to check that the app reports it and goes on (the
     /// `crash-worker` flag of a `dev` link). In place there is no worker: nothing happens.
     pub fn crash_worker(&mut self) {
-        if matches!(self.backend, Backend::Worker(_)) {
-            self.send(Task::Panic, None);
-        }
+        self.crash_requested = matches!(self.backend, Backend::Worker(_));
     }
 
-    fn send(&mut self, task: Task, params: Option<Params>) {
-        let Backend::Worker(Some(worker)) = &mut self.backend else {
-            return;
-        };
-        self.next_id += 1;
-        let request = Request {
-            id: self.next_id,
-            task,
-        };
-        match request.encode() {
-            Ok(bytes) => {
-                worker.send(bytes);
-                self.in_flight = Some(InFlight {
-                    id: request.id,
-                    params,
-                });
-            }
-            Err(error) => {
-                if let Some(params) = params {
-                    self.insert(params, Err(error.to_string()));
-                }
-            }
-        }
-    }
-
-    /// Whether a request waits for the worker's reply.
+    /// Whether requests wait for the worker's replies.
     pub fn busy(&self) -> bool {
-        self.in_flight.is_some()
+        match &self.backend {
+            Backend::Worker(Some(worker)) => worker.busy(),
+            _ => false,
+        }
     }
 
     /// Why the compute worker last stopped, if it ever did.
@@ -282,4 +297,12 @@ impl Engine {
     pub fn frame_recompute_ms(&self) -> &[f64] {
         &self.frame_recompute_ms
     }
+}
+
+/// Puts `outcome` first in `entries`, in place of an older one for `params`, and forgets the
+/// least recently used beyond [`CAPACITY`].
+fn insert(entries: &mut VecDeque<(Params, Outcome)>, params: Params, outcome: Outcome) {
+    entries.retain(|(key, _)| *key != params);
+    entries.push_front((params, outcome));
+    entries.truncate(CAPACITY);
 }

@@ -2,13 +2,12 @@
 //! date from the results cache (`engine::Engine`) within a frame's recompute budget, and the
 //! status line that reports on them.
 
-use super::engine::AppClock;
 use super::engine::{ComputeMode, Engine, Outcome};
 use super::plot_util::{PINNED_COLOR, RUN_COLORS};
 use super::status;
 use super::sweep::SweepSettings;
 use super::views::{Run, SweepPoint};
-use crate::analysis::recompute::{Analysis, Clock as _};
+use crate::analysis::recompute::Analysis;
 use crate::{ParamId, Params};
 use std::sync::Arc;
 
@@ -100,8 +99,8 @@ impl Results {
     /// Brings the current result and the sweep results up to date with the parameters, and
     /// has the `extra` parameter sets (the pinned run, a study's baseline) computed after them.
     ///
-    /// Every run that is not cached is a job; the engine starts them while it can (see
-    /// [`Engine::can_start`]: in the worker one at a time, in place within the frame's budget).
+    /// Every run that is not cached is a job; the engine gets them all, most wanted first (see
+    /// [`Engine::want`]: in the worker in turn, in place within the frame's budget).
     /// The first job looked at rotates from frame to frame, so that while a slider is dragged
     /// (every job missing in every frame) the four sweep curves take turns instead of the
     /// first one starving the others. In sweep mode the current run is drawn only in the status
@@ -122,28 +121,41 @@ impl Results {
         self.sweep_slots
             .resize_with(targets.len(), SweepSlot::default);
         let jobs = targets.len() + 1;
-        let mut started = false;
+        let order: Vec<(Option<usize>, Params)> = (0..jobs)
+            .map(|step| {
+                let job = (self.next_job + step) % jobs;
+                match targets.get(job) {
+                    Some(&target) => (Some(job), target),
+                    None => (None, *params),
+                }
+            })
+            .chain(extra.iter().map(|&target| (None, target)))
+            .collect();
+        let mut missing: Vec<Params> = Vec::new();
+        for (_, target) in &order {
+            if self.engine.cached(target).is_none() && !missing.contains(target) {
+                missing.push(*target);
+            }
+        }
+        self.engine.want(&missing, start_ms);
         let mut pending = false;
-        for step in 0..jobs {
-            let job = (self.next_job + step) % jobs;
-            let target = targets.get(job).copied().unwrap_or(*params);
-            let Some(outcome) = self.outcome(&target, &mut started, start_ms) else {
+        for (index, (job, target)) in order.into_iter().enumerate() {
+            let Some(outcome) = self.engine.cached(&target) else {
                 pending = true;
                 continue;
             };
-            match self.sweep_slots.get_mut(job) {
+            match job.and_then(|job| self.sweep_slots.get_mut(job)) {
                 Some(slot) => slot.update(outcome, sweep, &target),
-                None => match outcome {
+                // The current run (the extras after it are read by their owners).
+                None if index < jobs => match outcome {
                     Ok(analysis) => {
                         self.current = Some(analysis);
                         self.current_error = None;
                     }
-                    Err(error) => self.current_error = Some(error.to_string()),
+                    Err(error) => self.current_error = Some(error),
                 },
+                None => {}
             }
-        }
-        for target in extra {
-            pending |= self.outcome(target, &mut started, start_ms).is_none();
         }
         self.next_job = (self.next_job + 1) % jobs;
         self.pending = pending;
@@ -151,22 +163,6 @@ impl Results {
         if pending && !self.engine.busy() {
             ctx.request_repaint();
         }
-    }
-
-    /// The outcome for `target` if it is cached (or computed in place now), else `None`, the
-    /// recompute started if the engine can start one; `started` says whether this frame has.
-    fn outcome(&mut self, target: &Params, started: &mut bool, start_ms: f64) -> Option<Outcome> {
-        if let Some(outcome) = self.engine.cached(target) {
-            return Some(outcome);
-        }
-        if self
-            .engine
-            .can_start(*started, AppClock.now_ms() - start_ms)
-        {
-            *started = true;
-            self.engine.start(target);
-        }
-        self.engine.cached(target)
     }
 
     /// The status line: the current run's summary, then one line per kind of warning of the

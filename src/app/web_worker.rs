@@ -5,12 +5,14 @@
 //! from any static host.
 //!
 //! The worker says `null` once its wasm has loaded (messages sent before that would be lost,
-//! so the first request waits for it), then one byte buffer per request. A panic in the worker
+//! so the first request waits for it), then one byte buffer per request. The page keeps one
+//! request in flight: the queue behind it is the engine's newest wish list. A panic in the worker
 //! arrives as a string before the worker dies; a failure to load as an `error` event. Either is
 //! a crash: the engine then restarts the worker.
 
 use crate::analysis::wire::{Reply, WorkerEvent};
 use std::cell::RefCell;
+use std::collections::VecDeque;
 use std::rc::Rc;
 use wasm_bindgen::closure::Closure;
 use wasm_bindgen::{JsCast as _, JsValue};
@@ -18,17 +20,23 @@ use wasm_bindgen::{JsCast as _, JsValue};
 /// The loader script of the worker (web/compute-worker.js), relative to the page.
 const WORKER_SCRIPT: &str = "compute-worker.js";
 
-/// What the worker's handlers leave for the engine.
+/// What the page's handlers and the engine share: the handlers send the next request as soon
+/// as a reply arrives, between frames, so that the worker never idles while work waits.
 #[derive(Default)]
-struct Inbox {
+struct Shared {
+    /// Whether the worker's wasm has loaded.
     ready: bool,
+    /// Encoded requests waiting, by id, first to be sent first.
+    queue: VecDeque<(u64, Vec<u8>)>,
+    /// The request the worker is serving.
+    in_flight: Option<u64>,
     events: Vec<WorkerEvent>,
 }
 
 /// The running worker and its handlers.
 struct Running {
     worker: web_sys::Worker,
-    inbox: Rc<RefCell<Inbox>>,
+    shared: Rc<RefCell<Shared>>,
     /// Kept alive as long as the worker: the browser calls them.
     _on_message: Closure<dyn FnMut(web_sys::MessageEvent)>,
     _on_error: Closure<dyn FnMut(web_sys::ErrorEvent)>,
@@ -37,8 +45,6 @@ struct Running {
 /// The compute worker.
 pub struct ComputeWorker {
     running: Running,
-    /// A request sent before the worker was ready, sent once it is.
-    waiting: Option<Vec<u8>>,
     ctx: egui::Context,
 }
 
@@ -48,31 +54,31 @@ impl ComputeWorker {
     pub fn start(ctx: &egui::Context) -> Result<Self, String> {
         Ok(Self {
             running: Running::start(ctx)?,
-            waiting: None,
             ctx: ctx.clone(),
         })
     }
 
-    /// Sends one encoded request (once the worker is ready).
-    pub fn send(&mut self, request: Vec<u8>) {
-        if !self.running.inbox.borrow().ready {
-            self.waiting = Some(request);
-        } else if let Err(reason) = self.running.post(&request) {
-            let mut inbox = self.running.inbox.borrow_mut();
-            inbox.events.push(WorkerEvent::Crashed(reason));
-            self.ctx.request_repaint();
-        }
+    /// Replaces the waiting requests (the one in flight runs on), and sends the first if the
+    /// worker is idle.
+    pub fn set_queue(&mut self, requests: Vec<(u64, Vec<u8>)>) {
+        self.running.shared.borrow_mut().queue = requests.into();
+        pump(&self.running.worker, &self.running.shared);
     }
 
-    /// What has arrived since the last call (and sends a request that waited for the worker).
+    /// The `id` of the request being served, if any.
+    pub fn in_flight(&self) -> Option<u64> {
+        self.running.shared.borrow().in_flight
+    }
+
+    /// Whether a request is being served or waits.
+    pub fn busy(&self) -> bool {
+        let shared = self.running.shared.borrow();
+        shared.in_flight.is_some() || !shared.queue.is_empty()
+    }
+
+    /// What has arrived since the last call.
     pub fn take_events(&mut self) -> Vec<WorkerEvent> {
-        let ready = self.running.inbox.borrow().ready;
-        if ready {
-            if let Some(request) = self.waiting.take() {
-                self.send(request);
-            }
-        }
-        std::mem::take(&mut self.running.inbox.borrow_mut().events)
+        std::mem::take(&mut self.running.shared.borrow_mut().events)
     }
 
     /// Ends the worker and starts a new one.
@@ -81,9 +87,31 @@ impl ComputeWorker {
         self.running.worker.set_onmessage(None);
         self.running.worker.set_onerror(None);
         self.running.worker.terminate();
-        self.waiting = None;
         self.running = Running::start(&self.ctx)?;
         Ok(())
+    }
+}
+
+/// Sends the first waiting request if the worker is ready and idle.
+fn pump(worker: &web_sys::Worker, shared: &RefCell<Shared>) {
+    let mut state = shared.borrow_mut();
+    if !state.ready || state.in_flight.is_some() {
+        return;
+    }
+    let Some((id, bytes)) = state.queue.pop_front() else {
+        return;
+    };
+    let array = js_sys::Uint8Array::from(bytes.as_slice());
+    let transfer = js_sys::Array::of1(&array.buffer());
+    match worker.post_message_with_transfer(&array, &transfer) {
+        Ok(()) => state.in_flight = Some(id),
+        Err(error) => state.events.push(WorkerEvent::Crashed {
+            reason: format!(
+                "a request could not be sent to the worker: {}",
+                describe(&error)
+            ),
+            request_id: Some(id),
+        }),
     }
 }
 
@@ -95,32 +123,42 @@ impl Running {
                 describe(&error)
             )
         })?;
-        let inbox = Rc::new(RefCell::new(Inbox::default()));
+        let shared = Rc::new(RefCell::new(Shared::default()));
         let on_message = {
-            let inbox = Rc::clone(&inbox);
-            let ctx = ctx.clone();
+            let (shared, worker, ctx) = (Rc::clone(&shared), worker.clone(), ctx.clone());
             Closure::<dyn FnMut(web_sys::MessageEvent)>::new(
                 move |message: web_sys::MessageEvent| {
                     let data = message.data();
-                    let mut inbox = inbox.borrow_mut();
-                    if data.is_null() {
-                        inbox.ready = true;
-                    } else if let Some(text) = data.as_string() {
-                        inbox.events.push(WorkerEvent::Crashed(text));
-                    } else {
-                        let bytes = js_sys::Uint8Array::new(&data).to_vec();
-                        inbox.events.push(match Reply::decode(&bytes) {
-                            Ok(reply) => WorkerEvent::Reply(reply),
-                            Err(error) => WorkerEvent::Crashed(error.to_string()),
-                        });
+                    {
+                        let mut state = shared.borrow_mut();
+                        if data.is_null() {
+                            state.ready = true;
+                        } else if let Some(reason) = data.as_string() {
+                            let request_id = state.in_flight.take();
+                            state
+                                .events
+                                .push(WorkerEvent::Crashed { reason, request_id });
+                            // The engine restarts the worker: send it nothing more.
+                            state.queue.clear();
+                        } else {
+                            state.in_flight = None;
+                            let bytes = js_sys::Uint8Array::new(&data).to_vec();
+                            state.events.push(match Reply::decode(&bytes) {
+                                Ok(reply) => WorkerEvent::Reply(reply),
+                                Err(error) => WorkerEvent::Crashed {
+                                    reason: error.to_string(),
+                                    request_id: None,
+                                },
+                            });
+                        }
                     }
+                    pump(&worker, &shared);
                     ctx.request_repaint();
                 },
             )
         };
         let on_error = {
-            let inbox = Rc::clone(&inbox);
-            let ctx = ctx.clone();
+            let (shared, ctx) = (Rc::clone(&shared), ctx.clone());
             Closure::<dyn FnMut(web_sys::ErrorEvent)>::new(move |error: web_sys::ErrorEvent| {
                 // The default would log the error again as uncaught.
                 error.prevent_default();
@@ -130,7 +168,12 @@ impl Running {
                 } else {
                     message
                 };
-                inbox.borrow_mut().events.push(WorkerEvent::Crashed(reason));
+                let mut state = shared.borrow_mut();
+                let request_id = state.in_flight.take();
+                state
+                    .events
+                    .push(WorkerEvent::Crashed { reason, request_id });
+                state.queue.clear();
                 ctx.request_repaint();
             })
         };
@@ -138,24 +181,10 @@ impl Running {
         worker.set_onerror(Some(on_error.as_ref().unchecked_ref()));
         Ok(Self {
             worker,
-            inbox,
+            shared,
             _on_message: on_message,
             _on_error: on_error,
         })
-    }
-
-    /// Posts `bytes`, transferring their buffer.
-    fn post(&self, bytes: &[u8]) -> Result<(), String> {
-        let array = js_sys::Uint8Array::from(bytes);
-        let transfer = js_sys::Array::of1(&array.buffer());
-        self.worker
-            .post_message_with_transfer(&array, &transfer)
-            .map_err(|error| {
-                format!(
-                    "a request could not be sent to the worker: {}",
-                    describe(&error)
-                )
-            })
     }
 }
 

@@ -262,7 +262,7 @@ try {
     // The pinned ghost is part of the view: its columns come first, then the current run's.
     [EXPORT_CSV, 'csv', (bytes) => {
       const header = bytes.toString('utf8').split('\n', 1)[0];
-      return header.startsWith('pinned t_s,pinned zc_m,pinned theta_rad,') && header.includes(',current t_s,current zc_m,');
+      return header.startsWith('t_s@pinned,zc_m@pinned,theta_rad@pinned,') && header.includes(',t_s@current,zc_m@current,');
     }],
     [SAVE_PNG, 'png', (bytes) => bytes.subarray(1, 4).toString('latin1') === 'PNG'],
   ]) {

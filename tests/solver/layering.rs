@@ -252,6 +252,21 @@ fn use_tree(
     }
 }
 
+/// The segments of the path in code that starts at `tokens[start]`, and the index after it.
+fn code_path(tokens: &[String], start: usize) -> (Vec<String>, usize) {
+    let mut segments = vec![tokens[start].clone()];
+    let mut j = start + 1;
+    while tokens.get(j).is_some_and(|t| t == "::")
+        && tokens
+            .get(j + 1)
+            .is_some_and(|t| t.chars().all(is_ident_char))
+    {
+        segments.push(tokens[j + 1].clone());
+        j += 2;
+    }
+    (segments, j)
+}
+
 fn parse(display: String, module: ModulePath, source: &str) -> SourceFile {
     let tokens = tokens(&code_only(source));
     let mut uses = Vec::new();
@@ -304,46 +319,13 @@ fn parse(display: String, module: ModulePath, source: &str) -> SourceFile {
                 i = j + 1;
                 continue;
             }
-            "crate" | "super" | "self"
-                if tokens.get(i + 1).is_some_and(|t| t == "::")
-                    && (i == 0 || (tokens[i - 1] != "::" && tokens[i - 1] != "$")) =>
-            {
-                let mut segments = vec![token.to_owned()];
-                let mut j = i + 1;
-                while tokens.get(j).is_some_and(|t| t == "::")
-                    && tokens
-                        .get(j + 1)
-                        .is_some_and(|t| t.chars().all(is_ident_char))
-                {
-                    segments.push(tokens[j + 1].clone());
-                    j += 2;
-                }
-                uses.push(PathUse {
-                    scope: scope(),
-                    segments,
-                    in_use: false,
-                    public: false,
-                    alias: None,
-                });
-                i = j;
-                continue;
-            }
-            // A path from a plain name in code (`teach::Teaching`): it names a file when the
-            // name is a submodule of the scope.
+            // A path in code: from `crate`, `super`, `self`, or a plain name (`teach::Teaching`,
+            // which names a file when the name is a submodule of the scope).
             _ if is_ident_char(token.chars().next().unwrap_or(' '))
                 && tokens.get(i + 1).is_some_and(|t| t == "::")
                 && (i == 0 || (tokens[i - 1] != "::" && tokens[i - 1] != "$")) =>
             {
-                let mut segments = vec![token.to_owned()];
-                let mut j = i + 1;
-                while tokens.get(j).is_some_and(|t| t == "::")
-                    && tokens
-                        .get(j + 1)
-                        .is_some_and(|t| t.chars().all(is_ident_char))
-                {
-                    segments.push(tokens[j + 1].clone());
-                    j += 2;
-                }
+                let (segments, next) = code_path(&tokens, i);
                 uses.push(PathUse {
                     scope: scope(),
                     segments,
@@ -351,7 +333,7 @@ fn parse(display: String, module: ModulePath, source: &str) -> SourceFile {
                     public: false,
                     alias: None,
                 });
-                i = j;
+                i = next;
                 continue;
             }
             _ => {}
