@@ -139,6 +139,15 @@ impl Engine {
         Some(outcome)
     }
 
+    /// The cached result for `params`, if any, without marking it as used (a stale result
+    /// shown meanwhile should not keep older ones in the cache).
+    pub fn peek(&self, params: &Params) -> Option<Outcome> {
+        self.entries
+            .iter()
+            .find(|(key, _)| key == params)
+            .map(|(_, outcome)| outcome.clone())
+    }
+
     fn insert(&mut self, params: Params, outcome: Outcome) {
         insert(&mut self.entries, params, outcome);
     }

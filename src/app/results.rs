@@ -9,7 +9,11 @@ use super::sweep::SweepSettings;
 use super::views::{Run, SweepPoint};
 use crate::analysis::recompute::Analysis;
 use crate::{ParamId, Params};
+use std::collections::VecDeque;
 use std::sync::Arc;
+
+/// How many recent parameter sets of a run are looked at for a result to show meanwhile.
+const RECENT: usize = 16;
 
 /// What one sweep value shows.
 #[derive(Clone, Debug, Default)]
@@ -29,7 +33,8 @@ impl SweepSlot {
         let value = target.get(sweep.param);
         match outcome {
             Ok(analysis) => {
-                self.value = value;
+                // A stale result meanwhile is labelled with its own value.
+                self.value = analysis.params.get(sweep.param);
                 self.shown = Some(analysis);
                 self.error = None;
             }
@@ -56,6 +61,10 @@ pub struct Results {
     pending: bool,
     /// Where the next frame starts looking for missing runs (see [`Results::refresh`]).
     next_job: usize,
+    /// The parameters each run (the sweep values, then the current run) asked for in recent
+    /// frames, newest first: while a slider is dragged, the newest of them with a result is
+    /// shown until the result for the latest arrives.
+    recent: Vec<VecDeque<Params>>,
 }
 
 impl Results {
@@ -138,10 +147,33 @@ impl Results {
             }
         }
         self.engine.want(&missing, start_ms);
+        self.recent.resize_with(jobs, VecDeque::new);
         let mut pending = false;
         for (index, (job, target)) in order.into_iter().enumerate() {
-            let Some(outcome) = self.engine.cached(&target) else {
-                pending = true;
+            let outcome = match self.engine.cached(&target) {
+                Some(outcome) => Some(outcome),
+                None => {
+                    pending = true;
+                    // The newest result among what this run asked for lately (drawn stale,
+                    // as the status line says), so that a dragged slider's curves move.
+                    let recent = self.recent.get(job.unwrap_or(jobs - 1));
+                    let shown = recent.and_then(|recent| {
+                        recent
+                            .iter()
+                            .find_map(|older| self.engine.peek(older).filter(|o| o.is_ok()))
+                    });
+                    shown
+                }
+            };
+            if index < jobs {
+                let recent = &mut self.recent[job.unwrap_or(jobs - 1)];
+                if recent.front() != Some(&target) {
+                    recent.retain(|older| *older != target);
+                    recent.push_front(target);
+                    recent.truncate(RECENT);
+                }
+            }
+            let Some(outcome) = outcome else {
                 continue;
             };
             match job.and_then(|job| self.sweep_slots.get_mut(job)) {

@@ -11,7 +11,8 @@
 //! - `analysis` imports only `numerics`, `model` and `analysis`;
 //! - no two files of these three folders import each other, directly or through others;
 //! - nor do two files of the app (`src/app`);
-//! - only the app (`src/app`, `src/main.rs`) names the user-interface crates.
+//! - only the app (`src/app`, `src/main.rs`) names the user-interface crates, and the web
+//!   app's compute worker (`src/bin/fracride-worker.rs`) the browser's.
 //!
 //! A module's `pub use` of items from its own submodules declares its public face and is not
 //! counted as a dependency (the submodule may use its parent's items); paths through such a
@@ -30,6 +31,9 @@ const LAYERS: [(&str, &[&str]); 3] = [
 
 /// Crates that only the app may name.
 const UI_CRATES: [&str; 4] = ["egui", "eframe", "web_sys", "wasm_bindgen"];
+
+/// Of those, the browser's, which the web app's compute worker names too.
+const WEB_CRATES: [&str; 2] = ["web_sys", "wasm_bindgen"];
 
 /// Module path (`["model", "params"]`) of a library file, relative to `src/`.
 type ModulePath = Vec<String>;
@@ -617,9 +621,15 @@ fn only_the_app_names_the_user_interface_crates() {
         if relative.starts_with("app") || relative == Path::new("main.rs") {
             continue;
         }
+        // The compute worker is a browser entry point without a user interface.
+        let worker = relative == Path::new("bin/fracride-worker.rs");
         let source = fs::read_to_string(&path).expect("readable source");
         let words = tokens(&source);
-        for ui_crate in UI_CRATES.iter().filter(|c| words.iter().any(|w| w == *c)) {
+        let named = UI_CRATES
+            .iter()
+            .filter(|c| !(worker && WEB_CRATES.contains(c)))
+            .filter(|c| words.iter().any(|w| w == *c));
+        for ui_crate in named {
             offenders.push(format!("  src/{} names {ui_crate}", relative.display()));
         }
     }
