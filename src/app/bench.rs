@@ -90,9 +90,11 @@ impl Bench {
                 continue;
             }
             *last = k2;
+            // The newest time it was set: the swing revisits its values every cycle.
             let set_ms = self
                 .driven
                 .iter()
+                .rev()
                 .find(|&&(driven, _)| driven == k2)
                 .map(|&(_, set_ms)| set_ms);
             if let (true, Some(set_ms)) = (self.frame >= WARMUP, set_ms) {
