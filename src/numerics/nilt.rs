@@ -107,10 +107,11 @@ pub struct Nilt {
     grid: NiltGrid,
     fft: Arc<dyn Fft<f64>>,
     scratch: Vec<Complex64>,
-    /// `z_k = e^{−2πik/N}`, its powers `[1, z_k, …, z_k⁷]` and `e^{ct_k}/T` for the output
-    /// window, shared by all channels.
+    /// `z_k = e^{−2πik/N}` for the output window, also as separate real and imaginary parts
+    /// (the tail's loop over them vectorises), and `e^{ct_k}/T`; shared by all channels.
     z: Vec<Complex64>,
-    z_powers: Vec<[Complex64; 8]>,
+    z_re: Vec<f64>,
+    z_im: Vec<f64>,
     growth: Vec<f64>,
 }
 
@@ -141,7 +142,6 @@ impl Nilt {
         let z: Vec<Complex64> = (0..half)
             .map(|k| Complex64::from_polar(1.0, step_angle * k as f64))
             .collect();
-        let z_powers = z.iter().map(|&zk| powers_of(zk)).collect();
         let growth = (0..half)
             .map(|k| (grid.abscissa * k as f64 * grid.dt).exp() / grid.half_period)
             .collect();
@@ -149,8 +149,9 @@ impl Nilt {
             grid,
             fft,
             scratch,
+            z_re: z.iter().map(|z| z.re).collect(),
+            z_im: z.iter().map(|z| z.im).collect(),
             z,
-            z_powers,
             growth,
         }
     }
@@ -186,14 +187,11 @@ impl Nilt {
             .chain(std::iter::once(len - 1))
             .map(|k| self.growth[k] * tail.eval(self.z[k]).1)
             .fold(0.0_f64, f64::max);
-        let values: Vec<f64> = head
-            .iter()
-            .zip(&self.z_powers)
-            .zip(&self.growth)
-            .take(len)
-            .map(|((sum, powers), &growth)| growth * ((sum + tail.value(powers)).re - 0.5 * f0))
-            .collect();
-        let mut values = values;
+        let mut values: Vec<f64> = head[..len].iter().map(|sum| sum.re).collect();
+        tail.add_real_parts(&self.z_re[..len], &self.z_im[..len], &mut values);
+        for (value, &growth) in values.iter_mut().zip(&self.growth) {
+            *value = growth * (*value - 0.5 * f0);
+        }
         if let Some(first) = values.first_mut() {
             *first *= 2.0;
         }
@@ -218,32 +216,35 @@ enum QdTail {
     PartialSum([Complex64; 2 * QD_ORDER + 1]),
 }
 
-/// `Σ c_i z^i` from precomputed powers `[1, z, z², …]`.
-#[inline]
-fn dot<const N: usize>(coefficients: &[Complex64; N], powers: &[Complex64; 8]) -> Complex64 {
-    let mut sum = Complex64::new(0.0, 0.0);
-    for i in 0..N {
-        sum += coefficients[i] * powers[i];
+/// `Σ c_i z^i` by Horner's rule.
+fn horner<const N: usize>(coefficients: &[Complex64; N], z: Complex64) -> Complex64 {
+    let mut sum = coefficients[N - 1];
+    for &c in coefficients[..N - 1].iter().rev() {
+        sum = sum * z + c;
     }
     sum
 }
 
+/// [`horner`] at `z = zr + i zi` in real arithmetic, as `(re, im)`.
+#[inline(always)]
+fn horner_split<const N: usize>(c: &[Complex64; N], zr: f64, zi: f64) -> (f64, f64) {
+    let (mut re, mut im) = (c[N - 1].re, c[N - 1].im);
+    for coefficient in c[..N - 1].iter().rev() {
+        (re, im) = (
+            re * zr - im * zi + coefficient.re,
+            re * zi + im * zr + coefficient.im,
+        );
+    }
+    (re, im)
+}
+
 /// `a / b` with one real division (num-complex's `/` takes two).
-#[inline]
 fn divide(a: Complex64, b: Complex64) -> Complex64 {
     let inverse_norm = 1.0 / b.norm_sqr();
     Complex64::new(
         (a.re * b.re + a.im * b.im) * inverse_norm,
         (a.im * b.re - a.re * b.im) * inverse_norm,
     )
-}
-
-fn powers_of(z: Complex64) -> [Complex64; 8] {
-    let mut powers = [Complex64::new(1.0, 0.0); 8];
-    for i in 1..8 {
-        powers[i] = powers[i - 1] * z;
-    }
-    powers
 }
 
 impl QdTail {
@@ -280,32 +281,51 @@ impl QdTail {
         Self::Fraction([a, b, a_prev, b_prev])
     }
 
-    /// The tail at `z`, given `[1, z, z², …]` (zero if the fraction has a pole there).
-    #[inline]
-    fn value(&self, z_powers: &[Complex64; 8]) -> Complex64 {
-        let current = match self {
-            Self::Fraction([a, b, _, _]) => divide(dot(a, z_powers), dot(b, z_powers)),
-            Self::PartialSum(c) => dot(c, z_powers),
-        };
-        if current.is_finite() {
-            current
-        } else {
-            Complex64::new(0.0, 0.0)
+    /// Adds the real part of the tail at each `z_k = z_re[k] + i z_im[k]` to `out[k]` (nothing
+    /// where the fraction has a pole). Written out in real arithmetic over separate real and
+    /// imaginary parts so that the loop over `k` vectorises: it runs for every output sample of
+    /// every channel.
+    fn add_real_parts(&self, z_re: &[f64], z_im: &[f64], out: &mut [f64]) {
+        let points = out.iter_mut().zip(z_re.iter().zip(z_im));
+        match self {
+            Self::Fraction([a, b, _, _]) => {
+                for (slot, (&zr, &zi)) in points {
+                    let (a_re, a_im) = horner_split(a, zr, zi);
+                    let (b_re, b_im) = horner_split(b, zr, zi);
+                    let inverse_norm = 1.0 / (b_re * b_re + b_im * b_im);
+                    let re = (a_re * b_re + a_im * b_im) * inverse_norm;
+                    let im = (a_im * b_re - a_re * b_im) * inverse_norm;
+                    *slot += if re.is_finite() && im.is_finite() {
+                        re
+                    } else {
+                        0.0
+                    };
+                }
+            }
+            Self::PartialSum(c) => {
+                for (slot, (&zr, &zi)) in points {
+                    let (re, im) = horner_split(c, zr, zi);
+                    *slot += if re.is_finite() && im.is_finite() {
+                        re
+                    } else {
+                        0.0
+                    };
+                }
+            }
         }
     }
 
     /// The tail at `z` and the change between the last two convergents.
     fn eval(&self, z: Complex64) -> (Complex64, f64) {
-        let powers = powers_of(z);
         let (current, previous) = match self {
             Self::Fraction([a, b, a_prev, b_prev]) => (
-                divide(dot(a, &powers), dot(b, &powers)),
-                divide(dot(a_prev, &powers), dot(b_prev, &powers)),
+                divide(horner(a, z), horner(b, z)),
+                divide(horner(a_prev, z), horner(b_prev, z)),
             ),
             // The estimate of a partial sum is its last term.
             Self::PartialSum(c) => {
-                let sum = dot(c, &powers);
-                (sum, sum - c[2 * QD_ORDER] * powers[2 * QD_ORDER])
+                let sum = horner(c, z);
+                (sum, sum - c[2 * QD_ORDER] * z.powu(2 * QD_ORDER as u32))
             }
         };
         if current.is_finite() && previous.is_finite() {
