@@ -305,20 +305,21 @@ impl HalfCar {
         let m12 = -a * e2 + b * e4;
         let m22 = self.mass[1] * s_sq + a * a * e2 + b * b * e4;
         let inv_det = reciprocal(m11 * m22 - m12 * m12);
-        let solve = |g2: Complex64, g4: Complex64, f3: Complex64, f4: Complex64| {
-            let r1 = g2 + g4;
-            let r2 = -a * g2 + b * g4;
+        // The body's 2×2 solve for the right-hand side `(r1, r2)`, with the pull of each
+        // suspension on its axle, `S2 zc1` and `S4 zc2`. Each wheel's input drives only its own
+        // axle, so the other terms of the general solve are zero and are left out.
+        let body = |r1: Complex64, r2: Complex64| {
             let zc = (m22 * r1 - m12 * r2) * inv_det;
             let theta = (m11 * r2 - m12 * r1) * inv_det;
-            let z1 = (f3 + s2 * (zc - a * theta)) * inv_d3;
-            let z2 = (f4 + s4 * (zc + b * theta)) * inv_d4;
-            Vector4::new(zc, theta, z1, z2)
+            (zc, theta, s2 * (zc - a * theta), s4 * (zc + b * theta))
         };
-        let zero = Complex64::new(0.0, 0.0);
-        [
-            solve(s2 * t1 * inv_d3, zero, t1, zero),
-            solve(zero, s4 * t3 * inv_d4, zero, t3),
-        ]
+        let g2 = s2 * t1 * inv_d3;
+        let (zc, theta, front_pull, rear_pull) = body(g2, -a * g2);
+        let front = Vector4::new(zc, theta, (t1 + front_pull) * inv_d3, rear_pull * inv_d4);
+        let g4 = s4 * t3 * inv_d4;
+        let (zc, theta, front_pull, rear_pull) = body(g4, b * g4);
+        let rear = Vector4::new(zc, theta, front_pull * inv_d3, (t3 + rear_pull) * inv_d4);
+        [front, rear]
     }
 
     /// Expansions at `s → ∞` of both receptances, `[wheel][dof]`, keeping the terms with

@@ -7,6 +7,7 @@
 //! the random road; evaluating the weighted signals is `analysis::iso2631`'s job.
 
 use crate::model::params::Params;
+use crate::numerics::series::reciprocal;
 use num_complex::Complex64;
 use std::f64::consts::{FRAC_1_SQRT_2, TAU};
 
@@ -80,13 +81,14 @@ impl Weighting {
         self.band_limiting(s) * self.shaping(s)
     }
 
-    /// `Hl(s) Hh(s)`, the same for every weighting.
+    /// `Hl(s) Hh(s)`, the same for every weighting. Quotients are formed by [`reciprocal`]
+    /// (one real division) because the weighted transforms are sampled at every NILT node.
     fn band_limiting(self, s: Complex64) -> Complex64 {
         let w1 = TAU * F1_HZ;
         let w2 = TAU * F2_HZ;
         let q1 = FRAC_1_SQRT_2;
         let s2 = s * s;
-        s2 * (w2 * w2) / ((s2 + s * (w1 / q1) + w1 * w1) * (s2 + s * (w2 / q1) + w2 * w2))
+        s2 * (w2 * w2) * reciprocal((s2 + s * (w1 / q1) + w1 * w1) * (s2 + s * (w2 / q1) + w2 * w2))
     }
 
     /// `Ht(s) Hs(s)`, the weighting's own shape.
@@ -102,9 +104,11 @@ impl Weighting {
                 let (w5, w6) = (TAU * f5, TAU * f6);
                 let step_numerator = (1.0 + s / (q5 * w5) + s2 / (w5 * w5)) * (w5 * w5 / (w6 * w6));
                 let step_denominator = 1.0 + s / (q6 * w6) + s2 / (w6 * w6);
-                transition_numerator * step_numerator / (transition_denominator * step_denominator)
+                transition_numerator
+                    * step_numerator
+                    * reciprocal(transition_denominator * step_denominator)
             }
-            None => transition_numerator / transition_denominator,
+            None => transition_numerator * reciprocal(transition_denominator),
         }
     }
 

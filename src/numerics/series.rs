@@ -274,6 +274,8 @@ pub fn principal_sqrt(z: Complex64) -> Complex64 {
 pub struct ShiftedPowerBasis {
     /// Groups `(top exponent, count)`: exponents `top, top−1, …, top−count+1`.
     groups: Vec<(f64, usize)>,
+    /// How each group's top power is formed, decided once rather than at every node.
+    starts: Vec<GroupStart>,
     /// `1/Γ(−p)` for every basis exponent, in basis order.
     inverse_gamma: Vec<f64>,
 }
@@ -313,6 +315,7 @@ impl ShiftedPowerBasis {
             })
             .collect();
         Self {
+            starts: groups.iter().map(|&(top, _)| GroupStart::of(top)).collect(),
             groups,
             inverse_gamma,
         }
@@ -351,18 +354,15 @@ impl ShiftedPowerBasis {
         let mut log = None;
         let mut sqrt = None;
         let mut offset = 0;
-        for &(top, count) in &self.groups {
-            let doubled = 2.0 * top;
-            let mut value = if doubled == doubled.round() && top.abs() < 64.0 {
-                let whole = top.floor();
-                let base = inverse.powi(-(whole as i32));
-                if doubled.round() as i64 % 2 == 0 {
-                    base
-                } else {
-                    base * *sqrt.get_or_insert_with(|| principal_sqrt(shifted))
+        for (&(top, count), &start) in self.groups.iter().zip(&self.starts) {
+            let mut value = match start {
+                GroupStart::Whole(power) => inverse.powi(power),
+                GroupStart::Half(power) => {
+                    inverse.powi(power) * *sqrt.get_or_insert_with(|| principal_sqrt(shifted))
                 }
-            } else {
-                (top * *log.get_or_insert_with(|| principal_ln(shifted))).exp()
+                GroupStart::General => {
+                    (top * *log.get_or_insert_with(|| principal_ln(shifted))).exp()
+                }
             };
             for slot in &mut out[offset..offset + count] {
                 *slot = value;
@@ -386,6 +386,34 @@ impl ShiftedPowerBasis {
                 value *= t;
             }
             offset += count;
+        }
+    }
+}
+
+/// How [`ShiftedPowerBasis::fill_laplace`] forms the top power `z^top` of a group.
+#[derive(Clone, Copy, Debug, PartialEq)]
+enum GroupStart {
+    /// `top` is a whole number: `(1/z)^k` with `k = −top`.
+    Whole(i32),
+    /// `top` is a whole number plus ½: `(1/z)^k √z` with `k = −floor(top)`.
+    Half(i32),
+    /// Any other exponent: `exp(top · ln z)`.
+    General,
+}
+
+impl GroupStart {
+    /// Integer and half-integer exponents (all of them when α, β ∈ {½, 1}) take no logarithm.
+    fn of(top: f64) -> Self {
+        let doubled = 2.0 * top;
+        if doubled == doubled.round() && top.abs() < 64.0 {
+            let power = -(top.floor() as i32);
+            if doubled.round() as i64 % 2 == 0 {
+                Self::Whole(power)
+            } else {
+                Self::Half(power)
+            }
+        } else {
+            Self::General
         }
     }
 }
