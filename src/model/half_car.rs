@@ -375,18 +375,24 @@ pub(crate) struct FractionalPowers {
 
 impl FractionalPowers {
     pub fn new(s: Complex64, alpha: f64, beta: f64) -> Self {
-        let log_s = crate::numerics::series::principal_ln(s);
-        let s_alpha = if alpha == 1.0 {
-            s
-        } else {
-            (alpha * log_s).exp()
+        // Order ½ (the paper's default for both) is a square root: no logarithm, no
+        // exponential.
+        let power = |order: f64, log_s: &mut Option<Complex64>| {
+            if order == 1.0 {
+                s
+            } else if order == 0.5 {
+                crate::numerics::series::principal_sqrt(s)
+            } else {
+                (order * *log_s.get_or_insert_with(|| crate::numerics::series::principal_ln(s)))
+                    .exp()
+            }
         };
-        let s_beta = if beta == 1.0 {
-            s
-        } else if beta == alpha {
+        let mut log_s = None;
+        let s_alpha = power(alpha, &mut log_s);
+        let s_beta = if beta == alpha {
             s_alpha
         } else {
-            (beta * log_s).exp()
+            power(beta, &mut log_s)
         };
         Self { s_alpha, s_beta }
     }
