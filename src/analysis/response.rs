@@ -373,35 +373,69 @@ impl SingularPlan {
     /// The closed-form originals `c t^{−p−1} e^{−λt}/Γ(−p)` of every channel's parts at the
     /// sample times `t_s`, by [`Channel::index`].
     ///
+    /// Pieces that start at the same time share the basis originals, so their coefficients
+    /// are summed into one dense matrix (a row per channel) and each sample costs one basis
+    /// evaluation and one matrix–vector product.
+    ///
     /// They carry large coefficients (powers of λ and of the system's frequencies) that cancel
-    /// against the remainder near `t = 0`. They are summed until their size (`Σ|c_i b_i(t)|`)
-    /// has fallen below 1e−17 of the largest it took, far below the inversion's own rounding:
-    /// past the first `1/λ` seconds `e^{−λt}` decays faster than any `t^q` grows.
+    /// against the remainder near `t = 0`. They are summed until their size has fallen below
+    /// 1e−17 of the largest it took, far below the inversion's own rounding: past the first
+    /// `1/λ` seconds `e^{−λt}` decays faster than any `t^q` grows. The size is bounded by
+    /// `Σ_i max_channel |c_i| b_i(t)`, which lies between the largest channel's `Σ|c_i b_i(t)|`
+    /// and [`Channel::COUNT`] times it; against that bound the cut-off is taken
+    /// [`Channel::COUNT`] times lower, so the sum runs at least as far as the channel-wise
+    /// criterion would.
     fn closed_forms(&self, pieces: &[InputPiece], t_s: &[f64], lambda: f64) -> Vec<Vec<f64>> {
+        let width = self.basis.len();
         let mut closed_forms = vec![vec![0.0; t_s.len()]; Channel::COUNT];
-        let mut basis_values = vec![0.0; self.basis.len()];
-        for (p, piece) in pieces.iter().enumerate() {
+        let mut basis_values = vec![0.0; width];
+        let mut matrix = vec![0.0; Channel::COUNT * width];
+        let mut delays: Vec<f64> = pieces.iter().map(|piece| piece.delay_s).collect();
+        delays.sort_by(f64::total_cmp);
+        delays.dedup();
+        for delay_s in delays {
+            matrix.fill(0.0);
+            for (p, _) in pieces
+                .iter()
+                .enumerate()
+                .filter(|(_, piece)| piece.delay_s == delay_s)
+            {
+                for (channel, row) in Channel::ALL.into_iter().zip(matrix.chunks_exact_mut(width)) {
+                    self.dofs[channel.dof as usize].combinations[channel.derivative as usize][p]
+                        .add_to(row);
+                }
+            }
+            let bound: Vec<f64> = (0..width)
+                .map(|i| {
+                    matrix
+                        .iter()
+                        .skip(i)
+                        .step_by(width)
+                        .fold(0.0_f64, |m, c| m.max(c.abs()))
+                })
+                .collect();
             let mut largest = 0.0_f64;
             for (k, &t) in t_s.iter().enumerate() {
-                let local = t - piece.delay_s;
+                let local = t - delay_s;
                 if local <= 0.0 {
                     continue;
                 }
                 self.basis.fill_time(local, lambda, &mut basis_values);
-                let size = self
-                    .dofs
+                let size: f64 = bound
                     .iter()
-                    .flat_map(|plan| plan.combinations.iter())
-                    .map(|combination| combination[p].combine_abs(&basis_values))
-                    .fold(0.0_f64, f64::max);
+                    .zip(&basis_values)
+                    .map(|(c, b)| c * b.abs())
+                    .sum();
                 largest = largest.max(size);
-                if size < 1e-17 * largest && lambda * local > 1.0 {
+                if size < 1e-17 / Channel::COUNT as f64 * largest && lambda * local > 1.0 {
                     break;
                 }
-                for channel in Channel::ALL {
-                    let combination =
-                        &self.dofs[channel.dof as usize].combinations[channel.derivative as usize];
-                    closed_forms[channel.index()][k] += combination[p].combine_real(&basis_values);
+                for (closed, row) in closed_forms.iter_mut().zip(matrix.chunks_exact(width)) {
+                    closed[k] += row
+                        .iter()
+                        .zip(&basis_values)
+                        .map(|(c, b)| c * b)
+                        .sum::<f64>();
                 }
             }
         }

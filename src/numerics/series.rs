@@ -441,17 +441,11 @@ impl BasisCombination {
         self.entries.iter().map(|&(i, c)| c * values[i]).sum()
     }
 
-    /// `Σ |c_i values[i]|`: a bound on the terms' size, for cut-offs.
-    pub fn combine_abs(&self, values: &[f64]) -> f64 {
-        self.entries
-            .iter()
-            .map(|&(i, c)| (c * values[i]).abs())
-            .sum()
-    }
-
-    /// `Σ c_i values[i]` for real values.
-    pub fn combine_real(&self, values: &[f64]) -> f64 {
-        self.entries.iter().map(|&(i, c)| c * values[i]).sum()
+    /// Adds the coefficients into `row`, a dense vector over the basis.
+    pub fn add_to(&self, row: &mut [f64]) {
+        for &(i, c) in &self.entries {
+            row[i] += c;
+        }
     }
 }
 
