@@ -329,7 +329,14 @@ impl SingularPlan {
         }
         let mut powers = vec![Complex64::new(0.0, 0.0); self.basis.len()];
         let mut inputs = vec![Complex64::new(0.0, 0.0); pieces.len()];
-        let mut delays = vec![Complex64::new(1.0, 0.0); pieces.len()];
+        // Each piece's displacement parts, a sparse combination per coordinate.
+        let parts: Vec<[&BasisCombination; 4]> = (0..pieces.len())
+            .map(|p| {
+                std::array::from_fn(|dof| {
+                    &self.dofs[dof].combinations[Derivative::Displacement as usize][p]
+                })
+            })
+            .collect();
         // `n` is the node number (it gives s), not just an index into `samples`.
         #[allow(clippy::needless_range_loop)]
         for n in 0..nodes {
@@ -337,32 +344,37 @@ impl SingularPlan {
             let fractional = FractionalPowers::new(s, car.alpha, car.beta);
             let transfer = car.transfer_with(s, &fractional);
             road.transforms(s, &mut inputs);
-            for (delay, piece) in delays.iter_mut().zip(pieces) {
-                *delay = if piece.delay_s > 0.0 {
-                    (-s * piece.delay_s).exp()
-                } else {
-                    Complex64::new(1.0, 0.0)
-                };
-            }
             self.basis.fill_laplace(s + lambda, &mut powers);
-            let s_squared = s * s;
-            let mut accelerations = [Complex64::new(0.0, 0.0); 4];
-            for (dof, plan) in Dof::ALL.into_iter().zip(&self.dofs) {
-                let mut remainder = Complex64::new(0.0, 0.0);
-                let mut whole = Complex64::new(0.0, 0.0);
-                for (p, piece) in pieces.iter().enumerate() {
-                    let response = transfer[piece.wheel as usize][dof as usize] * inputs[p];
-                    remainder +=
-                        delays[p] * (response - plan.combinations[0][p].combine_complex(&powers));
-                    whole += delays[p] * response;
+            let zero = Complex64::new(0.0, 0.0);
+            let mut remainders = [zero; 4];
+            let mut wholes = [zero; 4];
+            for ((piece, parts), &input) in pieces.iter().zip(&parts).zip(&inputs) {
+                let column = &transfer[piece.wheel as usize];
+                // An undelayed piece's factor is 1: its product is left out.
+                let delay = (piece.delay_s > 0.0).then(|| (-s * piece.delay_s).exp());
+                for dof in 0..4 {
+                    let response = column[dof] * input;
+                    let remainder = response - parts[dof].combine_complex(&powers);
+                    match delay {
+                        Some(delay) => {
+                            remainders[dof] += delay * remainder;
+                            wholes[dof] += delay * response;
+                        }
+                        None => {
+                            remainders[dof] += remainder;
+                            wholes[dof] += response;
+                        }
+                    }
                 }
+            }
+            let s_squared = s * s;
+            for (dof, remainder) in Dof::ALL.into_iter().zip(remainders) {
                 let at = |derivative| Channel { dof, derivative }.index();
                 samples[at(Derivative::Displacement)][n] = remainder;
                 samples[at(Derivative::Velocity)][n] = s * remainder;
                 samples[at(Derivative::Acceleration)][n] = s_squared * remainder;
-                accelerations[dof as usize] = s_squared * whole;
             }
-            let [bounce, pitch, _, _] = accelerations;
+            let (bounce, pitch) = (s_squared * wholes[0], s_squared * wholes[1]);
             let weighted = weighted_accelerations(s, bounce, pitch, params);
             for (channel, value) in WeightedChannel::ALL.into_iter().zip(weighted) {
                 samples[weighted_buffer(channel)][n] = value;
