@@ -11,7 +11,7 @@
 use crate::analysis::frf::frf_at;
 use crate::analysis::response::Response;
 use crate::model::half_car::{Derivative, Dof, FractionalPowers, HalfCar, Wheel};
-use crate::model::iso2631_weighting::weighted_accelerations;
+use crate::model::iso2631_weighting::{weighted_accelerations, Weighting};
 use crate::model::params::{Params, RearInput, RoadClass};
 use num_complex::Complex64;
 use std::f64::consts::TAU;
@@ -320,7 +320,7 @@ impl HarmonicResponse {
         let per_wheel = derived_frf(params, f_hz, &h);
         Self {
             dof,
-            weighted: weighted_accelerations(s, dof[0][2], dof[1][2], params),
+            weighted: weighted_accelerations(Weighting::all_at(s), dof[0][2], dof[1][2], params),
             derived: std::array::from_fn(|o| per_wheel[2 * o] + per_wheel[2 * o + 1] * delay),
         }
     }

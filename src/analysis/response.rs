@@ -9,7 +9,7 @@
 //! decays at least like `s^{floor}` and inverts to near machine precision.
 
 use crate::model::half_car::{Channel, Derivative, Dof, FractionalPowers, HalfCar, Wheel};
-use crate::model::iso2631_weighting::{weighted_accelerations, WeightedChannel};
+use crate::model::iso2631_weighting::{weighted_accelerations, WeightedChannel, Weighting};
 use crate::model::params::{ParamError, Params, ValidParams};
 use crate::model::road::{InputPiece, LaplaceRoad};
 use crate::numerics::nilt::{Nilt, NiltGrid};
@@ -125,9 +125,9 @@ impl Response {
 /// Computes time responses, keeping FFT plans between calls (the app's recompute loop).
 pub struct ResponseSolver {
     planner: FftPlanner<f64>,
-    /// The inverter of the last grid (its FFT plan and `z_k`, `e^{ct_k}` tables), reused while
-    /// the grid stays the same, as it does while a slider moves.
-    nilt: Option<Nilt>,
+    /// What the last grid alone determines, reused while the grid stays the same, as it does
+    /// while a slider moves.
+    tables: Option<GridTables>,
     /// Transform samples, one buffer per channel, reused between solves.
     samples: Vec<Vec<Complex64>>,
     /// Inversion settings.
@@ -145,6 +145,26 @@ impl std::fmt::Debug for ResponseSolver {
         f.debug_struct("ResponseSolver")
             .field("settings", &self.settings)
             .finish()
+    }
+}
+
+/// The parts of a solve that depend on the inversion grid alone.
+struct GridTables {
+    /// The inverter (its FFT plan and `z_k`, `e^{ct_k}` tables).
+    nilt: Nilt,
+    /// `[Wk, Wd, We]` of ISO 2631-1 at every node: fixed functions of `s`, so they are
+    /// evaluated once per grid rather than on every solve.
+    weightings: Vec<[Complex64; 3]>,
+}
+
+impl GridTables {
+    fn new(grid: NiltGrid, planner: &mut FftPlanner<f64>) -> Self {
+        Self {
+            nilt: Nilt::new(grid, planner),
+            weightings: (0..grid.sample_count())
+                .map(|n| Weighting::all_at(grid.node(n)))
+                .collect(),
+        }
     }
 }
 
@@ -178,7 +198,7 @@ impl ResponseSolver {
     pub fn new() -> Self {
         Self {
             planner: FftPlanner::new(),
-            nilt: None,
+            tables: None,
             samples: Vec::new(),
             settings: NiltSettings::default(),
         }
@@ -203,6 +223,10 @@ impl ResponseSolver {
         );
         let plan = SingularPlan::new(&car, &road, &pieces, &settings);
 
+        let mut tables = match self.tables.take() {
+            Some(tables) if *tables.nilt.grid() == grid => tables,
+            _ => GridTables::new(grid, &mut self.planner),
+        };
         let mut samples = std::mem::take(&mut self.samples);
         plan.sample_remainders(
             &car,
@@ -210,6 +234,7 @@ impl ResponseSolver {
             &pieces,
             params,
             &grid,
+            &tables.weightings,
             settings.lambda,
             &mut samples,
         );
@@ -219,12 +244,8 @@ impl ResponseSolver {
             .collect();
         let closed_forms = plan.closed_forms(&pieces, &t_s, settings.lambda);
 
-        let mut nilt = match self.nilt.take() {
-            Some(nilt) if *nilt.grid() == grid => nilt,
-            _ => Nilt::new(grid, &mut self.planner),
-        };
-        let assembled = plan.assemble(&mut nilt, &mut samples, &closed_forms, &pieces);
-        self.nilt = Some(nilt);
+        let assembled = plan.assemble(&mut tables.nilt, &mut samples, &closed_forms, &pieces);
+        self.tables = Some(tables);
         self.samples = samples;
         let Assembled {
             values,
@@ -319,6 +340,7 @@ impl SingularPlan {
         pieces: &[InputPiece],
         params: &Params,
         grid: &NiltGrid,
+        weightings: &[[Complex64; 3]],
         lambda: f64,
         samples: &mut Vec<Vec<Complex64>>,
     ) {
@@ -375,7 +397,7 @@ impl SingularPlan {
                 samples[at(Derivative::Acceleration)][n] = s_squared * remainder;
             }
             let (bounce, pitch) = (s_squared * wholes[0], s_squared * wholes[1]);
-            let weighted = weighted_accelerations(s, bounce, pitch, params);
+            let weighted = weighted_accelerations(weightings[n], bounce, pitch, params);
             for (channel, value) in WeightedChannel::ALL.into_iter().zip(weighted) {
                 samples[weighted_buffer(channel)][n] = value;
             }

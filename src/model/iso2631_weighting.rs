@@ -137,16 +137,17 @@ pub enum WeightedChannel {
     Pitch,
 }
 
-/// The weighted accelerations of [`WeightedChannel::ALL`] at `s`, from the transforms of the
-/// bounce and pitch accelerations: `Wk (zc'' − d θ'')`, `Wd (L θ'')`, `We θ''` with the seat
+/// The weighted accelerations of [`WeightedChannel::ALL`] at some `s`, from the transforms of
+/// the bounce and pitch accelerations and the weightings there, `[Wk(s), Wd(s), We(s)]` as
+/// [`Weighting::all_at`] gives them: `Wk (zc'' − d θ'')`, `Wd (L θ'')`, `We θ''` with the seat
 /// position `d` and passenger distance `L` of `params`.
 pub fn weighted_accelerations(
-    s: Complex64,
+    weightings: [Complex64; 3],
     bounce: Complex64,
     pitch: Complex64,
     params: &Params,
 ) -> [Complex64; 3] {
-    let [wk, wd, we] = Weighting::all_at(s);
+    let [wk, wd, we] = weightings;
     [
         wk * (bounce - params.seat_offset_m * pitch),
         wd * (params.comfort_length_m * pitch),
