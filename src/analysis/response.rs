@@ -155,6 +155,45 @@ struct GridTables {
     /// `[Wk, Wd, We]` of ISO 2631-1 at every node: fixed functions of `s`, so they are
     /// evaluated once per grid rather than on every solve.
     weightings: Vec<[Complex64; 3]>,
+    /// The shifted powers of the last basis at every node.
+    powers: Option<BasisPowers>,
+}
+
+/// The shifted powers `(s_n+λ)^p` of a basis at every node, node after node. They depend on
+/// the grid, λ and the basis's exponents (which α and β decide), not on the other
+/// parameters: while any other slider moves they are reused.
+struct BasisPowers {
+    basis: ShiftedPowerBasis,
+    lambda: f64,
+    values: Vec<Complex64>,
+}
+
+impl BasisPowers {
+    /// The powers of `basis` with shift `lambda` on `grid`, from `slot` if it holds them, else
+    /// evaluated into it.
+    fn of<'a>(
+        slot: &'a mut Option<Self>,
+        grid: &NiltGrid,
+        basis: &ShiftedPowerBasis,
+        lambda: f64,
+    ) -> &'a [Complex64] {
+        let fresh = matches!(slot, Some(held) if held.basis == *basis && held.lambda == lambda);
+        if !fresh {
+            let width = basis.len();
+            let mut values = vec![Complex64::new(0.0, 0.0); grid.sample_count() * width];
+            if width > 0 {
+                for (n, row) in values.chunks_exact_mut(width).enumerate() {
+                    basis.fill_laplace(grid.node(n) + lambda, row);
+                }
+            }
+            *slot = Some(Self {
+                basis: basis.clone(),
+                lambda,
+                values,
+            });
+        }
+        slot.as_ref().map_or(&[], |held| &held.values)
+    }
 }
 
 impl GridTables {
@@ -164,6 +203,7 @@ impl GridTables {
             weightings: (0..grid.sample_count())
                 .map(|n| Weighting::all_at(grid.node(n)))
                 .collect(),
+            powers: None,
         }
     }
 }
@@ -228,14 +268,14 @@ impl ResponseSolver {
             _ => GridTables::new(grid, &mut self.planner),
         };
         let mut samples = std::mem::take(&mut self.samples);
+        let powers = BasisPowers::of(&mut tables.powers, &grid, &plan.basis, settings.lambda);
         plan.sample_remainders(
             &car,
             &road,
             &pieces,
             params,
             &grid,
-            &tables.weightings,
-            settings.lambda,
+            (&tables.weightings, powers),
             &mut samples,
         );
 
@@ -331,7 +371,8 @@ impl SingularPlan {
     /// buffers of the grid's length): `R(s) = X(s) − part(s)` per degree of freedom, then
     /// `s R` and `s² R` for velocity and acceleration (paper eqs. 17–28 give `X(s)`). The
     /// ISO-weighted accelerations `W(s) s² X(s)` fall like `s^{−3}` faster than the
-    /// accelerations and are sampled whole.
+    /// accelerations and are sampled whole. `tables` holds the weightings `[Wk, Wd, We]` at
+    /// every node and the basis powers, node after node.
     #[allow(clippy::too_many_arguments)]
     fn sample_remainders(
         &self,
@@ -340,8 +381,7 @@ impl SingularPlan {
         pieces: &[InputPiece],
         params: &Params,
         grid: &NiltGrid,
-        weightings: &[[Complex64; 3]],
-        lambda: f64,
+        tables: (&[[Complex64; 3]], &[Complex64]),
         samples: &mut Vec<Vec<Complex64>>,
     ) {
         let nodes = grid.sample_count();
@@ -349,7 +389,8 @@ impl SingularPlan {
         for buffer in samples.iter_mut() {
             buffer.resize(nodes, Complex64::new(0.0, 0.0));
         }
-        let mut powers = vec![Complex64::new(0.0, 0.0); self.basis.len()];
+        let (weightings, powers) = tables;
+        let width = self.basis.len();
         let mut inputs = vec![Complex64::new(0.0, 0.0); pieces.len()];
         // Each piece's displacement parts, a sparse combination per coordinate.
         let parts: Vec<[&BasisCombination; 4]> = (0..pieces.len())
@@ -366,7 +407,7 @@ impl SingularPlan {
             let fractional = FractionalPowers::new(s, car.alpha, car.beta);
             let transfer = car.transfer_with(s, &fractional);
             road.transforms(s, &mut inputs);
-            self.basis.fill_laplace(s + lambda, &mut powers);
+            let powers = &powers[n * width..(n + 1) * width];
             let zero = Complex64::new(0.0, 0.0);
             let mut remainders = [zero; 4];
             let mut wholes = [zero; 4];
@@ -376,7 +417,7 @@ impl SingularPlan {
                 let delay = (piece.delay_s > 0.0).then(|| (-s * piece.delay_s).exp());
                 for dof in 0..4 {
                     let response = column[dof] * input;
-                    let remainder = response - parts[dof].combine_complex(&powers);
+                    let remainder = response - parts[dof].combine_complex(powers);
                     match delay {
                         Some(delay) => {
                             remainders[dof] += delay * remainder;
