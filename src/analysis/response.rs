@@ -155,42 +155,26 @@ struct GridTables {
     /// `[Wk, Wd, We]` of ISO 2631-1 at every node: fixed functions of `s`, so they are
     /// evaluated once per grid rather than on every solve.
     weightings: Vec<[Complex64; 3]>,
-    /// The shifted powers of the last basis at every node.
-    powers: Option<BasisPowers>,
+    /// `s^α`, `s^β` at every node for the last α and β.
+    fractional: Option<NodeTable<(f64, f64), FractionalPowers>>,
+    /// The shifted powers `(s_n+λ)^p` of the last basis at every node, node after node.
+    powers: Option<NodeTable<(ShiftedPowerBasis, f64), Complex64>>,
 }
 
-/// The shifted powers `(s_n+λ)^p` of a basis at every node, node after node. They depend on
-/// the grid, λ and the basis's exponents (which α and β decide), not on the other
-/// parameters: while any other slider moves they are reused.
-struct BasisPowers {
-    basis: ShiftedPowerBasis,
-    lambda: f64,
-    values: Vec<Complex64>,
+/// Values at every node that depend on the grid and on a key besides: α and β, or the
+/// basis's exponents (which α and β decide) and λ, not on the other parameters. While any
+/// other slider moves they are reused.
+struct NodeTable<K, V> {
+    key: K,
+    values: Vec<V>,
 }
 
-impl BasisPowers {
-    /// The powers of `basis` with shift `lambda` on `grid`, from `slot` if it holds them, else
-    /// evaluated into it.
-    fn of<'a>(
-        slot: &'a mut Option<Self>,
-        grid: &NiltGrid,
-        basis: &ShiftedPowerBasis,
-        lambda: f64,
-    ) -> &'a [Complex64] {
-        let fresh = matches!(slot, Some(held) if held.basis == *basis && held.lambda == lambda);
-        if !fresh {
-            let width = basis.len();
-            let mut values = vec![Complex64::new(0.0, 0.0); grid.sample_count() * width];
-            if width > 0 {
-                for (n, row) in values.chunks_exact_mut(width).enumerate() {
-                    basis.fill_laplace(grid.node(n) + lambda, row);
-                }
-            }
-            *slot = Some(Self {
-                basis: basis.clone(),
-                lambda,
-                values,
-            });
+impl<K: PartialEq, V> NodeTable<K, V> {
+    /// The values for `key`, from `slot` if it holds them, else from `evaluate` into it.
+    fn of(slot: &mut Option<Self>, key: K, evaluate: impl FnOnce(&K) -> Vec<V>) -> &[V] {
+        if !matches!(slot, Some(held) if held.key == key) {
+            let values = evaluate(&key);
+            *slot = Some(Self { key, values });
         }
         slot.as_ref().map_or(&[], |held| &held.values)
     }
@@ -203,6 +187,7 @@ impl GridTables {
             weightings: (0..grid.sample_count())
                 .map(|n| Weighting::all_at(grid.node(n)))
                 .collect(),
+            fractional: None,
             powers: None,
         }
     }
@@ -268,14 +253,27 @@ impl ResponseSolver {
             _ => GridTables::new(grid, &mut self.planner),
         };
         let mut samples = std::mem::take(&mut self.samples);
-        let powers = BasisPowers::of(&mut tables.powers, &grid, &plan.basis, settings.lambda);
+        let nodes = grid.sample_count();
+        let fractional = NodeTable::of(&mut tables.fractional, (car.alpha, car.beta), |_| {
+            (0..nodes)
+                .map(|n| FractionalPowers::new(grid.node(n), car.alpha, car.beta))
+                .collect()
+        });
+        let key = (plan.basis.clone(), settings.lambda);
+        let powers = NodeTable::of(&mut tables.powers, key, |(basis, lambda)| {
+            let mut values = vec![Complex64::new(0.0, 0.0); nodes * basis.len()];
+            for (n, row) in values.chunks_exact_mut(basis.len().max(1)).enumerate() {
+                basis.fill_laplace(grid.node(n) + lambda, row);
+            }
+            values
+        });
         plan.sample_remainders(
             &car,
             &road,
             &pieces,
             params,
             &grid,
-            (&tables.weightings, powers),
+            (&tables.weightings, fractional, powers),
             &mut samples,
         );
 
@@ -372,7 +370,7 @@ impl SingularPlan {
     /// `s R` and `s² R` for velocity and acceleration (paper eqs. 17–28 give `X(s)`). The
     /// ISO-weighted accelerations `W(s) s² X(s)` fall like `s^{−3}` faster than the
     /// accelerations and are sampled whole. `tables` holds the weightings `[Wk, Wd, We]` at
-    /// every node and the basis powers, node after node.
+    /// every node, `s^α` and `s^β` there, and the basis powers, node after node.
     #[allow(clippy::too_many_arguments)]
     fn sample_remainders(
         &self,
@@ -381,7 +379,7 @@ impl SingularPlan {
         pieces: &[InputPiece],
         params: &Params,
         grid: &NiltGrid,
-        tables: (&[[Complex64; 3]], &[Complex64]),
+        tables: (&[[Complex64; 3]], &[FractionalPowers], &[Complex64]),
         samples: &mut Vec<Vec<Complex64>>,
     ) {
         let nodes = grid.sample_count();
@@ -389,7 +387,7 @@ impl SingularPlan {
         for buffer in samples.iter_mut() {
             buffer.resize(nodes, Complex64::new(0.0, 0.0));
         }
-        let (weightings, powers) = tables;
+        let (weightings, fractional, powers) = tables;
         let width = self.basis.len();
         let mut inputs = vec![Complex64::new(0.0, 0.0); pieces.len()];
         // Each piece's displacement parts, a sparse combination per coordinate.
@@ -404,8 +402,7 @@ impl SingularPlan {
         #[allow(clippy::needless_range_loop)]
         for n in 0..nodes {
             let s = grid.node(n);
-            let fractional = FractionalPowers::new(s, car.alpha, car.beta);
-            let transfer = car.transfer_with(s, &fractional);
+            let transfer = car.transfer_with(s, &fractional[n]);
             road.transforms(s, &mut inputs);
             let powers = &powers[n * width..(n + 1) * width];
             let zero = Complex64::new(0.0, 0.0);

@@ -286,6 +286,7 @@ impl HalfCar {
     }
 
     /// [`Self::transfer`] with `s^α`, `s^β` already computed.
+    #[inline]
     pub(crate) fn transfer_with(
         &self,
         s: Complex64,
