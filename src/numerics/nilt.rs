@@ -107,9 +107,8 @@ pub struct Nilt {
     grid: NiltGrid,
     fft: Arc<dyn Fft<f64>>,
     scratch: Vec<Complex64>,
-    /// `z_k = e^{−2πik/N}` for the output window, also as separate real and imaginary parts
-    /// (the tail's loop over them vectorises), and `e^{ct_k}/T`; shared by all channels.
-    z: Vec<Complex64>,
+    /// `z_k = e^{−2πik/N}` for the output window as separate real and imaginary parts (the
+    /// tail's loop over them vectorises), and `e^{ct_k}/T`; shared by all channels.
     z_re: Vec<f64>,
     z_im: Vec<f64>,
     growth: Vec<f64>,
@@ -151,7 +150,6 @@ impl Nilt {
             scratch,
             z_re: z.iter().map(|z| z.re).collect(),
             z_im: z.iter().map(|z| z.im).collect(),
-            z,
             growth,
         }
     }
@@ -174,7 +172,7 @@ impl Nilt {
         let len = len.min(grid.output_len);
         debug_assert_eq!(samples.len(), grid.sample_count());
         let f0 = samples[0].re;
-        let magnitude_sum: f64 = samples.iter().map(|s| s.l1_norm()).sum();
+        let magnitude_sum = l1_sum(samples);
         let tail = QdTail::new(&samples[n_fft..]);
         let (head, _) = samples.split_at_mut(n_fft);
         self.fft.process_with_scratch(head, &mut self.scratch);
@@ -185,17 +183,19 @@ impl Nilt {
         let tail_change = (0..len)
             .step_by(ESTIMATE_STRIDE)
             .chain(std::iter::once(len - 1))
-            .map(|k| self.growth[k] * tail.eval(self.z[k]).1)
+            .map(|k| self.growth[k] * tail.change(self.z_re[k], self.z_im[k]))
             .fold(0.0_f64, f64::max);
         let mut values: Vec<f64> = head[..len].iter().map(|sum| sum.re).collect();
         tail.add_real_parts(&self.z_re[..len], &self.z_im[..len], &mut values);
+        let mut peak = 0.0_f64;
         for (value, &growth) in values.iter_mut().zip(&self.growth) {
             *value = growth * (*value - 0.5 * f0);
+            peak = peak.max(value.abs());
         }
         if let Some(first) = values.first_mut() {
             *first *= 2.0;
+            peak = peak.max(first.abs());
         }
-        let peak = values.iter().fold(0.0_f64, |acc, v| acc.max(v.abs()));
         let last_growth = self.growth[len.saturating_sub(1)];
         let rounding = f64::EPSILON * last_growth * magnitude_sum;
         Inverted {
@@ -216,16 +216,21 @@ enum QdTail {
     PartialSum([Complex64; 2 * QD_ORDER + 1]),
 }
 
-/// `Σ c_i z^i` by Horner's rule.
-fn horner<const N: usize>(coefficients: &[Complex64; N], z: Complex64) -> Complex64 {
-    let mut sum = coefficients[N - 1];
-    for &c in coefficients[..N - 1].iter().rev() {
-        sum = sum * z + c;
+/// `Σ |re| + |im|` over `samples`, in four interleaved partial sums so that the additions do
+/// not wait on each other (it feeds only the error estimate).
+fn l1_sum(samples: &[Complex64]) -> f64 {
+    let mut partial = [0.0_f64; 4];
+    let chunks = samples.chunks_exact(4);
+    let rest: f64 = chunks.remainder().iter().map(|s| s.l1_norm()).sum();
+    for chunk in chunks {
+        for (sum, sample) in partial.iter_mut().zip(chunk) {
+            *sum += sample.l1_norm();
+        }
     }
-    sum
+    partial.iter().sum::<f64>() + rest
 }
 
-/// [`horner`] at `z = zr + i zi` in real arithmetic, as `(re, im)`.
+/// `Σ c_i z^i` by Horner's rule at `z = zr + i zi`, in real arithmetic, as `(re, im)`.
 #[inline(always)]
 fn horner_split<const N: usize>(c: &[Complex64; N], zr: f64, zi: f64) -> (f64, f64) {
     let (mut re, mut im) = (c[N - 1].re, c[N - 1].im);
@@ -236,15 +241,6 @@ fn horner_split<const N: usize>(c: &[Complex64; N], zr: f64, zi: f64) -> (f64, f
         );
     }
     (re, im)
-}
-
-/// `a / b` with one real division (num-complex's `/` takes two).
-fn divide(a: Complex64, b: Complex64) -> Complex64 {
-    let inverse_norm = 1.0 / b.norm_sqr();
-    Complex64::new(
-        (a.re * b.re + a.im * b.im) * inverse_norm,
-        (a.im * b.re - a.re * b.im) * inverse_norm,
-    )
 }
 
 impl QdTail {
@@ -315,23 +311,38 @@ impl QdTail {
         }
     }
 
-    /// The tail at `z` and the change between the last two convergents.
-    fn eval(&self, z: Complex64) -> (Complex64, f64) {
-        let (current, previous) = match self {
-            Self::Fraction([a, b, a_prev, b_prev]) => (
-                divide(horner(a, z), horner(b, z)),
-                divide(horner(a_prev, z), horner(b_prev, z)),
-            ),
-            // The estimate of a partial sum is its last term.
+    /// The change between the last two convergents at `z = zr + i zi` (the last term, for a
+    /// partial sum), in the 1-norm; infinite where either has a pole.
+    #[inline]
+    fn change(&self, zr: f64, zi: f64) -> f64 {
+        let quotient = |a: &[Complex64; 4], b: &[Complex64; 4]| {
+            let (a_re, a_im) = horner_split(a, zr, zi);
+            let (b_re, b_im) = horner_split(b, zr, zi);
+            let inverse_norm = 1.0 / (b_re * b_re + b_im * b_im);
+            (
+                (a_re * b_re + a_im * b_im) * inverse_norm,
+                (a_im * b_re - a_re * b_im) * inverse_norm,
+            )
+        };
+        let (re, im, previous_re, previous_im) = match self {
+            Self::Fraction([a, b, a_prev, b_prev]) => {
+                let (re, im) = quotient(a, b);
+                let (previous_re, previous_im) = quotient(a_prev, b_prev);
+                (re, im, previous_re, previous_im)
+            }
             Self::PartialSum(c) => {
-                let sum = horner(c, z);
-                (sum, sum - c[2 * QD_ORDER] * z.powu(2 * QD_ORDER as u32))
+                let (re, im) = horner_split(c, zr, zi);
+                let last = c[2 * QD_ORDER] * Complex64::new(zr, zi).powu(2 * QD_ORDER as u32);
+                (re, im, re - last.re, im - last.im)
             }
         };
-        if current.is_finite() && previous.is_finite() {
-            (current, (current - previous).l1_norm())
+        if [re, im, previous_re, previous_im]
+            .iter()
+            .all(|v| v.is_finite())
+        {
+            (re - previous_re).abs() + (im - previous_im).abs()
         } else {
-            (Complex64::new(0.0, 0.0), f64::INFINITY)
+            f64::INFINITY
         }
     }
 }
@@ -384,9 +395,16 @@ mod tests {
         let r = Complex64::new(0.6, 0.2);
         let c: Vec<Complex64> = (0..7).map(|m| r.powu(m)).collect();
         let tail = QdTail::new(&c);
-        let z = Complex64::from_polar(1.0, 0.7);
-        let (value, _) = tail.eval(z);
-        assert!((value - 1.0 / (1.0 - r * z)).norm() < 1e-12);
+        let z: Vec<Complex64> = (0..5)
+            .map(|k| Complex64::from_polar(1.0, 0.7 * k as f64))
+            .collect();
+        let mut real_parts = vec![0.0; z.len()];
+        let (z_re, z_im): (Vec<f64>, Vec<f64>) = z.iter().map(|z| (z.re, z.im)).unzip();
+        tail.add_real_parts(&z_re, &z_im, &mut real_parts);
+        for (value, z) in real_parts.iter().zip(&z) {
+            assert!((value - (1.0 / (1.0 - r * z)).re).abs() < 1e-12);
+            assert!(tail.change(z.re, z.im) < 1e-12);
+        }
     }
 
     #[test]
