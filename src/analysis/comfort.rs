@@ -9,7 +9,7 @@
 use crate::analysis::response::Response;
 use crate::model::half_car::{Derivative, Dof};
 use crate::model::params::Params;
-use crate::numerics::signal::{cumulative_integral, running_rms, RecordStart};
+use crate::numerics::signal::{cumulative_integral, running_rms_of, RecordStart};
 
 /// The running RMS window, s.
 pub const DEFAULT_WINDOW_S: f64 = 1.0;
@@ -54,7 +54,14 @@ pub fn comfort(
     let squared = combined_acceleration_squared(response, params);
     let dt = params.dt_s;
     let cumulative = cumulative_integral(&squared, dt);
-    let running = running_rms(&squared, dt, window_s, RecordStart::AverageSoFar);
+    let running: Vec<f64> = running_rms_of(
+        &cumulative,
+        &squared,
+        dt,
+        window_s,
+        RecordStart::AverageSoFar,
+    )
+    .collect();
     let (max_index, max_av) =
         running.iter().enumerate().fold(
             (0, 0.0_f64),

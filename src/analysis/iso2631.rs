@@ -10,7 +10,7 @@
 
 use crate::analysis::response::Response;
 use crate::model::params::Params;
-use crate::numerics::signal::{running_rms, RecordStart};
+use crate::numerics::signal::{cumulative_integral, running_rms, running_rms_of, RecordStart};
 
 pub use crate::model::iso2631_weighting::{WeightedChannel, Weighting};
 
@@ -54,8 +54,8 @@ impl Evaluation {
         let rms = (trapezoid(2) / duration).sqrt();
         let peak = part.iter().fold(0.0_f64, |acc, v| acc.max(v.abs()));
         let squared: Vec<f64> = part.iter().map(|v| v * v).collect();
-        let mtvv = running_rms(&squared, dt_s, 1.0, RecordStart::ZeroBefore)
-            .into_iter()
+        let cumulative = cumulative_integral(&squared, dt_s);
+        let mtvv = running_rms_of(&cumulative, &squared, dt_s, 1.0, RecordStart::ZeroBefore)
             .fold(0.0_f64, f64::max);
         Self {
             rms,

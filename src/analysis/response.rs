@@ -282,7 +282,12 @@ impl ResponseSolver {
             .collect();
         let closed_forms = plan.closed_forms(&pieces, &t_s, settings.lambda);
 
-        let assembled = plan.assemble(&mut tables.nilt, &mut samples, &closed_forms, &pieces);
+        let assembled = plan.assemble(
+            &mut tables.nilt,
+            &mut samples,
+            (t_s.len(), &closed_forms),
+            &pieces,
+        );
         self.tables = Some(tables);
         self.samples = samples;
         let Assembled {
@@ -443,7 +448,7 @@ impl SingularPlan {
     }
 
     /// The closed-form originals `c t^{−p−1} e^{−λt}/Γ(−p)` of every channel's parts at the
-    /// sample times `t_s`, by [`Channel::index`].
+    /// sample times `t_s`, by [`Channel::index`], each up to its last non-zero sample.
     ///
     /// Pieces that start at the same time share the basis originals, so their coefficients
     /// are summed into one dense matrix (a row per channel) and each sample costs one basis
@@ -459,7 +464,9 @@ impl SingularPlan {
     /// criterion would.
     fn closed_forms(&self, pieces: &[InputPiece], t_s: &[f64], lambda: f64) -> Vec<Vec<f64>> {
         let width = self.basis.len();
-        let mut closed_forms = vec![vec![0.0; t_s.len()]; Channel::COUNT];
+        // Each channel's values up to the last sample where any part still counts (the rest
+        // are zero).
+        let mut closed_forms = vec![Vec::new(); Channel::COUNT];
         let mut basis_values = vec![0.0; width];
         let mut matrix = vec![0.0; Channel::COUNT * width];
         let mut delays: Vec<f64> = pieces.iter().map(|piece| piece.delay_s).collect();
@@ -503,6 +510,9 @@ impl SingularPlan {
                     break;
                 }
                 for (closed, row) in closed_forms.iter_mut().zip(matrix.chunks_exact(width)) {
+                    if closed.len() <= k {
+                        closed.resize(k + 1, 0.0);
+                    }
                     closed[k] += row
                         .iter()
                         .zip(&basis_values)
@@ -520,10 +530,9 @@ impl SingularPlan {
         &self,
         nilt: &mut Nilt,
         samples: &mut [Vec<Complex64>],
-        closed_forms: &[Vec<f64>],
+        (len, closed_forms): (usize, &[Vec<f64>]),
         pieces: &[InputPiece],
     ) -> Result<Assembled, SolveError> {
-        let len = closed_forms[0].len();
         let non_finite = |name: String| SolveError::NonFinite { channel: name };
         let mut values: [[Vec<f64>; 3]; 4] = Default::default();
         let mut error_estimate = [[0.0; 3]; 4];

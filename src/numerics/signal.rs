@@ -31,20 +31,30 @@ pub enum RecordStart {
 /// linear integration, eq. 2); `start` says what it is while `t` is shorter than the window.
 pub fn running_rms(squared: &[f64], dt: f64, window_s: f64, start: RecordStart) -> Vec<f64> {
     let cumulative = cumulative_integral(squared, dt);
+    running_rms_of(&cumulative, squared, dt, window_s, start).collect()
+}
+
+/// [`running_rms`] from the squares' [`cumulative_integral`], sample by sample, for callers
+/// that need the integral too or only the largest value.
+pub fn running_rms_of<'a>(
+    cumulative: &'a [f64],
+    squared: &'a [f64],
+    dt: f64,
+    window_s: f64,
+    start: RecordStart,
+) -> impl Iterator<Item = f64> + 'a {
     let window_steps = ((window_s / dt).round() as usize).max(1);
-    (0..squared.len())
-        .map(|k| {
-            let first = k.saturating_sub(window_steps);
-            let span = match start {
-                RecordStart::AverageSoFar => (k - first) as f64 * dt,
-                RecordStart::ZeroBefore => window_steps as f64 * dt,
-            };
-            match (k > first, start) {
-                (true, _) => ((cumulative[k] - cumulative[first]) / span).max(0.0).sqrt(),
-                // At t = 0 the mean so far is the value itself; over a whole window, nothing.
-                (false, RecordStart::AverageSoFar) => squared[k].sqrt(),
-                (false, RecordStart::ZeroBefore) => 0.0,
-            }
-        })
-        .collect()
+    (0..squared.len()).map(move |k| {
+        let first = k.saturating_sub(window_steps);
+        let span = match start {
+            RecordStart::AverageSoFar => (k - first) as f64 * dt,
+            RecordStart::ZeroBefore => window_steps as f64 * dt,
+        };
+        match (k > first, start) {
+            (true, _) => ((cumulative[k] - cumulative[first]) / span).max(0.0).sqrt(),
+            // At t = 0 the mean so far is the value itself; over a whole window, nothing.
+            (false, RecordStart::AverageSoFar) => squared[k].sqrt(),
+            (false, RecordStart::ZeroBefore) => 0.0,
+        }
+    })
 }
