@@ -130,6 +130,8 @@ pub struct ResponseSolver {
     tables: Option<GridTables>,
     /// Transform samples, one buffer per channel, reused between solves.
     samples: Vec<Vec<Complex64>>,
+    /// The parts' closed forms, one buffer per channel, reused between solves.
+    closed_forms: Vec<Vec<f64>>,
     /// Inversion settings.
     pub settings: NiltSettings,
 }
@@ -225,6 +227,7 @@ impl ResponseSolver {
             planner: FftPlanner::new(),
             tables: None,
             samples: Vec::new(),
+            closed_forms: Vec::new(),
             settings: NiltSettings::default(),
         }
     }
@@ -280,7 +283,8 @@ impl ResponseSolver {
         let t_s: Vec<f64> = (0..params.sample_count())
             .map(|k| k as f64 * params.dt_s)
             .collect();
-        let closed_forms = plan.closed_forms(&pieces, &t_s, settings.lambda);
+        let mut closed_forms = std::mem::take(&mut self.closed_forms);
+        plan.closed_forms(&pieces, &t_s, settings.lambda, &mut closed_forms);
 
         let assembled = plan.assemble(
             &mut tables.nilt,
@@ -290,6 +294,7 @@ impl ResponseSolver {
         );
         self.tables = Some(tables);
         self.samples = samples;
+        self.closed_forms = closed_forms;
         let Assembled {
             values,
             error_estimate,
@@ -448,7 +453,8 @@ impl SingularPlan {
     }
 
     /// The closed-form originals `c t^{−p−1} e^{−λt}/Γ(−p)` of every channel's parts at the
-    /// sample times `t_s`, by [`Channel::index`], each up to its last non-zero sample.
+    /// sample times `t_s` into `closed_forms`, by [`Channel::index`], each up to its last
+    /// non-zero sample.
     ///
     /// Pieces that start at the same time share the basis originals, so their coefficients
     /// are summed into one dense matrix (a row per channel) and each sample costs one basis
@@ -462,11 +468,20 @@ impl SingularPlan {
     /// and [`Channel::COUNT`] times it; against that bound the cut-off is taken
     /// [`Channel::COUNT`] times lower, so the sum runs at least as far as the channel-wise
     /// criterion would.
-    fn closed_forms(&self, pieces: &[InputPiece], t_s: &[f64], lambda: f64) -> Vec<Vec<f64>> {
+    fn closed_forms(
+        &self,
+        pieces: &[InputPiece],
+        t_s: &[f64],
+        lambda: f64,
+        closed_forms: &mut Vec<Vec<f64>>,
+    ) {
         let width = self.basis.len();
         // Each channel's values up to the last sample where any part still counts (the rest
         // are zero).
-        let mut closed_forms = vec![Vec::new(); Channel::COUNT];
+        closed_forms.resize_with(Channel::COUNT, Vec::new);
+        for closed in closed_forms.iter_mut() {
+            closed.clear();
+        }
         let mut basis_values = vec![0.0; width];
         let mut matrix = vec![0.0; Channel::COUNT * width];
         let mut delays: Vec<f64> = pieces.iter().map(|piece| piece.delay_s).collect();
@@ -521,7 +536,6 @@ impl SingularPlan {
                 }
             }
         }
-        closed_forms
     }
 
     /// Inverts the sampled remainders, adds the closed forms back and the parts' values at
