@@ -454,6 +454,7 @@ impl Road {
     /// (paper eq. 27); `Z02` is the paper's `A(s sin φ + ω cos φ)/(s² + ω²)` (eq. 28), or `Z01`
     /// for the delayed model, whose full transform is `e^{−sτ} Z01`. One reciprocal of
     /// `s² + ω²` serves both (this runs for every NILT node).
+    #[inline]
     pub fn transforms(&self, s: Complex64) -> (Complex64, Complex64) {
         let w = self.omega_rad_s;
         let inverse = crate::numerics::series::reciprocal(s * s + w * w);

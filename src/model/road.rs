@@ -177,6 +177,7 @@ impl LaplaceRoad {
 
     /// The undelayed transform of every piece at `s`, into `out` (one per piece). The bump's
     /// is `±U(s)`, `U(s) = (h/2) ω_b² / (s (s² + ω_b²))`.
+    #[inline]
     pub fn transforms(&self, s: Complex64, out: &mut [Complex64]) {
         match self {
             Self::Sine(road) => {
