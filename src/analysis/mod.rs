@@ -4,6 +4,7 @@ pub mod benchmark;
 pub mod comfort;
 pub mod csv;
 pub mod frf;
+mod grid_tables;
 pub mod hysteresis;
 pub mod iso2631;
 pub mod modes;

@@ -8,8 +8,9 @@
 //! before the FFT and added back in closed form, `c t^{−p−1} e^{−λt}/Γ(−p)`. The remainder
 //! decays at least like `s^{floor}` and inverts to near machine precision.
 
-use crate::model::half_car::{Channel, Derivative, Dof, FractionalPowers, HalfCar, Wheel};
-use crate::model::iso2631_weighting::{weighted_accelerations, WeightedChannel, Weighting};
+use crate::analysis::grid_tables::{GridTables, NodeValues};
+use crate::model::half_car::{Channel, Derivative, Dof, HalfCar, Wheel};
+use crate::model::iso2631_weighting::{weighted_accelerations, WeightedChannel};
 use crate::model::params::{ParamError, Params, ValidParams};
 use crate::model::road::{InputPiece, LaplaceRoad};
 use crate::numerics::nilt::{Nilt, NiltGrid};
@@ -150,51 +151,6 @@ impl std::fmt::Debug for ResponseSolver {
     }
 }
 
-/// The parts of a solve that depend on the inversion grid alone.
-struct GridTables {
-    /// The inverter (its FFT plan and `z_k`, `e^{ct_k}` tables).
-    nilt: Nilt,
-    /// `[Wk, Wd, We]` of ISO 2631-1 at every node: fixed functions of `s`, so they are
-    /// evaluated once per grid rather than on every solve.
-    weightings: Vec<[Complex64; 3]>,
-    /// `s^α`, `s^β` at every node for the last α and β.
-    fractional: Option<NodeTable<(f64, f64), FractionalPowers>>,
-    /// The shifted powers `(s_n+λ)^p` of the last basis at every node, node after node.
-    powers: Option<NodeTable<(ShiftedPowerBasis, f64), Complex64>>,
-}
-
-/// Values at every node that depend on the grid and on a key besides: α and β, or the
-/// basis's exponents (which α and β decide) and λ, not on the other parameters. While any
-/// other slider moves they are reused.
-struct NodeTable<K, V> {
-    key: K,
-    values: Vec<V>,
-}
-
-impl<K: PartialEq, V> NodeTable<K, V> {
-    /// The values for `key`, from `slot` if it holds them, else from `evaluate` into it.
-    fn of(slot: &mut Option<Self>, key: K, evaluate: impl FnOnce(&K) -> Vec<V>) -> &[V] {
-        if !matches!(slot, Some(held) if held.key == key) {
-            let values = evaluate(&key);
-            *slot = Some(Self { key, values });
-        }
-        slot.as_ref().map_or(&[], |held| &held.values)
-    }
-}
-
-impl GridTables {
-    fn new(grid: NiltGrid, planner: &mut FftPlanner<f64>) -> Self {
-        Self {
-            nilt: Nilt::new(grid, planner),
-            weightings: (0..grid.sample_count())
-                .map(|n| Weighting::all_at(grid.node(n)))
-                .collect(),
-            fractional: None,
-            powers: None,
-        }
-    }
-}
-
 /// The subtracted parts of one degree of freedom: `parts[derivative][piece]`, each `s^d`
 /// times the displacement's part, and their sparse forms over the common basis.
 struct DofPlan {
@@ -256,29 +212,8 @@ impl ResponseSolver {
             _ => GridTables::new(grid, &mut self.planner),
         };
         let mut samples = std::mem::take(&mut self.samples);
-        let nodes = grid.sample_count();
-        let fractional = NodeTable::of(&mut tables.fractional, (car.alpha, car.beta), |_| {
-            (0..nodes)
-                .map(|n| FractionalPowers::new(grid.node(n), car.alpha, car.beta))
-                .collect()
-        });
-        let key = (plan.basis.clone(), settings.lambda);
-        let powers = NodeTable::of(&mut tables.powers, key, |(basis, lambda)| {
-            let mut values = vec![Complex64::new(0.0, 0.0); nodes * basis.len()];
-            for (n, row) in values.chunks_exact_mut(basis.len().max(1)).enumerate() {
-                basis.fill_laplace(grid.node(n) + lambda, row);
-            }
-            values
-        });
-        plan.sample_remainders(
-            &car,
-            &road,
-            &pieces,
-            params,
-            &grid,
-            (&tables.weightings, fractional, powers),
-            &mut samples,
-        );
+        let at_nodes = tables.nodes(car.alpha, car.beta, &plan.basis, settings.lambda);
+        plan.sample_remainders(&car, &road, &pieces, params, &grid, at_nodes, &mut samples);
 
         let t_s: Vec<f64> = (0..params.sample_count())
             .map(|k| k as f64 * params.dt_s)
@@ -379,8 +314,8 @@ impl SingularPlan {
     /// buffers of the grid's length): `R(s) = X(s) − part(s)` per degree of freedom, then
     /// `s R` and `s² R` for velocity and acceleration (paper eqs. 17–28 give `X(s)`). The
     /// ISO-weighted accelerations `W(s) s² X(s)` fall like `s^{−3}` faster than the
-    /// accelerations and are sampled whole. `tables` holds the weightings `[Wk, Wd, We]` at
-    /// every node, `s^α` and `s^β` there, and the basis powers, node after node.
+    /// accelerations and are sampled whole. `at_nodes` gives the weightings, `s^α`, `s^β` and
+    /// the basis powers at every node.
     #[allow(clippy::too_many_arguments)]
     fn sample_remainders(
         &self,
@@ -389,7 +324,7 @@ impl SingularPlan {
         pieces: &[InputPiece],
         params: &Params,
         grid: &NiltGrid,
-        tables: (&[[Complex64; 3]], &[FractionalPowers], &[Complex64]),
+        at_nodes: NodeValues<'_>,
         samples: &mut Vec<Vec<Complex64>>,
     ) {
         let nodes = grid.sample_count();
@@ -397,7 +332,11 @@ impl SingularPlan {
         for buffer in samples.iter_mut() {
             buffer.resize(nodes, Complex64::new(0.0, 0.0));
         }
-        let (weightings, fractional, powers) = tables;
+        let NodeValues {
+            weightings,
+            fractional,
+            powers,
+        } = at_nodes;
         let width = self.basis.len();
         let mut inputs = vec![Complex64::new(0.0, 0.0); pieces.len()];
         // Each piece's displacement parts, a sparse combination per coordinate.
@@ -481,6 +420,9 @@ impl SingularPlan {
         closed_forms.resize_with(Channel::COUNT, Vec::new);
         for closed in closed_forms.iter_mut() {
             closed.clear();
+        }
+        if width == 0 {
+            return;
         }
         let mut basis_values = vec![0.0; width];
         let mut matrix = vec![0.0; Channel::COUNT * width];
