@@ -29,8 +29,45 @@ pub(crate) struct NodeValues<'a> {
     pub weightings: &'a [[Complex64; 3]],
     /// `s^α`, `s^β`.
     pub fractional: &'a [FractionalPowers],
-    /// The basis powers, node after node (`basis.len()` per node).
-    pub powers: &'a [Complex64],
+    /// The basis powers.
+    pub powers: BasisPowers<'a>,
+}
+
+/// The most basis powers kept for a grid (16 MiB): a long record with many fractional
+/// exponents would need hundreds of MiB, so beyond this they are evaluated at each node.
+const MAX_TABLED_POWERS: usize = 1 << 20;
+
+/// The powers `(s_n+λ)^p` of the subtracted basis at the nodes.
+pub(crate) enum BasisPowers<'a> {
+    /// Tabulated node after node, `width` per node.
+    Table {
+        values: &'a [Complex64],
+        width: usize,
+    },
+    /// Evaluated when asked for.
+    Evaluate {
+        basis: &'a ShiftedPowerBasis,
+        lambda: f64,
+    },
+}
+
+impl BasisPowers<'_> {
+    /// The powers at node `n`, `s = s_n`; `scratch` (of the basis's length) holds them when
+    /// they are evaluated.
+    pub fn at<'b>(
+        &'b self,
+        n: usize,
+        s: Complex64,
+        scratch: &'b mut [Complex64],
+    ) -> &'b [Complex64] {
+        match *self {
+            Self::Table { values, width } => &values[n * width..(n + 1) * width],
+            Self::Evaluate { basis, lambda } => {
+                basis.fill_laplace(s + lambda, scratch);
+                scratch
+            }
+        }
+    }
 }
 
 impl GridTables {
@@ -48,13 +85,13 @@ impl GridTables {
 
     /// The node values for orders `alpha`, `beta` and the subtracted `basis` with shift
     /// `lambda`: those kept from the last solve where these are the same, else evaluated.
-    pub fn nodes(
-        &mut self,
+    pub fn nodes<'a>(
+        &'a mut self,
         alpha: f64,
         beta: f64,
-        basis: &ShiftedPowerBasis,
+        basis: &'a ShiftedPowerBasis,
         lambda: f64,
-    ) -> NodeValues<'_> {
+    ) -> NodeValues<'a> {
         let grid = *self.nilt.grid();
         let nodes = grid.sample_count();
         let fractional = NodeTable::of(&mut self.fractional, (alpha, beta), |_| {
@@ -62,17 +99,21 @@ impl GridTables {
                 .map(|n| FractionalPowers::new(grid.node(n), alpha, beta))
                 .collect()
         });
-        let powers = NodeTable::of(
-            &mut self.powers,
-            (basis.clone(), lambda),
-            |(basis, lambda)| {
-                let mut values = vec![Complex64::new(0.0, 0.0); nodes * basis.len()];
-                for (n, row) in values.chunks_exact_mut(basis.len().max(1)).enumerate() {
+        let width = basis.len();
+        let powers = if nodes * width <= MAX_TABLED_POWERS {
+            let key = (basis.clone(), lambda);
+            let values = NodeTable::of(&mut self.powers, key, |(basis, lambda)| {
+                let mut values = vec![Complex64::new(0.0, 0.0); nodes * width];
+                for (n, row) in values.chunks_exact_mut(width.max(1)).enumerate() {
                     basis.fill_laplace(grid.node(n) + lambda, row);
                 }
                 values
-            },
-        );
+            });
+            BasisPowers::Table { values, width }
+        } else {
+            self.powers = None;
+            BasisPowers::Evaluate { basis, lambda }
+        };
         NodeValues {
             weightings: &self.weightings,
             fractional,
@@ -97,5 +138,46 @@ impl<K: PartialEq, V> NodeTable<K, V> {
             *slot = Some(Self { key, values });
         }
         slot.as_ref().map_or(&[], |held| &held.values)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::numerics::series::{ShiftedPower, SingularPart};
+
+    #[test]
+    fn tabulated_and_evaluated_basis_powers_agree() {
+        let term = |exponent, coefficient| ShiftedPower {
+            exponent,
+            coefficient,
+        };
+        let part = SingularPart {
+            lambda: 10.0,
+            terms: vec![
+                term(-1.5, 1.0),
+                term(-2.0, 2.0),
+                term(-2.3, 3.0),
+                term(-3.5, 4.0),
+            ],
+        };
+        let basis = ShiftedPowerBasis::new([&part]);
+        let grid = NiltGrid::covering(2.0, 0.01, 1e-10);
+        let mut tables = GridTables::new(grid, &mut FftPlanner::new());
+        let tabled = tables.nodes(0.5, 0.5, &basis, 10.0);
+        assert!(matches!(tabled.powers, BasisPowers::Table { .. }));
+        let evaluated = BasisPowers::Evaluate {
+            basis: &basis,
+            lambda: 10.0,
+        };
+        let mut scratch = vec![Complex64::new(0.0, 0.0); basis.len()];
+        let mut other = scratch.clone();
+        for n in 0..grid.sample_count() {
+            let s = grid.node(n);
+            assert_eq!(
+                tabled.powers.at(n, s, &mut scratch),
+                evaluated.at(n, s, &mut other)
+            );
+        }
     }
 }

@@ -337,7 +337,7 @@ impl SingularPlan {
             fractional,
             powers,
         } = at_nodes;
-        let width = self.basis.len();
+        let mut scratch = vec![Complex64::new(0.0, 0.0); self.basis.len()];
         let mut inputs = vec![Complex64::new(0.0, 0.0); pieces.len()];
         // Each piece's displacement parts, a sparse combination per coordinate.
         let parts: Vec<[&BasisCombination; 4]> = (0..pieces.len())
@@ -353,7 +353,7 @@ impl SingularPlan {
             let s = grid.node(n);
             let transfer = car.transfer_with(s, &fractional[n]);
             road.transforms(s, &mut inputs);
-            let powers = &powers[n * width..(n + 1) * width];
+            let powers = powers.at(n, s, &mut scratch);
             let zero = Complex64::new(0.0, 0.0);
             let mut remainders = [zero; 4];
             let mut wholes = [zero; 4];
