@@ -112,7 +112,17 @@ pub struct Nilt {
     z_re: Vec<f64>,
     z_im: Vec<f64>,
     growth: Vec<f64>,
+    /// The same at every [`ESTIMATE_STRIDE`]-th output time, where the tail's error estimate
+    /// is taken, gathered so that the loop over them vectorises; and room for the estimates.
+    strided_z_re: Vec<f64>,
+    strided_z_im: Vec<f64>,
+    strided_growth: Vec<f64>,
+    changes: Vec<f64>,
 }
+
+/// The change between the last two convergents (the tail's error estimate) varies slowly with
+/// t: it is taken on every 16th output time (and the last), the tail itself on all.
+const ESTIMATE_STRIDE: usize = 16;
 
 impl std::fmt::Debug for Nilt {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
@@ -141,15 +151,22 @@ impl Nilt {
         let z: Vec<Complex64> = (0..half)
             .map(|k| Complex64::from_polar(1.0, step_angle * k as f64))
             .collect();
-        let growth = (0..half)
+        let growth: Vec<f64> = (0..half)
             .map(|k| (grid.abscissa * k as f64 * grid.dt).exp() / grid.half_period)
             .collect();
+        let strided = |values: &[f64]| values.iter().step_by(ESTIMATE_STRIDE).copied().collect();
+        let z_re: Vec<f64> = z.iter().map(|z| z.re).collect();
+        let z_im: Vec<f64> = z.iter().map(|z| z.im).collect();
         Self {
             grid,
             fft,
             scratch,
-            z_re: z.iter().map(|z| z.re).collect(),
-            z_im: z.iter().map(|z| z.im).collect(),
+            strided_z_re: strided(&z_re),
+            strided_z_im: strided(&z_im),
+            strided_growth: strided(&growth),
+            changes: Vec::new(),
+            z_re,
+            z_im,
             growth,
         }
     }
@@ -177,14 +194,23 @@ impl Nilt {
         let (head, _) = samples.split_at_mut(n_fft);
         self.fft.process_with_scratch(head, &mut self.scratch);
 
-        // The change between the last two convergents (the tail's error estimate) varies
-        // slowly with t: it is taken on every 16th output time, the tail itself on all.
-        const ESTIMATE_STRIDE: usize = 16;
-        let tail_change = (0..len)
-            .step_by(ESTIMATE_STRIDE)
-            .chain(std::iter::once(len - 1))
-            .map(|k| self.growth[k] * tail.change(self.z_re[k], self.z_im[k]))
-            .fold(0.0_f64, f64::max);
+        let strided = len.div_ceil(ESTIMATE_STRIDE);
+        self.changes.resize(strided, 0.0);
+        tail.changes(
+            &self.strided_z_re[..strided],
+            &self.strided_z_im[..strided],
+            &mut self.changes,
+        );
+        let last = len - 1;
+        let tail_change = self
+            .changes
+            .iter()
+            .zip(&self.strided_growth)
+            .map(|(change, growth)| growth * change)
+            .fold(
+                self.growth[last] * tail.change(self.z_re[last], self.z_im[last]),
+                f64::max,
+            );
         let mut values: Vec<f64> = head[..len].iter().map(|sum| sum.re).collect();
         tail.add_real_parts(&self.z_re[..len], &self.z_im[..len], &mut values);
         let mut peak = 0.0_f64;
@@ -311,9 +337,16 @@ impl QdTail {
         }
     }
 
+    /// [`Self::change`] at each `z_k = z_re[k] + i z_im[k]`, into `out[k]`.
+    fn changes(&self, z_re: &[f64], z_im: &[f64], out: &mut [f64]) {
+        for (slot, (&zr, &zi)) in out.iter_mut().zip(z_re.iter().zip(z_im)) {
+            *slot = self.change(zr, zi);
+        }
+    }
+
     /// The change between the last two convergents at `z = zr + i zi` (the last term, for a
     /// partial sum), in the 1-norm; infinite where either has a pole.
-    #[inline]
+    #[inline(always)]
     fn change(&self, zr: f64, zi: f64) -> f64 {
         let quotient = |a: &[Complex64; 4], b: &[Complex64; 4]| {
             let (a_re, a_im) = horner_split(a, zr, zi);
