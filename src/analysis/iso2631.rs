@@ -45,13 +45,14 @@ impl Evaluation {
         }
         let part = &signal[from..=to];
         let duration = (to - from) as f64 * dt_s;
-        let trapezoid = |power: i32| {
-            part.windows(2)
-                .map(|pair| 0.5 * (pair[0].abs().powi(power) + pair[1].abs().powi(power)))
-                .sum::<f64>()
-                * dt_s
-        };
-        let rms = (trapezoid(2) / duration).sqrt();
+        // The trapezoidal integrals of a_w² and a_w⁴ in one pass: two independent sums.
+        let (mut squares, mut fourth_powers) = (-0.0_f64, -0.0_f64);
+        for pair in part.windows(2) {
+            let (a, b) = (pair[0].abs(), pair[1].abs());
+            squares += 0.5 * (a.powi(2) + b.powi(2));
+            fourth_powers += 0.5 * (a.powi(4) + b.powi(4));
+        }
+        let rms = (squares * dt_s / duration).sqrt();
         let peak = part.iter().fold(0.0_f64, |acc, v| acc.max(v.abs()));
         let squared: Vec<f64> = part.iter().map(|v| v * v).collect();
         let cumulative = cumulative_integral(&squared, dt_s);
@@ -60,7 +61,7 @@ impl Evaluation {
         Self {
             rms,
             mtvv,
-            vdv: trapezoid(4).powf(0.25),
+            vdv: (fourth_powers * dt_s).powf(0.25),
             peak,
             crest_factor: if rms > 0.0 { peak / rms } else { 0.0 },
         }
