@@ -140,11 +140,14 @@ impl Clock for SystemClock {
     }
 }
 
-/// Runs full recomputes, keeping FFT plans.
+/// Runs full recomputes, keeping FFT plans, the solver's tables and buffers, and the FRF grid
+/// between them.
 #[derive(Debug, Default)]
 pub struct Analyzer {
     solver: ResponseSolver,
     planner: Planner,
+    /// The default FRF grid, formed on the first recompute (it never changes).
+    frf_grid: Vec<f64>,
 }
 
 #[derive(Default)]
@@ -220,12 +223,14 @@ impl Analyzer {
         });
         let after_spectra = clock.now_ms();
 
-        let grid = frf::log_grid(
-            frf::DEFAULT_F_MIN_HZ,
-            frf::DEFAULT_F_MAX_HZ,
-            frf::DEFAULT_POINTS,
-        )?;
-        let frf = frf::frf(params, &grid);
+        if self.frf_grid.is_empty() {
+            self.frf_grid = frf::log_grid(
+                frf::DEFAULT_F_MIN_HZ,
+                frf::DEFAULT_F_MAX_HZ,
+                frf::DEFAULT_POINTS,
+            )?;
+        }
+        let frf = frf::frf(params, &self.frf_grid);
         let derived_frf = frf
             .f_hz
             .iter()
