@@ -3,8 +3,8 @@
 //! Time response of the 4 DOF (displacement, velocity, acceleration) with the suspension
 //! travels and tire loads, the spectra of bounce and pitch, the FRF on the default 2000-point
 //! grid with its peaks, the natural frequencies, the paper's running a_v and the ISO 2631
-//! comfort; on the random road also its exact statistics. [`Analyzer`] keeps FFT plans
-//! between calls.
+//! comfort; on the random road also its exact statistics. [`Analyzer`] keeps FFT plans and
+//! what depends only on the grids between calls.
 
 use crate::analysis::comfort::{comfort, Comfort, DEFAULT_WINDOW_S};
 use crate::analysis::frf::{self, Frf, FrfError, FrfPeak};
