@@ -10,7 +10,7 @@
 
 use crate::analysis::response::Response;
 use crate::model::params::Params;
-use crate::numerics::signal::{running_rms, RecordStart};
+use crate::numerics::signal::{cumulative_integral, running_rms, running_rms_of, RecordStart};
 
 pub use crate::model::iso2631_weighting::{WeightedChannel, Weighting};
 
@@ -45,22 +45,23 @@ impl Evaluation {
         }
         let part = &signal[from..=to];
         let duration = (to - from) as f64 * dt_s;
-        let trapezoid = |power: i32| {
-            part.windows(2)
-                .map(|pair| 0.5 * (pair[0].abs().powi(power) + pair[1].abs().powi(power)))
-                .sum::<f64>()
-                * dt_s
-        };
-        let rms = (trapezoid(2) / duration).sqrt();
+        // The trapezoidal integrals of a_w² and a_w⁴ in one pass: two independent sums.
+        let (mut squares, mut fourth_powers) = (-0.0_f64, -0.0_f64);
+        for pair in part.windows(2) {
+            let (a, b) = (pair[0].abs(), pair[1].abs());
+            squares += 0.5 * (a.powi(2) + b.powi(2));
+            fourth_powers += 0.5 * (a.powi(4) + b.powi(4));
+        }
+        let rms = (squares * dt_s / duration).sqrt();
         let peak = part.iter().fold(0.0_f64, |acc, v| acc.max(v.abs()));
         let squared: Vec<f64> = part.iter().map(|v| v * v).collect();
-        let mtvv = running_rms(&squared, dt_s, 1.0, RecordStart::ZeroBefore)
-            .into_iter()
+        let cumulative = cumulative_integral(&squared, dt_s);
+        let mtvv = running_rms_of(&cumulative, &squared, dt_s, 1.0, RecordStart::ZeroBefore)
             .fold(0.0_f64, f64::max);
         Self {
             rms,
             mtvv,
-            vdv: trapezoid(4).powf(0.25),
+            vdv: (fourth_powers * dt_s).powf(0.25),
             peak,
             crest_factor: if rms > 0.0 { peak / rms } else { 0.0 },
         }

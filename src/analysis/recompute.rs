@@ -3,8 +3,8 @@
 //! Time response of the 4 DOF (displacement, velocity, acceleration) with the suspension
 //! travels and tire loads, the spectra of bounce and pitch, the FRF on the default 2000-point
 //! grid with its peaks, the natural frequencies, the paper's running a_v and the ISO 2631
-//! comfort; on the random road also its exact statistics. [`Analyzer`] keeps FFT plans
-//! between calls.
+//! comfort; on the random road also its exact statistics. [`Analyzer`] keeps FFT plans and
+//! what depends only on the grids between calls.
 
 use crate::analysis::comfort::{comfort, Comfort, DEFAULT_WINDOW_S};
 use crate::analysis::frf::{self, Frf, FrfError, FrfPeak};
@@ -165,11 +165,14 @@ impl Clock for SystemClock {
     }
 }
 
-/// Runs full recomputes, keeping FFT plans.
+/// Runs full recomputes, keeping FFT plans, the solver's tables and buffers, and the FRF grid
+/// between them.
 #[derive(Debug, Default)]
 pub struct Analyzer {
     solver: ResponseSolver,
     planner: Planner,
+    /// The default FRF grid, formed on the first recompute (it never changes).
+    frf_grid: Vec<f64>,
 }
 
 #[derive(Default)]
@@ -245,12 +248,14 @@ impl Analyzer {
         });
         let after_spectra = clock.now_ms();
 
-        let grid = frf::log_grid(
-            frf::DEFAULT_F_MIN_HZ,
-            frf::DEFAULT_F_MAX_HZ,
-            frf::DEFAULT_POINTS,
-        )?;
-        let frf = frf::frf(params, &grid);
+        if self.frf_grid.is_empty() {
+            self.frf_grid = frf::log_grid(
+                frf::DEFAULT_F_MIN_HZ,
+                frf::DEFAULT_F_MAX_HZ,
+                frf::DEFAULT_POINTS,
+            )?;
+        }
+        let frf = frf::frf(params, &self.frf_grid);
         let derived_frf = frf
             .f_hz
             .iter()

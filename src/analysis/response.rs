@@ -8,7 +8,8 @@
 //! before the FFT and added back in closed form, `c t^{−p−1} e^{−λt}/Γ(−p)`. The remainder
 //! decays at least like `s^{floor}` and inverts to near machine precision.
 
-use crate::model::half_car::{Channel, Derivative, Dof, FractionalPowers, HalfCar, Wheel};
+use crate::analysis::grid_tables::{GridTables, NodeValues};
+use crate::model::half_car::{Channel, Derivative, Dof, HalfCar, Wheel};
 use crate::model::iso2631_weighting::{weighted_accelerations, WeightedChannel};
 use crate::model::params::{ParamError, Params, ValidParams};
 use crate::model::road::{InputPiece, LaplaceRoad};
@@ -125,11 +126,13 @@ impl Response {
 /// Computes time responses, keeping FFT plans between calls (the app's recompute loop).
 pub struct ResponseSolver {
     planner: FftPlanner<f64>,
-    /// The inverter of the last grid (its FFT plan and `z_k`, `e^{ct_k}` tables), reused while
-    /// the grid stays the same, as it does while a slider moves.
-    nilt: Option<Nilt>,
+    /// What the last grid alone determines, reused while the grid stays the same, as it does
+    /// while a slider moves.
+    tables: Option<GridTables>,
     /// Transform samples, one buffer per channel, reused between solves.
     samples: Vec<Vec<Complex64>>,
+    /// The parts' closed forms, one buffer per channel, reused between solves.
+    closed_forms: Vec<Vec<f64>>,
     /// Inversion settings.
     pub settings: NiltSettings,
 }
@@ -178,8 +181,9 @@ impl ResponseSolver {
     pub fn new() -> Self {
         Self {
             planner: FftPlanner::new(),
-            nilt: None,
+            tables: None,
             samples: Vec::new(),
+            closed_forms: Vec::new(),
             settings: NiltSettings::default(),
         }
     }
@@ -203,29 +207,29 @@ impl ResponseSolver {
         );
         let plan = SingularPlan::new(&car, &road, &pieces, &settings);
 
+        let mut tables = match self.tables.take() {
+            Some(tables) if *tables.nilt.grid() == grid => tables,
+            _ => GridTables::new(grid, &mut self.planner),
+        };
         let mut samples = std::mem::take(&mut self.samples);
-        plan.sample_remainders(
-            &car,
-            &road,
-            &pieces,
-            params,
-            &grid,
-            settings.lambda,
-            &mut samples,
-        );
+        let at_nodes = tables.nodes(car.alpha, car.beta, &plan.basis, settings.lambda);
+        plan.sample_remainders(&car, &road, &pieces, params, &grid, at_nodes, &mut samples);
 
         let t_s: Vec<f64> = (0..params.sample_count())
             .map(|k| k as f64 * params.dt_s)
             .collect();
-        let closed_forms = plan.closed_forms(&pieces, &t_s, settings.lambda);
+        let mut closed_forms = std::mem::take(&mut self.closed_forms);
+        plan.closed_forms(&pieces, &t_s, settings.lambda, &mut closed_forms);
 
-        let mut nilt = match self.nilt.take() {
-            Some(nilt) if *nilt.grid() == grid => nilt,
-            _ => Nilt::new(grid, &mut self.planner),
-        };
-        let assembled = plan.assemble(&mut nilt, &mut samples, &closed_forms, &pieces);
-        self.nilt = Some(nilt);
+        let assembled = plan.assemble(
+            &mut tables.nilt,
+            &mut samples,
+            (t_s.len(), &closed_forms),
+            &pieces,
+        );
+        self.tables = Some(tables);
         self.samples = samples;
+        self.closed_forms = closed_forms;
         let Assembled {
             values,
             error_estimate,
@@ -310,7 +314,8 @@ impl SingularPlan {
     /// buffers of the grid's length): `R(s) = X(s) − part(s)` per degree of freedom, then
     /// `s R` and `s² R` for velocity and acceleration (paper eqs. 17–28 give `X(s)`). The
     /// ISO-weighted accelerations `W(s) s² X(s)` fall like `s^{−3}` faster than the
-    /// accelerations and are sampled whole.
+    /// accelerations and are sampled whole. `at_nodes` gives the weightings, `s^α`, `s^β` and
+    /// the basis powers at every node.
     #[allow(clippy::too_many_arguments)]
     fn sample_remainders(
         &self,
@@ -319,7 +324,7 @@ impl SingularPlan {
         pieces: &[InputPiece],
         params: &Params,
         grid: &NiltGrid,
-        lambda: f64,
+        at_nodes: NodeValues<'_>,
         samples: &mut Vec<Vec<Complex64>>,
     ) {
         let nodes = grid.sample_count();
@@ -327,43 +332,59 @@ impl SingularPlan {
         for buffer in samples.iter_mut() {
             buffer.resize(nodes, Complex64::new(0.0, 0.0));
         }
-        let mut powers = vec![Complex64::new(0.0, 0.0); self.basis.len()];
+        let NodeValues {
+            weightings,
+            fractional,
+            powers,
+        } = at_nodes;
+        let mut scratch = vec![Complex64::new(0.0, 0.0); self.basis.len()];
         let mut inputs = vec![Complex64::new(0.0, 0.0); pieces.len()];
-        let mut delays = vec![Complex64::new(1.0, 0.0); pieces.len()];
+        // Each piece's displacement parts, a sparse combination per coordinate.
+        let parts: Vec<[&BasisCombination; 4]> = (0..pieces.len())
+            .map(|p| {
+                std::array::from_fn(|dof| {
+                    &self.dofs[dof].combinations[Derivative::Displacement as usize][p]
+                })
+            })
+            .collect();
         // `n` is the node number (it gives s), not just an index into `samples`.
         #[allow(clippy::needless_range_loop)]
         for n in 0..nodes {
             let s = grid.node(n);
-            let fractional = FractionalPowers::new(s, car.alpha, car.beta);
-            let transfer = car.transfer_with(s, &fractional);
+            let transfer = car.transfer_with(s, &fractional[n]);
             road.transforms(s, &mut inputs);
-            for (delay, piece) in delays.iter_mut().zip(pieces) {
-                *delay = if piece.delay_s > 0.0 {
-                    (-s * piece.delay_s).exp()
-                } else {
-                    Complex64::new(1.0, 0.0)
-                };
-            }
-            self.basis.fill_laplace(s + lambda, &mut powers);
-            let s_squared = s * s;
-            let mut accelerations = [Complex64::new(0.0, 0.0); 4];
-            for (dof, plan) in Dof::ALL.into_iter().zip(&self.dofs) {
-                let mut remainder = Complex64::new(0.0, 0.0);
-                let mut whole = Complex64::new(0.0, 0.0);
-                for (p, piece) in pieces.iter().enumerate() {
-                    let response = transfer[piece.wheel as usize][dof as usize] * inputs[p];
-                    remainder +=
-                        delays[p] * (response - plan.combinations[0][p].combine_complex(&powers));
-                    whole += delays[p] * response;
+            let powers = powers.at(n, s, &mut scratch);
+            let zero = Complex64::new(0.0, 0.0);
+            let mut remainders = [zero; 4];
+            let mut wholes = [zero; 4];
+            for ((piece, parts), &input) in pieces.iter().zip(&parts).zip(&inputs) {
+                let column = &transfer[piece.wheel as usize];
+                // An undelayed piece's factor is 1: its product is left out.
+                let delay = (piece.delay_s > 0.0).then(|| (-s * piece.delay_s).exp());
+                for dof in 0..4 {
+                    let response = column[dof] * input;
+                    let remainder = response - parts[dof].combine_complex(powers);
+                    match delay {
+                        Some(delay) => {
+                            remainders[dof] += delay * remainder;
+                            wholes[dof] += delay * response;
+                        }
+                        None => {
+                            remainders[dof] += remainder;
+                            wholes[dof] += response;
+                        }
+                    }
                 }
+            }
+            let s_squared = s * s;
+            for (dof, remainder) in Dof::ALL.into_iter().zip(remainders) {
                 let at = |derivative| Channel { dof, derivative }.index();
                 samples[at(Derivative::Displacement)][n] = remainder;
                 samples[at(Derivative::Velocity)][n] = s * remainder;
                 samples[at(Derivative::Acceleration)][n] = s_squared * remainder;
-                accelerations[dof as usize] = s_squared * whole;
             }
-            let [bounce, pitch, _, _] = accelerations;
-            let weighted = weighted_accelerations(s, bounce, pitch, params);
+            let (bounce, pitch) = (s_squared * wholes[0], s_squared * wholes[1]);
+            let weighted = weighted_accelerations(weightings[n], bounce, pitch, params);
             for (channel, value) in WeightedChannel::ALL.into_iter().zip(weighted) {
                 samples[weighted_buffer(channel)][n] = value;
             }
@@ -371,41 +392,92 @@ impl SingularPlan {
     }
 
     /// The closed-form originals `c t^{−p−1} e^{−λt}/Γ(−p)` of every channel's parts at the
-    /// sample times `t_s`, by [`Channel::index`].
+    /// sample times `t_s` into `closed_forms`, by [`Channel::index`], each up to its last
+    /// non-zero sample.
+    ///
+    /// Pieces that start at the same time share the basis originals, so their coefficients
+    /// are summed into one dense matrix (a row per channel) and each sample costs one basis
+    /// evaluation and one matrix–vector product.
     ///
     /// They carry large coefficients (powers of λ and of the system's frequencies) that cancel
-    /// against the remainder near `t = 0`. They are summed until their size (`Σ|c_i b_i(t)|`)
-    /// has fallen below 1e−17 of the largest it took, far below the inversion's own rounding:
-    /// past the first `1/λ` seconds `e^{−λt}` decays faster than any `t^q` grows.
-    fn closed_forms(&self, pieces: &[InputPiece], t_s: &[f64], lambda: f64) -> Vec<Vec<f64>> {
-        let mut closed_forms = vec![vec![0.0; t_s.len()]; Channel::COUNT];
-        let mut basis_values = vec![0.0; self.basis.len()];
-        for (p, piece) in pieces.iter().enumerate() {
+    /// against the remainder near `t = 0`. They are summed until their size has fallen below
+    /// 1e−17 of the largest it took, far below the inversion's own rounding: past the first
+    /// `1/λ` seconds `e^{−λt}` decays faster than any `t^q` grows. The size is bounded by
+    /// `Σ_i max_channel |c_i| b_i(t)`, which lies between the largest channel's `Σ|c_i b_i(t)|`
+    /// and [`Channel::COUNT`] times it; against that bound the cut-off is taken
+    /// [`Channel::COUNT`] times lower, so the sum runs at least as far as the channel-wise
+    /// criterion would.
+    fn closed_forms(
+        &self,
+        pieces: &[InputPiece],
+        t_s: &[f64],
+        lambda: f64,
+        closed_forms: &mut Vec<Vec<f64>>,
+    ) {
+        let width = self.basis.len();
+        // Each channel's values up to the last sample where any part still counts (the rest
+        // are zero).
+        closed_forms.resize_with(Channel::COUNT, Vec::new);
+        for closed in closed_forms.iter_mut() {
+            closed.clear();
+        }
+        if width == 0 {
+            return;
+        }
+        let mut basis_values = vec![0.0; width];
+        let mut matrix = vec![0.0; Channel::COUNT * width];
+        let mut delays: Vec<f64> = pieces.iter().map(|piece| piece.delay_s).collect();
+        delays.sort_by(f64::total_cmp);
+        delays.dedup();
+        for delay_s in delays {
+            matrix.fill(0.0);
+            for (p, _) in pieces
+                .iter()
+                .enumerate()
+                .filter(|(_, piece)| piece.delay_s == delay_s)
+            {
+                for (channel, row) in Channel::ALL.into_iter().zip(matrix.chunks_exact_mut(width)) {
+                    self.dofs[channel.dof as usize].combinations[channel.derivative as usize][p]
+                        .add_to(row);
+                }
+            }
+            let bound: Vec<f64> = (0..width)
+                .map(|i| {
+                    matrix
+                        .iter()
+                        .skip(i)
+                        .step_by(width)
+                        .fold(0.0_f64, |m, c| m.max(c.abs()))
+                })
+                .collect();
             let mut largest = 0.0_f64;
             for (k, &t) in t_s.iter().enumerate() {
-                let local = t - piece.delay_s;
+                let local = t - delay_s;
                 if local <= 0.0 {
                     continue;
                 }
                 self.basis.fill_time(local, lambda, &mut basis_values);
-                let size = self
-                    .dofs
+                let size: f64 = bound
                     .iter()
-                    .flat_map(|plan| plan.combinations.iter())
-                    .map(|combination| combination[p].combine_abs(&basis_values))
-                    .fold(0.0_f64, f64::max);
+                    .zip(&basis_values)
+                    .map(|(c, b)| c * b.abs())
+                    .sum();
                 largest = largest.max(size);
-                if size < 1e-17 * largest && lambda * local > 1.0 {
+                if size < 1e-17 / Channel::COUNT as f64 * largest && lambda * local > 1.0 {
                     break;
                 }
-                for channel in Channel::ALL {
-                    let combination =
-                        &self.dofs[channel.dof as usize].combinations[channel.derivative as usize];
-                    closed_forms[channel.index()][k] += combination[p].combine_real(&basis_values);
+                for (closed, row) in closed_forms.iter_mut().zip(matrix.chunks_exact(width)) {
+                    if closed.len() <= k {
+                        closed.resize(k + 1, 0.0);
+                    }
+                    closed[k] += row
+                        .iter()
+                        .zip(&basis_values)
+                        .map(|(c, b)| c * b)
+                        .sum::<f64>();
                 }
             }
         }
-        closed_forms
     }
 
     /// Inverts the sampled remainders, adds the closed forms back and the parts' values at
@@ -414,10 +486,9 @@ impl SingularPlan {
         &self,
         nilt: &mut Nilt,
         samples: &mut [Vec<Complex64>],
-        closed_forms: &[Vec<f64>],
+        (len, closed_forms): (usize, &[Vec<f64>]),
         pieces: &[InputPiece],
     ) -> Result<Assembled, SolveError> {
-        let len = closed_forms[0].len();
         let non_finite = |name: String| SolveError::NonFinite { channel: name };
         let mut values: [[Vec<f64>; 3]; 4] = Default::default();
         let mut error_estimate = [[0.0; 3]; 4];

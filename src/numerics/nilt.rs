@@ -107,12 +107,22 @@ pub struct Nilt {
     grid: NiltGrid,
     fft: Arc<dyn Fft<f64>>,
     scratch: Vec<Complex64>,
-    /// `z_k = e^{−2πik/N}`, its powers `[1, z_k, …, z_k⁷]` and `e^{ct_k}/T` for the output
-    /// window, shared by all channels.
-    z: Vec<Complex64>,
-    z_powers: Vec<[Complex64; 8]>,
+    /// `z_k = e^{−2πik/N}` for the output window as separate real and imaginary parts (the
+    /// tail's loop over them vectorises), and `e^{ct_k}/T`; shared by all channels.
+    z_re: Vec<f64>,
+    z_im: Vec<f64>,
     growth: Vec<f64>,
+    /// The same at every [`ESTIMATE_STRIDE`]-th output time, where the tail's error estimate
+    /// is taken, gathered so that the loop over them vectorises; and room for the estimates.
+    strided_z_re: Vec<f64>,
+    strided_z_im: Vec<f64>,
+    strided_growth: Vec<f64>,
+    changes: Vec<f64>,
 }
+
+/// The change between the last two convergents (the tail's error estimate) varies slowly with
+/// t: it is taken on every 16th output time (and the last), the tail itself on all.
+const ESTIMATE_STRIDE: usize = 16;
 
 impl std::fmt::Debug for Nilt {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
@@ -141,16 +151,22 @@ impl Nilt {
         let z: Vec<Complex64> = (0..half)
             .map(|k| Complex64::from_polar(1.0, step_angle * k as f64))
             .collect();
-        let z_powers = z.iter().map(|&zk| powers_of(zk)).collect();
-        let growth = (0..half)
+        let growth: Vec<f64> = (0..half)
             .map(|k| (grid.abscissa * k as f64 * grid.dt).exp() / grid.half_period)
             .collect();
+        let strided = |values: &[f64]| values.iter().step_by(ESTIMATE_STRIDE).copied().collect();
+        let z_re: Vec<f64> = z.iter().map(|z| z.re).collect();
+        let z_im: Vec<f64> = z.iter().map(|z| z.im).collect();
         Self {
             grid,
             fft,
             scratch,
-            z,
-            z_powers,
+            strided_z_re: strided(&z_re),
+            strided_z_im: strided(&z_im),
+            strided_growth: strided(&growth),
+            changes: Vec::new(),
+            z_re,
+            z_im,
             growth,
         }
     }
@@ -173,31 +189,39 @@ impl Nilt {
         let len = len.min(grid.output_len);
         debug_assert_eq!(samples.len(), grid.sample_count());
         let f0 = samples[0].re;
-        let magnitude_sum: f64 = samples.iter().map(|s| s.l1_norm()).sum();
+        let magnitude_sum = l1_sum(samples);
         let tail = QdTail::new(&samples[n_fft..]);
         let (head, _) = samples.split_at_mut(n_fft);
         self.fft.process_with_scratch(head, &mut self.scratch);
 
-        // The change between the last two convergents (the tail's error estimate) varies
-        // slowly with t: it is taken on every 16th output time, the tail itself on all.
-        const ESTIMATE_STRIDE: usize = 16;
-        let tail_change = (0..len)
-            .step_by(ESTIMATE_STRIDE)
-            .chain(std::iter::once(len - 1))
-            .map(|k| self.growth[k] * tail.eval(self.z[k]).1)
-            .fold(0.0_f64, f64::max);
-        let values: Vec<f64> = head
+        let strided = len.div_ceil(ESTIMATE_STRIDE);
+        self.changes.resize(strided, 0.0);
+        tail.changes(
+            &self.strided_z_re[..strided],
+            &self.strided_z_im[..strided],
+            &mut self.changes,
+        );
+        let last = len - 1;
+        let tail_change = self
+            .changes
             .iter()
-            .zip(&self.z_powers)
-            .zip(&self.growth)
-            .take(len)
-            .map(|((sum, powers), &growth)| growth * ((sum + tail.value(powers)).re - 0.5 * f0))
-            .collect();
-        let mut values = values;
+            .zip(&self.strided_growth)
+            .map(|(change, growth)| growth * change)
+            .fold(
+                self.growth[last] * tail.change(self.z_re[last], self.z_im[last]),
+                f64::max,
+            );
+        let mut values: Vec<f64> = head[..len].iter().map(|sum| sum.re).collect();
+        tail.add_real_parts(&self.z_re[..len], &self.z_im[..len], &mut values);
+        let mut peak = 0.0_f64;
+        for (value, &growth) in values.iter_mut().zip(&self.growth) {
+            *value = growth * (*value - 0.5 * f0);
+            peak = peak.max(value.abs());
+        }
         if let Some(first) = values.first_mut() {
             *first *= 2.0;
+            peak = peak.max(first.abs());
         }
-        let peak = values.iter().fold(0.0_f64, |acc, v| acc.max(v.abs()));
         let last_growth = self.growth[len.saturating_sub(1)];
         let rounding = f64::EPSILON * last_growth * magnitude_sum;
         Inverted {
@@ -218,32 +242,31 @@ enum QdTail {
     PartialSum([Complex64; 2 * QD_ORDER + 1]),
 }
 
-/// `Σ c_i z^i` from precomputed powers `[1, z, z², …]`.
-#[inline]
-fn dot<const N: usize>(coefficients: &[Complex64; N], powers: &[Complex64; 8]) -> Complex64 {
-    let mut sum = Complex64::new(0.0, 0.0);
-    for i in 0..N {
-        sum += coefficients[i] * powers[i];
+/// `Σ |re| + |im|` over `samples`, in four interleaved partial sums so that the additions do
+/// not wait on each other (it feeds only the error estimate).
+fn l1_sum(samples: &[Complex64]) -> f64 {
+    let mut partial = [0.0_f64; 4];
+    let chunks = samples.chunks_exact(4);
+    let rest: f64 = chunks.remainder().iter().map(|s| s.l1_norm()).sum();
+    for chunk in chunks {
+        for (sum, sample) in partial.iter_mut().zip(chunk) {
+            *sum += sample.l1_norm();
+        }
     }
-    sum
+    partial.iter().sum::<f64>() + rest
 }
 
-/// `a / b` with one real division (num-complex's `/` takes two).
-#[inline]
-fn divide(a: Complex64, b: Complex64) -> Complex64 {
-    let inverse_norm = 1.0 / b.norm_sqr();
-    Complex64::new(
-        (a.re * b.re + a.im * b.im) * inverse_norm,
-        (a.im * b.re - a.re * b.im) * inverse_norm,
-    )
-}
-
-fn powers_of(z: Complex64) -> [Complex64; 8] {
-    let mut powers = [Complex64::new(1.0, 0.0); 8];
-    for i in 1..8 {
-        powers[i] = powers[i - 1] * z;
+/// `Σ c_i z^i` by Horner's rule at `z = zr + i zi`, in real arithmetic, as `(re, im)`.
+#[inline(always)]
+fn horner_split<const N: usize>(c: &[Complex64; N], zr: f64, zi: f64) -> (f64, f64) {
+    let (mut re, mut im) = (c[N - 1].re, c[N - 1].im);
+    for coefficient in c[..N - 1].iter().rev() {
+        (re, im) = (
+            re * zr - im * zi + coefficient.re,
+            re * zi + im * zr + coefficient.im,
+        );
     }
-    powers
+    (re, im)
 }
 
 impl QdTail {
@@ -280,38 +303,79 @@ impl QdTail {
         Self::Fraction([a, b, a_prev, b_prev])
     }
 
-    /// The tail at `z`, given `[1, z, z², …]` (zero if the fraction has a pole there).
-    #[inline]
-    fn value(&self, z_powers: &[Complex64; 8]) -> Complex64 {
-        let current = match self {
-            Self::Fraction([a, b, _, _]) => divide(dot(a, z_powers), dot(b, z_powers)),
-            Self::PartialSum(c) => dot(c, z_powers),
-        };
-        if current.is_finite() {
-            current
-        } else {
-            Complex64::new(0.0, 0.0)
+    /// Adds the real part of the tail at each `z_k = z_re[k] + i z_im[k]` to `out[k]` (nothing
+    /// where the fraction has a pole). Written out in real arithmetic over separate real and
+    /// imaginary parts so that the loop over `k` vectorises: it runs for every output sample of
+    /// every channel.
+    fn add_real_parts(&self, z_re: &[f64], z_im: &[f64], out: &mut [f64]) {
+        let points = out.iter_mut().zip(z_re.iter().zip(z_im));
+        match self {
+            Self::Fraction([a, b, _, _]) => {
+                for (slot, (&zr, &zi)) in points {
+                    let (a_re, a_im) = horner_split(a, zr, zi);
+                    let (b_re, b_im) = horner_split(b, zr, zi);
+                    let inverse_norm = 1.0 / (b_re * b_re + b_im * b_im);
+                    let re = (a_re * b_re + a_im * b_im) * inverse_norm;
+                    let im = (a_im * b_re - a_re * b_im) * inverse_norm;
+                    *slot += if re.is_finite() && im.is_finite() {
+                        re
+                    } else {
+                        0.0
+                    };
+                }
+            }
+            Self::PartialSum(c) => {
+                for (slot, (&zr, &zi)) in points {
+                    let (re, im) = horner_split(c, zr, zi);
+                    *slot += if re.is_finite() && im.is_finite() {
+                        re
+                    } else {
+                        0.0
+                    };
+                }
+            }
         }
     }
 
-    /// The tail at `z` and the change between the last two convergents.
-    fn eval(&self, z: Complex64) -> (Complex64, f64) {
-        let powers = powers_of(z);
-        let (current, previous) = match self {
-            Self::Fraction([a, b, a_prev, b_prev]) => (
-                divide(dot(a, &powers), dot(b, &powers)),
-                divide(dot(a_prev, &powers), dot(b_prev, &powers)),
-            ),
-            // The estimate of a partial sum is its last term.
+    /// [`Self::change`] at each `z_k = z_re[k] + i z_im[k]`, into `out[k]`.
+    fn changes(&self, z_re: &[f64], z_im: &[f64], out: &mut [f64]) {
+        for (slot, (&zr, &zi)) in out.iter_mut().zip(z_re.iter().zip(z_im)) {
+            *slot = self.change(zr, zi);
+        }
+    }
+
+    /// The change between the last two convergents at `z = zr + i zi` (the last term, for a
+    /// partial sum), in the 1-norm; infinite where either has a pole.
+    #[inline(always)]
+    fn change(&self, zr: f64, zi: f64) -> f64 {
+        let quotient = |a: &[Complex64; 4], b: &[Complex64; 4]| {
+            let (a_re, a_im) = horner_split(a, zr, zi);
+            let (b_re, b_im) = horner_split(b, zr, zi);
+            let inverse_norm = 1.0 / (b_re * b_re + b_im * b_im);
+            (
+                (a_re * b_re + a_im * b_im) * inverse_norm,
+                (a_im * b_re - a_re * b_im) * inverse_norm,
+            )
+        };
+        let (re, im, previous_re, previous_im) = match self {
+            Self::Fraction([a, b, a_prev, b_prev]) => {
+                let (re, im) = quotient(a, b);
+                let (previous_re, previous_im) = quotient(a_prev, b_prev);
+                (re, im, previous_re, previous_im)
+            }
             Self::PartialSum(c) => {
-                let sum = dot(c, &powers);
-                (sum, sum - c[2 * QD_ORDER] * powers[2 * QD_ORDER])
+                let (re, im) = horner_split(c, zr, zi);
+                let last = c[2 * QD_ORDER] * Complex64::new(zr, zi).powu(2 * QD_ORDER as u32);
+                (re, im, re - last.re, im - last.im)
             }
         };
-        if current.is_finite() && previous.is_finite() {
-            (current, (current - previous).l1_norm())
+        if [re, im, previous_re, previous_im]
+            .iter()
+            .all(|v| v.is_finite())
+        {
+            (re - previous_re).abs() + (im - previous_im).abs()
         } else {
-            (Complex64::new(0.0, 0.0), f64::INFINITY)
+            f64::INFINITY
         }
     }
 }
@@ -364,9 +428,16 @@ mod tests {
         let r = Complex64::new(0.6, 0.2);
         let c: Vec<Complex64> = (0..7).map(|m| r.powu(m)).collect();
         let tail = QdTail::new(&c);
-        let z = Complex64::from_polar(1.0, 0.7);
-        let (value, _) = tail.eval(z);
-        assert!((value - 1.0 / (1.0 - r * z)).norm() < 1e-12);
+        let z: Vec<Complex64> = (0..5)
+            .map(|k| Complex64::from_polar(1.0, 0.7 * k as f64))
+            .collect();
+        let mut real_parts = vec![0.0; z.len()];
+        let (z_re, z_im): (Vec<f64>, Vec<f64>) = z.iter().map(|z| (z.re, z.im)).unzip();
+        tail.add_real_parts(&z_re, &z_im, &mut real_parts);
+        for (value, z) in real_parts.iter().zip(&z) {
+            assert!((value - (1.0 / (1.0 - r * z)).re).abs() < 1e-12);
+            assert!(tail.change(z.re, z.im) < 1e-12);
+        }
     }
 
     #[test]
