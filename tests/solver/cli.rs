@@ -329,6 +329,7 @@ const ONE_RUN_PER_COMMAND: &[&[&str]] = &[
         "1",
     ],
     &["bench", "--runs", "1", "--t-end", "1"],
+    &["digest", "--t-end", "1"],
     &["study", "--list"],
     &["reproduce"],
     &["help"],
@@ -500,4 +501,36 @@ fn a_closed_output_pipe_stops_the_command_quietly() {
     let stderr = String::from_utf8_lossy(&output.stderr);
     assert!(stderr.is_empty(), "{stderr}");
     assert_eq!(output.status.code(), Some(0));
+}
+
+/// `digest` against the same run's CSV: the sum of squares of the bounce column, summed here
+/// from the printed values (shortest round-trip form, so exact to the last bit).
+#[test]
+fn the_digest_sums_the_squares_of_the_printed_channels() {
+    let (code, csv, stderr) = cli(&["response", "--alpha", "0.7", "--t-end", "2"]);
+    assert_eq!(code, 0, "{stderr}");
+    let mut lines = csv.lines();
+    let header: Vec<&str> = lines.next().expect("a header").split(',').collect();
+    let column = header
+        .iter()
+        .position(|&name| name == "zc_m")
+        .expect("zc_m");
+    let from_csv: f64 = lines
+        .map(|line| {
+            line.split(',')
+                .nth(column)
+                .expect("a cell")
+                .parse::<f64>()
+                .expect("a number")
+        })
+        .map(|value| value * value)
+        .sum();
+    let (code, json, stderr) = cli(&["digest", "--alpha", "0.7", "--t-end", "2"]);
+    assert_eq!(code, 0, "{stderr}");
+    let digest: serde_json::Value = serde_json::from_str(&json).expect("JSON");
+    let from_digest = digest["zc"].as_f64().expect("the bounce channel's key");
+    assert!(
+        (from_digest - from_csv).abs() <= 1e-12 * from_csv,
+        "{from_digest} against {from_csv}"
+    );
 }
