@@ -137,6 +137,30 @@ impl Bench {
     }
 }
 
+impl Bench {
+    /// Records the frame (see [`Bench::record`], `frame` its start and its `ui` time, ms), logs
+    /// the result once it is in, and asks for the next frame while the bench runs.
+    pub fn end_frame(
+        &mut self,
+        ctx: &egui::Context,
+        frame_cpu_ms: Option<f64>,
+        frame: (f64, f64),
+        recomputes_ms: &[f64],
+        shown: &[Params],
+    ) {
+        if let Some(line) = self.record(frame_cpu_ms, frame.0, frame.1, recomputes_ms, shown) {
+            emit(&line);
+            // Natively the bench is a command (`fracride --bench`): it ends once it has
+            // reported. In the browser the page stays, for a look at the final state.
+            #[cfg(not(target_arch = "wasm32"))]
+            ctx.send_viewport_cmd(egui::ViewportCommand::Close);
+        }
+        if !self.finished {
+            ctx.request_repaint();
+        }
+    }
+}
+
 /// The `q` quantile of `values` by the nearest-rank method (`null` in the JSON when empty).
 fn percentile(values: &[f64], q: f64) -> Option<f64> {
     if values.is_empty() {

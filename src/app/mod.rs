@@ -10,6 +10,11 @@
 //! The same struct runs natively (`eframe::run_native`), in the browser (`eframe::WebRunner`)
 //! and headless in the `egui_kittest` tests, which call [`FracrideApp::ui`].
 //!
+//! This file is a little over 600 lines on purpose: it is the one `impl FracrideApp`, the
+//! only code that changes the app's state as a whole (a study, an experiment, a link, a pin),
+//! so that a reader sees every field's writers in one place; the views, the teaching layer,
+//! the results and the engine each live in their own files and are handed what they draw.
+//!
 
 mod bench;
 mod car_scene;
@@ -101,9 +106,6 @@ pub struct FracrideApp {
     teaching: Teaching,
     /// Whether the next frame makes the compute worker panic (a `dev` link's `crash-worker`).
     crash_worker: bool,
-    /// Whether the first result's digest has been logged (the browser test compares it with
-    /// a native build's).
-    digest_logged: bool,
 }
 
 impl Default for FracrideApp {
@@ -135,7 +137,6 @@ impl FracrideApp {
             bench,
             study: None,
             crash_worker: false,
-            digest_logged: false,
         };
         if let Some(key) = &options.study {
             // An unknown name gets the link's note (the web passes it in the link as well).
@@ -281,16 +282,7 @@ impl FracrideApp {
         self.results
             .refresh(ui.ctx(), &self.params, &self.sweep, &extra, start_ms);
         self.update_ghost();
-        if !self.digest_logged {
-            if let Some(analysis) = self.results.current() {
-                let digest = serde_json::json!({
-                    "fragment": url_state::fragment(&analysis.params),
-                    "digest": analysis.digest(),
-                });
-                log_line(&format!("fracride_digest={digest}"));
-                self.digest_logged = true;
-            }
-        }
+        self.results.log_first_digest();
         if let Some(loaded) = &mut self.study {
             if !loaded.keep_in_step(&self.sweep, &self.params, &mut self.results) {
                 self.study = None;
@@ -331,22 +323,14 @@ impl FracrideApp {
                 .iter()
                 .map(|run| run.analysis.params)
                 .collect();
-            if let Some(line) = bench.record(
+            let recomputes = self.results.engine.frame_recompute_ms();
+            bench.end_frame(
+                ui.ctx(),
                 frame_cpu_ms,
-                start_ms,
-                ui_ms,
-                self.results.engine.frame_recompute_ms(),
+                (start_ms, ui_ms),
+                recomputes,
                 &shown,
-            ) {
-                bench::emit(&line);
-                // Natively the bench is a command (`fracride --bench`): it ends once it has
-                // reported. In the browser the page stays, for a look at the final state.
-                #[cfg(not(target_arch = "wasm32"))]
-                ui.ctx().send_viewport_cmd(egui::ViewportCommand::Close);
-            }
-            if !bench.finished() {
-                ui.ctx().request_repaint();
-            }
+            );
         }
     }
 

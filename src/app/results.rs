@@ -65,6 +65,8 @@ pub struct Results {
     /// frames, newest first: while a slider is dragged, the newest of them with a result is
     /// shown until the result for the latest arrives.
     recent: Vec<VecDeque<Params>>,
+    /// Whether the first result's digest has been logged.
+    digest_logged: bool,
 }
 
 impl Results {
@@ -86,6 +88,22 @@ impl Results {
         self.sweep_slots
             .iter()
             .map(|slot| (slot.value, slot.shown.as_ref()))
+    }
+
+    /// Logs the digest of the first current result once (`fracride_digest=…` in the browser
+    /// console, which the browser test compares with a native build's).
+    pub fn log_first_digest(&mut self) {
+        if self.digest_logged {
+            return;
+        }
+        if let Some(analysis) = &self.current {
+            let digest = serde_json::json!({
+                "fragment": super::url_state::fragment(&analysis.params),
+                "digest": analysis.digest(),
+            });
+            super::console::log_line(&format!("fracride_digest={digest}"));
+            self.digest_logged = true;
+        }
     }
 
     /// Whether every run shows the result for the current parameters.
