@@ -1,5 +1,5 @@
-//! The full default recompute (what the app does on every slider move) and its parts, and
-//! the full recompute on the random road and over the bump.
+//! The full default recompute (what the app does on every slider move) and its parts, the
+//! full recompute while α changes, and the full recompute on the random road and over the bump.
 //!
 //! `cargo bench --bench recompute`; `fracride-cli bench` prints the same median as JSON.
 
@@ -15,6 +15,18 @@ fn recompute(c: &mut Criterion) {
     let mut analyzer = Analyzer::new();
     c.bench_function("full default recompute", |b| {
         b.iter(|| analyzer.analyze(black_box(&params)).expect("valid"))
+    });
+    // α changes on every call, as while its slider moves: the node tables that depend on the
+    // orders are refilled each time.
+    let orders = [0.5, 0.505].map(|alpha| Params { alpha, ..params });
+    let mut call = 0;
+    c.bench_function("full recompute, α changing every call", |b| {
+        b.iter(|| {
+            call += 1;
+            analyzer
+                .analyze(black_box(&orders[call % 2]))
+                .expect("valid")
+        })
     });
     let mut solver = ResponseSolver::new();
     let valid = params.validate().expect("the defaults are valid");
