@@ -35,6 +35,6 @@ pub mod numerics;
 pub use analysis::response::Response;
 pub use model::half_car::Derivative;
 pub use model::params::{
-    ChoiceId, ParamError, ParamId, Params, RearInput, RoadClass, RoadProfile, ValidParams, CHOICES,
-    PARAMS,
+    ChoiceId, InRangeParams, ParamError, ParamId, Params, RearInput, RoadClass, RoadProfile,
+    ValidParams, CHOICES, PARAMS,
 };

@@ -1,7 +1,7 @@
 //! Frequency response functions `H(ω) = M(iω)⁻¹F(ω)` (paper eq. 29) and their peaks.
 
 use crate::model::half_car::{Dof, HalfCar, Wheel};
-use crate::model::params::{ParamError, Params, ValidParams};
+use crate::model::params::ValidParams;
 use num_complex::Complex64;
 use std::f64::consts::PI;
 
@@ -196,27 +196,4 @@ fn golden_max(f: impl Fn(f64) -> f64, mut lo: f64, mut hi: f64) -> (f64, f64) {
     } else {
         (x2, f2)
     }
-}
-
-/// The complex steady-state gains at the excitation frequency `ω = Bv`: in the steady state
-/// each degree of freedom is `Im[g e^{iωt}]` with `g = A (H_front(iω) + H_rear(iω) e^{iψ})`,
-/// where `ψ` is the rear input's phase relative to the front one (`+B(a+b)` for the paper's
-/// model, `−ωτ` for the delayed one).
-pub fn steady_state_gains(car: &HalfCar, params: &Params) -> [Complex64; 4] {
-    let h = frf_at(car, params.excitation_hz());
-    let phase = match params.rear_input {
-        crate::model::params::RearInput::PaperPhaseLead => params.rear_phase_rad(),
-        crate::model::params::RearInput::Delayed => {
-            -params.excitation_omega_rad_s() * params.rear_delay_s()
-        }
-    };
-    let rear_factor = Complex64::from_polar(1.0, phase);
-    std::array::from_fn(|dof| (h[2 * dof] + h[2 * dof + 1] * rear_factor) * params.amplitude_m)
-}
-
-/// The steady-state amplitudes `|g|` of [`steady_state_gains`] (m, rad), for parameters not
-/// yet checked (the app's experiments try values of their own).
-pub fn steady_state_amplitudes(params: &Params) -> Result<[f64; 4], ParamError> {
-    let params = params.validate()?;
-    Ok(steady_state_gains(&HalfCar::new(&params), &params).map(|gain| gain.norm()))
 }

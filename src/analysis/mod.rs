@@ -3,6 +3,7 @@
 pub mod benchmark;
 pub mod comfort;
 pub mod csv;
+pub mod explore;
 pub mod frf;
 mod grid_tables;
 pub mod hysteresis;
@@ -14,6 +15,7 @@ pub mod recompute;
 pub mod reproduction;
 pub mod response;
 pub mod spectrum;
+pub mod steady;
 pub mod studies;
 pub mod time_domain;
 pub mod wire;

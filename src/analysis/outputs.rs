@@ -210,13 +210,7 @@ impl TireContact {
 pub fn steady_road_scale_limit(car: &HalfCar, params: &Params) -> f64 {
     let f_hz = params.excitation_hz();
     let per_wheel = derived_frf(params, f_hz, &frf_at(car, f_hz));
-    // The rear input relative to the front one, as in `frf::steady_state_gains`: the paper's
-    // phase lead `B(a+b)`, or the delay `τ`.
-    let phase = match params.rear_input {
-        RearInput::PaperPhaseLead => params.rear_phase_rad(),
-        RearInput::Delayed => -params.excitation_omega_rad_s() * params.rear_delay_s(),
-    };
-    let rear = Complex64::from_polar(1.0, phase);
+    let rear = sine_rear_factor(params);
     [Derived::FrontTireLoad, Derived::RearTireLoad]
         .into_iter()
         .map(|output| {
@@ -311,19 +305,64 @@ impl HarmonicResponse {
     /// The response at frequency `f_hz` (> 0): the per-wheel FRF entries, the rear one
     /// delayed by `e^{−iωτ}`.
     pub fn at(car: &HalfCar, params: &Params, f_hz: f64) -> Self {
-        let omega = TAU * f_hz;
-        let s = Complex64::new(0.0, omega);
-        let h = frf_at(car, f_hz);
-        let delay = Complex64::from_polar(1.0, -omega * params.rear_delay_s());
-        let displacement: [Complex64; 4] = std::array::from_fn(|d| h[2 * d] + h[2 * d + 1] * delay);
+        let delay = Complex64::from_polar(1.0, -TAU * f_hz * params.rear_delay_s());
+        Self::with_rear_input(car, params, f_hz, delay)
+    }
+
+    /// The response at `f_hz` when the rear wheel's input is `rear` times the front one's
+    /// (`e^{−iωτ}` for the road itself, [`sine_rear_factor`] for the sinusoid's models).
+    pub fn with_rear_input(car: &HalfCar, params: &Params, f_hz: f64, rear: Complex64) -> Self {
+        let s = Complex64::new(0.0, TAU * f_hz);
+        let powers = FractionalPowers::new(s, params.alpha, params.beta);
+        let h = car.transfer_with(s, &powers);
+        Self::combine(params, s, &powers, &h, Weighting::all_at(s), rear)
+    }
+
+    /// The response from the two receptances `h = [front, rear]` at `s = iω`, with `s^α`,
+    /// `s^β` and the ISO weightings at `s` already formed (the random road's quadrature forms
+    /// them once per node and reuses them across parameter sets).
+    pub(crate) fn combine(
+        params: &Params,
+        s: Complex64,
+        powers: &FractionalPowers,
+        h: &[nalgebra::Vector4<Complex64>; 2],
+        weightings: [Complex64; 3],
+        rear: Complex64,
+    ) -> Self {
+        let [front_h, rear_h] = h;
+        let displacement: [Complex64; 4] = std::array::from_fn(|d| front_h[d] + rear_h[d] * rear);
         let dof = displacement.map(|x| [x, s * x, s * s * x]);
-        let per_wheel = derived_frf(params, f_hz, &h);
+        let per_wheel = derived_receptances(params, powers, h);
         Self {
             dof,
-            weighted: weighted_accelerations(Weighting::all_at(s), dof[0][2], dof[1][2], params),
-            derived: std::array::from_fn(|o| per_wheel[2 * o] + per_wheel[2 * o + 1] * delay),
+            weighted: weighted_accelerations(weightings, dof[0][2], dof[1][2], params),
+            derived: std::array::from_fn(|o| per_wheel[2 * o] + per_wheel[2 * o + 1] * rear),
         }
     }
+
+    /// Every output multiplied by `factor` (a road height, m).
+    pub fn scaled(mut self, factor: f64) -> Self {
+        for value in self
+            .dof
+            .iter_mut()
+            .flatten()
+            .chain(&mut self.weighted)
+            .chain(&mut self.derived)
+        {
+            *value *= factor;
+        }
+        self
+    }
+}
+
+/// The sinusoidal road's rear input relative to the front one, `e^{iψ}`: the paper's phase
+/// lead `ψ = B(a+b)`, or for the delayed model `ψ = −ωτ`.
+pub fn sine_rear_factor(params: &Params) -> Complex64 {
+    let phase = match params.rear_input {
+        RearInput::PaperPhaseLead => params.rear_phase_rad(),
+        RearInput::Delayed => -params.excitation_omega_rad_s() * params.rear_delay_s(),
+    };
+    Complex64::from_polar(1.0, phase)
 }
 
 /// The derived outputs per unit road input at each wheel, from the eight FRF entries `h` at
@@ -333,15 +372,27 @@ impl HarmonicResponse {
 /// for the other's.
 pub fn derived_frf(params: &Params, f_hz: f64, h: &[Complex64; 8]) -> [Complex64; 8] {
     let s = Complex64::new(0.0, TAU * f_hz);
-    let fractional = FractionalPowers::new(s, params.alpha, params.beta);
-    let tire_front = params.k1_n_per_m + params.h1 * fractional.s_beta;
-    let tire_rear = params.k3_n_per_m + params.h3 * fractional.s_beta;
-    let entry = |dof: Dof, wheel: usize| h[2 * dof as usize + wheel];
+    let powers = FractionalPowers::new(s, params.alpha, params.beta);
+    let column = |wheel: usize| nalgebra::Vector4::from_fn(|d, _| h[2 * d + wheel]);
+    derived_receptances(params, &powers, &[column(0), column(1)])
+}
+
+/// [`derived_frf`] from the two receptances `[front, rear]` and `s^β` already formed.
+pub(crate) fn derived_receptances(
+    params: &Params,
+    powers: &FractionalPowers,
+    h: &[nalgebra::Vector4<Complex64>; 2],
+) -> [Complex64; 8] {
+    let tire_front = params.k1_n_per_m + params.h1 * powers.s_beta;
+    let tire_rear = params.k3_n_per_m + params.h3 * powers.s_beta;
     let own = |wheel: usize, own_wheel: usize| if wheel == own_wheel { 1.0 } else { 0.0 };
     let mut out = [Complex64::new(0.0, 0.0); 8];
-    for wheel in 0..2 {
-        let (zc, theta) = (entry(Dof::Bounce, wheel), entry(Dof::Pitch, wheel));
-        let (z1, z2) = (entry(Dof::FrontAxle, wheel), entry(Dof::RearAxle, wheel));
+    for (wheel, column) in h.iter().enumerate() {
+        let (zc, theta) = (column[Dof::Bounce as usize], column[Dof::Pitch as usize]);
+        let (z1, z2) = (
+            column[Dof::FrontAxle as usize],
+            column[Dof::RearAxle as usize],
+        );
         out[wheel] = zc - params.a_m * theta - z1;
         out[2 + wheel] = zc + params.b_m * theta - z2;
         out[4 + wheel] = -tire_front * (z1 - own(wheel, 0));

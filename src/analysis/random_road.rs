@@ -9,10 +9,10 @@
 
 use crate::analysis::outputs::{Derived, HarmonicResponse};
 use crate::analysis::response::Response;
-use crate::model::half_car::{Derivative, Dof, HalfCar};
-use crate::model::iso2631_weighting::WeightedChannel;
+use crate::model::half_car::{Derivative, Dof, FractionalPowers, HalfCar};
+use crate::model::iso2631_weighting::{WeightedChannel, Weighting};
 use crate::model::iso8608::{displacement_psd_m3, RandomRoad, BAND_CYCLES_PER_M};
-use crate::model::params::ValidParams;
+use crate::model::params::{InRangeParams, Params, RoadClass, ValidParams};
 use num_complex::Complex64;
 use std::f64::consts::TAU;
 
@@ -40,55 +40,169 @@ pub struct RandomStatistics {
 /// The exact stationary statistics of checked `params` on its random road class, integrated
 /// with `nodes` Simpson nodes (odd) in `ln n`.
 pub fn random_statistics_with(params: &ValidParams, nodes: usize) -> RandomStatistics {
-    let car = HalfCar::new(params);
-    let v = params.speed_mps();
-    let (low, high) = BAND_CYCLES_PER_M;
-    let nodes = nodes.max(3) | 1;
-    let step = (high / low).ln() / (nodes - 1) as f64;
-    let mut dof = [[0.0; 3]; 4];
-    let mut weighted = [0.0; 3];
-    let mut derived = [0.0; 4];
-    let mut road = 0.0;
-    for k in 0..nodes {
-        let n = low * (step * k as f64).exp();
-        let simpson = if k == 0 || k == nodes - 1 {
-            1.0
-        } else if k % 2 == 1 {
-            4.0
-        } else {
-            2.0
-        };
-        // ∫ g(n) dn = ∫ g(n) n d(ln n).
-        let weight = simpson * step / 3.0 * n * displacement_psd_m3(params.road_class, n);
-        let response = HarmonicResponse::at(&car, params, v * n);
-        for (total, g) in dof.iter_mut().flatten().zip(response.dof.iter().flatten()) {
-            *total += weight * g.norm_sqr();
-        }
-        for (total, g) in weighted.iter_mut().zip(&response.weighted) {
-            *total += weight * g.norm_sqr();
-        }
-        for (total, g) in derived.iter_mut().zip(&response.derived) {
-            *total += weight * g.norm_sqr();
-        }
-        road += weight;
+    StatisticsEvaluator::with_nodes(nodes).statistics(&params.in_range())
+}
+
+/// Computes [`RandomStatistics`] for many parameter sets, reusing what they share: the
+/// quadrature's nodes, PSD weights and ISO weightings depend only on the speed and the road
+/// class, `s^α` and `s^β` only on those and the orders, the rear wheel's delay on the
+/// wheelbase. A map over (α, h2) at one speed forms them once per α instead of once per pixel.
+/// The values are those of a fresh evaluation, bit for bit: only their reuse differs.
+#[derive(Clone, Debug)]
+pub struct StatisticsEvaluator {
+    nodes: usize,
+    grid: Option<NodeGrid>,
+    /// `s^α`, `s^β` at every node, per `(α, β)` bit patterns, for the current grid.
+    powers: Vec<((u64, u64), Vec<FractionalPowers>)>,
+    /// `e^{−iωτ}` at every node, for the wheelbase (bit pattern of `a + b`) and current grid.
+    delays: Option<(u64, Vec<Complex64>)>,
+}
+
+/// The nodes of the quadrature at one speed on one road class.
+#[derive(Clone, Debug)]
+struct NodeGrid {
+    key: (u64, RoadClass),
+    s: Vec<Complex64>,
+    weight: Vec<f64>,
+    weightings: Vec<[Complex64; 3]>,
+}
+
+/// The most `(α, β)` pairs whose powers an evaluator keeps (a map axis over α has at most a
+/// few hundred values; beyond this the store starts afresh).
+const POWER_SETS_KEPT: usize = 256;
+
+impl Default for StatisticsEvaluator {
+    fn default() -> Self {
+        Self::with_nodes(QUADRATURE_NODES)
     }
-    let root = |x: &mut f64| *x = x.sqrt();
-    dof.iter_mut().flatten().for_each(root);
-    weighted.iter_mut().for_each(root);
-    derived.iter_mut().for_each(root);
-    let paper_av = ((params.comfort_kx * params.comfort_length_m * dof[1][2]).powi(2)
-        + (params.comfort_kz * dof[0][2]).powi(2))
-    .sqrt();
-    let iso_total = ((params.comfort_kx * weighted[1]).powi(2)
-        + (params.comfort_kz * weighted[0]).powi(2))
-    .sqrt();
-    RandomStatistics {
-        dof,
-        weighted,
-        derived,
-        paper_av_mps2: paper_av,
-        iso_total_mps2: iso_total,
-        road_rms_m: road.sqrt(),
+}
+
+impl StatisticsEvaluator {
+    /// An evaluator integrating with `nodes` Simpson nodes (made odd, at least 3).
+    pub fn with_nodes(nodes: usize) -> Self {
+        Self {
+            nodes: nodes.max(3) | 1,
+            grid: None,
+            powers: Vec::new(),
+            delays: None,
+        }
+    }
+
+    /// The grid for `params`' speed and class, formed if it is not the current one.
+    fn grid(&mut self, params: &Params) -> &NodeGrid {
+        let key = (params.speed_mps().to_bits(), params.road_class);
+        if self.grid.as_ref().is_none_or(|grid| grid.key != key) {
+            let v = params.speed_mps();
+            let (low, high) = BAND_CYCLES_PER_M;
+            let step = (high / low).ln() / (self.nodes - 1) as f64;
+            let last = self.nodes - 1;
+            let mut grid = NodeGrid {
+                key,
+                s: Vec::with_capacity(self.nodes),
+                weight: Vec::with_capacity(self.nodes),
+                weightings: Vec::with_capacity(self.nodes),
+            };
+            for k in 0..self.nodes {
+                let n = low * (step * k as f64).exp();
+                let simpson = if k == 0 || k == last {
+                    1.0
+                } else if k % 2 == 1 {
+                    4.0
+                } else {
+                    2.0
+                };
+                // ∫ g(n) dn = ∫ g(n) n d(ln n).
+                grid.weight
+                    .push(simpson * step / 3.0 * n * displacement_psd_m3(params.road_class, n));
+                let s = Complex64::new(0.0, TAU * v * n);
+                grid.s.push(s);
+                grid.weightings.push(Weighting::all_at(s));
+            }
+            self.grid = Some(grid);
+            self.powers.clear();
+            self.delays = None;
+        }
+        self.grid.as_ref().expect("formed above")
+    }
+
+    /// The exact stationary statistics of `params` on its random road class.
+    pub fn statistics(&mut self, params: &InRangeParams) -> RandomStatistics {
+        let params: &Params = params;
+        self.grid(params);
+        let powers_key = (params.alpha.to_bits(), params.beta.to_bits());
+        let powers_index = match self.powers.iter().position(|(key, _)| *key == powers_key) {
+            Some(index) => index,
+            None => {
+                if self.powers.len() >= POWER_SETS_KEPT {
+                    self.powers.clear();
+                }
+                let grid = self.grid.as_ref().expect("formed above");
+                let powers = grid
+                    .s
+                    .iter()
+                    .map(|&s| FractionalPowers::new(s, params.alpha, params.beta))
+                    .collect();
+                self.powers.push((powers_key, powers));
+                self.powers.len() - 1
+            }
+        };
+        let delay_key = (params.a_m + params.b_m).to_bits();
+        if self
+            .delays
+            .as_ref()
+            .is_none_or(|(key, _)| *key != delay_key)
+        {
+            let grid = self.grid.as_ref().expect("formed above");
+            let tau = params.rear_delay_s();
+            let delays = grid
+                .s
+                .iter()
+                .map(|s| Complex64::from_polar(1.0, -s.im * tau))
+                .collect();
+            self.delays = Some((delay_key, delays));
+        }
+        let grid = self.grid.as_ref().expect("formed above");
+        let powers = &self.powers[powers_index].1;
+        let delays = &self.delays.as_ref().expect("formed above").1;
+        let car = HalfCar::new(params);
+        let mut dof = [[0.0; 3]; 4];
+        let mut weighted = [0.0; 3];
+        let mut derived = [0.0; 4];
+        let mut road = 0.0;
+        for k in 0..self.nodes {
+            let (s, weight) = (grid.s[k], grid.weight[k]);
+            let h = car.transfer_with(s, &powers[k]);
+            let response =
+                HarmonicResponse::combine(params, s, &powers[k], &h, grid.weightings[k], delays[k]);
+            for (total, g) in dof.iter_mut().flatten().zip(response.dof.iter().flatten()) {
+                *total += weight * g.norm_sqr();
+            }
+            for (total, g) in weighted.iter_mut().zip(&response.weighted) {
+                *total += weight * g.norm_sqr();
+            }
+            for (total, g) in derived.iter_mut().zip(&response.derived) {
+                *total += weight * g.norm_sqr();
+            }
+            road += weight;
+        }
+        let root = |x: &mut f64| *x = x.sqrt();
+        dof.iter_mut().flatten().for_each(root);
+        weighted.iter_mut().for_each(root);
+        derived.iter_mut().for_each(root);
+        let paper_av = ((params.comfort_kx * params.comfort_length_m * dof[1][2]).powi(2)
+            + (params.comfort_kz * dof[0][2]).powi(2))
+        .sqrt();
+        let iso_total = ((params.comfort_kx * weighted[1]).powi(2)
+            + (params.comfort_kz * weighted[0]).powi(2))
+        .sqrt();
+        RandomStatistics {
+            dof,
+            weighted,
+            derived,
+            paper_av_mps2: paper_av,
+            iso_total_mps2: iso_total,
+            road_rms_m: road.sqrt(),
+        }
     }
 }
 

@@ -2,8 +2,8 @@
 //! recompute with one parameter (or a front/rear pair) swept, and the figures of merit the
 //! paper reads off them.
 
-use crate::analysis::frf::steady_state_gains;
 use crate::analysis::recompute::{Analysis, AnalysisError, Analyzer};
+use crate::analysis::steady::steady_state_gains;
 use crate::model::half_car::{Derivative, Dof, HalfCar};
 use crate::model::params::{ParamId, Params, RearInput};
 use num_complex::Complex64;
@@ -224,11 +224,9 @@ pub struct RunMetrics {
     pub steady_av_mps2: f64,
 }
 
-/// The exact steady-state response of each DOF at the times `t_s`,
-/// `Im[g e^{iωt}]` with the gains of [`steady_state_gains`].
-fn steady_state_series(params: &Params, car: &HalfCar, t_s: &[f64]) -> [Vec<f64>; 4] {
-    let gains = steady_state_gains(car, params);
-    let omega = params.excitation_omega_rad_s();
+/// The exact steady-state response of each DOF at the times `t_s`, `Im[g e^{iωt}]` with the
+/// `gains` of [`steady_state_gains`].
+fn steady_state_series(gains: &[Complex64; 4], omega: f64, t_s: &[f64]) -> [Vec<f64>; 4] {
     gains.map(|gain| {
         t_s.iter()
             .map(|&t| (gain * Complex64::from_polar(1.0, omega * t)).im)
@@ -240,8 +238,8 @@ fn steady_state_series(params: &Params, car: &HalfCar, t_s: &[f64]) -> [Vec<f64>
 pub fn run_metrics(analysis: &Analysis, value: f64) -> RunMetrics {
     let params = &analysis.params;
     let response = &analysis.response;
-    let car = HalfCar::new(params);
-    let steady = steady_state_series(params, &car, &response.t_s);
+    let gains = steady_state_gains(&HalfCar::new(params), params);
+    let steady = steady_state_series(&gains, params.excitation_omega_rad_s(), &response.t_s);
     let transient_samples = ((3.0 / params.dt_s).round() as usize + 1).min(response.t_s.len());
     let mut steady_amplitude = [0.0; 4];
     let mut transient_peak = [0.0; 4];
@@ -249,7 +247,9 @@ pub fn run_metrics(analysis: &Analysis, value: f64) -> RunMetrics {
     for dof in Dof::ALL {
         let i = dof as usize;
         let x = response.series(dof, Derivative::Displacement);
-        let amplitude = steady[i].iter().fold(0.0_f64, |m, v| m.max(v.abs()));
+        // |g| itself: the largest sample of the steady series falls short of it by up to
+        // 1 − cos(π f dt).
+        let amplitude = gains[i].norm();
         steady_amplitude[i] = amplitude;
         transient_peak[i] = x[..transient_samples]
             .iter()

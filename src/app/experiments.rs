@@ -4,8 +4,8 @@
 
 use super::plot_util::format_value;
 use super::View;
-use crate::analysis::frf::steady_state_amplitudes;
 use crate::analysis::recompute::Analysis;
+use crate::analysis::steady::steady_state_amplitudes;
 use crate::{ParamId, Params};
 
 /// The state an experiment opens.

@@ -1,9 +1,10 @@
 //! FRF, steady state and natural frequencies, each against an independent computation.
 
-use fracride::analysis::frf::{frf, log_grid, steady_state_amplitudes};
+use fracride::analysis::frf::{frf, log_grid};
 use fracride::analysis::modes::natural_frequencies;
 use fracride::analysis::response::simulate;
 use fracride::analysis::spectrum::steady_spectrum;
+use fracride::analysis::steady::steady_state_amplitudes;
 use fracride::model::half_car::{Dof, HalfCar};
 use fracride::{Derivative, Params, RearInput};
 use nalgebra::DMatrix;

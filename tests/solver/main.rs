@@ -8,6 +8,7 @@ mod benchmark_3dof;
 mod beyond_paper;
 mod cli;
 mod contour_reference;
+mod explore;
 mod frequency_domain;
 mod hysteresis;
 mod integer_order;

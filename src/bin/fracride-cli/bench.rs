@@ -3,7 +3,9 @@
 use crate::error::CliError;
 use crate::flags::Flags;
 use crate::output::write_json;
+use fracride::analysis::explore::{Axis, Evaluator, MapSpec, Metric};
 use fracride::analysis::recompute::Analyzer;
+use fracride::{Params, RoadClass, RoadProfile};
 use std::io::Write;
 
 /// `bench`: the median wall time of `--runs` full recomputes and of their parts.
@@ -35,8 +37,18 @@ pub fn bench_json(flags: &mut Flags, out: &mut dyn Write) -> Result<(), CliError
         values.sort_by(f64::total_cmp);
         values[values.len() / 2]
     };
+    let (steady, random) = (default_steady_map()?, default_random_map()?);
+    let (mut steady_map, mut random_map) = (Vec::new(), Vec::new());
+    for _ in 0..runs.min(20) {
+        steady_map.push(time_map(&steady)?);
+    }
+    for _ in 0..runs.min(5) {
+        random_map.push(time_map(&random)?);
+    }
     let json = serde_json::json!({
         "recompute_median_ms": median(&mut total),
+        "map_steady_128x128_median_ms": median(&mut steady_map),
+        "map_random_32x32_median_ms": median(&mut random_map),
         "runs": runs,
         "parts_median_ms": {
             "response_nilt_12_channels": median(&mut parts[0]),
@@ -48,6 +60,49 @@ pub fn bench_json(flags: &mut Flags, out: &mut dyn Write) -> Result<(), CliError
     });
     write_json(out, &json)?;
     Ok(())
+}
+
+/// The default map: `zc-amplitude` over speed 20–150 km/h × wavelength 0.5–20 m, 128×128.
+fn default_steady_map() -> Result<MapSpec, CliError> {
+    Ok(MapSpec::new(
+        Axis::parse("speed-kmh:20:150:128", false)?,
+        Axis::parse("wavelength:0.5:20:128", false)?,
+        Metric::ZcAmplitude,
+        Params::default().check_ranges()?,
+    )?)
+}
+
+/// `awz-rms` over α 0.1–1 × h2 500–20000 N·s^α/m on a class C road, 32×32.
+fn default_random_map() -> Result<MapSpec, CliError> {
+    let base = Params {
+        road_profile: RoadProfile::Random,
+        road_class: RoadClass::C,
+        ..Params::default()
+    };
+    Ok(MapSpec::new(
+        Axis::parse("alpha:0.1:1:32", false)?,
+        Axis::parse("h2:500:20000:32", false)?,
+        Metric::AwzRms,
+        base.check_ranges()?,
+    )?)
+}
+
+/// The wall time of one whole map on this thread, ms (every pixel must have a value).
+fn time_map(map: &MapSpec) -> Result<f64, CliError> {
+    let start = std::time::Instant::now();
+    let mut evaluator = Evaluator::default();
+    let mut sum = 0.0;
+    for ix in 0..map.x.count {
+        for value in map.column(&mut evaluator, ix, 0..map.y.count) {
+            sum += value.map_err(|error| CliError::runtime(error.to_string()))?;
+        }
+    }
+    let elapsed = start.elapsed().as_secs_f64() * 1e3;
+    // The sum is used, so the optimiser cannot drop the work.
+    if !sum.is_finite() {
+        return Err(CliError::runtime("a map of the benchmark is not finite"));
+    }
+    Ok(elapsed)
 }
 
 /// `digest`: the fingerprint of a full recompute (see `Analysis::digest`), as JSON.

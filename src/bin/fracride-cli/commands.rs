@@ -3,7 +3,7 @@
 
 use crate::error::CliError;
 use crate::flags::Flags;
-use crate::{bench, comfort, frequency, help, hysteresis, response, road, studies};
+use crate::{bench, comfort, explore, frequency, help, hysteresis, response, road, studies};
 use std::io::Write;
 
 /// One command of the CLI.
@@ -32,6 +32,8 @@ pub struct Flag {
     pub value: Option<&'static str>,
     /// Whether the command refuses to run without it.
     pub required: bool,
+    /// Whether it may be given more than once (`--design`).
+    pub repeatable: bool,
     /// One line of help.
     pub help: &'static str,
 }
@@ -43,6 +45,18 @@ impl Flag {
             name,
             value: Some(value),
             required: false,
+            repeatable: false,
+            help,
+        }
+    }
+
+    /// An optional flag with a value that may be given several times.
+    const fn repeated(name: &'static str, value: &'static str, help: &'static str) -> Self {
+        Self {
+            name,
+            value: Some(value),
+            required: false,
+            repeatable: true,
             help,
         }
     }
@@ -53,6 +67,7 @@ impl Flag {
             name,
             value: Some(value),
             required: true,
+            repeatable: false,
             help,
         }
     }
@@ -63,6 +78,7 @@ impl Flag {
             name,
             value: None,
             required: false,
+            repeatable: false,
             help,
         }
     }
@@ -217,8 +233,9 @@ pub const COMMANDS: &[Command] = &[
     },
     Command {
         name: "bench",
-        summary: "JSON: median wall time of a full recompute and of its parts",
-        details: "",
+        summary: "JSON: median wall time of a full recompute and of its parts, and of two maps",
+        details: "map_steady_128x128_median_ms: the default zc-amplitude map (speed × wavelength);\n\
+                  map_random_32x32_median_ms: awz-rms over alpha × h2 on a class C road; one thread.",
         operand: None,
         model_flags: true,
         flags: &[Flag::value(
@@ -236,6 +253,57 @@ pub const COMMANDS: &[Command] = &[
         model_flags: true,
         flags: &[],
         run: bench::digest_json,
+    },
+    Command {
+        name: "map",
+        summary: "CSV KEYX,KEYY,METRIC: one metric over a grid of two parameters, x outer",
+        details:
+            "Exact values, no time grid: the steady state on the sinusoid (--road sine, the\n\
+                  default) or the stationary RMS on the random road (--road random --road-class C).\n\
+                  A pixel whose parameters leave their range has an empty value and a note on\n\
+                  stderr. Defaults: --x speed-kmh:20:150:128 --y wavelength:0.5:20:128\n\
+                  --metric zc-amplitude. KEY may tie parameters to one value: h2=h4.",
+        operand: None,
+        model_flags: true,
+        flags: &[
+            Flag::value("x", "KEY:FROM:TO:N", "the horizontal axis, N ≥ 2 values, ends included"),
+            Flag::value("y", "KEY:FROM:TO:N", "the vertical axis"),
+            Flag::value("metric", "METRIC", "what each pixel holds (see --list-metrics)"),
+            Flag::switch("log-x", "space x evenly in log(value)"),
+            Flag::switch("log-y", "space y evenly in log(value)"),
+            Flag::value("threads", "N", "threads, [1, 256], default: every core"),
+            Flag::value("shard", "I/N", "compute the rows I, I+N, I+2N, … only (merge joins them)"),
+            Flag::switch("list-metrics", "every metric with its unit and road, instead"),
+        ],
+        run: explore::map_csv,
+    },
+    Command {
+        name: "pareto",
+        summary: "CSV of a design grid: design keys, objectives, pareto (1: non-dominated)",
+        details:
+            "Every objective is minimised; pareto is 1 for the designs no other design beats\n\
+                  in every objective. Defaults: --design alpha:0.1:1:10 --design h2=h4:500:20000:10\n\
+                  --design k2=k4:10000:60000:10 --objectives awz-rms,tire-load1-rms (these need\n\
+                  --road random).",
+        operand: None,
+        model_flags: true,
+        flags: &[
+            Flag::repeated("design", "KEY:FROM:TO:N", "a design parameter, 1 to 3 of them, the first outermost"),
+            Flag::value("objectives", "M1,M2[,M3]", "the metrics to minimise"),
+            Flag::value("threads", "N", "threads, [1, 256], default: every core"),
+            Flag::value("shard", "I/N", "compute the designs I, I+N, … only (merge joins them)"),
+        ],
+        run: explore::pareto_csv,
+    },
+    Command {
+        name: "merge",
+        summary: "the shards of one map or pareto run as one CSV, equal to the unsharded run",
+        details: "The files may be given in any order; a pareto merge recomputes the pareto column\n\
+                  over all designs.",
+        operand: Some("FILE…"),
+        model_flags: false,
+        flags: &[],
+        run: explore::merge_csv,
     },
     Command {
         name: "study",

@@ -13,8 +13,8 @@ use std::collections::{BTreeMap, BTreeSet};
 /// switches, each checked against the command's flags.
 pub struct Flags {
     command: &'static Command,
-    operand: Option<String>,
-    values: BTreeMap<String, String>,
+    operands: Vec<String>,
+    values: BTreeMap<String, Vec<String>>,
     switches: BTreeSet<String>,
 }
 
@@ -24,15 +24,20 @@ impl Flags {
     pub fn parse(command: &'static Command, args: &[String]) -> Result<Self, CliError> {
         let mut flags = Self {
             command,
-            operand: None,
+            operands: Vec::new(),
             values: BTreeMap::new(),
             switches: BTreeSet::new(),
         };
         let mut iter = args.iter();
         while let Some(arg) = iter.next() {
             let Some(flag) = arg.strip_prefix("--") else {
-                if command.operand.is_some() && flags.operand.is_none() {
-                    flags.operand = Some(arg.clone());
+                // `NAME` takes one operand, `FILE…` any number.
+                let takes_more = match command.operand {
+                    Some(operand) => operand.ends_with('…') || flags.operands.is_empty(),
+                    None => false,
+                };
+                if takes_more {
+                    flags.operands.push(arg.clone());
                     continue;
                 }
                 return Err(CliError::usage(format!(
@@ -62,9 +67,12 @@ impl Flags {
                     .ok_or_else(|| CliError::usage(format!("--{name} needs a value")))?
                     .clone(),
             };
-            if flags.values.insert(name.to_owned(), value).is_some() {
+            let repeatable = flags.is_repeatable(name);
+            let given = flags.values.entry(name.to_owned()).or_default();
+            if !given.is_empty() && !repeatable {
                 return Err(CliError::usage(format!("--{name} is given twice")));
             }
+            given.push(value);
         }
         Ok(flags)
     }
@@ -78,6 +86,14 @@ impl Flags {
         let is_model_flag = PARAMS.iter().any(|spec| spec.key == name)
             || CHOICES.iter().any(|spec| spec.key == name);
         (self.command.model_flags && is_model_flag).then_some(true)
+    }
+
+    /// Whether the command's flag `name` may be given more than once.
+    fn is_repeatable(&self, name: &str) -> bool {
+        self.command
+            .flags
+            .iter()
+            .any(|flag| flag.name == name && flag.repeatable)
     }
 
     /// The error for an unknown flag, with the closest known one when there is a close one.
@@ -100,7 +116,17 @@ impl Flags {
 
     /// The positional argument (`study NAME`), if given.
     pub fn operand(&self) -> Option<&str> {
-        self.operand.as_deref()
+        self.operands.first().map(String::as_str)
+    }
+
+    /// Every positional argument (`merge FILE…`).
+    pub fn operands(&self) -> &[String] {
+        &self.operands
+    }
+
+    /// Takes every value of a repeatable flag, in the order given.
+    pub fn take_all(&mut self, name: &str) -> Vec<String> {
+        self.values.remove(name).unwrap_or_default()
     }
 
     /// Whether the switch `--name` was given.
@@ -122,12 +148,14 @@ impl Flags {
 
     /// Takes the text of a flag.
     pub fn take_text(&mut self, name: &str) -> Option<String> {
-        self.values.remove(name)
+        self.values
+            .remove(name)
+            .and_then(|values| values.into_iter().next())
     }
 
     /// Takes a numeric flag, naming the flag and its range on a parse error.
     pub fn take_number(&mut self, name: &str, range: &str) -> Result<Option<f64>, CliError> {
-        match self.values.remove(name) {
+        match self.take_text(name) {
             None => Ok(None),
             Some(text) => text.trim().parse::<f64>().map(Some).map_err(|_| {
                 CliError::usage(format!(
@@ -139,7 +167,7 @@ impl Flags {
 
     /// Takes a whole-number flag, naming the flag and its range on a parse error.
     pub fn take_count(&mut self, name: &str, range: &str) -> Result<Option<usize>, CliError> {
-        match self.values.remove(name) {
+        match self.take_text(name) {
             None => Ok(None),
             Some(text) => text.trim().parse::<usize>().map(Some).map_err(|_| {
                 CliError::usage(format!(
@@ -165,7 +193,7 @@ impl Flags {
             }
         }
         for spec in CHOICES {
-            if let Some(name) = self.values.remove(spec.key) {
+            if let Some(name) = self.take_text(spec.key) {
                 if !params.set_choice(spec.id, &name) {
                     let valid: Vec<&str> = spec.id.options().iter().map(|(key, _)| *key).collect();
                     return Err(CliError::usage(format!(

@@ -11,6 +11,7 @@ mod bench;
 mod comfort;
 mod commands;
 mod error;
+mod explore;
 mod flags;
 mod frequency;
 mod help;

@@ -20,7 +20,7 @@ pub use error::ParamError;
 pub use table::{
     ParamGroup, ParamId, ParamSpec, ValidRange, MAX_SAMPLES, PARAMS, SAMPLES_PER_PERIOD_MIN,
 };
-pub use validation::ValidParams;
+pub use validation::{InRangeParams, ValidParams};
 
 use table::ParamId as P;
 

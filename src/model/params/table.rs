@@ -10,7 +10,7 @@ macro_rules! param_ids {
         ///
         /// The variants are in the order of the rows of [`PARAMS`] (the display order), so
         /// that `id as usize` is the row's index; a compile-time check enforces it.
-        #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+        #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord, serde::Serialize, serde::Deserialize)]
         pub enum ParamId {
             $($(#[$doc])* $id,)*
         }

@@ -3,7 +3,7 @@
 
 use super::error::ParamError;
 use super::table::{MAX_SAMPLES, PARAMS, SAMPLES_PER_PERIOD_MIN};
-use super::{Params, RoadProfile};
+use super::{ParamId, Params, RoadProfile};
 
 /// A parameter set that passed every check of [`Params::validate`]: each parameter in its
 /// valid range, the sampling fine enough for the fastest frequency of the response, the run
@@ -26,6 +26,70 @@ impl ValidParams {
     /// The parameters, to change and check again.
     pub fn into_params(self) -> Params {
         self.0
+    }
+}
+
+impl ValidParams {
+    /// The same set as one that passed the range checks (which every valid set did).
+    pub fn in_range(&self) -> InRangeParams {
+        InRangeParams(self.0)
+    }
+}
+
+/// A parameter set whose every value lies in its valid range, the checks of
+/// [`Params::check_ranges`]. The frequency-domain results (the steady state on the sinusoid,
+/// the random road's exact statistics, the design-space maps) need nothing more: they have no
+/// time grid, so the sampling and window checks of [`ValidParams`] do not apply to them.
+///
+/// Read back from a message (the app's compute worker), a set is checked again.
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(try_from = "Params", into = "Params")]
+pub struct InRangeParams(Params);
+
+impl TryFrom<Params> for InRangeParams {
+    type Error = ParamError;
+
+    fn try_from(params: Params) -> Result<Self, ParamError> {
+        params.check_ranges()
+    }
+}
+
+impl From<InRangeParams> for Params {
+    fn from(checked: InRangeParams) -> Self {
+        checked.0
+    }
+}
+
+impl InRangeParams {
+    /// Sets one parameter, checking only its range (the others were checked already).
+    ///
+    /// # Errors
+    /// `value` is outside the parameter's range; the set is unchanged.
+    pub fn set(&mut self, id: ParamId, value: f64) -> Result<(), ParamError> {
+        let spec = id.spec();
+        if !spec.valid.contains(value) {
+            return Err(ParamError::OutOfRange {
+                key: spec.key,
+                value,
+                range: spec.valid,
+                unit: spec.unit,
+            });
+        }
+        self.0.set(id, value);
+        Ok(())
+    }
+
+    /// The parameters.
+    pub fn params(&self) -> &Params {
+        &self.0
+    }
+}
+
+impl std::ops::Deref for InRangeParams {
+    type Target = Params;
+
+    fn deref(&self) -> &Params {
+        &self.0
     }
 }
 
@@ -52,13 +116,12 @@ impl From<ValidParams> for Params {
 }
 
 impl Params {
-    /// Checks every parameter against its range, then the sampling against the fastest
-    /// frequency of the response (excitation, wheel hop) and the size of the run; on success
-    /// the checked copy that the solver's entry points take.
+    /// Checks every parameter against its range, and nothing else: what the frequency-domain
+    /// results need (see [`InRangeParams`]).
     ///
     /// # Errors
-    /// The first failed check, naming the parameter, its value and its valid range.
-    pub fn validate(&self) -> Result<ValidParams, ParamError> {
+    /// The first parameter outside its range, with its value and the range.
+    pub fn check_ranges(&self) -> Result<InRangeParams, ParamError> {
         for spec in PARAMS {
             let value = self.get(spec.id);
             if !spec.valid.contains(value) {
@@ -70,6 +133,17 @@ impl Params {
                 });
             }
         }
+        Ok(InRangeParams(*self))
+    }
+
+    /// Checks every parameter against its range, then the sampling against the fastest
+    /// frequency of the response (excitation, wheel hop) and the size of the run; on success
+    /// the checked copy that the solver's entry points take.
+    ///
+    /// # Errors
+    /// The first failed check, naming the parameter, its value and its valid range.
+    pub fn validate(&self) -> Result<ValidParams, ParamError> {
+        self.check_ranges()?;
         let samples = self.t_end_s / self.dt_s;
         if samples > MAX_SAMPLES as f64 {
             return Err(ParamError::TooManySamples { samples });
