@@ -6,6 +6,7 @@
 //! [`serve`] is the worker's whole job, the same on every target, so that a result computed
 //! in the worker is bit for bit the one computed in place.
 
+use crate::analysis::explore::{Evaluator, GridJob};
 use crate::analysis::recompute::{Analysis, Analyzer, Clock};
 use crate::Params;
 
@@ -16,6 +17,15 @@ use crate::Params;
 pub enum Task {
     /// The full recompute for these parameters (checked in the worker, like everywhere else).
     Analyze(Params),
+    /// The points `start..end` of a map or a design grid.
+    Grid {
+        /// The map or grid.
+        job: GridJob,
+        /// The first point.
+        start: usize,
+        /// One past the last point.
+        end: usize,
+    },
     /// Panic on purpose: the developer's check that a crashed worker is reported and replaced.
     Panic,
 }
@@ -34,12 +44,45 @@ pub struct Request {
 pub struct Reply {
     /// The request's `id`.
     pub id: u64,
-    /// The parameters it was for.
-    pub params: Option<Params>,
-    /// The analysis, or the message of why it failed.
-    pub outcome: Result<Box<Analysis>, String>,
-    /// Wall time of the recompute in the worker, ms.
+    /// What was computed.
+    pub body: ReplyBody,
+    /// Wall time of the computation in the worker, ms.
     pub compute_ms: f64,
+}
+
+/// What a reply carries.
+#[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+pub enum ReplyBody {
+    /// A full recompute.
+    Analysis {
+        /// The parameters it was for (`None` when the request could not be read).
+        params: Option<Params>,
+        /// The analysis, or the message of why it failed.
+        outcome: Result<Box<Analysis>, String>,
+    },
+    /// Points of a map or a design grid.
+    Grid {
+        /// The map or grid.
+        job: GridJob,
+        /// The first point.
+        start: usize,
+        /// `job.values_per_point()` values per point, `None` where a point has none.
+        values: Vec<Option<f64>>,
+    },
+}
+
+impl Reply {
+    /// The reply to a request that could not be read.
+    pub fn unreadable(id: u64, message: String) -> Self {
+        Self {
+            id,
+            body: ReplyBody::Analysis {
+                params: None,
+                outcome: Err(message),
+            },
+            compute_ms: 0.0,
+        }
+    }
 }
 
 /// What arrives from a compute worker.
@@ -112,21 +155,29 @@ fn decode<T: serde::de::DeserializeOwned>(bytes: &[u8]) -> Result<T, WireError> 
 /// # Panics
 /// On [`Task::Panic`], by design.
 pub fn serve(analyzer: &mut Analyzer, request: &Request, clock: &dyn Clock) -> Reply {
-    match &request.task {
+    let start_ms = clock.now_ms();
+    let body = match &request.task {
         Task::Analyze(params) => {
-            let start = clock.now_ms();
             let outcome = analyzer
                 .analyze_with_clock(params, clock)
                 .map(Box::new)
                 .map_err(|error| error.to_string());
-            Reply {
-                id: request.id,
+            ReplyBody::Analysis {
                 params: Some(*params),
                 outcome,
-                compute_ms: clock.now_ms() - start,
             }
         }
+        Task::Grid { job, start, end } => ReplyBody::Grid {
+            job: job.clone(),
+            start: *start,
+            values: job.evaluate(&mut Evaluator::default(), *start, *end),
+        },
         Task::Panic => panic!("the compute worker was asked to panic (a developer's check)"),
+    };
+    Reply {
+        id: request.id,
+        body,
+        compute_ms: clock.now_ms() - start_ms,
     }
 }
 
@@ -167,7 +218,10 @@ mod tests {
             }),
         };
         let reply = serve(&mut Analyzer::new(), &request, &SystemClock);
-        let message = reply.outcome.unwrap_err();
+        let ReplyBody::Analysis { outcome, .. } = reply.body else {
+            panic!("an analysis was asked for");
+        };
+        let message = outcome.unwrap_err();
         assert!(
             message.contains("α") || message.contains("alpha"),
             "{message}"

@@ -123,12 +123,7 @@ fn serve_queue(shared: &SharedQueue, outbox: &Sender<WorkerEvent>, wake: &egui::
                     }
                 }
             }
-            Err(error) => WorkerEvent::Reply(Reply {
-                id,
-                params: None,
-                outcome: Err(error.to_string()),
-                compute_ms: 0.0,
-            }),
+            Err(error) => WorkerEvent::Reply(Reply::unreadable(id, error.to_string())),
         };
         if outbox.send(event).is_err() {
             return;

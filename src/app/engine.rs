@@ -1,7 +1,8 @@
 //! The results cache between the controls and the views, and where its recomputes run.
 //!
 //! The views never call the solver: they read [`Analysis`] values that the [`Engine`] computed
-//! once per distinct [`Params`]. Dragging a slider back to a value seen a moment ago, pinning a
+//! once per distinct [`Params`], and the maps and design grids chunk by chunk
+//! ([`GridStore`]). Dragging a slider back to a value seen a moment ago, pinning a
 //! run or sweeping a parameter whose values include the current one costs no recompute.
 //!
 //! In the app the recomputes run off the UI thread, in a compute worker (a Web Worker in the
@@ -15,10 +16,12 @@
 #[cfg(not(target_arch = "wasm32"))]
 use super::compute_thread::ComputeWorker;
 use super::console::log_line;
+use super::grid_store::GridStore;
 #[cfg(target_arch = "wasm32")]
 use super::web_worker::ComputeWorker;
+use crate::analysis::explore::{Evaluator, GridJob};
 use crate::analysis::recompute::{Analysis, Analyzer, Clock};
-use crate::analysis::wire::{Request, Task, WorkerEvent};
+use crate::analysis::wire::{ReplyBody, Request, Task, WorkerEvent};
 use crate::Params;
 use std::collections::VecDeque;
 use std::sync::Arc;
@@ -83,9 +86,17 @@ impl std::fmt::Debug for Backend {
     }
 }
 
-/// How many sent requests the engine remembers the parameters of (to name the one a crash
-/// took down): more than any frame's list.
-const SENT_MEMORY: usize = 64;
+/// How many sent requests the engine remembers (to name the one a crash took down): more
+/// than any frame's list.
+const SENT_MEMORY: usize = 256;
+
+/// What a sent request asked for.
+#[derive(Clone, Debug, PartialEq)]
+enum Sent {
+    Analysis(Params),
+    Grid(GridJob, usize),
+    Panic,
+}
 
 /// Runs full recomputes on demand and remembers the most recent ones, keyed by their parameters.
 #[derive(Debug)]
@@ -93,8 +104,10 @@ pub struct Engine {
     backend: Backend,
     /// Most recently used first.
     entries: VecDeque<(Params, Outcome)>,
-    /// The ids of recent requests and their parameters (`None`: the forced panic).
-    sent: VecDeque<(u64, Option<Params>)>,
+    /// The ids of recent requests and what they asked for.
+    sent: VecDeque<(u64, Sent)>,
+    /// The maps' and design grids' values, computed like the recomputes.
+    pub grids: GridStore,
     next_id: u64,
     /// Whether the next list starts with a request to panic (see [`Engine::crash_worker`]).
     crash_requested: bool,
@@ -122,6 +135,7 @@ impl Engine {
             },
             entries: VecDeque::new(),
             sent: VecDeque::new(),
+            grids: GridStore::default(),
             next_id: 0,
             crash_requested: false,
             frame_recompute_ms: Vec::new(),
@@ -172,24 +186,33 @@ impl Engine {
         let mut crashed = false;
         for event in events {
             match event {
-                WorkerEvent::Reply(reply) => {
-                    self.frame_recompute_ms.push(reply.compute_ms);
-                    if let Some(params) = reply.params {
-                        self.insert(params, reply.outcome.map(|analysis| Arc::new(*analysis)));
+                WorkerEvent::Reply(reply) => match reply.body {
+                    ReplyBody::Analysis { params, outcome } => {
+                        self.frame_recompute_ms.push(reply.compute_ms);
+                        if let Some(params) = params {
+                            self.insert(params, outcome.map(|analysis| Arc::new(*analysis)));
+                        }
                     }
-                }
+                    ReplyBody::Grid { job, start, values } => {
+                        self.grids.insert(&job, start, &values);
+                    }
+                },
                 WorkerEvent::Crashed { reason, request_id } => {
                     log_line(&format!(
                         "fracride: the compute worker stopped ({reason}); starting a new one"
                     ));
-                    let params = self
+                    let sent = self
                         .sent
                         .iter()
-                        .find(|&&(id, _)| Some(id) == request_id)
-                        .and_then(|&(_, params)| params);
-                    if let Some(params) = params {
-                        let message = format!("the computation stopped the worker: {reason}");
-                        self.insert(params, Err(message));
+                        .find(|(id, _)| Some(*id) == request_id)
+                        .map(|(_, sent)| sent.clone());
+                    match sent {
+                        Some(Sent::Analysis(params)) => {
+                            let message = format!("the computation stopped the worker: {reason}");
+                            self.insert(params, Err(message));
+                        }
+                        Some(Sent::Grid(job, start)) => self.grids.fail(&job, start),
+                        Some(Sent::Panic) | None => {}
                     }
                     self.crash = Some(reason);
                     self.crash_requested = false;
@@ -222,9 +245,11 @@ impl Engine {
     /// the others while the frame (started at `frame_start_ms`) is younger than
     /// [`INLINE_BUDGET_MS`]; in the worker from now on, in place of the previous list.
     pub fn want(&mut self, missing: &[Params], frame_start_ms: f64) {
+        let grids = self.grids.missing();
         match &mut self.backend {
             Backend::InPlace(analyzer) => {
                 let clock = AppClock;
+                let mut ran = false;
                 for (index, params) in missing.iter().enumerate() {
                     let start = clock.now_ms();
                     if index > 0 && start - frame_start_ms >= INLINE_BUDGET_MS {
@@ -236,27 +261,43 @@ impl Engine {
                         .map_err(|error| error.to_string());
                     self.frame_recompute_ms.push(clock.now_ms() - start);
                     insert(&mut self.entries, *params, outcome);
+                    ran = true;
+                }
+                // The maps' chunks after the recomputes, in what is left of the budget (one
+                // at least when nothing else ran, so that a map always progresses).
+                let mut evaluator = Evaluator::default();
+                for (job, start, end) in grids {
+                    if ran && clock.now_ms() - frame_start_ms >= INLINE_BUDGET_MS {
+                        break;
+                    }
+                    let values = job.evaluate(&mut evaluator, start, end);
+                    self.grids.insert(&job, start, &values);
+                    ran = true;
                 }
             }
             Backend::Worker(Some(worker)) => {
                 let in_flight = worker.in_flight().and_then(|busy| {
                     self.sent
                         .iter()
-                        .find(|&&(id, _)| id == busy)
-                        .and_then(|&(_, params)| params)
+                        .find(|(id, _)| *id == busy)
+                        .map(|(_, sent)| sent.clone())
                 });
-                let mut tasks: Vec<(Task, Option<Params>)> = Vec::new();
+                let mut tasks: Vec<(Task, Sent)> = Vec::new();
                 if self.crash_requested {
-                    tasks.push((Task::Panic, None));
+                    tasks.push((Task::Panic, Sent::Panic));
                 }
                 tasks.extend(
                     missing
                         .iter()
-                        .filter(|&&params| Some(params) != in_flight)
-                        .map(|&params| (Task::Analyze(params), Some(params))),
+                        .map(|&params| (Task::Analyze(params), Sent::Analysis(params))),
                 );
+                tasks.extend(grids.into_iter().map(|(job, start, end)| {
+                    let sent = Sent::Grid(job.clone(), start);
+                    (Task::Grid { job, start, end }, sent)
+                }));
+                tasks.retain(|(_, sent)| Some(sent) != in_flight.as_ref());
                 let mut queue = Vec::with_capacity(tasks.len());
-                for (task, params) in tasks {
+                for (task, sent) in tasks {
                     self.next_id += 1;
                     let request = Request {
                         id: self.next_id,
@@ -265,13 +306,15 @@ impl Engine {
                     match request.encode() {
                         Ok(bytes) => {
                             queue.push((request.id, bytes));
-                            self.sent.push_back((request.id, params));
+                            self.sent.push_back((request.id, sent));
                         }
-                        Err(error) => {
-                            if let Some(params) = params {
+                        Err(error) => match sent {
+                            Sent::Analysis(params) => {
                                 insert(&mut self.entries, params, Err(error.to_string()));
                             }
-                        }
+                            Sent::Grid(job, start) => self.grids.fail(&job, start),
+                            Sent::Panic => {}
+                        },
                     }
                 }
                 let excess = self.sent.len().saturating_sub(SENT_MEMORY);

@@ -2,11 +2,13 @@
 //! the parameters. In the browser a file is downloaded (a Blob behind a temporary link);
 //! natively it is written to the current directory.
 
+use super::grid_store::GridStore;
 use super::url_state;
-use super::views::HysteresisSettings;
+use super::views::{HysteresisSettings, Views};
 use super::View;
 use crate::analysis::benchmark;
 use crate::analysis::csv::{self, Column, Csv};
+use crate::analysis::explore::{non_dominated, GridJob};
 use crate::analysis::frf::FrfEntry;
 use crate::analysis::hysteresis::hysteresis_loop;
 use crate::analysis::recompute::Analysis;
@@ -149,7 +151,7 @@ fn run_columns(view: View, analysis: &Analysis) -> Vec<Column> {
             }
             columns
         }
-        View::Hysteresis | View::Validation => Vec::new(),
+        View::Hysteresis | View::Validation | View::Map | View::Pareto => Vec::new(),
     }
 }
 
@@ -209,6 +211,55 @@ fn download(name: &str, bytes: &[u8], mime: &str) -> Result<(), wasm_bindgen::Js
     anchor.set_download(name);
     anchor.click();
     web_sys::Url::revoke_object_url(&url)
+}
+
+/// The CSV of the map or the trade-off, as `fracride-cli map` and `pareto` write it (what is
+/// computed so far; a point not yet computed has an empty value, and the pareto column is
+/// over the computed designs).
+pub fn design_space_csv(
+    view: View,
+    views: &Views,
+    params: &Params,
+    grids: &mut GridStore,
+) -> String {
+    let mut text = String::new();
+    let mut line = |row: String| {
+        text.push_str(&row);
+        text.push('\n');
+    };
+    if view == View::Map {
+        let Ok(map) = views.map.spec(params, None) else {
+            return text;
+        };
+        let values = grids.want(&GridJob::Map(map.clone()));
+        line(map.csv_header());
+        for ix in 0..map.x.count {
+            for iy in 0..map.y.count {
+                let value = values
+                    .point(ix * map.y.count + iy)
+                    .and_then(|point| point[0]);
+                line(map.csv_row(ix, iy, value));
+            }
+        }
+    } else {
+        let Ok(space) = views.pareto.space(params) else {
+            return text;
+        };
+        let values = grids.want(&GridJob::Designs(space.clone()));
+        let points: Vec<Option<Vec<f64>>> = (0..space.count())
+            .map(|i| {
+                values
+                    .point(i)
+                    .and_then(|point| point.iter().copied().collect())
+            })
+            .collect();
+        let front = non_dominated(&points);
+        line(space.csv_header());
+        for (index, (point, on_front)) in points.iter().zip(front).enumerate() {
+            line(space.csv_row(index, point.as_deref(), on_front));
+        }
+    }
+    text
 }
 
 #[cfg(test)]

@@ -28,6 +28,7 @@ mod engine;
 mod equations;
 pub mod experiments;
 mod export;
+mod grid_store;
 mod link;
 mod number_field;
 mod playback;
@@ -390,6 +391,18 @@ impl FracrideApp {
         if self.teaching.car_strip_shown(self.view) {
             self.car_strip_ui(ui);
         }
+        self.results.engine.grids.start_frame();
+        if self.view.explores() {
+            let current = self.results.current().cloned();
+            let grids = &mut self.results.engine.grids;
+            let chosen =
+                self.views
+                    .explore_ui(self.view, ui, &self.params, current.as_deref(), grids);
+            if let Some(params) = chosen {
+                self.params = params;
+            }
+            return;
+        }
         let sweep_points = self.results.sweep_points(&self.sweep);
         // Split the borrow: the runs borrow the results while the view settings are edited.
         let Self {
@@ -408,7 +421,9 @@ impl FracrideApp {
             return;
         }
         views.comfort.sweep = sweep_points;
-        views.get_mut(*view).ui(ui, &runs, cursor);
+        if let Some(central) = views.get_mut(*view) {
+            central.ui(ui, &runs, cursor);
+        }
     }
 }
 
@@ -461,7 +476,12 @@ impl FracrideApp {
             .iter()
             .map(|run| (run.name.as_str(), run.analysis))
             .collect();
-        let csv = export::view_csv(self.view, &named, &self.views.hysteresis.settings);
+        let csv = if self.view.explores() {
+            let grids = &mut self.results.engine.grids;
+            export::design_space_csv(self.view, &self.views, &self.params, grids)
+        } else {
+            export::view_csv(self.view, &named, &self.views.hysteresis.settings)
+        };
         let name = format!("{}.csv", export::file_stem(self.view, &self.params));
         let outcome = export::save(&name, csv.as_bytes(), "text/csv");
         self.teaching
@@ -520,6 +540,9 @@ impl FracrideApp {
         if let Some(view) = restored.view {
             self.view = view;
         }
+        if let Some(map) = restored.map.take() {
+            self.views.map = map;
+        }
         let restored_sweep = restored.sweep.is_some();
         if let Some(sweep) = restored.sweep.take() {
             self.sweep = sweep;
@@ -557,6 +580,7 @@ impl FracrideApp {
             view: self.view,
             sweep: self.sweep.enabled.then(|| self.sweep.clone()),
             pin: self.pinned,
+            map: (self.views.map != views::MapView::default()).then(|| self.views.map.clone()),
         }
     }
 

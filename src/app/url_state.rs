@@ -5,6 +5,8 @@
 //! - the parameters, under the keys of [`PARAMS`] and [`CHOICES`] (the one table the sliders,
 //!   the CLI flags and the presets also read);
 //! - `view=KEY`, the shown view by [`View::key`] (none for the Time view);
+//! - `map=X,Y,METRIC[,log-colours][,contours]`, the map's settings when they differ from the
+//!   defaults, each axis `KEY:FROM:TO:N[:log]`;
 //! - `sweep=KEY:V1,V2,…`, the swept parameter and its one to four values; `KEY+PARTNER`
 //!   (`k2+k4`) when the front and rear counterpart take the same values;
 //! - `pin=KEY:VALUE,…`, the pinned run as the parameters in which it differs from the link's
@@ -22,6 +24,7 @@
 //! Plain Rust, no egui: tested natively (`tests/app/teaching.rs`).
 
 use super::sweep::{self, SweepSettings, MAX_VALUES};
+use super::views::MapView;
 use super::View;
 use crate::model::params::{ChoiceId, CHOICES, PARAMS};
 use crate::{ParamId, Params};
@@ -63,6 +66,8 @@ pub struct LinkState {
     pub sweep: Option<SweepSettings>,
     /// The pinned run's parameters, if a run is pinned.
     pub pin: Option<Params>,
+    /// The map's settings, when they differ from the defaults.
+    pub map: Option<MapView>,
 }
 
 impl LinkState {
@@ -73,6 +78,7 @@ impl LinkState {
             view: View::default(),
             sweep: None,
             pin: None,
+            map: None,
         }
     }
 }
@@ -89,6 +95,8 @@ pub struct Restored {
     pub sweep: Option<SweepSettings>,
     /// The pinned run's parameters, if the link has a usable pin.
     pub pin: Option<Params>,
+    /// The map's settings, if the link has usable ones.
+    pub map: Option<MapView>,
     /// The entries that were not used.
     pub ignored: Vec<Ignored>,
     /// Why the link's set as a whole was refused (then [`Restored::params`] are the defaults).
@@ -113,6 +121,7 @@ pub fn parse_fragment(fragment: &str) -> Restored {
     let mut has_entries = false;
     let mut view = None;
     let mut sweep = None;
+    let mut map = None;
     // The pin's entry and its `key:value` changes, applied once the link's parameters are known.
     let mut pin: Option<(&str, Vec<(&str, &str)>)> = None;
     for entry in read.split('&').filter(|e| !e.is_empty()) {
@@ -132,8 +141,8 @@ pub fn parse_fragment(fragment: &str) -> Restored {
             None => {
                 let known = ParamId::from_key(entry).is_some()
                     || ChoiceId::from_key(entry).is_some()
-                    || matches!(entry, "view" | "sweep" | "pin");
-                if !matches!(entry, "view" | "sweep" | "pin") {
+                    || matches!(entry, "view" | "sweep" | "pin" | "map");
+                if !matches!(entry, "view" | "sweep" | "pin" | "map") {
                     has_entries = true;
                 }
                 ignored.push(ignore(if entry == "pin" {
@@ -145,7 +154,7 @@ pub fn parse_fragment(fragment: &str) -> Restored {
                 }));
             }
             Some((key, value)) => {
-                let state_key = matches!(key, "view" | "sweep" | "pin");
+                let state_key = matches!(key, "view" | "sweep" | "pin" | "map");
                 if !state_key {
                     has_entries = true;
                 }
@@ -169,6 +178,13 @@ pub fn parse_fragment(fragment: &str) -> Restored {
                         }
                         (used, reasons)
                     }
+                    "map" => match MapView::from_link(value) {
+                        Ok(found) => {
+                            map = Some(found);
+                            (true, Vec::new())
+                        }
+                        Err(why) => (false, vec![IgnoredReason::BadMap { why }]),
+                    },
                     "pin" => match parse_pin(value) {
                         Ok(changes) => {
                             pin = Some((entry, changes));
@@ -216,6 +232,7 @@ pub fn parse_fragment(fragment: &str) -> Restored {
         view,
         sweep,
         pin,
+        map,
         ignored,
         invalid_set,
         flags,
@@ -403,6 +420,9 @@ pub fn link_fragment(state: &LinkState) -> String {
             .map(|&value| short_number(value))
             .collect();
         entries.push(format!("sweep={}{partner}:{}", spec.key, values.join(",")));
+    }
+    if let Some(map) = &state.map {
+        entries.push(format!("map={}", map.link()));
     }
     if let Some(pinned) = &state.pin {
         let changes = differences(pinned, &state.params, ':');

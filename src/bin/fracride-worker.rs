@@ -41,12 +41,7 @@ fn main() {
         let bytes = js_sys::Uint8Array::new(&message.data()).to_vec();
         let reply = match Request::decode(&bytes) {
             Ok(request) => serve(&mut analyzer.borrow_mut(), &request, &clock),
-            Err(error) => Reply {
-                id: 0,
-                params: None,
-                outcome: Err(error.to_string()),
-                compute_ms: 0.0,
-            },
+            Err(error) => Reply::unreadable(0, error.to_string()),
         };
         let sent = reply
             .encode()

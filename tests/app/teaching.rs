@@ -592,6 +592,7 @@ fn view_sweep_and_pin_round_trip_through_the_fragment() {
         view: View::Frf,
         sweep: Some(sweep.clone()),
         pin: Some(pinned),
+        map: None,
     };
     let text = link_fragment(&state);
     assert_eq!(
@@ -620,6 +621,7 @@ fn view_sweep_and_pin_round_trip_through_the_fragment() {
         view: View::Time,
         sweep: Some(one_axle.clone()),
         pin: Some(Params::default()),
+        map: None,
     };
     let text = link_fragment(&state);
     assert_eq!(text, "sweep=k2:10000,20000&pin");
@@ -672,7 +674,7 @@ fn each_bad_state_entry_gives_its_note() {
     assert_eq!(restored.pin.map(|pin| pin.beta), Some(0.9));
     let note = restored.note().expect("a note");
     for expected in [
-        "view=graphs: unknown view, one of time, phase, spectra, frf, comfort, iso, loads, modes, hysteresis, validation",
+        "view=graphs: unknown view, one of time, phase, spectra, frf, comfort, iso, loads, modes, map, pareto, hysteresis, validation",
         "ignored 2 sweeps of an unknown parameter: sweep=colour:1,2, sweep=k2+k3:1000",
         "5 sweep values, the first 4 are used",
         "sweep value 2 is out of range, valid range (0, 1]",

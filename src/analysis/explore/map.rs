@@ -84,6 +84,23 @@ impl MapSpec {
             .collect()
     }
 
+    /// The CSV header: `KEYX,KEYY,METRIC` (the axes' names and the metric's key).
+    pub fn csv_header(&self) -> String {
+        format!(
+            "{},{},{}",
+            self.x.name(),
+            self.y.name(),
+            self.metric.spec().key
+        )
+    }
+
+    /// The CSV row of pixel `(ix, iy)`: both values and the pixel's, empty without one; in
+    /// Rust's shortest round-trip form, so that the same pixel is the same text everywhere.
+    pub fn csv_row(&self, ix: usize, iy: usize, value: Option<f64>) -> String {
+        let value = value.map(|v| v.to_string()).unwrap_or_default();
+        format!("{},{},{value}", self.x.value(ix), self.y.value(iy))
+    }
+
     /// The value of pixel `(ix, iy)`.
     ///
     /// # Errors

@@ -8,11 +8,13 @@
 //! parameters leave their valid range is an empty value, not a failed map.
 
 mod axis;
+mod job;
 mod map;
 mod metric;
 mod pareto;
 
 pub use axis::{Axis, MAX_POINTS};
+pub use job::GridJob;
 pub use map::{MapSpec, MAX_PIXELS};
 pub use metric::{Metric, MetricSpec};
 pub use pareto::{non_dominated, DesignSpace};

@@ -81,6 +81,34 @@ impl DesignSpace {
         params
     }
 
+    /// The CSV header: every design key (a tied pair gives a column each), the objectives'
+    /// keys, `pareto`.
+    pub fn csv_header(&self) -> String {
+        let mut header: Vec<&str> = self
+            .axes
+            .iter()
+            .flat_map(|axis| axis.keys.iter().map(|key| key.spec().key))
+            .collect();
+        header.extend(self.objectives.iter().map(|metric| metric.spec().key));
+        header.push("pareto");
+        header.join(",")
+    }
+
+    /// The CSV row of design `index`: its values, its objectives (empty without them) and 1
+    /// if it is on the front, else 0.
+    pub fn csv_row(&self, index: usize, objectives: Option<&[f64]>, on_front: bool) -> String {
+        let mut cells: Vec<String> = Vec::new();
+        for (axis, value) in self.axes.iter().zip(self.design_values(index)) {
+            cells.extend(axis.keys.iter().map(|_| value.to_string()));
+        }
+        match objectives {
+            Some(values) => cells.extend(values.iter().map(f64::to_string)),
+            None => cells.extend(self.objectives.iter().map(|_| String::new())),
+        }
+        cells.push(u8::from(on_front).to_string());
+        cells.join(",")
+    }
+
     /// The objectives of design `index`.
     ///
     /// # Errors

@@ -65,6 +65,11 @@ pub enum IgnoredReason {
         /// What is wrong with it.
         why: String,
     },
+    /// `map=` cannot be read.
+    BadMap {
+        /// What is wrong with it.
+        why: String,
+    },
     /// `study=` names no study (added by the app, which knows the studies).
     UnknownStudy {
         /// The valid study names.
@@ -105,6 +110,7 @@ impl IgnoredReason {
                 format!("{count} sweep values, the first {MAX_VALUES} are used")
             }
             Self::MalformedPin { why } => format!("no pinned run: {why}"),
+            Self::BadMap { why } => format!("the map keeps its settings: {why}"),
             Self::UnknownStudy { known } => {
                 format!("unknown study, one of {}", known.join(", "))
             }
@@ -128,6 +134,7 @@ impl IgnoredReason {
             }
             Self::TooManySweepValues { .. } => ("sweeps with too many values", true),
             Self::MalformedPin { .. } => ("unusable pins", true),
+            Self::BadMap { .. } => ("unusable map settings", true),
             Self::UnknownStudy { .. } => ("unknown studies", true),
         }
     }

@@ -10,12 +10,16 @@
 mod central_view;
 mod channels;
 mod comfort;
+mod contour;
 mod frf;
+mod heat_map;
 mod hysteresis;
 mod iso;
 mod layout;
 mod loads;
+mod map;
 mod modes;
+mod pareto;
 mod phase;
 mod run;
 mod spectra;
@@ -29,7 +33,9 @@ pub use frf::{settle_time_s, FrfView};
 pub use hysteresis::{HysteresisSettings, HysteresisView};
 pub use iso::IsoView;
 pub use loads::LoadsView;
+pub use map::MapView;
 pub use modes::ModesView;
+pub use pareto::ParetoView;
 pub use phase::PhaseView;
 pub use run::{drawing_order, Run};
 pub use spectra::SpectraView;
@@ -56,6 +62,10 @@ pub enum View {
     Loads,
     /// Complex roots, root locus, mode shapes.
     Modes,
+    /// One metric over two parameters.
+    Map,
+    /// The trade-off between objectives over a grid of designs.
+    Pareto,
     /// The fractional Kelvin element's force–displacement loop.
     Hysteresis,
     /// The 3-DOF validation benchmark (Figure 8).
@@ -64,7 +74,7 @@ pub enum View {
 
 impl View {
     /// All views, in tab order.
-    pub const ALL: [Self; 10] = [
+    pub const ALL: [Self; 12] = [
         Self::Time,
         Self::Phase,
         Self::Spectra,
@@ -73,6 +83,8 @@ impl View {
         Self::Iso,
         Self::Loads,
         Self::Modes,
+        Self::Map,
+        Self::Pareto,
         Self::Hysteresis,
         Self::Validation,
     ];
@@ -88,6 +100,8 @@ impl View {
             Self::Iso => "iso",
             Self::Loads => "loads",
             Self::Modes => "modes",
+            Self::Map => "map",
+            Self::Pareto => "pareto",
             Self::Hysteresis => "hysteresis",
             Self::Validation => "validation",
         }
@@ -99,9 +113,17 @@ impl View {
     }
 
     /// Whether the view draws the half car's runs (the hysteresis and validation views stand
-    /// on their own).
+    /// on their own; the map and the trade-off compute their own points).
     pub fn draws_runs(self) -> bool {
-        !matches!(self, Self::Hysteresis | Self::Validation)
+        !matches!(
+            self,
+            Self::Hysteresis | Self::Validation | Self::Map | Self::Pareto
+        )
+    }
+
+    /// Whether the view explores the design space (its points come from the grid store).
+    pub fn explores(self) -> bool {
+        matches!(self, Self::Map | Self::Pareto)
     }
 
     /// The tab's text: short, so that all tabs fit one row at 1280 px.
@@ -115,6 +137,8 @@ impl View {
             Self::Iso => "ISO 2631",
             Self::Loads => "Loads",
             Self::Modes => "Modes",
+            Self::Map => "Map",
+            Self::Pareto => "Trade-off",
             Self::Hysteresis => "Hysteresis",
             Self::Validation => "Validation",
         }
@@ -135,6 +159,12 @@ impl View {
                 "Suspension travel and dynamic tire load, in time and per unit road input"
             }
             Self::Modes => "Complex natural frequencies, their root locus in α or β, mode shapes",
+            Self::Map => {
+                "One metric over two parameters: where the car resonates, and how that moves"
+            }
+            Self::Pareto => {
+                "The comfort / road-holding trade-off over a grid of designs, and its front"
+            }
             Self::Hysteresis => "The fractional Kelvin element's force–displacement loop",
             Self::Validation => {
                 "The 3-DOF benchmark (paper Figure 8) against its analytic solution"
@@ -162,6 +192,10 @@ pub struct Views {
     pub loads: LoadsView,
     /// Modal view.
     pub modes: ModesView,
+    /// Map view.
+    pub map: MapView,
+    /// Trade-off view.
+    pub pareto: ParetoView,
     /// Hysteresis view.
     pub hysteresis: HysteresisView,
     /// Validation view.
@@ -169,9 +203,26 @@ pub struct Views {
 }
 
 impl Views {
-    /// The view behind a tab.
-    pub fn get_mut(&mut self, view: View) -> &mut dyn CentralView {
+    /// Draws the map or the trade-off (a view that [`View::explores`]) around `params`; a
+    /// click on a point gives the parameters it stands for.
+    pub fn explore_ui(
+        &mut self,
+        view: View,
+        ui: &mut egui::Ui,
+        params: &crate::Params,
+        current: Option<&crate::analysis::recompute::Analysis>,
+        grids: &mut crate::app::grid_store::GridStore,
+    ) -> Option<crate::Params> {
         match view {
+            View::Map => self.map.ui(ui, params, current, grids),
+            View::Pareto => self.pareto.ui(ui, params, grids),
+            _ => None,
+        }
+    }
+
+    /// The view behind a tab, if it draws runs (see [`View::explores`] for the others).
+    pub fn get_mut(&mut self, view: View) -> Option<&mut dyn CentralView> {
+        Some(match view {
             View::Time => &mut self.time,
             View::Phase => &mut self.phase,
             View::Spectra => &mut self.spectra,
@@ -182,6 +233,7 @@ impl Views {
             View::Modes => &mut self.modes,
             View::Hysteresis => &mut self.hysteresis,
             View::Validation => &mut self.validation,
-        }
+            View::Map | View::Pareto => return None,
+        })
     }
 }

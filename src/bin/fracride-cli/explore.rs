@@ -164,13 +164,6 @@ fn list_metrics(out: &mut dyn Write) -> Result<(), CliError> {
     Ok(())
 }
 
-fn format_value(value: &Result<f64, PixelError>) -> String {
-    match value {
-        Ok(value) => value.to_string(),
-        Err(_) => String::new(),
-    }
-}
-
 /// `map`: CSV `KEYX,KEYY,METRIC`, one row per pixel, x outer, endpoints included.
 pub fn map_csv(flags: &mut Flags, out: &mut dyn Write) -> Result<(), CliError> {
     if flags.switch("list-metrics") {
@@ -218,7 +211,7 @@ pub fn map_csv(flags: &mut Flags, out: &mut dyn Write) -> Result<(), CliError> {
                         error,
                     );
                 }
-                writeln!(out, "{xv},{yv},{}", format_value(&value))?;
+                writeln!(out, "{}", map.csv_row(ix, iy, value.as_ref().ok().copied()))?;
             }
             Ok(())
         },
@@ -253,14 +246,7 @@ pub fn pareto_csv(flags: &mut Flags, out: &mut dyn Write) -> Result<(), CliError
     let shard = Shard::parse(flags)?;
     let threads = threads(flags)?;
     let space = DesignSpace::new(axes, objectives, base_params(flags)?)?;
-    let mut header: Vec<&str> = space
-        .axes
-        .iter()
-        .flat_map(|axis| axis.keys.iter().map(|key| key.spec().key))
-        .collect();
-    header.extend(space.objectives.iter().map(|metric| metric.spec().key));
-    header.push("pareto");
-    writeln!(out, "{}", header.join(","))?;
+    writeln!(out, "{}", space.csv_header())?;
     let mut rows: Vec<(usize, Result<Vec<f64>, PixelError>)> = Vec::new();
     in_parallel(
         space.count(),
@@ -279,20 +265,11 @@ pub fn pareto_csv(flags: &mut Flags, out: &mut dyn Write) -> Result<(), CliError
     let front = non_dominated(&points);
     let mut notes = Notes::default();
     for ((design, value), on_front) in rows.iter().zip(front) {
-        let values = space.design_values(*design);
-        let mut cells: Vec<String> = Vec::new();
-        for (axis, value) in space.axes.iter().zip(&values) {
-            cells.extend(axis.keys.iter().map(|_| value.to_string()));
+        if let Err(error) = value {
+            notes.note(|| format!("design {design}"), error);
         }
-        match value {
-            Ok(objectives) => cells.extend(objectives.iter().map(f64::to_string)),
-            Err(error) => {
-                notes.note(|| format!("design {design}"), error);
-                cells.extend(space.objectives.iter().map(|_| String::new()));
-            }
-        }
-        cells.push(u8::from(on_front).to_string());
-        writeln!(out, "{}", cells.join(","))?;
+        let objectives = value.as_ref().ok().map(Vec::as_slice);
+        writeln!(out, "{}", space.csv_row(*design, objectives, on_front))?;
     }
     notes.finish();
     Ok(())

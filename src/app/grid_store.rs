@@ -1,0 +1,145 @@
+//! The values of maps and design grids as they arrive, chunk by chunk, from wherever the
+//! engine computes them; and which of them the views want this frame.
+
+use crate::analysis::explore::GridJob;
+use std::collections::VecDeque;
+
+/// How many maps and grids are kept: the map and its coarse preview, the trade-off and its
+/// current design, and a few recent settings of each.
+const CAPACITY: usize = 8;
+
+/// One job's values so far.
+#[derive(Clone, Debug, PartialEq)]
+pub struct GridValues {
+    /// What is computed.
+    pub job: GridJob,
+    /// `values_per_point` values per point; `None` where not computed yet or without value.
+    values: Vec<Option<f64>>,
+    /// Which chunks of `job.chunk_points()` points have arrived.
+    done: Vec<bool>,
+}
+
+impl GridValues {
+    fn new(job: GridJob) -> Self {
+        let chunks = job.count().div_ceil(job.chunk_points());
+        Self {
+            values: vec![None; job.count() * job.values_per_point()],
+            done: vec![false; chunks],
+            job,
+        }
+    }
+
+    /// Whether point `index` has been computed.
+    pub fn has(&self, index: usize) -> bool {
+        self.done
+            .get(index / self.job.chunk_points())
+            .copied()
+            .unwrap_or(false)
+    }
+
+    /// The values of point `index` (`values_per_point` of them), if it has been computed.
+    pub fn point(&self, index: usize) -> Option<&[Option<f64>]> {
+        let per = self.job.values_per_point();
+        self.has(index)
+            .then(|| &self.values[index * per..(index + 1) * per])
+    }
+
+    /// The share of points computed, 0 to 1.
+    pub fn fraction_done(&self) -> f64 {
+        self.done.iter().filter(|&&done| done).count() as f64 / self.done.len().max(1) as f64
+    }
+
+    /// Whether every point has been computed.
+    pub fn is_complete(&self) -> bool {
+        self.done.iter().all(|&done| done)
+    }
+
+    /// The chunks not yet computed, as point ranges, in order.
+    pub fn missing(&self) -> impl Iterator<Item = (usize, usize)> + '_ {
+        let chunk = self.job.chunk_points();
+        let count = self.job.count();
+        self.done
+            .iter()
+            .enumerate()
+            .filter(|(_, &done)| !done)
+            .map(move |(k, _)| (k * chunk, ((k + 1) * chunk).min(count)))
+    }
+
+    /// Stores the values of the chunk that starts at point `start`.
+    fn insert(&mut self, start: usize, values: &[Option<f64>]) {
+        let per = self.job.values_per_point();
+        let chunk = self.job.chunk_points();
+        if start % chunk != 0 || start >= self.job.count() {
+            return;
+        }
+        let first = start * per;
+        let end = (first + values.len()).min(self.values.len());
+        self.values[first..end].copy_from_slice(&values[..end - first]);
+        self.done[start / chunk] = true;
+    }
+
+    /// Marks the chunk at `start` as computed without values (its computation failed).
+    fn fail(&mut self, start: usize) {
+        if let Some(done) = self.done.get_mut(start / self.job.chunk_points()) {
+            *done = true;
+        }
+    }
+}
+
+/// The maps and grids computed or being computed, most recently wanted first.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct GridStore {
+    grids: VecDeque<GridValues>,
+    /// What the views asked for in the last frame drawn, most wanted first.
+    wanted: Vec<GridJob>,
+}
+
+impl GridStore {
+    /// Forgets what was wanted: each frame's views say it anew.
+    pub fn start_frame(&mut self) {
+        self.wanted.clear();
+    }
+
+    /// Asks for `job` (its missing chunks are computed from the next frame on, after the
+    /// recomputes the views show) and gives what has arrived so far.
+    pub fn want(&mut self, job: &GridJob) -> &GridValues {
+        if !self.wanted.contains(job) {
+            self.wanted.push(job.clone());
+        }
+        let index = match self.grids.iter().position(|grid| &grid.job == job) {
+            Some(index) => index,
+            None => {
+                self.grids.push_front(GridValues::new(job.clone()));
+                self.grids.truncate(CAPACITY.max(self.wanted.len()));
+                0
+            }
+        };
+        &self.grids[index]
+    }
+
+    /// The chunks to compute, most wanted job first: `(job, start, end)`.
+    pub fn missing(&self) -> Vec<(GridJob, usize, usize)> {
+        self.wanted
+            .iter()
+            .filter_map(|job| self.grids.iter().find(|grid| &grid.job == job))
+            .flat_map(|grid| {
+                grid.missing()
+                    .map(|(start, end)| (grid.job.clone(), start, end))
+            })
+            .collect()
+    }
+
+    /// Stores the values of one chunk.
+    pub fn insert(&mut self, job: &GridJob, start: usize, values: &[Option<f64>]) {
+        if let Some(grid) = self.grids.iter_mut().find(|grid| &grid.job == job) {
+            grid.insert(start, values);
+        }
+    }
+
+    /// Marks one chunk as failed (it stopped the worker), so that it is not asked for again.
+    pub fn fail(&mut self, job: &GridJob, start: usize) {
+        if let Some(grid) = self.grids.iter_mut().find(|grid| &grid.job == job) {
+            grid.fail(start);
+        }
+    }
+}

@@ -1,0 +1,608 @@
+//! The map: one metric over two parameters as a heat map, with the lines that explain it.
+//!
+//! Each pixel is exact (the steady state on the sinusoid, the stationary RMS on the random
+//! road) and computed off the UI thread, chunk by chunk: a coarse map first, then the full one
+//! over it. A click or a drag sets both parameters, and every other view follows.
+
+use super::contour::contour_segments;
+use super::heat_map::{colour_bar_ui, image_placement, pixel, texture, value_range, ColourScale};
+use super::layout::labelled_drag;
+use crate::analysis::explore::{Axis, GridJob, MapSpec, Metric};
+use crate::analysis::recompute::Analysis;
+use crate::app::grid_store::{GridStore, GridValues};
+use crate::app::plot_axis::{format_value, record_plot, AxisKind};
+use crate::app::plot_util::{log10_grid, log10_tick_label, plot};
+use crate::model::params::{ParamId, Params, RoadProfile, PARAMS};
+use egui::{Color32, Ui};
+use egui_plot::{Line, PlotImage, PlotPoints, Points};
+
+/// The most points per axis the view offers (a 512 × 512 map has 262 144 pixels).
+const MAX_LINK_POINTS: usize = 512;
+
+/// Points on each axis of the coarse preview.
+const COARSE_POINTS: usize = 16;
+
+/// One axis' settings.
+#[derive(Clone, Debug, PartialEq)]
+pub struct AxisSettings {
+    /// The parameter on the axis.
+    pub key: ParamId,
+    /// First value, in the parameter's unit.
+    pub from: f64,
+    /// Last value.
+    pub to: f64,
+    /// Number of values.
+    pub points: usize,
+    /// Spaced evenly in log(value).
+    pub log: bool,
+}
+
+impl AxisSettings {
+    fn axis(&self, points: usize) -> Result<Axis, String> {
+        Axis::new(vec![self.key], self.from, self.to, points, self.log).map_err(|e| e.to_string())
+    }
+
+    /// The axis value as a plot coordinate: `log10(value)` on a log axis.
+    fn to_plot(&self, value: f64) -> f64 {
+        if self.log {
+            value.log10()
+        } else {
+            value
+        }
+    }
+
+    fn value_at_plot(&self, coordinate: f64) -> f64 {
+        if self.log {
+            10f64.powf(coordinate)
+        } else {
+            coordinate
+        }
+    }
+
+    fn title(&self) -> String {
+        let spec = self.key.spec();
+        let log = if self.log { ", logarithmic" } else { "" };
+        if spec.unit.is_empty() {
+            format!("{}{log}", spec.symbol)
+        } else {
+            format!("{} ({}){log}", spec.symbol, spec.unit)
+        }
+    }
+
+    /// Keeps the range inside the parameter's valid range after the key changed.
+    fn fit_to_key(&mut self) {
+        let spec = self.key.spec();
+        self.from = spec.slider.0;
+        self.to = spec.slider.1;
+        self.log = spec.logarithmic;
+    }
+}
+
+/// The map view's settings.
+#[derive(Clone, Debug, PartialEq)]
+pub struct MapView {
+    /// The horizontal axis.
+    pub x: AxisSettings,
+    /// The vertical axis.
+    pub y: AxisSettings,
+    /// What each pixel shows.
+    pub metric: Metric,
+    /// Colours spaced evenly in log(value).
+    pub log_colour: bool,
+    /// Draw contour lines.
+    pub contours: bool,
+}
+
+impl Default for MapView {
+    fn default() -> Self {
+        Self {
+            x: AxisSettings {
+                key: ParamId::SpeedKmh,
+                from: 20.0,
+                to: 150.0,
+                points: 128,
+                log: false,
+            },
+            y: AxisSettings {
+                key: ParamId::Wavelength,
+                from: 0.5,
+                to: 20.0,
+                points: 128,
+                log: true,
+            },
+            metric: Metric::ZcAmplitude,
+            log_colour: true,
+            contours: false,
+        }
+    }
+}
+
+impl MapView {
+    /// The settings as a link's `map=` value: `X,Y,METRIC` with each axis `KEY:FROM:TO:N`
+    /// (`:log` after it when logarithmic) and `,log-colours`, `,contours` when on.
+    pub fn link(&self) -> String {
+        let axis = |a: &AxisSettings| {
+            let log = if a.log { ":log" } else { "" };
+            format!("{}:{}:{}:{}{log}", a.key.spec().key, a.from, a.to, a.points)
+        };
+        let mut text = format!(
+            "{},{},{}",
+            axis(&self.x),
+            axis(&self.y),
+            self.metric.spec().key
+        );
+        if self.log_colour {
+            text.push_str(",log-colours");
+        }
+        if self.contours {
+            text.push_str(",contours");
+        }
+        text
+    }
+
+    /// Settings from a link's `map=` value (see [`MapView::link`]).
+    ///
+    /// # Errors
+    /// What is wrong with it, with the form expected.
+    pub fn from_link(text: &str) -> Result<Self, String> {
+        let parts: Vec<&str> = text.split(',').collect();
+        if parts.len() < 3 {
+            return Err("expected X,Y,METRIC with each axis KEY:FROM:TO:N[:log]".into());
+        }
+        let axis = |part: &str| -> Result<AxisSettings, String> {
+            let (spec, log) = match part.strip_suffix(":log") {
+                Some(spec) => (spec, true),
+                None => (part, false),
+            };
+            let axis = Axis::parse(spec, log).map_err(|e| e.to_string())?;
+            if axis.keys.len() != 1 || axis.count > MAX_LINK_POINTS {
+                return Err(format!(
+                    "{part}: one parameter and at most {MAX_LINK_POINTS} points per axis"
+                ));
+            }
+            Ok(AxisSettings {
+                key: axis.keys[0],
+                from: axis.from,
+                to: axis.to,
+                points: axis.count,
+                log,
+            })
+        };
+        let metric =
+            Metric::from_key(parts[2]).ok_or_else(|| format!("unknown metric '{}'", parts[2]))?;
+        let mut view = Self {
+            x: axis(parts[0])?,
+            y: axis(parts[1])?,
+            metric,
+            log_colour: false,
+            contours: false,
+        };
+        for flag in &parts[3..] {
+            match *flag {
+                "log-colours" => view.log_colour = true,
+                "contours" => view.contours = true,
+                other => {
+                    return Err(format!(
+                        "unknown map option '{other}' (log-colours, contours)"
+                    ))
+                }
+            }
+        }
+        Ok(view)
+    }
+
+    /// The map of these settings around `params`: the metric's road, every other parameter
+    /// as it is; or why there is none.
+    pub fn spec(&self, params: &Params, points: Option<usize>) -> Result<MapSpec, String> {
+        let x = self
+            .x
+            .axis(points.unwrap_or(self.x.points).min(self.x.points))?;
+        let y = self
+            .y
+            .axis(points.unwrap_or(self.y.points).min(self.y.points))?;
+        let base = Params {
+            road_profile: self.metric.spec().road,
+            ..*params
+        };
+        let base = base.check_ranges().map_err(|e| e.to_string())?;
+        MapSpec::new(x, y, self.metric, base).map_err(|e| e.to_string())
+    }
+
+    /// Draws the settings, the map and its colour bar; a click or a drag sets both
+    /// parameters (the new set is returned).
+    pub fn ui(
+        &mut self,
+        ui: &mut Ui,
+        params: &Params,
+        current: Option<&Analysis>,
+        grids: &mut GridStore,
+    ) -> Option<Params> {
+        self.settings_ui(ui);
+        let full = match self.spec(params, None) {
+            Ok(spec) => spec,
+            Err(message) => {
+                ui.colored_label(ui.visuals().error_fg_color, message);
+                return None;
+            }
+        };
+        let coarse = self.spec(params, Some(COARSE_POINTS)).ok();
+        // The coarse map is asked for first, so that it arrives first.
+        let coarse_values = coarse.map(|spec| grids.want(&GridJob::Map(spec)).clone());
+        let values = grids.want(&GridJob::Map(full.clone())).clone();
+        ui.label(caption(&full, &values));
+        let chosen = self.plot_ui(ui, &full, &values, coarse_values.as_ref(), params, current);
+        chosen.map(|(x, y)| {
+            let mut changed = *params;
+            changed.set(self.x.key, x);
+            changed.set(self.y.key, y);
+            changed
+        })
+    }
+
+    fn settings_ui(&mut self, ui: &mut Ui) {
+        ui.horizontal_wrapped(|ui| {
+            let label = ui.label("Metric");
+            egui::ComboBox::from_id_salt("map metric")
+                .selected_text(self.metric.spec().key)
+                .show_ui(ui, |ui| {
+                    for metric in Metric::ALL {
+                        let road = match metric.spec().road {
+                            RoadProfile::Random => "random road",
+                            _ => "sinusoid",
+                        };
+                        ui.selectable_value(&mut self.metric, metric, metric.spec().key)
+                            .on_hover_text(format!("{} — {road}", metric.title()));
+                    }
+                })
+                .response
+                .labelled_by(label.id)
+                .on_hover_text("What each pixel shows: a steady-state value on the sinusoid, or an exact RMS on the ISO 8608 random road (its class from the Road controls)");
+            ui.checkbox(&mut self.log_colour, "log colours")
+                .on_hover_text("Space the colours evenly in log(value): small and large values both readable");
+            ui.checkbox(&mut self.contours, "contours")
+                .on_hover_text("Draw eight contour lines over the map");
+        });
+        axis_settings_ui(ui, "x", &mut self.x);
+        axis_settings_ui(ui, "y", &mut self.y);
+        if self.x.key == self.y.key {
+            ui.colored_label(
+                ui.visuals().error_fg_color,
+                "x and y show the same parameter: choose another for one of them",
+            );
+        }
+    }
+
+    #[allow(clippy::too_many_arguments)]
+    fn plot_ui(
+        &self,
+        ui: &mut Ui,
+        map: &MapSpec,
+        values: &GridValues,
+        coarse: Option<&GridValues>,
+        params: &Params,
+        current: Option<&Analysis>,
+    ) -> Option<(f64, f64)> {
+        let range = value_range(values, coarse, self.log_colour);
+        let scale = ColourScale {
+            range,
+            log: self.log_colour,
+        };
+        let unit = self.metric.spec().unit;
+        let bar_width = 90.0;
+        let plot_width = (ui.available_width() - bar_width).max(120.0);
+        let height = (ui.available_height() - 30.0).clamp(160.0, plot_width.max(160.0));
+        let full_texture = texture(ui, "map full", map, values, &scale);
+        let coarse_texture = coarse.and_then(|grid| match &grid.job {
+            GridJob::Map(spec) => Some(texture(ui, "map coarse", spec, grid, &scale)),
+            _ => None,
+        });
+        let (x_kind, y_kind) = (kind(self.x.log), kind(self.y.log));
+        let mut chosen = None;
+        ui.horizontal(|ui| {
+            let mut map_plot = plot("map")
+                .width(plot_width)
+                .height(height)
+                .allow_drag(false)
+                .allow_zoom(false)
+                .allow_scroll(false)
+                .x_axis_label(self.x.title())
+                .y_axis_label(self.y.title())
+                .include_x(self.x.to_plot(self.x.from))
+                .include_x(self.x.to_plot(self.x.to))
+                .include_y(self.y.to_plot(self.y.from))
+                .include_y(self.y.to_plot(self.y.to))
+                .label_formatter(|_| None);
+            if self.x.log {
+                map_plot = map_plot
+                    .x_grid_spacer(log10_grid)
+                    .x_axis_formatter(log10_tick_label);
+            }
+            if self.y.log {
+                map_plot = map_plot
+                    .y_grid_spacer(log10_grid)
+                    .y_axis_formatter(log10_tick_label);
+            }
+            let shown = map_plot.show(ui, |plot_ui| {
+                for (spec, handle) in coarse_texture.iter().chain(std::iter::once(&full_texture)) {
+                    let (center, size) = image_placement(spec);
+                    plot_ui.image(PlotImage::new("map", handle.id(), center, size));
+                }
+                self.overlays(plot_ui, map, values, params, current);
+            });
+            record_plot(ui, "map", &shown, x_kind, y_kind);
+            let response = &shown.response;
+            if let Some(pointer) = response.hover_pos() {
+                let at = shown.transform.value_from_position(pointer);
+                let (x, y) = (self.x.value_at_plot(at.x), self.y.value_at_plot(at.y));
+                if let Some(text) = hover_text(map, values, x, y) {
+                    response.clone().on_hover_text_at_pointer(text);
+                }
+                if response.clicked() || response.dragged() {
+                    let x = x.clamp(self.x.from, self.x.to);
+                    let y = y.clamp(self.y.from, self.y.to);
+                    chosen = Some((x, y));
+                }
+            }
+            colour_bar_ui(ui, &scale, unit, height, bar_width);
+        });
+        chosen
+    }
+
+    /// The current point, the lines through it, and on a speed × wavelength map the resonance
+    /// curves `l = v / f_n` and the wheelbase lines `l = (a+b)/n`.
+    fn overlays(
+        &self,
+        plot_ui: &mut egui_plot::PlotUi<'_>,
+        map: &MapSpec,
+        values: &GridValues,
+        params: &Params,
+        current: Option<&Analysis>,
+    ) {
+        let (x_now, y_now) = (params.get(self.x.key), params.get(self.y.key));
+        let marker = [self.x.to_plot(x_now), self.y.to_plot(y_now)];
+        let speed_wavelength = [self.x.key, self.y.key].contains(&ParamId::SpeedKmh)
+            && [self.x.key, self.y.key].contains(&ParamId::Wavelength);
+        if speed_wavelength {
+            let speed_is_x = self.x.key == ParamId::SpeedKmh;
+            let (speed, wavelength) = if speed_is_x {
+                (&self.x, &self.y)
+            } else {
+                (&self.y, &self.x)
+            };
+            let point = |v_kmh: f64, l_m: f64| {
+                if speed_is_x {
+                    [speed.to_plot(v_kmh), wavelength.to_plot(l_m)]
+                } else {
+                    [wavelength.to_plot(l_m), speed.to_plot(v_kmh)]
+                }
+            };
+            if let Some(analysis) = current {
+                for mode in &analysis.modes {
+                    let name = format!(
+                        "v/l = f_n of {} ({:.2} Hz)",
+                        crate::analysis::modes::mode_name(mode.dominant),
+                        mode.f_n_hz
+                    );
+                    let curve: Vec<[f64; 2]> = (0..=64)
+                        .map(|k| speed.from + (speed.to - speed.from) * k as f64 / 64.0)
+                        .map(|v| (v, v / 3.6 / mode.f_n_hz))
+                        .filter(|&(_, l)| l >= wavelength.from && l <= wavelength.to)
+                        .map(|(v, l)| point(v, l))
+                        .collect();
+                    plot_ui.line(
+                        Line::new(name, PlotPoints::from(curve))
+                            .color(Color32::WHITE)
+                            .width(1.5),
+                    );
+                }
+            }
+            let wheelbase = params.a_m + params.b_m;
+            for n in 1..=12 {
+                let l = wheelbase / n as f64;
+                if l < wavelength.from || l > wavelength.to {
+                    continue;
+                }
+                let line = vec![point(speed.from, l), point(speed.to, l)];
+                plot_ui.line(
+                    Line::new(
+                        format!("l = (a+b)/{n}: rear input in phase"),
+                        PlotPoints::from(line),
+                    )
+                    .color(Color32::from_rgb(255, 140, 140))
+                    .style(egui_plot::LineStyle::dashed_loose()),
+                );
+            }
+        } else {
+            let vertical = vec![
+                [marker[0], self.y.to_plot(self.y.from)],
+                [marker[0], self.y.to_plot(self.y.to)],
+            ];
+            let horizontal = vec![
+                [self.x.to_plot(self.x.from), marker[1]],
+                [self.x.to_plot(self.x.to), marker[1]],
+            ];
+            for line in [vertical, horizontal] {
+                plot_ui.line(
+                    Line::new("current value", PlotPoints::from(line))
+                        .color(Color32::from_gray(220))
+                        .style(egui_plot::LineStyle::dashed_dense()),
+                );
+            }
+        }
+        if values.is_complete() {
+            let level_lines = self.contour_levels(values);
+            for (level, strong) in level_lines {
+                let segments = contour_segments(
+                    map.x.count,
+                    map.y.count,
+                    |ix, iy| pixel(values, map, ix, iy),
+                    level,
+                );
+                for [a, b] in segments {
+                    let to_plot = |p: [f64; 2]| {
+                        [
+                            self.x.to_plot(interpolate(&map.x, p[0])),
+                            self.y.to_plot(interpolate(&map.y, p[1])),
+                        ]
+                    };
+                    let colour = if strong {
+                        Color32::RED
+                    } else {
+                        Color32::from_white_alpha(160)
+                    };
+                    plot_ui.line(
+                        Line::new(
+                            format!("contour {}", format_value(level)),
+                            PlotPoints::from(vec![to_plot(a), to_plot(b)]),
+                        )
+                        .color(colour)
+                        .width(if strong { 2.5 } else { 1.0 }),
+                    );
+                }
+            }
+        }
+        plot_ui.points(
+            Points::new("current parameters", vec![marker])
+                .radius(6.0)
+                .color(Color32::from_rgb(255, 60, 200))
+                .shape(egui_plot::MarkerShape::Cross),
+        );
+    }
+
+    /// The levels to draw: the metric's critical level (lift-off) always, eight more when
+    /// contours are on.
+    fn contour_levels(&self, values: &GridValues) -> Vec<(f64, bool)> {
+        let mut levels: Vec<(f64, bool)> = self
+            .metric
+            .critical_level()
+            .map(|level| (level, true))
+            .into_iter()
+            .collect();
+        if self.contours {
+            let (lo, hi) = value_range(values, None, self.log_colour);
+            let scale = ColourScale {
+                range: (lo, hi),
+                log: self.log_colour,
+            };
+            levels.extend((1..=8).map(|k| (scale.value_at(k as f64 / 9.0), false)));
+        }
+        levels
+    }
+}
+
+fn kind(log: bool) -> AxisKind {
+    if log {
+        AxisKind::Log10
+    } else {
+        AxisKind::Decimal
+    }
+}
+
+fn axis_settings_ui(ui: &mut Ui, name: &str, axis: &mut AxisSettings) {
+    ui.horizontal_wrapped(|ui| {
+        let label = ui.label(format!("{name}:"));
+        let before = axis.key;
+        egui::ComboBox::from_id_salt(format!("map {name} key"))
+            .selected_text(axis.key.spec().symbol)
+            .show_ui(ui, |ui| {
+                for spec in PARAMS.iter().filter(|spec| spec.valid.min.is_finite()) {
+                    ui.selectable_value(
+                        &mut axis.key,
+                        spec.id,
+                        format!("{} — {}", spec.symbol, spec.label),
+                    );
+                }
+            })
+            .response
+            .labelled_by(label.id)
+            .on_hover_text(format!(
+                "The parameter along {name}; every other one keeps its value from the controls"
+            ));
+        if axis.key != before {
+            axis.fit_to_key();
+        }
+        let spec = axis.key.spec();
+        let range = spec.valid.min..=spec.valid.max;
+        let unit = if spec.unit.is_empty() {
+            String::new()
+        } else {
+            format!(" {}", spec.unit)
+        };
+        labelled_drag(ui, "from", &mut axis.from, range.clone(), &unit);
+        labelled_drag(ui, "to", &mut axis.to, range, &unit);
+        let mut points = axis.points as f64;
+        labelled_drag(ui, "points", &mut points, 2.0..=MAX_LINK_POINTS as f64, "");
+        axis.points = points.round() as usize;
+        ui.checkbox(&mut axis.log, "log")
+            .on_hover_text("Space the values evenly in log(value)");
+    })
+    .response
+    .on_hover_text(format!(
+        "The {name} axis: its parameter, range ({} valid) and number of points",
+        axis.key.spec().valid
+    ));
+}
+
+/// The axis value at a fractional index.
+fn interpolate(axis: &Axis, index: f64) -> f64 {
+    let last = (axis.count - 1) as f64;
+    let fraction = (index / last).clamp(0.0, 1.0);
+    if axis.log {
+        axis.from * (axis.to / axis.from).powf(fraction)
+    } else {
+        axis.from + (axis.to - axis.from) * fraction
+    }
+}
+
+/// The hover readout at `(x, y)`: both parameters and the nearest pixel's value.
+fn hover_text(map: &MapSpec, values: &GridValues, x: f64, y: f64) -> Option<String> {
+    let nearest = |axis: &Axis, value: f64| {
+        let position = axis.position(value).round();
+        (position >= 0.0 && position <= (axis.count - 1) as f64).then_some(position as usize)
+    };
+    let (ix, iy) = (nearest(&map.x, x)?, nearest(&map.y, y)?);
+    let spec = map.metric.spec();
+    let value = match values.point(ix * map.y.count + iy) {
+        None => "not computed yet".to_owned(),
+        Some([None]) => "no value".to_owned(),
+        Some(point) => format!(
+            "{} {}",
+            format_value(point[0].unwrap_or(f64::NAN)),
+            spec.unit
+        ),
+    };
+    let axis_line = |axis: &Axis, i: usize| {
+        let key = axis.keys[0].spec();
+        format!(
+            "{} = {} {}",
+            key.symbol,
+            format_value(axis.value(i)),
+            key.unit
+        )
+    };
+    Some(format!(
+        "{}\n{}\n{} = {value}\n(click to set both)",
+        axis_line(&map.x, ix),
+        axis_line(&map.y, iy),
+        spec.key
+    ))
+}
+
+/// The line above the map: what it shows and how far it is.
+fn caption(map: &MapSpec, values: &GridValues) -> String {
+    let road = match map.metric.spec().road {
+        RoadProfile::Random => format!("on the ISO 8608 class {} road", map.base.road_class.key()),
+        _ => "steady state on the sinusoid".to_owned(),
+    };
+    let progress = if values.is_complete() {
+        String::new()
+    } else {
+        format!(" — computing, {:.0} %", 100.0 * values.fraction_done())
+    };
+    format!(
+        "{} {road}, {}×{} points{progress}",
+        map.metric.title(),
+        map.x.count,
+        map.y.count
+    )
+}

@@ -1,0 +1,164 @@
+//! The design-space views, headless: the map fills (coarse, then full) in the frames that
+//! follow, its pixels are the core's, a click sets both parameters; the trade-off draws its
+//! designs and loads one on a click.
+
+use egui_kittest::kittest::Queryable as _;
+use egui_kittest::Harness;
+use fracride::app::{drawn_plots, FracrideApp, View};
+use fracride::Params;
+
+fn harness(view: View) -> Harness<'static, FracrideApp> {
+    let mut harness = Harness::builder()
+        .with_size(egui::vec2(1400.0, 900.0))
+        .with_max_steps(200)
+        .build_ui_state(
+            |ui, app: &mut FracrideApp| app.ui(ui),
+            FracrideApp::default(),
+        );
+    harness.run();
+    harness.state_mut().set_view(view);
+    harness
+}
+
+/// Steps until no caption says "computing" (each frame computes within its budget).
+fn until_computed(harness: &mut Harness<'static, FracrideApp>) {
+    for _ in 0..400 {
+        harness.run_steps(1);
+        if harness
+            .query_all_by_label_contains("computing")
+            .next()
+            .is_none()
+            && harness
+                .query_all_by_label_contains("points")
+                .next()
+                .is_some()
+        {
+            return;
+        }
+    }
+    panic!("the map or trade-off never finished");
+}
+
+fn click(harness: &mut Harness<'static, FracrideApp>, pos: egui::Pos2) {
+    harness.hover_at(pos);
+    harness.run_steps(1);
+    harness.drag_at(pos);
+    harness.run_steps(1);
+    harness.drop_at(pos);
+    harness.run_steps(2);
+}
+
+#[test]
+fn the_map_fills_and_a_click_sets_both_parameters() {
+    let mut harness = harness(View::Map);
+    harness.run_steps(2);
+    until_computed(&mut harness);
+    assert!(harness
+        .query_all_by_label_contains(
+            "body bounce amplitude |zc| (m) steady state on the sinusoid, 128×128 points"
+        )
+        .next()
+        .is_some());
+    let plot = drawn_plots(&harness.ctx)
+        .into_iter()
+        .find(|plot| plot.name == "map")
+        .expect("the map is drawn");
+    assert!(
+        plot.x_ticks.iter().filter(|t| !t.is_empty()).count() >= 3,
+        "{:?}",
+        plot.x_ticks
+    );
+    assert!(
+        plot.y_ticks.iter().filter(|t| !t.is_empty()).count() >= 3,
+        "{:?}",
+        plot.y_ticks
+    );
+    // The middle of the map: 85 km/h, and on the logarithmic wavelength axis √(0.5 · 20) m.
+    click(&mut harness, plot.rect.center());
+    let params = *harness.state().params();
+    assert!(
+        (params.speed_kmh - 85.0).abs() < 3.0,
+        "{}",
+        params.speed_kmh
+    );
+    assert!(
+        (params.wavelength_m - 10f64.sqrt()).abs() < 0.3,
+        "{}",
+        params.wavelength_m
+    );
+    assert_eq!(params.alpha, Params::default().alpha);
+    // The link keeps the map's settings only where they differ from the defaults.
+    assert!(!harness.state().state_fragment().contains("map="));
+}
+
+#[test]
+fn a_map_link_restores_its_settings_and_a_bad_one_says_why() {
+    let mut harness = harness(View::Map);
+    harness
+        .state_mut()
+        .apply_link("view=map&map=alpha:0.1:1:24,h2:500:20000:16:log,travel1-amplitude,contours");
+    harness.run_steps(2);
+    until_computed(&mut harness);
+    assert!(harness
+        .query_all_by_label_contains(
+            "front suspension travel amplitude (m) steady state on the sinusoid, 24×16 points"
+        )
+        .next()
+        .is_some());
+    let fragment = harness.state().state_fragment();
+    assert!(
+        fragment.contains("map=alpha:0.1:1:24,h2:500:20000:16:log,travel1-amplitude,contours"),
+        "{fragment}"
+    );
+    harness
+        .state_mut()
+        .apply_link("view=map&map=alpha:0:1:24,h2:1:2:3,zc-amplitude");
+    harness.run_steps(2);
+    assert!(harness
+        .query_all_by_label_contains("the map keeps its settings: axis alpha:0:1:24: alpha = 0 is outside its valid range (0, 1]")
+        .next()
+        .is_some());
+}
+
+#[test]
+fn the_trade_off_draws_its_front_and_a_click_loads_a_design() {
+    let mut harness = harness(View::Pareto);
+    harness.run_steps(2);
+    until_computed(&mut harness);
+    assert!(harness
+        .query_all_by_label_contains("comfort / road-holding / rattle-space trade-off: 512 designs")
+        .next()
+        .is_some());
+    let plot = drawn_plots(&harness.ctx)
+        .into_iter()
+        .find(|plot| plot.name == "pareto")
+        .expect("the trade-off is drawn");
+    // Scan the plot for a design under the pointer: its hover text says "click to load".
+    let before = *harness.state().params();
+    let mut loaded = false;
+    'scan: for fx in 1..20 {
+        for fy in 1..20 {
+            let pos = plot.rect.min
+                + egui::vec2(
+                    plot.rect.width() * fx as f32 / 20.0,
+                    plot.rect.height() * fy as f32 / 20.0,
+                );
+            harness.hover_at(pos);
+            harness.run_steps(1);
+            if harness
+                .query_all_by_label_contains("(click to load)")
+                .next()
+                .is_some()
+            {
+                click(&mut harness, pos);
+                loaded = true;
+                break 'scan;
+            }
+        }
+    }
+    assert!(loaded, "no design found under the pointer");
+    let after = *harness.state().params();
+    assert_ne!(after, before);
+    assert_eq!(after.h2, after.h4, "the pair is set together");
+    assert_eq!(after.k2_n_per_m, after.k4_n_per_m);
+}
