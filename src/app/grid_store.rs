@@ -1,6 +1,7 @@
 //! The values of maps and design grids as they arrive, chunk by chunk, from wherever the
 //! engine computes them; and which of them the views want this frame.
 
+use super::console::log_line;
 use crate::analysis::explore::GridJob;
 use std::collections::VecDeque;
 
@@ -17,6 +18,12 @@ pub struct GridValues {
     values: Vec<Option<f64>>,
     /// Which chunks of `job.chunk_points()` points have arrived.
     done: Vec<bool>,
+    /// When it was first wanted (the app's clock), ms.
+    started_ms: Option<f64>,
+    /// The longest frame while it was being computed, ms.
+    longest_frame_ms: f64,
+    /// Whether its completion has been logged.
+    reported: bool,
 }
 
 impl GridValues {
@@ -26,6 +33,9 @@ impl GridValues {
             values: vec![None; job.count() * job.values_per_point()],
             done: vec![false; chunks],
             job,
+            started_ms: None,
+            longest_frame_ms: 0.0,
+            reported: false,
         }
     }
 
@@ -127,6 +137,35 @@ impl GridStore {
                     .map(|(start, end)| (grid.job.clone(), start, end))
             })
             .collect()
+    }
+
+    /// Notes a frame that took `frame_ms` and ended at `now_ms`: it counts towards the longest
+    /// frame of every wanted job still being computed. A job that has just completed is logged
+    /// once to the console, with its time from first wanted to complete and that longest frame
+    /// (the browser test reads the line).
+    pub fn note_frame(&mut self, now_ms: f64, frame_ms: f64) {
+        for grid in &mut self.grids {
+            if !self.wanted.contains(&grid.job) {
+                continue;
+            }
+            let started_ms = *grid.started_ms.get_or_insert(now_ms);
+            if !grid.is_complete() {
+                grid.longest_frame_ms = grid.longest_frame_ms.max(frame_ms);
+            } else if !grid.reported {
+                grid.reported = true;
+                let kind = match grid.job {
+                    GridJob::Map(_) => "map",
+                    GridJob::Designs(_) => "design grid",
+                    GridJob::Point { .. } => continue,
+                };
+                log_line(&format!(
+                    "fracride: {kind} of {} points complete in {:.0} ms; longest frame meanwhile {:.1} ms",
+                    grid.job.count(),
+                    now_ms - started_ms,
+                    grid.longest_frame_ms
+                ));
+            }
+        }
     }
 
     /// Stores the values of one chunk.

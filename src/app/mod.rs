@@ -316,8 +316,11 @@ impl FracrideApp {
         self.teaching.message_ui(ui.ctx());
         self.teaching.link_note_ui(ui.ctx(), views);
 
+        let now_ms = clock.now_ms();
+        let frame_ms = frame_cpu_ms.unwrap_or(0.0).max(now_ms - start_ms);
+        self.results.engine.grids.note_frame(now_ms, frame_ms);
         if let Some(bench) = &mut self.bench {
-            let ui_ms = clock.now_ms() - start_ms;
+            let ui_ms = now_ms - start_ms;
             let shown: Vec<Params> = self
                 .results
                 .runs(None, &self.sweep)

@@ -9,8 +9,9 @@
 // paper's studies by URL (#study=NAME) and saves a screenshot of each, then runs the #bench mode
 // and saves its JSON line. It also prints the gzipped sizes of the two wasm files (the app and
 // its compute worker), compares the worker's first result with a native build's
-// (`fracride-cli digest`), and makes the worker panic (`#dev&crash-worker`) to check that the
-// app reports it and goes on.
+// (`fracride-cli digest`), makes the worker panic (`#dev&crash-worker`) to check that the
+// app reports it and goes on, and opens the map and the trade-off by link (desktop and phone),
+// waiting for each to complete.
 
 import { chromium } from 'playwright-core';
 import { execFileSync } from 'node:child_process';
@@ -392,6 +393,32 @@ try {
     await page.mouse.click(tab.x, tab.y);
     await page.waitForTimeout(700);
     await page.screenshot({ path: join(outDir, `screenshot-${name}.png`) });
+  }
+
+  // The design-space views by link: the default map (128×128 steady state), a 32×32 map on the
+  // random road, the trade-off; each logs when it is complete, with the longest frame meanwhile.
+  const explored = [
+    ['map', '#view=map', 'map of 16384 points complete'],
+    ['map-random', '#view=map&road=random&map=alpha:0.1:1:32,h2:500:20000:32,awz-rms,log-colours', 'map of 1024 points complete'],
+    ['pareto', '#view=pareto&road=random', 'design grid of 512 points complete'],
+  ];
+  for (const [name, fragment, mark] of explored) {
+    for (const [size, viewport] of [['', VIEWPORT], ['-phone', PHONE]]) {
+      const view = await context.newPage();
+      const lines = watch(view, `${name}${size}`);
+      await view.setViewportSize(viewport);
+      await view.goto(`${url}${fragment}`);
+      await waitForApp(view);
+      const done = await waitForLine(view, lines, mark, 60_000);
+      if (!done) {
+        errors.push(`${name}${size}: no "${mark}" within 60 s`);
+      } else if (size === '') {
+        console.log(`browser test: ${done}`);
+      }
+      await view.waitForTimeout(500);
+      await view.screenshot({ path: join(outDir, `screenshot-${name}${size}.png`) });
+      await view.close();
+    }
   }
 
   // Studies by URL: the speed study (sweep, caption with the claims), the validation benchmark

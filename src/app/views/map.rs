@@ -396,20 +396,33 @@ impl MapView {
                     );
                 }
             }
+            // Where the rear wheel meets the road the front one met (a+b) earlier: in phase
+            // at l = (a+b)/n (pitch is not excited), in antiphase at l = (a+b)/(n + ½)
+            // (bounce is not).
             let wheelbase = params.a_m + params.b_m;
-            for n in 1..=12 {
-                let l = wheelbase / n as f64;
+            for half_steps in 1..=24 {
+                let n = half_steps as f64 / 2.0;
+                let l = wheelbase / n;
                 if l < wavelength.from || l > wavelength.to {
                     continue;
                 }
+                let in_phase = half_steps % 2 == 0;
+                let (name, colour) = if in_phase {
+                    (
+                        "l = (a+b)/n: rear input in phase, no pitch",
+                        Color32::from_rgb(255, 140, 140),
+                    )
+                } else {
+                    (
+                        "l = (a+b)/(n+½): rear input in antiphase, no bounce",
+                        Color32::from_rgb(140, 200, 255),
+                    )
+                };
                 let line = vec![point(speed.from, l), point(speed.to, l)];
                 plot_ui.line(
-                    Line::new(
-                        format!("l = (a+b)/{n}: rear input in phase"),
-                        PlotPoints::from(line),
-                    )
-                    .color(Color32::from_rgb(255, 140, 140))
-                    .style(egui_plot::LineStyle::dashed_loose()),
+                    Line::new(name, PlotPoints::from(line))
+                        .color(colour)
+                        .style(egui_plot::LineStyle::dashed_loose()),
                 );
             }
         } else {

@@ -7,18 +7,28 @@
 //! rows' own coordinates, in any order of its files.
 
 use crate::error::CliError;
-use crate::flags::Flags;
+use crate::flags::{closest, Flags};
 use fracride::analysis::explore::{
     non_dominated, Axis, DesignSpace, Evaluator, ExploreError, MapSpec, Metric, PixelError,
 };
-use fracride::{InRangeParams, ParamId};
+use fracride::{InRangeParams, ParamId, PARAMS};
 use std::io::{BufRead, Write};
 use std::sync::atomic::{AtomicUsize, Ordering};
 use std::sync::Mutex;
 
 impl From<ExploreError> for CliError {
     fn from(error: ExploreError) -> Self {
-        Self::usage(error.to_string())
+        let hint = match &error {
+            ExploreError::UnknownKey(key) => closest(key, PARAMS.iter().map(|spec| spec.key)),
+            ExploreError::UnknownMetric(key) => {
+                closest(key, Metric::ALL.iter().map(|metric| metric.spec().key))
+            }
+            _ => None,
+        };
+        match hint {
+            Some(known) => Self::usage(format!("{error}; did you mean {known}?")),
+            None => Self::usage(error.to_string()),
+        }
     }
 }
 

@@ -2,7 +2,7 @@
 //! [`ValidParams`], and the solver's entry points take that type instead of checking again.
 
 use super::error::ParamError;
-use super::table::{MAX_SAMPLES, PARAMS, SAMPLES_PER_PERIOD_MIN};
+use super::table::{ParamSpec, MAX_SAMPLES, PARAMS, SAMPLES_PER_PERIOD_MIN};
 use super::{ParamId, Params, RoadProfile};
 
 /// A parameter set that passed every check of [`Params::validate`]: each parameter in its
@@ -66,15 +66,7 @@ impl InRangeParams {
     /// # Errors
     /// `value` is outside the parameter's range; the set is unchanged.
     pub fn set(&mut self, id: ParamId, value: f64) -> Result<(), ParamError> {
-        let spec = id.spec();
-        if !spec.valid.contains(value) {
-            return Err(ParamError::OutOfRange {
-                key: spec.key,
-                value,
-                range: spec.valid,
-                unit: spec.unit,
-            });
-        }
+        check_range(id.spec(), value)?;
         self.0.set(id, value);
         Ok(())
     }
@@ -123,15 +115,7 @@ impl Params {
     /// The first parameter outside its range, with its value and the range.
     pub fn check_ranges(&self) -> Result<InRangeParams, ParamError> {
         for spec in PARAMS {
-            let value = self.get(spec.id);
-            if !spec.valid.contains(value) {
-                return Err(ParamError::OutOfRange {
-                    key: spec.key,
-                    value,
-                    range: spec.valid,
-                    unit: spec.unit,
-                });
-            }
+            check_range(spec, self.get(spec.id))?;
         }
         Ok(InRangeParams(*self))
     }
@@ -182,6 +166,20 @@ impl Params {
             }
         }
         Ok(ValidParams(*self))
+    }
+}
+
+/// Whether `value` lies in the range of the parameter `spec` describes.
+fn check_range(spec: &ParamSpec, value: f64) -> Result<(), ParamError> {
+    if spec.valid.contains(value) {
+        Ok(())
+    } else {
+        Err(ParamError::OutOfRange {
+            key: spec.key,
+            value,
+            range: spec.valid,
+            unit: spec.unit,
+        })
     }
 }
 
