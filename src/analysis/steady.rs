@@ -57,7 +57,9 @@ impl SteadyState {
 
     /// The amplitude of one coordinate or its derivative, m, rad, m/s, ….
     pub fn amplitude(&self, dof: Dof, derivative: Derivative) -> f64 {
-        self.gain(dof).norm() * self.s.im.powi(derivative as i32)
+        // |g| by a square root, not `hypot`: a map asks for it at every pixel, and no gain
+        // comes near the range where squaring would overflow.
+        self.gain(dof).norm_sqr().sqrt() * self.s.im.powi(derivative as i32)
     }
 
     /// The amplitude of a suspension travel (m) or a dynamic tire load (N).

@@ -22,7 +22,7 @@ pub use pareto::{non_dominated, DesignSpace};
 use crate::analysis::random_road::StatisticsEvaluator;
 use crate::analysis::steady::SteadyState;
 use crate::model::half_car::HalfCar;
-use crate::model::params::{InRangeParams, ParamError, Params, RoadProfile};
+use crate::model::params::{InRangeParams, Params, RoadProfile};
 
 /// Why a map or a design grid cannot be computed as asked.
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
@@ -78,13 +78,12 @@ pub enum ExploreError {
     },
 }
 
-/// Why one pixel (or design) has no value.
-#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+/// Why one pixel (or design) has no value. Its parameters always pass the range checks (the
+/// axes lie inside the ranges, the rest was checked once), so what is left is a value that is
+/// not a number: an undamped resonance hit exactly.
+#[derive(Clone, Copy, Debug, PartialEq, thiserror::Error)]
 pub enum PixelError {
-    /// Its parameters fail the model's range checks.
-    #[error(transparent)]
-    Params(#[from] ParamError),
-    /// The value is not finite (an undamped resonance hit exactly).
+    /// The value is not finite.
     #[error("the value is not finite ({0})")]
     NotFinite(f64),
 }
