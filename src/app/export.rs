@@ -231,7 +231,9 @@ pub fn design_space_csv(
         let Ok(map) = views.map.spec(params, None) else {
             return text;
         };
-        let values = grids.want(&GridJob::Map(map.clone()));
+        let job = GridJob::Map(map.clone());
+        grids.want(&job);
+        let values = grids.get(&job).expect("wanted above");
         line(map.csv_header());
         for ix in 0..map.x.count {
             for iy in 0..map.y.count {
@@ -245,7 +247,9 @@ pub fn design_space_csv(
         let Ok(space) = views.pareto.space(params) else {
             return text;
         };
-        let values = grids.want(&GridJob::Designs(space.clone()));
+        let job = GridJob::Designs(space.clone());
+        grids.want(&job);
+        let values = grids.get(&job).expect("wanted above");
         let points: Vec<Option<Vec<f64>>> = (0..space.count())
             .map(|i| {
                 values

@@ -54,6 +54,18 @@ impl GridValues {
             .then(|| &self.values[index * per..(index + 1) * per])
     }
 
+    /// A hash of the job and of every value so far: equal while nothing has changed.
+    pub fn fingerprint(&self) -> u64 {
+        use std::hash::{Hash, Hasher};
+        let mut hasher = std::hash::DefaultHasher::new();
+        format!("{:?}", self.job).hash(&mut hasher);
+        self.done.hash(&mut hasher);
+        for value in &self.values {
+            value.map(f64::to_bits).hash(&mut hasher);
+        }
+        hasher.finish()
+    }
+
     /// The share of points computed, 0 to 1.
     pub fn fraction_done(&self) -> f64 {
         self.done.iter().filter(|&&done| done).count() as f64 / self.done.len().max(1) as f64
@@ -110,21 +122,24 @@ impl GridStore {
         self.wanted.clear();
     }
 
-    /// Asks for `job` (its missing chunks are computed from the next frame on, after the
-    /// recomputes the views show) and gives what has arrived so far.
-    pub fn want(&mut self, job: &GridJob) -> &GridValues {
+    /// Asks for `job`: its missing chunks are computed from the next frame on, after the
+    /// recomputes the views show ([`GridStore::get`] gives what has arrived). The jobs wanted
+    /// are kept first, so that forgetting the oldest never drops one of them.
+    pub fn want(&mut self, job: &GridJob) {
         if !self.wanted.contains(job) {
             self.wanted.push(job.clone());
         }
-        let index = match self.grids.iter().position(|grid| &grid.job == job) {
-            Some(index) => index,
-            None => {
-                self.grids.push_front(GridValues::new(job.clone()));
-                self.grids.truncate(CAPACITY.max(self.wanted.len()));
-                0
-            }
+        let grid = match self.grids.iter().position(|grid| &grid.job == job) {
+            Some(index) => self.grids.remove(index).expect("found above"),
+            None => GridValues::new(job.clone()),
         };
-        &self.grids[index]
+        self.grids.push_front(grid);
+        self.grids.truncate(CAPACITY.max(self.wanted.len()));
+    }
+
+    /// What has arrived of `job`, if it has been wanted.
+    pub fn get(&self, job: &GridJob) -> Option<&GridValues> {
+        self.grids.iter().find(|grid| &grid.job == job)
     }
 
     /// The chunks to compute, most wanted job first: `(job, start, end)`.

@@ -7,6 +7,7 @@ use crate::app::grid_store::GridValues;
 use crate::app::plot_axis::format_value;
 use egui::{Color32, Ui};
 use egui_plot::PlotPoint;
+use std::hash::{Hash, Hasher};
 
 /// The value of pixel `(ix, iy)`, if computed and defined.
 pub fn pixel(values: &GridValues, map: &MapSpec, ix: usize, iy: usize) -> Option<f64> {
@@ -75,6 +76,21 @@ pub fn texture(
     values: &GridValues,
     scale: &ColourScale,
 ) -> (MapSpec, egui::TextureHandle) {
+    // The texture is made again only when what it shows changed: a frame that only draws
+    // uploads nothing.
+    let signature = {
+        let mut hasher = std::hash::DefaultHasher::new();
+        values.fingerprint().hash(&mut hasher);
+        (scale.range.0.to_bits(), scale.range.1.to_bits(), scale.log).hash(&mut hasher);
+        hasher.finish()
+    };
+    let id = egui::Id::unique("heat map texture").with(name);
+    let cached: Option<(u64, egui::TextureHandle)> = ui.ctx().data(|data| data.get_temp(id));
+    if let Some((kept, handle)) = cached {
+        if kept == signature {
+            return (map.clone(), handle);
+        }
+    }
     let (nx, ny) = (map.x.count, map.y.count);
     let mut pixels = vec![Color32::TRANSPARENT; nx * ny];
     for ix in 0..nx {
@@ -95,6 +111,8 @@ pub fn texture(
     let handle = ui
         .ctx()
         .load_texture(name, image, egui::TextureOptions::NEAREST);
+    ui.ctx()
+        .data_mut(|data| data.insert_temp(id, (signature, handle.clone())));
     (map.clone(), handle)
 }
 

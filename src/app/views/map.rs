@@ -225,12 +225,20 @@ impl MapView {
                 return None;
             }
         };
-        let coarse = self.spec(params, Some(COARSE_POINTS)).ok();
         // The coarse map is asked for first, so that it arrives first.
-        let coarse_values = coarse.map(|spec| grids.want(&GridJob::Map(spec)).clone());
-        let values = grids.want(&GridJob::Map(full.clone())).clone();
-        ui.label(caption(&full, &values));
-        let chosen = self.plot_ui(ui, &full, &values, coarse_values.as_ref(), params, current);
+        let coarse = self
+            .spec(params, Some(COARSE_POINTS))
+            .ok()
+            .map(GridJob::Map);
+        let full_job = GridJob::Map(full.clone());
+        if let Some(job) = &coarse {
+            grids.want(job);
+        }
+        grids.want(&full_job);
+        let values = grids.get(&full_job).expect("wanted above");
+        let coarse_values = coarse.as_ref().and_then(|job| grids.get(job));
+        ui.label(caption(&full, values));
+        let chosen = self.plot_ui(ui, &full, values, coarse_values, params, current);
         chosen.map(|(x, y)| {
             let mut changed = *params;
             changed.set(self.x.key, x);

@@ -123,17 +123,21 @@ impl ParetoView {
                 return None;
             }
         };
-        let metrics = space.objectives.clone();
-        let current = self.base(params).ok().map(|base| {
-            grids
-                .want(&GridJob::Point {
-                    params: base,
-                    metrics: metrics.clone(),
-                })
-                .point(0)
-                .map(|values| values.to_vec())
+        let current_job = self.base(params).ok().map(|base| GridJob::Point {
+            params: base,
+            metrics: space.objectives.clone(),
         });
-        let values = grids.want(&GridJob::Designs(space.clone())).clone();
+        let designs = GridJob::Designs(space.clone());
+        grids.want(&designs);
+        if let Some(job) = &current_job {
+            grids.want(job);
+        }
+        let current = current_job
+            .as_ref()
+            .and_then(|job| grids.get(job))
+            .and_then(|grid| grid.point(0))
+            .map(<[Option<f64>]>::to_vec);
+        let values = grids.get(&designs).expect("wanted above");
         let objectives = if self.colour_is_objective { 3 } else { 2 };
         let points: Vec<Option<Vec<f64>>> = (0..space.count())
             .map(|i| {
@@ -165,7 +169,7 @@ impl ParetoView {
             "The comfort / road-holding / rattle-space trade-off: {} designs on the {road}; the non-dominated front (no design better in every objective) joined{progress}",
             space.count()
         ));
-        self.plot_ui(ui, &space, &points, &front, current.flatten())
+        self.plot_ui(ui, &space, &points, &front, current)
     }
 
     fn settings_ui(&mut self, ui: &mut Ui) {
