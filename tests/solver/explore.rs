@@ -246,7 +246,7 @@ proptest! {
         let (ix, iy) = (pixel.0 % map.x.count, pixel.1 % map.y.count);
         let mut evaluator = Evaluator::default();
         let column = map.column(&mut evaluator, ix, 0..map.y.count);
-        let value = column[iy].clone().unwrap();
+        let value = column[iy].unwrap();
         let expected = steady_reference(&map.pixel_params(ix, iy), metric);
         prop_assert!(relative(value, expected) < 1e-9, "{value} vs {expected}");
     }
@@ -276,7 +276,7 @@ proptest! {
         // quadrature across parameter sets.
         let mut evaluator = Evaluator::default();
         let column = map.column(&mut evaluator, ix, 0..map.y.count);
-        let value = column[iy].clone().unwrap();
+        let value = column[iy].unwrap();
         let expected = random_reference(&map.pixel_params(ix, iy), metric);
         prop_assert!(relative(value, expected) < 1e-9, "{value} vs {expected}");
     }
