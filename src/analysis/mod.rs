@@ -3,6 +3,7 @@
 pub mod benchmark;
 pub mod comfort;
 pub mod csv;
+pub mod equivalent;
 pub mod explore;
 pub mod frf;
 mod grid_tables;

@@ -330,6 +330,7 @@ const ONE_RUN_PER_COMMAND: &[&[&str]] = &[
     ],
     &["bench", "--runs", "1", "--t-end", "1"],
     &["digest", "--t-end", "1"],
+    &["equivalent", "--t-end", "2"],
     &["map", "--x", "alpha:0.2:1:3", "--y", "h2:100:1000:2"],
     &[
         "pareto",
@@ -741,4 +742,98 @@ fn list_metrics_names_each_metric_with_its_unit_and_road() {
     let json: serde_json::Value = serde_json::from_str(&bench).unwrap();
     assert!(json["map_steady_128x128_median_ms"].as_f64().unwrap() > 0.0);
     assert!(json["map_random_32x32_median_ms"].as_f64().unwrap() > 0.0);
+}
+
+#[test]
+fn equivalent_prints_the_springs_dashpots_and_both_cars() {
+    let (code, stdout, stderr) = cli(&["equivalent", "--t-end", "10"]);
+    assert_eq!(code, 0, "{stderr}");
+    let json: serde_json::Value = serde_json::from_str(&stdout).unwrap();
+    // Matched at v/l = 70 km/h / 5 m = 3.889 Hz.
+    assert!((json["match_hz"].as_f64().unwrap() - 3.8889).abs() < 1e-3);
+    for element in [
+        "front-suspension",
+        "rear-suspension",
+        "front-tire",
+        "rear-tire",
+    ] {
+        let e = &json["elements"][element];
+        assert!(e["k_eq_n_per_m"].as_f64().unwrap() > 0.0, "{element}");
+        assert!(e["c_eq_ns_per_m"].as_f64().unwrap() > 0.0, "{element}");
+    }
+    // k_eq = k + h ω^α cos(απ/2), c_eq = h ω^(α−1) sin(απ/2) for the front suspension.
+    let omega = std::f64::consts::TAU * 70.0 / 3.6 / 5.0;
+    let k = 22741.0 + 3800.0 * omega.sqrt() * std::f64::consts::FRAC_1_SQRT_2;
+    let c = 3800.0 / omega.sqrt() * std::f64::consts::FRAC_1_SQRT_2;
+    let front = &json["elements"]["front-suspension"];
+    assert!((front["k_eq_n_per_m"].as_f64().unwrap() - k).abs() < 1e-9 * k);
+    assert!((front["c_eq_ns_per_m"].as_f64().unwrap() - c).abs() < 1e-9 * c);
+    // Matched at the excitation, the steady states agree; the bounce resonance does not.
+    let metrics = &json["metrics"];
+    let zc = |car: &str| metrics[car]["steady_amplitude"]["zc_m"].as_f64().unwrap();
+    assert!((zc("fractional") - zc("viscous_equivalent")).abs() < 1e-12 * zc("fractional"));
+    let peak = |car: &str| metrics[car]["bounce_peak"]["zc_per_z01"].as_f64().unwrap();
+    assert!(peak("viscous_equivalent") > 1.5 * peak("fractional"));
+
+    // --damper viscous-equivalent solves the equivalent car; frf keeps its columns.
+    let (code, viscous, _) = cli(&["frf", "--points", "5", "--damper", "viscous-equivalent"]);
+    assert_eq!(code, 0);
+    let (_, fractional, _) = cli(&["frf", "--points", "5"]);
+    assert_eq!(viscous.lines().next(), fractional.lines().next());
+    assert_ne!(viscous, fractional);
+    for args in [
+        &[
+            "response",
+            "--t-end",
+            "1",
+            "--damper",
+            "viscous-equivalent",
+            "--match",
+            "bounce",
+        ][..],
+        &[
+            "comfort",
+            "--t-end",
+            "2",
+            "--damper",
+            "viscous-equivalent",
+            "--fit-band",
+            "0.5:20",
+            "--weight",
+            "wk",
+        ][..],
+        &[
+            "road",
+            "--t-end",
+            "2",
+            "--damper",
+            "viscous-equivalent",
+            "--match-hz",
+            "2",
+        ][..],
+    ] {
+        let (code, _, stderr) = cli(args);
+        assert_eq!(code, 0, "{args:?}: {stderr}");
+    }
+    for (args, expected) in [
+        (&["equivalent", "--match-hz", "0"][..], "(0, 1e4]"),
+        (&["equivalent", "--match-hz", "-3"][..], "(0, 1e4]"),
+        (&["equivalent", "--fit-band", "5:5"][..], "0 < F1 < F2"),
+        (&["equivalent", "--fit-band", "0:5"][..], "0 < F1 < F2"),
+        (&["equivalent", "--fit-band", "5"][..], "expected F1:F2"),
+        (
+            &["equivalent", "--match", "wheel"][..],
+            "excitation, bounce",
+        ),
+        (&["equivalent", "--weight", "wk"][..], "--fit-band only"),
+        (
+            &["frf", "--damper", "springs"][..],
+            "fractional, viscous-equivalent",
+        ),
+    ] {
+        let (code, _, stderr) = cli(args);
+        assert_eq!(code, 2, "{args:?}");
+        assert_eq!(stderr.lines().count(), 1, "{args:?}: {stderr}");
+        assert!(stderr.contains(expected), "{args:?}: {stderr}");
+    }
 }

@@ -8,6 +8,7 @@ mod benchmark_3dof;
 mod beyond_paper;
 mod cli;
 mod contour_reference;
+mod equivalent;
 mod explore;
 mod frequency_domain;
 mod hysteresis;

@@ -12,7 +12,7 @@ use std::io::Write;
 pub fn comfort_json(flags: &mut Flags, out: &mut dyn Write) -> Result<(), CliError> {
     let from = flags.take_number("from", "[0, t-end) s")?;
     let to = flags.take_number("to", "(from, t-end] s")?;
-    let params = flags.take_params()?;
+    let params = crate::equivalent::take_damped_params(flags)?;
     let from = from.unwrap_or(0.0);
     let to = to.unwrap_or(params.t_end_s);
     if !(from >= 0.0 && to > from && to <= params.t_end_s) {

@@ -3,7 +3,9 @@
 
 use crate::error::CliError;
 use crate::flags::Flags;
-use crate::{bench, comfort, explore, frequency, help, hysteresis, response, road, studies};
+use crate::{
+    bench, comfort, equivalent, explore, frequency, help, hysteresis, response, road, studies,
+};
 use std::io::Write;
 
 /// One command of the CLI.
@@ -97,6 +99,33 @@ impl Flag {
     }
 }
 
+/// `--damper`, for the commands that solve a car.
+const DAMPER: Flag = Flag::value(
+    "damper",
+    "fractional|viscous-equivalent",
+    "the car as given, or its viscous equivalent (matched as below), default fractional",
+);
+/// The matching of the viscous equivalent: at a frequency.
+const MATCH_HZ: Flag = Flag::value("match-hz", "HZ", "match at this frequency, (0, 1e4] Hz");
+/// The matching: at the excitation v/l (the default) or the body-bounce natural frequency.
+const MATCH: Flag = Flag::value(
+    "match",
+    "excitation|bounce",
+    "match at v/l (default) or at the bounce natural frequency",
+);
+/// The matching: least squares over a band.
+const FIT_BAND: Flag = Flag::value(
+    "fit-band",
+    "F1:F2",
+    "least squares of the complex stiffness over F1..F2 Hz (e.g. 0.5:20)",
+);
+/// The band fit's weighting.
+const WEIGHT: Flag = Flag::value(
+    "weight",
+    "wk|none",
+    "with --fit-band: weight each frequency by |Wk|² (ISO 2631 seat), default none",
+);
+
 /// Every command, in the order of the help text.
 pub const COMMANDS: &[Command] = &[
     Command {
@@ -122,6 +151,11 @@ pub const COMMANDS: &[Command] = &[
                 "N",
                 "stepper steps per output sample, [1, 64], default 4",
             ),
+            DAMPER,
+            MATCH_HZ,
+            MATCH,
+            FIT_BAND,
+            WEIGHT,
         ],
         run: response::response_csv,
     },
@@ -143,11 +177,18 @@ pub const COMMANDS: &[Command] = &[
         details: "The RMS of the seeded realization is taken over the window 0..t-end.",
         operand: None,
         model_flags: true,
-        flags: &[Flag::value(
-            "class",
-            "A..H",
-            "the ISO 8608 road class (the same as --road-class)",
-        )],
+        flags: &[
+            Flag::value(
+                "class",
+                "A..H",
+                "the ISO 8608 road class (the same as --road-class)",
+            ),
+            DAMPER,
+            MATCH_HZ,
+            MATCH,
+            FIT_BAND,
+            WEIGHT,
+        ],
         run: road::road_json,
     },
     Command {
@@ -166,6 +207,11 @@ pub const COMMANDS: &[Command] = &[
                 "outputs",
                 "also travel1,2 (m/m) and tire_load1,2 (N/m) per unit input at z01, z02",
             ),
+            DAMPER,
+            MATCH_HZ,
+            MATCH,
+            FIT_BAND,
+            WEIGHT,
         ],
         run: frequency::frf_csv,
     },
@@ -212,6 +258,11 @@ pub const COMMANDS: &[Command] = &[
             Flag::value("from", "S", "start of the interval, s, default 0"),
             Flag::value("to", "S", "end of the interval, s, default t-end"),
             Flag::switch("iso", "ISO 2631-1 weighted evaluation instead"),
+            DAMPER,
+            MATCH_HZ,
+            MATCH,
+            FIT_BAND,
+            WEIGHT,
         ],
         run: comfort::comfort_json,
     },
@@ -253,6 +304,17 @@ pub const COMMANDS: &[Command] = &[
         model_flags: true,
         flags: &[],
         run: bench::digest_json,
+    },
+    Command {
+        name: "equivalent",
+        summary: "JSON: the viscous car matching the fractional one, and the two compared",
+        details: "elements: k_eq_n_per_m and c_eq_ns_per_m of front-suspension, rear-suspension,\n\
+                  front-tire, rear-tire; metrics: steady amplitudes, the bounce FRF peak, max a_v,\n\
+                  the ISO total and random-road RMS of both cars.",
+        operand: None,
+        model_flags: true,
+        flags: &[MATCH_HZ, MATCH, FIT_BAND, WEIGHT],
+        run: equivalent::equivalent_json,
     },
     Command {
         name: "map",

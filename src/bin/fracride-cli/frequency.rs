@@ -22,7 +22,7 @@ pub fn frf_csv(flags: &mut Flags, out: &mut dyn Write) -> Result<(), CliError> {
         .take_count("points", "[2, 1000000]")?
         .unwrap_or(frf::DEFAULT_POINTS);
     let with_outputs = flags.switch("outputs");
-    let params = flags.take_params()?;
+    let params = crate::equivalent::take_damped_params(flags)?;
     let grid = frf::log_grid(f_min, f_max, points)?;
     let result = frf::frf(&params, &grid);
     let mut columns = vec![Column::new("f", "Hz", result.f_hz.clone())];

@@ -10,6 +10,7 @@
 mod bench;
 mod comfort;
 mod commands;
+mod equivalent;
 mod error;
 mod explore;
 mod flags;

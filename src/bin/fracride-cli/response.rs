@@ -43,7 +43,7 @@ pub fn response_csv(flags: &mut Flags, out: &mut dyn Write) -> Result<(), CliErr
         .take_text("method")
         .unwrap_or_else(|| "laplace".to_owned());
     let substeps = flags.take_count("substeps", "[1, 64]")?;
-    let params = flags.take_params()?;
+    let params = crate::equivalent::take_damped_params(flags)?;
     write_response(&params, &method, substeps, out)
 }
 

@@ -13,8 +13,9 @@ use std::io::Write;
 /// `road`: the random road's exact statistics and the realization's.
 pub fn road_json(flags: &mut Flags, out: &mut dyn Write) -> Result<(), CliError> {
     flags.alias("class", "road-class")?;
-    let mut params = flags.take_unvalidated_params()?;
-    params.road_profile = RoadProfile::Random;
+    let params = crate::equivalent::take_damped_params_with(flags, |params| {
+        params.road_profile = RoadProfile::Random;
+    })?;
     let analysis = Analyzer::new().analyze(&params)?;
     for note in &analysis.notes {
         eprintln!("note: {note}");
