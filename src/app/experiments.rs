@@ -4,8 +4,12 @@
 
 use super::plot_util::format_value;
 use super::View;
+use crate::analysis::equivalent::{viscous_equivalent, Matching, ViscousEquivalent};
+use crate::analysis::random_road::random_statistics;
 use crate::analysis::recompute::Analysis;
+use crate::analysis::recompute::Analyzer;
 use crate::analysis::steady::steady_state_amplitudes;
+use crate::analysis::studies::run_metrics;
 use crate::{ParamId, Params};
 
 /// The state an experiment opens.
@@ -215,4 +219,115 @@ pub const EXPERIMENTS: &[Experiment] = &[
             )
         },
     },
+    Experiment {
+        key: "viscous-disguise",
+        title: "Is fractional damping a viscous damper in disguise?",
+        setup_text:
+            "The paper's car, and as the grey ghost its viscous equivalent matched at the road's \
+                     3.89 Hz: springs k_eq and dashpots c_eq with the same complex stiffness there \
+                     (the Viscous equivalent switch under Compare keeps it in step with the sliders). FRF view.",
+        question: "Where do the two cars differ: in the steady state at v/l, at the bounce \
+                   resonance, in the transient, in comfort on a random road?",
+        setup: || ExperimentSetup {
+            params: Params::default(),
+            ghost: disguise_equivalent().map(|equivalent| equivalent.params),
+            sweep: None,
+            view: View::Frf,
+        },
+        answer: |_| disguise_answer(),
+    },
+    Experiment {
+        key: "viscous-disguise",
+        title: "Is fractional damping a viscous damper in disguise?",
+        setup_text:
+            "The paper's car, and as the grey ghost its viscous equivalent matched at the road's \
+                     3.89 Hz: springs k_eq and dashpots c_eq with the same complex stiffness there \
+                     (the Viscous equivalent switch under Compare keeps it in step with the sliders). FRF view.",
+        question: "Where do the two cars differ: in the steady state at v/l, at the bounce \
+                   resonance, in the transient, in comfort on a random road?",
+        setup: || ExperimentSetup {
+            params: Params::default(),
+            ghost: disguise_equivalent().map(|equivalent| equivalent.params),
+            sweep: None,
+            view: View::Frf,
+        },
+        answer: |_| disguise_answer(),
+    },
 ];
+
+/// The viscous equivalent of the paper's car, matched at its excitation frequency.
+fn disguise_equivalent() -> Option<ViscousEquivalent> {
+    let params = Params::default().validate().ok()?;
+    viscous_equivalent(&params, Matching::Excitation).ok()
+}
+
+/// The answer of "a viscous damper in disguise?", from both cars' full analyses and their
+/// random-road statistics.
+fn disguise_answer() -> String {
+    let Some(equivalent) = disguise_equivalent() else {
+        return "The equivalent car could not be formed.".to_owned();
+    };
+    let mut analyzer = Analyzer::new();
+    let (Ok(fractional), Ok(viscous)) = (
+        analyzer.analyze(&Params::default()),
+        analyzer.analyze(&equivalent.params),
+    ) else {
+        return "The two cars could not be computed.".to_owned();
+    };
+    let steady = |analysis: &Analysis| run_metrics(analysis, 0.0).steady_amplitude[0] * 1e3;
+    // The last time the bounce is more than 5 % off its steady state, within the window.
+    let settling = |analysis: &Analysis| {
+        let last_off = run_metrics(analysis, 0.0).settling_s[0];
+        let t_end = analysis.params.t_end_s;
+        if last_off > t_end - 1.0 {
+            format!("not even by the window's end ({} s)", format_value(t_end))
+        } else {
+            format!("from {} s on", format_value(last_off))
+        }
+    };
+    let peak = |analysis: &Analysis| {
+        analysis.frf_peaks[0]
+            .first()
+            .map_or((f64::NAN, f64::NAN), |peak| (peak.f_hz, peak.amplitude))
+    };
+    let road = |params: &Params| {
+        params
+            .validate()
+            .map(|valid| random_statistics(&valid).weighted[0])
+            .unwrap_or(f64::NAN)
+    };
+    let (f_frac, h_frac) = peak(&fractional);
+    let (f_visc, h_visc) = peak(&viscous);
+    let suspension = equivalent.elements[0];
+    let match_hz = equivalent.match_hz.unwrap_or(f64::NAN);
+    // c(ω) = h ω^(α−1) sin(απ/2): at the bounce peak against at the match.
+    let stiffer = (match_hz / f_frac).powf(1.0 - Params::default().alpha);
+    format!(
+        "Matched at {} Hz the front suspension becomes k_eq = {} N/m and c_eq = {} N·s/m. \
+         Steady state at v/l: zc = {} mm in both, identical by construction. Bounce resonance: \
+         |zc/z01| peaks at {} ({} Hz) with the fractional dampers and {} ({} Hz) with the \
+         dashpots: a springpot's damping coefficient h ω^(α−1) sin(απ/2) grows as the \
+         frequency falls, so at the bounce resonance it damps {} times as hard as the dashpot \
+         tuned at {} Hz. Transient: the bounce stays within 5 % of its steady state {} with the \
+         fractional dampers, {} with the dashpots. Comfort on \
+         the class C random road: a_wz RMS {} m/s² against {} m/s². The loss angle tells the \
+         rest: 90° for a dashpot at every frequency, απ/2 = {}° for the springpot, whose \
+         stiffness and damping both change with frequency; its memory (a relaxation like \
+         t^(−1−α)) is why it is no dashpot in disguise.",
+        format_value(match_hz),
+        format_value(suspension.k_eq_n_per_m),
+        format_value(suspension.c_eq_ns_per_m),
+        format_value(steady(&fractional)),
+        format_value(h_frac),
+        format_value(f_frac),
+        format_value(h_visc),
+        format_value(f_visc),
+        format_value(stiffer),
+        format_value(match_hz),
+        settling(&fractional),
+        settling(&viscous),
+        format_value(road(&Params::default())),
+        format_value(road(&equivalent.params)),
+        format_value(Params::default().alpha * 90.0),
+    )
+}

@@ -26,6 +26,7 @@ mod controls;
 mod drawer;
 mod engine;
 mod equations;
+mod equivalent_panel;
 pub mod experiments;
 mod export;
 mod grid_store;
@@ -57,6 +58,7 @@ use crate::Params;
 use console::log_line;
 use engine::AppClock;
 pub use engine::ComputeMode;
+use equivalent_panel::EquivalentCompare;
 use experiments::Experiment;
 use presets::Preset;
 use results::Results;
@@ -94,6 +96,8 @@ pub struct FracrideApp {
     sweep: SweepSettings,
     /// The pinned run's parameters.
     pinned: Option<Params>,
+    /// The viscous-equivalent comparison (it pins the equivalent car while it is on).
+    equivalent: EquivalentCompare,
     /// The pinned run's result once computed, drawn grey behind the others.
     ghost: Option<Arc<Analysis>>,
     /// The current run and the sweep runs, and the cache they come from.
@@ -108,6 +112,9 @@ pub struct FracrideApp {
     /// Whether the next frame makes the compute worker panic (a `dev` link's `crash-worker`).
     crash_worker: bool,
 }
+
+/// The ghost's name while it is the viscous equivalent.
+const EQUIVALENT_NAME: &str = "viscous equivalent";
 
 impl Default for FracrideApp {
     fn default() -> Self {
@@ -130,6 +137,7 @@ impl FracrideApp {
             views: Views::default(),
             sweep,
             pinned: None,
+            equivalent: EquivalentCompare::default(),
             ghost: None,
             results: Results::new(options.compute),
             refused: None,
@@ -270,6 +278,19 @@ impl FracrideApp {
                     .show(ui, |ui| self.side_panel_ui(ui));
             }
         }
+        // The viscous equivalent follows the controls; switched off, it is unpinned.
+        let was_equivalent = self.results.ghost_name == EQUIVALENT_NAME;
+        match self.equivalent.params_for(&self.params) {
+            Some(equivalent) => {
+                self.pinned = Some(equivalent);
+                self.results.ghost_name = EQUIVALENT_NAME;
+            }
+            None if was_equivalent => {
+                self.pin(None);
+                self.results.ghost_name = "";
+            }
+            None => {}
+        }
         // After the controls, so that this frame already draws what they changed.
         let extra: Vec<Params> = self
             .pinned
@@ -349,13 +370,17 @@ impl FracrideApp {
             let request =
                 controls::compare_ui(ui, &mut self.sweep, self.ghost.is_some(), &mut self.refused);
             if request.pin {
+                self.equivalent.enabled = false;
+                self.results.ghost_name = "";
                 self.ghost = self.results.current().cloned();
                 self.pinned = self.ghost.as_ref().map(|ghost| ghost.params);
             }
             if request.unpin {
                 self.pinned = None;
                 self.ghost = None;
+                self.equivalent.enabled = false;
             }
+            self.equivalent.ui(ui);
             ui.separator();
             controls::params_ui(ui, &mut self.params, &mut self.refused);
         });

@@ -67,6 +67,8 @@ pub struct Results {
     recent: Vec<VecDeque<Params>>,
     /// Whether the first result's digest has been logged.
     digest_logged: bool,
+    /// What the ghost run is called in legends and exports ("pinned" when empty).
+    pub ghost_name: &'static str,
 }
 
 impl Results {
@@ -367,7 +369,11 @@ impl Results {
         let mut runs = Vec::new();
         if let Some(analysis) = ghost {
             runs.push(Run {
-                name: "pinned".to_owned(),
+                name: if self.ghost_name.is_empty() {
+                    "pinned".to_owned()
+                } else {
+                    self.ghost_name.to_owned()
+                },
                 analysis,
                 color: PINNED_COLOR,
                 ghost: true,
