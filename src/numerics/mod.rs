@@ -2,5 +2,6 @@
 
 pub mod fractional;
 pub mod nilt;
+pub mod oustaloup;
 pub mod series;
 pub mod signal;
