@@ -1,5 +1,6 @@
 //! What is computed from the model: responses and their derived quantities.
 
+pub mod approximation;
 pub mod benchmark;
 pub mod comfort;
 pub mod csv;

@@ -127,3 +127,42 @@ fn a_fit_over_a_narrow_band_tends_to_the_match_at_its_centre() {
     })
     .contains("0 < F1 < F2"));
 }
+
+#[test]
+fn the_oustaloup_car_approaches_the_fractional_one_as_its_order_grows() {
+    use fracride::analysis::approximation::{RationalCar, DEFAULT_BAND_HZ};
+    use fracride::analysis::frf::log_grid;
+    let params = Params::default().validate().unwrap();
+    let exact = HalfCar::new(&params);
+    let grid = log_grid(0.1, 30.0, 400).unwrap();
+    let mut table = Vec::new();
+    for order in 1..=10 {
+        let car = RationalCar::new(&params, order, DEFAULT_BAND_HZ).unwrap();
+        let element = grid
+            .iter()
+            .map(|&f| car.element_errors(f).into_iter().fold(0.0, f64::max))
+            .fold(0.0, f64::max);
+        // The largest FRF difference of each entry over the grid, relative to its peak.
+        let frf = (0..8)
+            .map(|entry| {
+                let peak = grid
+                    .iter()
+                    .map(|&f| frf_at(&exact, f)[entry].norm())
+                    .fold(0.0, f64::max);
+                grid.iter()
+                    .map(|&f| (car.frf_at(f)[entry] - frf_at(&exact, f)[entry]).norm())
+                    .fold(0.0, f64::max)
+                    / peak
+            })
+            .fold(0.0, f64::max);
+        println!("Oustaloup N = {order}: element error {element:.2e}, car FRF error {frf:.2e} of peak (0.1–30 Hz)");
+        table.push((element, frf));
+    }
+    // Each order better than the one before, on the element and on the car.
+    for pair in table.windows(2) {
+        assert!(pair[1].0 < pair[0].0 && pair[1].1 < pair[0].1, "{table:?}");
+    }
+    assert!(table[9].1 < 5e-4, "{table:?}");
+    assert!(RationalCar::new(&params, 0, DEFAULT_BAND_HZ).is_err());
+    assert!(RationalCar::new(&params, 51, DEFAULT_BAND_HZ).is_err());
+}

@@ -10,6 +10,7 @@ use fracride::analysis::recompute::{Analysis, Analyzer};
 use fracride::analysis::steady::steady_state_gains;
 use fracride::model::half_car::HalfCar;
 use fracride::model::iso2631_weighting::WeightedChannel;
+use fracride::numerics::oustaloup::MAX_ORDER;
 use fracride::{Params, ValidParams};
 use std::io::Write;
 
@@ -71,18 +72,26 @@ pub fn take_matching(flags: &mut Flags) -> Result<Matching, CliError> {
     }
 }
 
-/// The model flags as `--damper` asks: the fractional car itself (the default), or its
-/// viscous equivalent (matched as [`take_matching`] reads).
-pub fn take_damped_params(flags: &mut Flags) -> Result<ValidParams, CliError> {
-    take_damped_params_with(flags, |_| {})
+/// The car `--damper` asks for.
+pub enum Damper {
+    /// The fractional car itself, or its viscous equivalent: a car the solver takes.
+    Car(ValidParams),
+    /// The fractional car with Oustaloup filters of `order` sections per side for `s^α`, `s^β`.
+    Oustaloup {
+        /// The fractional car.
+        params: ValidParams,
+        /// Sections per side.
+        order: usize,
+    },
 }
 
-/// [`take_damped_params`] with `adjust` applied to the model flags before they are checked
-/// (`road` fixes the random road).
-pub fn take_damped_params_with(
+/// The model flags as `--damper` asks: the fractional car itself (the default), its viscous
+/// equivalent (matched as [`take_matching`] reads), or `oustaloup:N`; `adjust` is applied to
+/// the model flags before they are checked (`road` fixes the random road).
+pub fn take_damper(
     flags: &mut Flags,
     adjust: impl FnOnce(&mut Params),
-) -> Result<ValidParams, CliError> {
+) -> Result<Damper, CliError> {
     let damper = flags
         .take_text("damper")
         .unwrap_or_else(|| "fractional".to_owned());
@@ -90,12 +99,47 @@ pub fn take_damped_params_with(
     let mut params = flags.take_unvalidated_params()?;
     adjust(&mut params);
     let params = params.validate()?;
+    if let Some(order) = damper.strip_prefix("oustaloup:") {
+        let order: usize = order.trim().parse().map_err(|_| {
+            CliError::usage(format!(
+                "--damper = '{damper}': N must be a whole number in [1, {MAX_ORDER}]"
+            ))
+        })?;
+        if !(1..=MAX_ORDER).contains(&order) {
+            return Err(CliError::usage(format!(
+                "--damper = '{damper}': N = {order} is outside [1, {MAX_ORDER}]"
+            )));
+        }
+        return Ok(Damper::Oustaloup { params, order });
+    }
     match damper.as_str() {
-        "fractional" => Ok(params),
-        "viscous-equivalent" => Ok(viscous_equivalent(&params, matching)?.params.validate()?),
+        "fractional" => Ok(Damper::Car(params)),
+        "viscous-equivalent" => Ok(Damper::Car(
+            viscous_equivalent(&params, matching)?.params.validate()?,
+        )),
         other => Err(CliError::usage(format!(
-            "--damper = '{other}' is not a damper (valid: fractional, viscous-equivalent)"
+            "--damper = '{other}' is not a damper (valid: fractional, viscous-equivalent, oustaloup:N)"
         ))),
+    }
+}
+
+/// [`take_damper`] for the commands that need the time response: the Oustaloup car has only
+/// its FRF here.
+pub fn take_damped_params(flags: &mut Flags) -> Result<ValidParams, CliError> {
+    take_damped_params_with(flags, |_| {})
+}
+
+/// [`take_damped_params`] with `adjust` applied before the check.
+pub fn take_damped_params_with(
+    flags: &mut Flags,
+    adjust: impl FnOnce(&mut Params),
+) -> Result<ValidParams, CliError> {
+    match take_damper(flags, adjust)? {
+        Damper::Car(params) => Ok(params),
+        Damper::Oustaloup { .. } => Err(CliError::usage(
+            "--damper oustaloup:N gives the approximated car's FRF (fracride-cli frf); its time \
+             response and statistics are not computed: use fractional or viscous-equivalent here",
+        )),
     }
 }
 

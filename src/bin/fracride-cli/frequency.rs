@@ -1,8 +1,10 @@
 //! `frf` and `modes`: the frequency response and the complex natural frequencies.
 
+use crate::equivalent::Damper;
 use crate::error::CliError;
 use crate::flags::Flags;
 use crate::output::write_json;
+use fracride::analysis::approximation::{RationalCar, DEFAULT_BAND_HZ};
 use fracride::analysis::csv::{self, Column, Csv};
 use fracride::analysis::outputs::Derived;
 use fracride::analysis::{frf, modes};
@@ -22,9 +24,23 @@ pub fn frf_csv(flags: &mut Flags, out: &mut dyn Write) -> Result<(), CliError> {
         .take_count("points", "[2, 1000000]")?
         .unwrap_or(frf::DEFAULT_POINTS);
     let with_outputs = flags.switch("outputs");
-    let params = crate::equivalent::take_damped_params(flags)?;
+    let damper = crate::equivalent::take_damper(flags, |_| {})?;
     let grid = frf::log_grid(f_min, f_max, points)?;
-    let result = frf::frf(&params, &grid);
+    let (params, result) = match damper {
+        Damper::Car(params) => (params, frf::frf(&params, &grid)),
+        Damper::Oustaloup { params, order } => {
+            if with_outputs {
+                return Err(CliError::usage(
+                    "--outputs is not available with --damper oustaloup:N (the tire loads would \
+                     mix the exact and the approximated s^β)",
+                ));
+            }
+            let car = RationalCar::new(&params, order, DEFAULT_BAND_HZ)
+                .map_err(|error| CliError::usage(error.to_string()))?;
+            let h = grid.iter().map(|&f| car.frf_at(f)).collect();
+            (params, frf::Frf { f_hz: grid, h })
+        }
+    };
     let mut columns = vec![Column::new("f", "Hz", result.f_hz.clone())];
     for (index, &entry) in frf::FrfEntry::ALL.iter().enumerate() {
         columns.push(Column {
