@@ -250,10 +250,11 @@ pub fn compare_ui(
     sweep: &mut SweepSettings,
     has_ghost: bool,
     refused: &mut Option<String>,
+    pin_row_extra: impl FnOnce(&mut Ui),
 ) -> CompareRequest {
     let mut request = CompareRequest::default();
     ui.heading("Compare");
-    ui.horizontal(|ui| {
+    ui.horizontal_wrapped(|ui| {
         request.pin = ui
             .button("Pin current run")
             .on_hover_text("Keep the current result as a grey ghost curve on every view")
@@ -262,6 +263,7 @@ pub fn compare_ui(
             .add_enabled(has_ghost, egui::Button::new("Clear pin"))
             .on_hover_text("Remove the ghost curve")
             .clicked();
+        pin_row_extra(ui);
     });
     ui.checkbox(&mut sweep.enabled, "Sweep one parameter")
         .on_hover_text("Overlay up to four values of one parameter on every view");

@@ -70,8 +70,8 @@ impl EquivalentCompare {
         }
     }
 
-    /// The switch, the matching and the springs and dashpots of the equivalent.
-    pub fn ui(&mut self, ui: &mut Ui) {
+    /// The switch (in the row of the pin's buttons).
+    pub fn switch_ui(&mut self, ui: &mut Ui) {
         ui.checkbox(&mut self.enabled, "Viscous equivalent")
             .on_hover_text(
                 "Pin the viscous car (α = β = 1) whose springs and dashpots have the fractional \
@@ -79,6 +79,10 @@ impl EquivalentCompare {
                  a different law elsewhere. A fair comparison, unlike α = β = 1 with the same h \
                  (h is in N·s^α/m).",
             );
+    }
+
+    /// When the switch is on: the matching, and the springs and dashpots of the equivalent.
+    pub fn details_ui(&mut self, ui: &mut Ui) {
         if !self.enabled {
             return;
         }

@@ -253,11 +253,21 @@ impl FracrideApp {
             self.results.engine.crash_worker();
         }
 
+        // The studies' menu ends the toolbar: the tab row keeps to one line at 1280 px.
+        let mut study_request = None;
         let request = egui::Panel::top("toolbar")
-            .show(ui, |ui| self.teaching.toolbar_ui(ui, &self.params))
+            .show(ui, |ui| {
+                self.teaching.toolbar_ui(ui, &self.params, |ui| {
+                    study_request = studies_view::menu_ui(ui);
+                })
+            })
             .inner;
         if let Some(request) = request {
             self.carry_out(request, ui.ctx());
+        }
+        if let Some(request) = study_request {
+            self.apply_study(request);
+            ui.ctx().request_repaint();
         }
         if self.teaching.controls_visible(ui.ctx()) {
             if drawer::narrow(ui.ctx()) {
@@ -367,8 +377,13 @@ impl FracrideApp {
             ui.heading("fracride");
             ui.label("Half car with fractional damping in suspensions (α) and tires (β).");
             ui.separator();
-            let request =
-                controls::compare_ui(ui, &mut self.sweep, self.ghost.is_some(), &mut self.refused);
+            let request = controls::compare_ui(
+                ui,
+                &mut self.sweep,
+                self.ghost.is_some(),
+                &mut self.refused,
+                |ui| self.equivalent.switch_ui(ui),
+            );
             if request.pin {
                 self.equivalent.enabled = false;
                 self.results.ghost_name = "";
@@ -380,27 +395,19 @@ impl FracrideApp {
                 self.ghost = None;
                 self.equivalent.enabled = false;
             }
-            self.equivalent.ui(ui);
+            self.equivalent.details_ui(ui);
             ui.separator();
             controls::params_ui(ui, &mut self.params, &mut self.refused);
         });
     }
 
     fn central_ui(&mut self, ui: &mut egui::Ui) {
-        let request = ui
-            .horizontal_wrapped(|ui| {
-                for view in View::ALL {
-                    ui.selectable_value(&mut self.view, view, view.label())
-                        .on_hover_text(view.description());
-                }
-                ui.separator();
-                studies_view::menu_ui(ui)
-            })
-            .inner;
-        if let Some(request) = request {
-            self.apply_study(request);
-            ui.ctx().request_repaint();
-        }
+        ui.horizontal_wrapped(|ui| {
+            for view in View::ALL {
+                ui.selectable_value(&mut self.view, view, view.label())
+                    .on_hover_text(view.description());
+            }
+        });
         if let Some(loaded) = &self.study {
             if self.view.draws_runs() {
                 let edited = loaded.study.params(0, self.params.rear_input) != self.params

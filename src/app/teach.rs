@@ -116,7 +116,12 @@ impl Teaching {
     }
 
     /// The toolbar above everything; `params` are the sliders' (for the active preset).
-    pub fn toolbar_ui(&mut self, ui: &mut Ui, params: &Params) -> Option<Request> {
+    pub fn toolbar_ui(
+        &mut self,
+        ui: &mut Ui,
+        params: &Params,
+        row_end: impl FnOnce(&mut Ui),
+    ) -> Option<Request> {
         let controls_visible = self.controls_visible(ui.ctx());
         let mut request = None;
         ui.horizontal_wrapped(|ui| {
@@ -181,6 +186,8 @@ impl Teaching {
                     egui::Theme::Light
                 });
             }
+            ui.separator();
+            row_end(ui);
         });
         request
     }

@@ -83,10 +83,10 @@ impl View {
         Self::Iso,
         Self::Loads,
         Self::Modes,
-        Self::Map,
-        Self::Pareto,
         Self::Hysteresis,
         Self::Validation,
+        Self::Map,
+        Self::Pareto,
     ];
 
     /// The view's stable name in a link (`view=frf`); never changes with the tab's text.
