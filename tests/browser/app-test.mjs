@@ -56,6 +56,8 @@ const TABS = {
   modes: { x: 905, y: 43 },
   hysteresis: { x: 968, y: 43 },
   validation: { x: 1060, y: 43 },
+  map: { x: 1126, y: 43 },
+  pareto: { x: 1190, y: 43 },
 };
 
 // The app logs this once, with performance.now() at its first frame of a moving car.
@@ -395,31 +397,44 @@ try {
     await page.screenshot({ path: join(outDir, `screenshot-${name}.png`) });
   }
 
-  // The design-space views by link: the default map (128×128 steady state), a 32×32 map on the
-  // random road, the trade-off; each logs when it is complete, with the longest frame meanwhile.
+  // The design-space views: each page starts on the Time view (the link sets the map's or the
+  // road's settings), the car moves, then its tab is clicked, as a user would; the app logs
+  // when the map or grid is complete, with the longest frame meanwhile.
   const explored = [
-    ['map', '#view=map', 'map of 16384 points complete'],
-    ['map-random', '#view=map&road=random&map=alpha:0.1:1:32,h2:500:20000:32,awz-rms,log-colours', 'map of 1024 points complete'],
-    ['pareto', '#view=pareto&road=random', 'design grid of 512 points complete'],
+    ['map', '', TABS.map, 'map of 16384 points complete'],
+    ['map-random', '#road=random&map=alpha:0.1:1:32,h2:500:20000:32,awz-rms,log-colours', TABS.map, 'map of 1024 points complete'],
+    ['pareto', '#road=random', TABS.pareto, 'design grid of 512 points complete'],
   ];
-  for (const [name, fragment, mark] of explored) {
+  const explorerTimes = {};
+  for (const [name, fragment, tab, mark] of explored) {
     for (const [size, viewport] of [['', VIEWPORT], ['-phone', PHONE]]) {
       const view = await context.newPage();
       const lines = watch(view, `${name}${size}`);
       await view.setViewportSize(viewport);
       await view.goto(`${url}${fragment}`);
       await waitForApp(view);
+      if (size === '') {
+        await waitForLine(view, lines, MOVING_MARK);
+        await view.mouse.click(tab.x, tab.y);
+      } else {
+        // On a phone the tabs wrap: open the view by link instead.
+        const key = name.startsWith('map') ? 'map' : 'pareto';
+        await view.goto(`${url}${fragment}${fragment ? '&' : '#'}view=${key}`);
+        await waitForApp(view);
+      }
       const done = await waitForLine(view, lines, mark, 60_000);
       if (!done) {
         errors.push(`${name}${size}: no "${mark}" within 60 s`);
       } else if (size === '') {
-        console.log(`browser test: ${done}`);
+        console.log(`browser test: ${name}: ${done}`);
+        explorerTimes[name] = done;
       }
       await view.waitForTimeout(500);
       await view.screenshot({ path: join(outDir, `screenshot-${name}${size}.png`) });
       await view.close();
     }
   }
+  writeFileSync(join(outDir, 'explorer-times.json'), `${JSON.stringify(explorerTimes)}\n`);
 
   // Studies by URL: the speed study (sweep, caption with the claims), the validation benchmark
   // and the fractional element's Figure 2. Each must render within a second of the app starting.

@@ -61,6 +61,18 @@ pub fn labelled_drag(
     .labelled_by(label.id);
 }
 
+/// A labelled whole-number field (the label is its accessible name).
+pub fn labelled_count(
+    ui: &mut Ui,
+    label: &str,
+    value: &mut usize,
+    range: std::ops::RangeInclusive<usize>,
+) {
+    let label = ui.label(label);
+    ui.add(egui::DragValue::new(value).range(range).speed(0.2))
+        .labelled_by(label.id);
+}
+
 /// Multiplies the y of every point by the scale's factor.
 pub fn scale_y(points: &mut [[f64; 2]], scale: Scale) {
     for point in points {

@@ -6,7 +6,7 @@
 
 use super::contour::contour_segments;
 use super::heat_map::{colour_bar_ui, image_placement, pixel, texture, value_range, ColourScale};
-use super::layout::labelled_drag;
+use super::layout::{labelled_count, labelled_drag};
 use crate::analysis::explore::{Axis, GridJob, MapSpec, Metric};
 use crate::analysis::recompute::Analysis;
 use crate::app::grid_store::{GridStore, GridValues};
@@ -300,6 +300,8 @@ impl MapView {
         let plot_width = (ui.available_width() - bar_width).max(120.0);
         let height = (ui.available_height() - 30.0).clamp(160.0, plot_width.max(160.0));
         let full_texture = texture(ui, "map full", map, values, &scale);
+        // The preview shows under the full map only while the full map is being computed.
+        let coarse = coarse.filter(|_| !values.is_complete());
         let coarse_texture = coarse.and_then(|grid| match &grid.job {
             GridJob::Map(spec) => Some(texture(ui, "map coarse", spec, grid, &scale)),
             _ => None,
@@ -551,9 +553,7 @@ fn axis_settings_ui(ui: &mut Ui, name: &str, axis: &mut AxisSettings) {
         };
         labelled_drag(ui, "from", &mut axis.from, range.clone(), &unit);
         labelled_drag(ui, "to", &mut axis.to, range, &unit);
-        let mut points = axis.points as f64;
-        labelled_drag(ui, "points", &mut points, 2.0..=MAX_LINK_POINTS as f64, "");
-        axis.points = points.round() as usize;
+        labelled_count(ui, "points", &mut axis.points, 2..=MAX_LINK_POINTS);
         ui.checkbox(&mut axis.log, "log")
             .on_hover_text("Space the values evenly in log(value)");
     })

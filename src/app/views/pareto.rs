@@ -2,7 +2,7 @@
 //! front joined, the integer-order designs marked apart, the current design among them.
 
 use super::contour::colour;
-use super::layout::labelled_drag;
+use super::layout::{labelled_count, labelled_drag};
 use crate::analysis::explore::{non_dominated, Axis, DesignSpace, GridJob, Metric};
 use crate::app::grid_store::GridStore;
 use crate::app::plot_axis::{format_value, record_plot, AxisKind, Scale};
@@ -202,9 +202,7 @@ impl ParetoView {
                 let range = spec.valid.min..=spec.valid.max;
                 labelled_drag(ui, "from", &mut axis.from, range.clone(), &unit);
                 labelled_drag(ui, "to", &mut axis.to, range, &unit);
-                let mut points = axis.points as f64;
-                labelled_drag(ui, "points", &mut points, 2.0..=24.0, "");
-                axis.points = points.round() as usize;
+                labelled_count(ui, "points", &mut axis.points, 2..=24);
                 if ui
                     .small_button("remove")
                     .on_hover_text("Leave this design parameter out")
