@@ -194,7 +194,7 @@ impl Engine {
                         }
                     }
                     ReplyBody::Grid { job, start, values } => {
-                        self.grids.insert(&job, start, &values);
+                        self.grids.insert(&job, start, &values, reply.compute_ms);
                     }
                 },
                 WorkerEvent::Crashed { reason, request_id } => {
@@ -270,8 +270,10 @@ impl Engine {
                     if ran && clock.now_ms() - frame_start_ms >= INLINE_BUDGET_MS {
                         break;
                     }
+                    let chunk_start = clock.now_ms();
                     let values = job.evaluate(&mut evaluator, start, end);
-                    self.grids.insert(&job, start, &values);
+                    self.grids
+                        .insert(&job, start, &values, clock.now_ms() - chunk_start);
                     ran = true;
                 }
             }

@@ -24,6 +24,10 @@ pub struct GridValues {
     longest_frame_ms: f64,
     /// Whether its completion has been logged.
     reported: bool,
+    /// The computation time of its chunks where they ran (the worker), ms.
+    compute_ms: f64,
+    /// Frames drawn while it was being computed.
+    frames: usize,
 }
 
 impl GridValues {
@@ -36,6 +40,8 @@ impl GridValues {
             started_ms: None,
             longest_frame_ms: 0.0,
             reported: false,
+            compute_ms: 0.0,
+            frames: 0,
         }
     }
 
@@ -166,6 +172,7 @@ impl GridStore {
             let started_ms = *grid.started_ms.get_or_insert(now_ms);
             if !grid.is_complete() {
                 grid.longest_frame_ms = grid.longest_frame_ms.max(frame_ms);
+                grid.frames += 1;
             } else if !grid.reported {
                 grid.reported = true;
                 let kind = match grid.job {
@@ -174,19 +181,23 @@ impl GridStore {
                     GridJob::Point { .. } => continue,
                 };
                 log_line(&format!(
-                    "fracride: {kind} of {} points complete in {:.0} ms; longest frame meanwhile {:.1} ms",
+                    "fracride: {kind} of {} points complete in {:.0} ms over {} frames \
+                     ({:.0} ms of computing); longest frame meanwhile {:.1} ms",
                     grid.job.count(),
                     now_ms - started_ms,
+                    grid.frames,
+                    grid.compute_ms,
                     grid.longest_frame_ms
                 ));
             }
         }
     }
 
-    /// Stores the values of one chunk.
-    pub fn insert(&mut self, job: &GridJob, start: usize, values: &[Option<f64>]) {
+    /// Stores the values of one chunk, computed in `compute_ms`.
+    pub fn insert(&mut self, job: &GridJob, start: usize, values: &[Option<f64>], compute_ms: f64) {
         if let Some(grid) = self.grids.iter_mut().find(|grid| &grid.job == job) {
             grid.insert(start, values);
+            grid.compute_ms += compute_ms;
         }
     }
 

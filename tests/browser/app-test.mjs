@@ -411,13 +411,13 @@ try {
       const view = await context.newPage();
       const lines = watch(view, `${name}${size}`);
       await view.setViewportSize(viewport);
-      await view.goto(`${url}${fragment}`);
-      await waitForApp(view);
       if (size === '') {
+        await view.goto(`${url}${fragment}`);
+        await waitForApp(view);
         await waitForLine(view, lines, MOVING_MARK);
         await view.mouse.click(tab.x, tab.y);
       } else {
-        // On a phone the tabs wrap: open the view by link instead.
+        // On a phone the tabs wrap: the view comes from the link.
         const key = name.startsWith('map') ? 'map' : 'pareto';
         await view.goto(`${url}${fragment}${fragment ? '&' : '#'}view=${key}`);
         await waitForApp(view);

@@ -269,7 +269,8 @@ impl ParetoView {
         let tone =
             |v: f64| colour((v - colour_range.0) / (colour_range.1 - colour_range.0).max(1e-300));
         let drawn = |p: &[f64]| [x_scale.apply(p[0]), y_scale.apply(p[1])];
-        let height = (ui.available_height() - 30.0).max(200.0);
+        // Room below for the two-line legend.
+        let height = (ui.available_height() - 70.0).max(200.0);
         let shown = plot("pareto")
             .height(height)
             .allow_drag(false)
