@@ -236,23 +236,6 @@ pub const EXPERIMENTS: &[Experiment] = &[
         },
         answer: |_| disguise_answer(),
     },
-    Experiment {
-        key: "viscous-disguise",
-        title: "Is fractional damping a viscous damper in disguise?",
-        setup_text:
-            "The paper's car, and as the grey ghost its viscous equivalent matched at the road's \
-                     3.89 Hz: springs k_eq and dashpots c_eq with the same complex stiffness there \
-                     (the Viscous equivalent switch under Compare keeps it in step with the sliders). FRF view.",
-        question: "Where do the two cars differ: in the steady state at v/l, at the bounce \
-                   resonance, in the transient, in comfort on a random road?",
-        setup: || ExperimentSetup {
-            params: Params::default(),
-            ghost: disguise_equivalent().map(|equivalent| equivalent.params),
-            sweep: None,
-            view: View::Frf,
-        },
-        answer: |_| disguise_answer(),
-    },
 ];
 
 /// The viscous equivalent of the paper's car, matched at its excitation frequency.
@@ -330,4 +313,20 @@ fn disguise_answer() -> String {
         format_value(road(&equivalent.params)),
         format_value(Params::default().alpha * 90.0),
     )
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn each_experiment_has_a_key_of_its_own() {
+        for (i, experiment) in EXPERIMENTS.iter().enumerate() {
+            assert!(
+                EXPERIMENTS[..i].iter().all(|other| other.key != experiment.key),
+                "{} twice",
+                experiment.key
+            );
+        }
+    }
 }
