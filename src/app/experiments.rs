@@ -323,7 +323,9 @@ mod tests {
     fn each_experiment_has_a_key_of_its_own() {
         for (i, experiment) in EXPERIMENTS.iter().enumerate() {
             assert!(
-                EXPERIMENTS[..i].iter().all(|other| other.key != experiment.key),
+                EXPERIMENTS[..i]
+                    .iter()
+                    .all(|other| other.key != experiment.key),
                 "{} twice",
                 experiment.key
             );

@@ -10,15 +10,7 @@ use fracride::app::FracrideApp;
 use fracride::Params;
 
 fn harness() -> Harness<'static, FracrideApp> {
-    let mut harness = Harness::builder()
-        .with_size(egui::vec2(1400.0, 900.0))
-        .with_max_steps(40)
-        .build_ui_state(
-            |ui, app: &mut FracrideApp| app.ui(ui),
-            FracrideApp::default(),
-        );
-    harness.run();
-    harness
+    crate::laptop_app(40)
 }
 
 #[test]

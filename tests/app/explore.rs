@@ -8,14 +8,7 @@ use fracride::app::{drawn_plots, FracrideApp, View};
 use fracride::Params;
 
 fn harness(view: View) -> Harness<'static, FracrideApp> {
-    let mut harness = Harness::builder()
-        .with_size(egui::vec2(1400.0, 900.0))
-        .with_max_steps(200)
-        .build_ui_state(
-            |ui, app: &mut FracrideApp| app.ui(ui),
-            FracrideApp::default(),
-        );
-    harness.run();
+    let mut harness = crate::laptop_app(200);
     harness.state_mut().set_view(view);
     harness
 }

@@ -10,3 +10,17 @@ mod explore;
 mod kittest;
 mod teaching;
 mod worker;
+
+/// The app in a laptop-sized window, its first frames run, stepping at most `max_steps` per
+/// `run` (a sweep, a map or a design grid computes over several frames).
+fn laptop_app(max_steps: u64) -> egui_kittest::Harness<'static, fracride::app::FracrideApp> {
+    let mut harness = egui_kittest::Harness::builder()
+        .with_size(egui::vec2(1400.0, 900.0))
+        .with_max_steps(max_steps)
+        .build_ui_state(
+            |ui, app: &mut fracride::app::FracrideApp| app.ui(ui),
+            fracride::app::FracrideApp::default(),
+        );
+    harness.run();
+    harness
+}
