@@ -39,8 +39,11 @@ impl GridJob {
         }
     }
 
-    /// Points per chunk: about 20 ms of work in the browser (a random-road point integrates
-    /// a thousand nodes, a steady-state one solves once).
+    /// Points per chunk: about 50 ms of work in the browser for a random-road chunk (a point
+    /// integrates a thousand nodes) and under 10 ms for a steady-state one (a point solves
+    /// once). Each chunk's reply is taken in by the page between its frames, so fewer, larger
+    /// chunks keep the worker busy while the page draws; a recompute asked for meanwhile waits
+    /// behind one chunk at most.
     pub fn chunk_points(&self) -> usize {
         let random = match self {
             Self::Map(map) => map.metric.is_random(),
@@ -48,9 +51,9 @@ impl GridJob {
             Self::Point { metrics, .. } => metrics.iter().any(|m| m.is_random()),
         };
         if random {
-            64
+            256
         } else {
-            4096
+            16384
         }
     }
 
