@@ -13,6 +13,10 @@ pub const GHOST_COLOR: Color32 = Color32::from_gray(150);
 /// stays visible where it coincides with a sweep curve.
 pub const PINNED_COLOR: Color32 = Color32::from_gray(120);
 
+/// Colour of the viscous-equivalent car when it is the pinned run: vermilion (Okabe–Ito),
+/// apart from the current run's blue and from the grey of a pinned run of the same car.
+pub const EQUIVALENT_COLOR: Color32 = Color32::from_rgb(213, 94, 0);
+
 /// Colours of the current run and of the sweep values, in order (colour-blind-safe Okabe–Ito).
 pub const RUN_COLORS: [Color32; 4] = [
     Color32::from_rgb(0, 114, 178),

@@ -3,7 +3,7 @@
 //! status line that reports on them.
 
 use super::engine::{ComputeMode, Engine, Outcome};
-use super::plot_util::{PINNED_COLOR, RUN_COLORS};
+use super::plot_util::{EQUIVALENT_COLOR, PINNED_COLOR, RUN_COLORS};
 use super::status;
 use super::sweep::SweepSettings;
 use super::views::{Run, SweepPoint};
@@ -67,7 +67,8 @@ pub struct Results {
     recent: Vec<VecDeque<Params>>,
     /// Whether the first result's digest has been logged.
     digest_logged: bool,
-    /// What the ghost run is called in legends and exports ("pinned" when empty).
+    /// What the ghost run is called in legends and exports ("pinned", grey, when empty; a
+    /// name of its own, the viscous equivalent's, gives it the equivalent's colour).
     pub ghost_name: &'static str,
 }
 
@@ -375,7 +376,11 @@ impl Results {
                     self.ghost_name.to_owned()
                 },
                 analysis,
-                color: PINNED_COLOR,
+                color: if self.ghost_name.is_empty() {
+                    PINNED_COLOR
+                } else {
+                    EQUIVALENT_COLOR
+                },
                 ghost: true,
             });
         }

@@ -47,3 +47,27 @@ fn the_viscous_equivalent_is_the_second_run_and_follows_the_sliders() {
     assert_eq!(harness.state().pinned_params(), None);
     assert_eq!(harness.state().drawn_run_names(), ["current"]);
 }
+
+#[test]
+fn the_time_view_draws_the_difference_to_the_equivalent() {
+    let mut harness = harness();
+    harness.get_by_label("Viscous equivalent").click();
+    harness.run();
+    harness.get_by_label("Difference to the pinned run").click();
+    harness.run();
+    assert!(harness
+        .query_by_label_contains("difference of body bounce zc · transient")
+        .is_some());
+    let plots = fracride::app::drawn_plots(&harness.ctx);
+    let plot = plots
+        .iter()
+        .find(|plot| plot.name == "time difference zc transient")
+        .expect("the difference is drawn");
+    assert!(
+        plot.y_ticks.iter().filter(|tick| !tick.is_empty()).count() >= 3,
+        "{plot:?}"
+    );
+    assert!(harness
+        .query_by_label_contains("current − viscous equivalent")
+        .is_some());
+}

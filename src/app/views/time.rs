@@ -24,6 +24,8 @@ pub struct TimeView {
     pub show_road: bool,
     /// Length of the transient window, s.
     pub transient_s: f64,
+    /// Draw the current run minus the pinned one (the viscous equivalent, say) instead of both.
+    pub difference: bool,
 }
 
 impl Default for TimeView {
@@ -32,6 +34,7 @@ impl Default for TimeView {
             derivative: Derivative::Displacement,
             show_road: false,
             transient_s: 3.0,
+            difference: false,
         }
     }
 }
@@ -93,7 +96,29 @@ impl CentralView for TimeView {
                 0.2..=60.0,
                 " s",
             );
+            ui.separator();
+            ui.add_enabled(
+                difference_of(runs).is_some(),
+                egui::Checkbox::new(&mut self.difference, "Difference to the pinned run"),
+            )
+            .on_hover_text(
+                "The current run minus the pinned one (pin a run, or switch on the viscous \
+                 equivalent): where the two cars differ, in time. Needs one current run and the \
+                 same time grid for both.",
+            );
         });
+        if self.difference {
+            if let Some((current, pinned)) = difference_of(runs) {
+                return difference_ui(
+                    ui,
+                    current,
+                    pinned,
+                    self.derivative,
+                    self.transient_s,
+                    cursor,
+                );
+            }
+        }
         let derivative = self.derivative;
         let show_road = self.show_road && derivative == Derivative::Displacement;
         let skipped: Vec<&str> = Dof::ALL
@@ -186,4 +211,85 @@ impl CentralView for TimeView {
             }
         });
     }
+}
+
+/// The current run and the pinned one, when a difference of the two can be drawn: one current
+/// run, a pinned one, and the same sample times.
+fn difference_of<'r, 'a>(runs: &'r [Run<'a>]) -> Option<(&'r Run<'a>, &'r Run<'a>)> {
+    let pinned = runs.iter().find(|run| run.ghost)?;
+    let mut current = runs.iter().filter(|run| !run.ghost);
+    let (Some(run), None) = (current.next(), current.next()) else {
+        return None;
+    };
+    (run.analysis.response.t_s == pinned.analysis.response.t_s).then_some((run, pinned))
+}
+
+/// The four degrees of freedom of `current − pinned` against time, both windows.
+fn difference_ui(
+    ui: &mut Ui,
+    current: &Run<'_>,
+    pinned: &Run<'_>,
+    derivative: Derivative,
+    transient_s: f64,
+    cursor: &mut Playback,
+) {
+    let response = &current.analysis.response;
+    let t_end = response.t_s.last().copied().unwrap_or(0.0);
+    let name = format!("{} − {}", current.name, pinned.name);
+    legend_row(
+        ui,
+        &[
+            LegendEntry::line(name.clone(), current.color),
+            cursor_entry(),
+        ],
+    );
+    let height = plot_height(ui, 4.0);
+    let windows = [("transient", transient_s.min(t_end)), ("long-term", t_end)];
+    egui::ScrollArea::vertical().show(ui, |ui| {
+        for dof in Dof::ALL {
+            let first = first_sample(current.analysis, dof, derivative).max(first_sample(
+                pinned.analysis,
+                dof,
+                derivative,
+            ));
+            let difference: Vec<f64> = response
+                .series(dof, derivative)
+                .iter()
+                .zip(pinned.analysis.response.series(dof, derivative))
+                .map(|(a, b)| a - b)
+                .collect();
+            let scale = Scale::pick(
+                derivative.unit(dof),
+                max_abs(difference.get(first..).unwrap_or(&[])),
+            );
+            let channel = channel_name(dof, derivative);
+            in_columns(ui, windows.len(), |column, index| {
+                let (window, t_max) = windows[index];
+                column.label(format!(
+                    "difference of {} · {window} [0, {}] s",
+                    dof.label(),
+                    format_value(t_max)
+                ));
+                let plot = TimePlot {
+                    record_name: format!("time difference {} {window}", symbol(dof)),
+                    window: (0.0, t_max),
+                    t_end,
+                    y_name: format!("Δ{channel}"),
+                    y_axis: format!("Δ{channel} ({})", scale.unit()),
+                    scale,
+                    height,
+                    from_zero: false,
+                };
+                plot.show(
+                    column,
+                    ("time difference", dof as usize, window),
+                    cursor,
+                    |plot_ui| {
+                        let points = time_curve(response, &difference, (0.0, t_max), first, scale);
+                        plot_ui.line(current.line(name.clone(), points));
+                    },
+                );
+            });
+        }
+    });
 }
