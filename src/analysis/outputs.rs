@@ -339,20 +339,6 @@ impl HarmonicResponse {
             derived: std::array::from_fn(|o| per_wheel[2 * o] + per_wheel[2 * o + 1] * rear),
         }
     }
-
-    /// Every output multiplied by `factor` (a road height, m).
-    pub fn scaled(mut self, factor: f64) -> Self {
-        for value in self
-            .dof
-            .iter_mut()
-            .flatten()
-            .chain(&mut self.weighted)
-            .chain(&mut self.derived)
-        {
-            *value *= factor;
-        }
-        self
-    }
 }
 
 /// The sinusoidal road's rear input relative to the front one, `e^{iψ}`: the paper's phase

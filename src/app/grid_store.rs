@@ -28,6 +28,8 @@ pub struct GridValues {
     compute_ms: f64,
     /// Frames drawn while it was being computed.
     frames: usize,
+    /// See [`GridValues::revision`].
+    revision: u64,
 }
 
 impl GridValues {
@@ -42,6 +44,7 @@ impl GridValues {
             reported: false,
             compute_ms: 0.0,
             frames: 0,
+            revision: 0,
         }
     }
 
@@ -60,16 +63,11 @@ impl GridValues {
             .then(|| &self.values[index * per..(index + 1) * per])
     }
 
-    /// A hash of the job and of every value so far: equal while nothing has changed.
-    pub fn fingerprint(&self) -> u64 {
-        use std::hash::{Hash, Hasher};
-        let mut hasher = std::hash::DefaultHasher::new();
-        format!("{:?}", self.job).hash(&mut hasher);
-        self.done.hash(&mut hasher);
-        for value in &self.values {
-            value.map(f64::to_bits).hash(&mut hasher);
-        }
-        hasher.finish()
+    /// Which state of which job these values are: a number the store gives anew whenever a
+    /// job is created or a chunk arrives, so that equal revisions mean equal values (the
+    /// heat map remakes its texture only when it changes).
+    pub fn revision(&self) -> u64 {
+        self.revision
     }
 
     /// The share of points computed, 0 to 1.
@@ -120,6 +118,8 @@ pub struct GridStore {
     grids: VecDeque<GridValues>,
     /// What the views asked for in the last frame drawn, most wanted first.
     wanted: Vec<GridJob>,
+    /// The last revision given (see [`GridValues::revision`]).
+    revision: u64,
 }
 
 impl GridStore {
@@ -137,7 +137,13 @@ impl GridStore {
         }
         let grid = match self.grids.iter().position(|grid| &grid.job == job) {
             Some(index) => self.grids.remove(index).expect("found above"),
-            None => GridValues::new(job.clone()),
+            None => {
+                self.revision += 1;
+                GridValues {
+                    revision: self.revision,
+                    ..GridValues::new(job.clone())
+                }
+            }
         };
         self.grids.push_front(grid);
         self.grids.truncate(CAPACITY.max(self.wanted.len()));
@@ -197,6 +203,8 @@ impl GridStore {
     pub fn insert(&mut self, job: &GridJob, start: usize, values: &[Option<f64>], compute_ms: f64) {
         if let Some(grid) = self.grids.iter_mut().find(|grid| &grid.job == job) {
             grid.insert(start, values);
+            self.revision += 1;
+            grid.revision = self.revision;
             grid.compute_ms += compute_ms;
         }
     }
@@ -205,6 +213,8 @@ impl GridStore {
     pub fn fail(&mut self, job: &GridJob, start: usize) {
         if let Some(grid) = self.grids.iter_mut().find(|grid| &grid.job == job) {
             grid.fail(start);
+            self.revision += 1;
+            grid.revision = self.revision;
         }
     }
 }

@@ -223,6 +223,28 @@ fn build_axis(spec: (usize, f64, f64, usize, bool)) -> Axis {
     Axis::new(vec![param.id], at(lo), at(hi), count, log).unwrap()
 }
 
+/// One pixel of the map over the random axes `x`, `y` around `base`, and its parameters. A
+/// whole column is computed first, so that the pixel comes from an evaluator that has reused
+/// its quadrature (random road) and its car (steady state) across parameter sets.
+fn pixel_of_map(
+    x: (usize, f64, f64, usize, bool),
+    y: (usize, f64, f64, usize, bool),
+    metric: Metric,
+    base: Params,
+    pixel: (usize, usize),
+) -> (f64, Params) {
+    let map = MapSpec::new(
+        build_axis(x),
+        build_axis(y),
+        metric,
+        base.check_ranges().unwrap(),
+    )
+    .unwrap();
+    let (ix, iy) = (pixel.0 % map.x.count, pixel.1 % map.y.count);
+    let column = map.column(&mut Evaluator::default(), ix, 0..map.y.count);
+    (column[iy].unwrap(), *map.pixel_params(ix, iy))
+}
+
 proptest! {
     #![proptest_config(ProptestConfig { cases: 256, failure_persistence: None, ..ProptestConfig::default() })]
 
@@ -237,17 +259,12 @@ proptest! {
         prop_assume!(x.0 != y.0);
         let metric = Metric::ALL[metric];
         prop_assume!(!metric.is_random());
-        let (x, y) = (build_axis(x), build_axis(y));
         let base = Params {
             rear_input: if rear { RearInput::Delayed } else { RearInput::PaperPhaseLead },
             ..Params::default()
         };
-        let map = MapSpec::new(x, y, metric, base.check_ranges().unwrap()).unwrap();
-        let (ix, iy) = (pixel.0 % map.x.count, pixel.1 % map.y.count);
-        let mut evaluator = Evaluator::default();
-        let column = map.column(&mut evaluator, ix, 0..map.y.count);
-        let value = column[iy].unwrap();
-        let expected = steady_reference(&map.pixel_params(ix, iy), metric);
+        let (value, params) = pixel_of_map(x, y, metric, base, pixel);
+        let expected = steady_reference(&params, metric);
         prop_assert!(relative(value, expected) < 1e-9, "{value} vs {expected}");
     }
 }
@@ -264,20 +281,13 @@ proptest! {
     ) {
         prop_assume!(x.0 != y.0);
         let metric = Metric::ALL[metric];
-        let (x, y) = (build_axis(x), build_axis(y));
         let base = Params {
             road_profile: RoadProfile::Random,
             road_class: RoadClass::D,
             ..Params::default()
         };
-        let map = MapSpec::new(x, y, metric, base.check_ranges().unwrap()).unwrap();
-        let (ix, iy) = (pixel.0 % map.x.count, pixel.1 % map.y.count);
-        // A whole column first, so that the pixel comes from an evaluator that reuses its
-        // quadrature across parameter sets.
-        let mut evaluator = Evaluator::default();
-        let column = map.column(&mut evaluator, ix, 0..map.y.count);
-        let value = column[iy].unwrap();
-        let expected = random_reference(&map.pixel_params(ix, iy), metric);
+        let (value, params) = pixel_of_map(x, y, metric, base, pixel);
+        let expected = random_reference(&params, metric);
         prop_assert!(relative(value, expected) < 1e-9, "{value} vs {expected}");
     }
 }

@@ -157,11 +157,16 @@ impl Axis {
 
     /// The `i`-th value; the last one is `to` exactly.
     pub fn value(&self, i: usize) -> f64 {
-        let last = self.count - 1;
-        if i >= last {
+        if i >= self.count - 1 {
             return self.to;
         }
-        let fraction = i as f64 / last as f64;
+        self.value_at(i as f64)
+    }
+
+    /// The value at a fractional index (0 at `from`, `count − 1` at `to`, clamped to them):
+    /// the inverse of [`Axis::position`], for drawing between the grid's values.
+    pub fn value_at(&self, position: f64) -> f64 {
+        let fraction = (position / (self.count - 1) as f64).clamp(0.0, 1.0);
         if self.log {
             self.from * (self.to / self.from).powf(fraction)
         } else {
@@ -200,10 +205,5 @@ impl Axis {
                 ParamGroup::Suspension | ParamGroup::Tires | ParamGroup::BodyAndAxles
             )
         })
-    }
-
-    /// Whether the axis sets `id`.
-    pub fn sets(&self, id: ParamId) -> bool {
-        self.keys.contains(&id)
     }
 }

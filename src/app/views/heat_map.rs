@@ -80,7 +80,7 @@ pub fn texture(
     // uploads nothing.
     let signature = {
         let mut hasher = std::hash::DefaultHasher::new();
-        values.fingerprint().hash(&mut hasher);
+        values.revision().hash(&mut hasher);
         (scale.range.0.to_bits(), scale.range.1.to_bits(), scale.log).hash(&mut hasher);
         hasher.finish()
     };

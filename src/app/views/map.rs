@@ -17,7 +17,7 @@ use egui::{Color32, Ui};
 use egui_plot::{Line, PlotImage, PlotPoints, Points};
 
 /// The most points per axis the view offers (a 512 × 512 map has 262 144 pixels).
-const MAX_LINK_POINTS: usize = 512;
+pub(super) const MAX_LINK_POINTS: usize = 512;
 
 /// Points on each axis of the coarse preview.
 const COARSE_POINTS: usize = 16;
@@ -118,79 +118,6 @@ impl Default for MapView {
 }
 
 impl MapView {
-    /// The settings as a link's `map=` value: `X,Y,METRIC` with each axis `KEY:FROM:TO:N`
-    /// (`:log` after it when logarithmic) and `,log-colours`, `,contours` when on.
-    pub fn link(&self) -> String {
-        let axis = |a: &AxisSettings| {
-            let log = if a.log { ":log" } else { "" };
-            format!("{}:{}:{}:{}{log}", a.key.spec().key, a.from, a.to, a.points)
-        };
-        let mut text = format!(
-            "{},{},{}",
-            axis(&self.x),
-            axis(&self.y),
-            self.metric.spec().key
-        );
-        if self.log_colour {
-            text.push_str(",log-colours");
-        }
-        if self.contours {
-            text.push_str(",contours");
-        }
-        text
-    }
-
-    /// Settings from a link's `map=` value (see [`MapView::link`]).
-    ///
-    /// # Errors
-    /// What is wrong with it, with the form expected.
-    pub fn from_link(text: &str) -> Result<Self, String> {
-        let parts: Vec<&str> = text.split(',').collect();
-        if parts.len() < 3 {
-            return Err("expected X,Y,METRIC with each axis KEY:FROM:TO:N[:log]".into());
-        }
-        let axis = |part: &str| -> Result<AxisSettings, String> {
-            let (spec, log) = match part.strip_suffix(":log") {
-                Some(spec) => (spec, true),
-                None => (part, false),
-            };
-            let axis = Axis::parse(spec, log).map_err(|e| e.to_string())?;
-            if axis.keys.len() != 1 || axis.count > MAX_LINK_POINTS {
-                return Err(format!(
-                    "{part}: one parameter and at most {MAX_LINK_POINTS} points per axis"
-                ));
-            }
-            Ok(AxisSettings {
-                key: axis.keys[0],
-                from: axis.from,
-                to: axis.to,
-                points: axis.count,
-                log,
-            })
-        };
-        let metric =
-            Metric::from_key(parts[2]).ok_or_else(|| format!("unknown metric '{}'", parts[2]))?;
-        let mut view = Self {
-            x: axis(parts[0])?,
-            y: axis(parts[1])?,
-            metric,
-            log_colour: false,
-            contours: false,
-        };
-        for flag in &parts[3..] {
-            match *flag {
-                "log-colours" => view.log_colour = true,
-                "contours" => view.contours = true,
-                other => {
-                    return Err(format!(
-                        "unknown map option '{other}' (log-colours, contours)"
-                    ))
-                }
-            }
-        }
-        Ok(view)
-    }
-
     /// The map of these settings around `params`: the metric's road, every other parameter
     /// as it is; or why there is none.
     pub fn spec(&self, params: &Params, points: Option<usize>) -> Result<MapSpec, String> {
@@ -464,8 +391,8 @@ impl MapView {
                 for [a, b] in segments {
                     let to_plot = |p: [f64; 2]| {
                         [
-                            self.x.to_plot(interpolate(&map.x, p[0])),
-                            self.y.to_plot(interpolate(&map.y, p[1])),
+                            self.x.to_plot(map.x.value_at(p[0])),
+                            self.y.to_plot(map.y.value_at(p[1])),
                         ]
                     };
                     let colour = if strong {
@@ -562,17 +489,6 @@ fn axis_settings_ui(ui: &mut Ui, name: &str, axis: &mut AxisSettings) {
         "The {name} axis: its parameter, range ({} valid) and number of points",
         axis.key.spec().valid
     ));
-}
-
-/// The axis value at a fractional index.
-fn interpolate(axis: &Axis, index: f64) -> f64 {
-    let last = (axis.count - 1) as f64;
-    let fraction = (index / last).clamp(0.0, 1.0);
-    if axis.log {
-        axis.from * (axis.to / axis.from).powf(fraction)
-    } else {
-        axis.from + (axis.to - axis.from) * fraction
-    }
 }
 
 /// The hover readout at `(x, y)`: both parameters and the nearest pixel's value.

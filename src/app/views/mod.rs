@@ -18,6 +18,7 @@ mod iso;
 mod layout;
 mod loads;
 mod map;
+mod map_link;
 mod modes;
 mod pareto;
 mod phase;
