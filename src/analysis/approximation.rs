@@ -3,7 +3,7 @@
 //! one, measured element by element and on the car's FRF, not assumed.
 
 use crate::model::half_car::{FractionalPowers, HalfCar};
-use crate::model::params::{Params, ValidParams};
+use crate::model::params::ValidParams;
 use crate::numerics::oustaloup::{Oustaloup, OustaloupError};
 use num_complex::Complex64;
 use std::f64::consts::TAU;
@@ -17,7 +17,7 @@ pub const DEFAULT_BAND_HZ: (f64, f64) = (1e-4, 3e4);
 /// The car with rational approximations of its fractional powers.
 #[derive(Clone, Debug)]
 pub struct RationalCar {
-    params: Params,
+    params: ValidParams,
     car: HalfCar,
     /// `s^α`, or `None` when α = 1 (nothing to approximate).
     alpha: Option<Oustaloup>,
@@ -45,15 +45,26 @@ impl RationalCar {
             }
         };
         Ok(Self {
-            params: **params,
+            params: *params,
             car: HalfCar::new(params),
             alpha: filter(params.alpha)?,
             beta: filter(params.beta)?,
         })
     }
 
-    /// The approximated powers at `s`.
-    fn powers(&self, s: Complex64) -> FractionalPowers {
+    /// The fractional car's parameters.
+    pub fn params(&self) -> &ValidParams {
+        &self.params
+    }
+
+    /// The approximated car (its elements' constants; its `s^α`, `s^β` come from
+    /// [`Self::powers`]).
+    pub(crate) fn car(&self) -> &HalfCar {
+        &self.car
+    }
+
+    /// The approximated powers at `s`: the filters' values in place of `s^α` and `s^β`.
+    pub(crate) fn powers(&self, s: Complex64) -> FractionalPowers {
         let power = |filter: &Option<Oustaloup>| filter.as_ref().map_or(s, |f| f.at(s));
         FractionalPowers {
             s_alpha: power(&self.alpha),

@@ -305,15 +305,39 @@ impl HarmonicResponse {
     /// The response at frequency `f_hz` (> 0): the per-wheel FRF entries, the rear one
     /// delayed by `e^{−iωτ}`.
     pub fn at(car: &HalfCar, params: &Params, f_hz: f64) -> Self {
-        let delay = Complex64::from_polar(1.0, -TAU * f_hz * params.rear_delay_s());
-        Self::with_rear_input(car, params, f_hz, delay)
+        Self::at_with_powers(car, params, f_hz, |s| {
+            FractionalPowers::new(s, params.alpha, params.beta)
+        })
     }
 
     /// The response at `f_hz` when the rear wheel's input is `rear` times the front one's
     /// (`e^{−iωτ}` for the road itself, [`sine_rear_factor`] for the sinusoid's models).
     pub fn with_rear_input(car: &HalfCar, params: &Params, f_hz: f64, rear: Complex64) -> Self {
+        Self::with_powers(car, params, f_hz, rear, |s| {
+            FractionalPowers::new(s, params.alpha, params.beta)
+        })
+    }
+
+    /// [`Self::at`] with `s^α`, `s^β` replaced by `powers(s)` (a rational approximation's).
+    pub(crate) fn at_with_powers(
+        car: &HalfCar,
+        params: &Params,
+        f_hz: f64,
+        powers: impl FnOnce(Complex64) -> FractionalPowers,
+    ) -> Self {
+        let delay = Complex64::from_polar(1.0, -TAU * f_hz * params.rear_delay_s());
+        Self::with_powers(car, params, f_hz, delay, powers)
+    }
+
+    fn with_powers(
+        car: &HalfCar,
+        params: &Params,
+        f_hz: f64,
+        rear: Complex64,
+        powers: impl FnOnce(Complex64) -> FractionalPowers,
+    ) -> Self {
         let s = Complex64::new(0.0, TAU * f_hz);
-        let powers = FractionalPowers::new(s, params.alpha, params.beta);
+        let powers = powers(s);
         let h = car.transfer_with(s, &powers);
         Self::combine(params, s, &powers, &h, Weighting::all_at(s), rear)
     }

@@ -7,6 +7,7 @@
 //! temporal PSD is `Gd(f/v)/v`). The realization superposes each harmonic's steady response:
 //! it is stationary from `t = 0` (no start-up transient) and its mean square tends to `σ²`.
 
+use crate::analysis::approximation::RationalCar;
 use crate::analysis::outputs::{Derived, HarmonicResponse};
 use crate::analysis::response::Response;
 use crate::model::half_car::{Derivative, Dof, FractionalPowers, HalfCar};
@@ -127,6 +128,15 @@ impl StatisticsEvaluator {
 
     /// The exact stationary statistics of `params` on its random road class.
     pub fn statistics(&mut self, params: &InRangeParams) -> RandomStatistics {
+        self.statistics_with(params, None)
+    }
+
+    /// [`Self::statistics`], with `s^α`, `s^β` from `approximation` when it is given.
+    fn statistics_with(
+        &mut self,
+        params: &InRangeParams,
+        approximation: Option<&RationalCar>,
+    ) -> RandomStatistics {
         let params: &Params = params;
         self.grid(params);
         let powers_key = (params.alpha.to_bits(), params.beta.to_bits());
@@ -162,7 +172,14 @@ impl StatisticsEvaluator {
             self.delays = Some((delay_key, delays));
         }
         let grid = self.grid.as_ref().expect("formed above");
-        let powers = &self.powers[powers_index].1;
+        let approximated: Vec<FractionalPowers>;
+        let powers = match approximation {
+            Some(filters) => {
+                approximated = grid.s.iter().map(|&s| filters.powers(s)).collect();
+                &approximated
+            }
+            None => &self.powers[powers_index].1,
+        };
         let delays = &self.delays.as_ref().expect("formed above").1;
         let car = HalfCar::new(params);
         let mut dof = [[0.0; 3]; 4];
@@ -211,11 +228,32 @@ pub fn random_statistics(params: &ValidParams) -> RandomStatistics {
     random_statistics_with(params, QUADRATURE_NODES)
 }
 
+/// [`random_statistics`] of the car with Oustaloup filters in place of `s^α` and `s^β`.
+pub fn approximated_statistics(car: &RationalCar) -> RandomStatistics {
+    StatisticsEvaluator::with_nodes(QUADRATURE_NODES)
+        .statistics_with(&car.params().in_range(), Some(car))
+}
+
 /// The time response to the realization `road` of checked `params`' random road: each
 /// harmonic's steady response, summed at the sample times. The weighted accelerations are
 /// filled too; the error estimates are zero (there is no inversion).
 pub fn realization_response(params: &ValidParams, road: &RandomRoad) -> Response {
-    let car = HalfCar::new(params);
+    realization_with(params, &HalfCar::new(params), road, None)
+}
+
+/// [`realization_response`] of the car with Oustaloup filters in place of `s^α` and `s^β`.
+pub fn approximated_realization(car: &RationalCar, road: &RandomRoad) -> Response {
+    realization_with(car.params(), car.car(), road, Some(car))
+}
+
+/// The realization's response of `car` (built from `params`), with the powers from
+/// `approximation` when it is given.
+fn realization_with(
+    params: &ValidParams,
+    car: &HalfCar,
+    road: &RandomRoad,
+    approximation: Option<&RationalCar>,
+) -> Response {
     let v = params.speed_mps();
     let len = params.sample_count();
     let t_s: Vec<f64> = (0..len).map(|k| k as f64 * params.dt_s).collect();
@@ -236,7 +274,12 @@ pub fn realization_response(params: &ValidParams, road: &RandomRoad) -> Response
     for harmonic in &road.harmonics {
         let f_hz = v * harmonic.n_cycles_per_m;
         let omega = TAU * f_hz;
-        let response = HarmonicResponse::at(&car, params, f_hz);
+        let response = match approximation {
+            Some(filters) => {
+                HarmonicResponse::at_with_powers(car, params, f_hz, |s| filters.powers(s))
+            }
+            None => HarmonicResponse::at(car, params, f_hz),
+        };
         // e^{i(ωt + φ)} by rotation, one complex multiply per sample instead of a sin and a
         // cos, renormalized every 1024 samples so that rounding cannot build up.
         let rotation = Complex64::from_polar(1.0, omega * params.dt_s);

@@ -8,8 +8,9 @@
 //! before the FFT and added back in closed form, `c t^{−p−1} e^{−λt}/Γ(−p)`. The remainder
 //! decays at least like `s^{floor}` and inverts to near machine precision.
 
+use crate::analysis::approximation::RationalCar;
 use crate::analysis::grid_tables::{GridTables, NodeValues};
-use crate::model::half_car::{Channel, Derivative, Dof, HalfCar, Wheel};
+use crate::model::half_car::{Channel, Derivative, Dof, FractionalPowers, HalfCar, Wheel};
 use crate::model::iso2631_weighting::{weighted_accelerations, WeightedChannel};
 use crate::model::params::{ParamError, Params, ValidParams};
 use crate::model::road::{InputPiece, LaplaceRoad};
@@ -195,9 +196,37 @@ impl ResponseSolver {
     /// sample the remainders at the inversion nodes, sum the parts' closed-form originals,
     /// then invert the remainders and add the closed forms back.
     pub fn solve(&mut self, params: &ValidParams) -> Result<Response, SolveError> {
+        self.solve_with(params, &HalfCar::new(params), None)
+    }
+
+    /// The time response of the car with Oustaloup filters in place of `s^α` and `s^β`
+    /// ([`RationalCar`]), on its sinusoid or bump road.
+    ///
+    /// The same inversion with the filters' values at the nodes. The subtracted parts stay
+    /// those of the exact powers: the nodes reach about `2π/dt` (around a thousand rad/s),
+    /// where a filter whose band ends two decades higher equals `s^q` to its ripple, so the
+    /// remainder still falls fast over the sampled range. What is not sampled, the filter's
+    /// ripple above that, is then carried by the exact powers' parts: against RK4 of the
+    /// filters' own state equations the result is within 1e−5 of peak at N = 3 and 3e−6 at
+    /// N = 6, largest just after the input's jump or kink, a fraction of a percent of the
+    /// approximation's own error (1e−3 to 3e−2 of peak).
+    ///
+    /// The channels of [`Response::unbounded_at_zero`] are those of the exact powers: the
+    /// rational car's are finite there but of the size that `ω_h` sets.
+    pub fn solve_approximated(&mut self, car: &RationalCar) -> Result<Response, SolveError> {
+        self.solve_with(car.params(), car.car(), Some(car))
+    }
+
+    /// [`Self::solve`] of `car` (built from `params`), with the powers at the nodes from
+    /// `approximation` when it is given.
+    fn solve_with(
+        &mut self,
+        params: &ValidParams,
+        car: &HalfCar,
+        approximation: Option<&RationalCar>,
+    ) -> Result<Response, SolveError> {
         let road = LaplaceRoad::new(params).ok_or(SolveError::NotLaplaceRoad)?;
         let settings = self.settings;
-        let car = HalfCar::new(params);
         let pieces = road.pieces();
         let grid = NiltGrid::covering_fraction(
             params.t_end_s,
@@ -205,15 +234,23 @@ impl ResponseSolver {
             settings.relative_error,
             settings.window_fraction,
         );
-        let plan = SingularPlan::new(&car, &road, &pieces, &settings);
+        let plan = SingularPlan::new(car, &road, &pieces, &settings);
+        let approximated: Option<Vec<FractionalPowers>> = approximation.map(|filters| {
+            (0..grid.sample_count())
+                .map(|n| filters.powers(grid.node(n)))
+                .collect()
+        });
 
         let mut tables = match self.tables.take() {
             Some(tables) if *tables.nilt.grid() == grid => tables,
             _ => GridTables::new(grid, &mut self.planner),
         };
         let mut samples = std::mem::take(&mut self.samples);
-        let at_nodes = tables.nodes(car.alpha, car.beta, &plan.basis, settings.lambda);
-        plan.sample_remainders(&car, &road, &pieces, params, &grid, at_nodes, &mut samples);
+        let mut at_nodes = tables.nodes(car.alpha, car.beta, &plan.basis, settings.lambda);
+        if let Some(powers) = &approximated {
+            at_nodes.fractional = powers;
+        }
+        plan.sample_remainders(car, &road, &pieces, params, &grid, at_nodes, &mut samples);
 
         let t_s: Vec<f64> = (0..params.sample_count())
             .map(|k| k as f64 * params.dt_s)

@@ -4,24 +4,9 @@
 
 use crate::analysis::equivalent::{viscous_equivalent, Matching, ViscousEquivalent};
 use crate::app::plot_util::format_value;
+use crate::app::url_state::compare::MATCHINGS;
 use crate::Params;
 use egui::Ui;
-
-/// The matchings offered.
-const MATCHINGS: [Matching; 4] = [
-    Matching::Excitation,
-    Matching::Bounce,
-    Matching::Band {
-        from_hz: 0.5,
-        to_hz: 20.0,
-        wk_weighted: false,
-    },
-    Matching::Band {
-        from_hz: 0.5,
-        to_hz: 20.0,
-        wk_weighted: true,
-    },
-];
 
 /// The comparison's settings and its last equivalent.
 #[derive(Clone, Debug, PartialEq)]
@@ -89,7 +74,7 @@ impl EquivalentCompare {
         egui::ComboBox::from_label("Matched")
             .selected_text(self.matching.label())
             .show_ui(ui, |ui| {
-                for matching in MATCHINGS {
+                for (_, matching) in MATCHINGS {
                     ui.selectable_value(&mut self.matching, matching, matching.label());
                 }
             })

@@ -583,7 +583,10 @@ impl FracrideApp {
         if let Some(sweep) = restored.sweep.take() {
             self.sweep = sweep;
         }
-        if restored.pin.is_some() {
+        if let Some(matching) = restored.compare {
+            self.equivalent.enabled = true;
+            self.equivalent.matching = matching;
+        } else if restored.pin.is_some() {
             self.pin(restored.pin);
         }
         self.crash_worker = restored.flags.dev && restored.flags.crash_worker;
@@ -593,6 +596,7 @@ impl FracrideApp {
             || restored.view.is_some()
             || restored_sweep
             || restored.pin.is_some()
+            || restored.compare.is_some()
         {
             log_line(&format!(
                 "fracride: link restored #{}",
@@ -617,6 +621,7 @@ impl FracrideApp {
             sweep: self.sweep.enabled.then(|| self.sweep.clone()),
             pin: self.pinned,
             map: (self.views.map != views::MapView::default()).then(|| self.views.map.clone()),
+            compare: self.equivalent.enabled.then_some(self.equivalent.matching),
         }
     }
 

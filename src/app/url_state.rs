@@ -9,6 +9,8 @@
 //!   defaults, each axis `KEY:FROM:TO:N[:log]`;
 //! - `sweep=KEY:V1,V2,…`, the swept parameter and its one to four values; `KEY+PARTNER`
 //!   (`k2+k4`) when the front and rear counterpart take the same values;
+//! - `compare=viscous-equivalent[:MATCHING]`, the viscous-equivalent comparison (which pins
+//!   its car itself, so such a link has no `pin=`), `MATCHING` one of [`compare::MATCHINGS`];
 //! - `pin=KEY:VALUE,…`, the pinned run as the parameters in which it differs from the link's
 //!   own parameters (`pin=alpha:1` with `alpha=0.5`: the ghost is this car at α = 1), or `pin`
 //!   alone for a pin of exactly these parameters. Relative to the link's parameters rather than
@@ -26,9 +28,11 @@
 use super::sweep::{self, SweepSettings, MAX_VALUES};
 use super::views::MapView;
 use super::View;
+use crate::analysis::equivalent::Matching;
 use crate::model::params::{ChoiceId, CHOICES, PARAMS};
 use crate::{ParamId, Params};
 
+pub mod compare;
 mod ignored;
 use ignored::{group_line, group_thousands, quote};
 pub use ignored::{Ignored, IgnoredReason};
@@ -68,6 +72,8 @@ pub struct LinkState {
     pub pin: Option<Params>,
     /// The map's settings, when they differ from the defaults.
     pub map: Option<MapView>,
+    /// The viscous-equivalent comparison's matching, when it is on (then `pin` is not written).
+    pub compare: Option<Matching>,
 }
 
 impl LinkState {
@@ -79,6 +85,7 @@ impl LinkState {
             sweep: None,
             pin: None,
             map: None,
+            compare: None,
         }
     }
 }
@@ -97,6 +104,8 @@ pub struct Restored {
     pub pin: Option<Params>,
     /// The map's settings, if the link has usable ones.
     pub map: Option<MapView>,
+    /// The viscous-equivalent comparison's matching, if the link turns it on.
+    pub compare: Option<Matching>,
     /// The entries that were not used.
     pub ignored: Vec<Ignored>,
     /// Why the link's set as a whole was refused (then [`Restored::params`] are the defaults).
@@ -122,6 +131,7 @@ pub fn parse_fragment(fragment: &str) -> Restored {
     let mut view = None;
     let mut sweep = None;
     let mut map = None;
+    let mut compare = None;
     // The pin's entry and its `key:value` changes, applied once the link's parameters are known.
     let mut pin: Option<(&str, Vec<(&str, &str)>)> = None;
     for entry in read.split('&').filter(|e| !e.is_empty()) {
@@ -141,8 +151,8 @@ pub fn parse_fragment(fragment: &str) -> Restored {
             None => {
                 let known = ParamId::from_key(entry).is_some()
                     || ChoiceId::from_key(entry).is_some()
-                    || matches!(entry, "view" | "sweep" | "pin" | "map");
-                if !matches!(entry, "view" | "sweep" | "pin" | "map") {
+                    || matches!(entry, "view" | "sweep" | "pin" | "map" | "compare");
+                if !matches!(entry, "view" | "sweep" | "pin" | "map" | "compare") {
                     has_entries = true;
                 }
                 ignored.push(ignore(if entry == "pin" {
@@ -154,7 +164,7 @@ pub fn parse_fragment(fragment: &str) -> Restored {
                 }));
             }
             Some((key, value)) => {
-                let state_key = matches!(key, "view" | "sweep" | "pin" | "map");
+                let state_key = matches!(key, "view" | "sweep" | "pin" | "map" | "compare");
                 if !state_key {
                     has_entries = true;
                 }
@@ -184,6 +194,13 @@ pub fn parse_fragment(fragment: &str) -> Restored {
                             (true, Vec::new())
                         }
                         Err(why) => (false, vec![IgnoredReason::BadMap { why }]),
+                    },
+                    "compare" => match compare::parse_compare(value) {
+                        Ok(found) => {
+                            compare = Some(found);
+                            (true, Vec::new())
+                        }
+                        Err(why) => (false, vec![IgnoredReason::BadCompare { why }]),
                     },
                     "pin" => match parse_pin(value) {
                         Ok(changes) => {
@@ -233,6 +250,7 @@ pub fn parse_fragment(fragment: &str) -> Restored {
         sweep,
         pin,
         map,
+        compare,
         ignored,
         invalid_set,
         flags,
@@ -400,7 +418,7 @@ fn differences(params: &Params, base: &Params, separator: char) -> Vec<String> {
 }
 
 /// The fragment (without `#`) of a whole state: the parameters as [`fragment`] writes them,
-/// then `view=`, `sweep=` and `pin=` where they differ from the defaults.
+/// then `view=`, `sweep=`, `map=` and `compare=` or `pin=` where they differ from the defaults.
 pub fn link_fragment(state: &LinkState) -> String {
     let mut entries = differences(&state.params, &Params::default(), '=');
     if state.view != View::default() {
@@ -424,7 +442,9 @@ pub fn link_fragment(state: &LinkState) -> String {
     if let Some(map) = &state.map {
         entries.push(format!("map={}", map.link()));
     }
-    if let Some(pinned) = &state.pin {
+    if let Some(value) = state.compare.as_ref().and_then(compare::compare_value) {
+        entries.push(format!("compare={value}"));
+    } else if let Some(pinned) = &state.pin {
         let changes = differences(pinned, &state.params, ':');
         if changes.is_empty() {
             entries.push("pin".to_owned());

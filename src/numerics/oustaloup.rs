@@ -67,6 +67,21 @@ impl Oustaloup {
         })
     }
 
+    /// The high-frequency gain `ω_h^q`.
+    pub fn gain(&self) -> f64 {
+        self.gain
+    }
+
+    /// The zeros' magnitudes `ω'_k`, rad/s, ascending (the zeros are at `s = −ω'_k`).
+    pub fn zeros(&self) -> &[f64] {
+        &self.zeros
+    }
+
+    /// The poles' magnitudes `ω_k`, rad/s, ascending, each above its zero.
+    pub fn poles(&self) -> &[f64] {
+        &self.poles
+    }
+
     /// The filter's value at `s`.
     pub fn at(&self, s: Complex64) -> Complex64 {
         self.zeros

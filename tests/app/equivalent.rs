@@ -71,3 +71,64 @@ fn the_time_view_draws_the_difference_to_the_equivalent() {
         .query_by_label_contains("current − viscous equivalent")
         .is_some());
 }
+
+#[test]
+fn the_frf_view_draws_the_relative_difference_to_the_equivalent() {
+    let mut harness = harness();
+    harness.get_by_label("Viscous equivalent").click();
+    harness.state_mut().set_view(fracride::app::View::Frf);
+    harness.run();
+    harness.get_by_label("Difference to the pinned run").click();
+    harness.run();
+    assert!(harness
+        .query_by_label_contains("relative difference of current to viscous equivalent")
+        .is_some());
+    let plots = fracride::app::drawn_plots(&harness.ctx);
+    let plot = plots
+        .iter()
+        .find(|plot| plot.name == "frf difference")
+        .expect("the difference is drawn");
+    assert!(
+        plot.y_ticks.iter().filter(|tick| !tick.is_empty()).count() >= 3,
+        "{plot:?}"
+    );
+    // It dips at the matching frequency (v/l) and exceeds 10 % at the resonances: the axis
+    // spans both, in per cent.
+    for tick in ["0.1", "10"] {
+        assert!(plot.y_ticks.iter().any(|t| t == tick), "{plot:?}");
+    }
+}
+
+#[test]
+fn a_link_restores_the_comparison_and_names_a_bad_one() {
+    let mut harness = harness();
+    harness
+        .state_mut()
+        .apply_link("#speed-kmh=90&compare=viscous-equivalent:bounce&view=frf");
+    harness.run();
+    let params = Params {
+        speed_kmh: 90.0,
+        ..Params::default()
+    };
+    let expected = viscous_equivalent(&params.validate().unwrap(), Matching::Bounce).unwrap();
+    assert_eq!(harness.state().pinned_params(), Some(&expected.params));
+    assert_eq!(
+        harness.state().drawn_run_names(),
+        ["current", "viscous equivalent"]
+    );
+    // The link it writes back names the comparison, not the pin it makes.
+    let fragment = harness.state().state_fragment();
+    assert!(
+        fragment.contains("compare=viscous-equivalent:bounce") && !fragment.contains("pin"),
+        "{fragment}"
+    );
+
+    let mut harness = crate::laptop_app(40);
+    harness
+        .state_mut()
+        .apply_link("#compare=viscous-equivalent:wheel");
+    harness.run();
+    let note = harness.state().link_note().expect("a note");
+    assert!(note.contains("excitation, bounce, band, band-wk"), "{note}");
+    assert_eq!(harness.state().pinned_params(), None);
+}

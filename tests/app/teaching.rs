@@ -593,6 +593,7 @@ fn view_sweep_and_pin_round_trip_through_the_fragment() {
         sweep: Some(sweep.clone()),
         pin: Some(pinned),
         map: None,
+        compare: None,
     };
     let text = link_fragment(&state);
     assert_eq!(
@@ -622,6 +623,7 @@ fn view_sweep_and_pin_round_trip_through_the_fragment() {
         sweep: Some(one_axle.clone()),
         pin: Some(Params::default()),
         map: None,
+        compare: None,
     };
     let text = link_fragment(&state);
     assert_eq!(text, "sweep=k2:10000,20000&pin");

@@ -6,7 +6,8 @@
 // the α slider and checks that the plots changed and that the URL fragment followed, saves a
 // screenshot, opens a shared link with one bad entry and checks the restored state and the note,
 // takes screenshots in the dark theme and at tablet portrait size (768×1024), opens three of the
-// paper's studies by URL (#study=NAME) and saves a screenshot of each, then runs the #bench mode
+// paper's studies by URL (#study=NAME) and saves a screenshot of each, opens the viscous-equivalent
+// comparison by link (#compare=viscous-equivalent&view=frf), then runs the #bench mode
 // and saves its JSON line. It also prints the gzipped sizes of the two wasm files (the app and
 // its compute worker), compares the worker's first result with a native build's
 // (`fracride-cli digest`), makes the worker panic (`#dev&crash-worker`) to check that the
@@ -447,6 +448,19 @@ try {
     await study.screenshot({ path: join(outDir, `screenshot-study-${name}.png`) });
     await study.close();
   }
+
+  // The viscous-equivalent comparison by link, on the FRF view: the link is restored and the
+  // equivalent drawn as the second run.
+  const compared = await context.newPage();
+  const comparedLines = watch(compared, 'equivalent');
+  await compared.goto(`${url}#compare=viscous-equivalent&view=frf`);
+  await waitForApp(compared);
+  if (!(await waitForLine(compared, comparedLines, 'link restored #view=frf&compare=viscous-equivalent'))) {
+    errors.push(`the comparison's link was not restored: ${comparedLines.join(' | ').slice(0, 400)}`);
+  }
+  await compared.waitForTimeout(1500);
+  await compared.screenshot({ path: join(outDir, 'screenshot-equivalent-frf.png') });
+  await compared.close();
 
   // A worker that panics: the page says so, starts a new worker, and the car moves.
   const crashing = await context.newPage();

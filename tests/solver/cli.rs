@@ -2,6 +2,7 @@
 //! error, 1 for a run-time failure, each with one line on stderr; 0 and no message when the
 //! reader of the output goes away).
 
+use crate::common::relative_max_error;
 use std::process::Command;
 
 fn cli(args: &[&str]) -> (i32, String, String) {
@@ -815,7 +816,45 @@ fn equivalent_prints_the_springs_dashpots_and_both_cars() {
         let (code, _, stderr) = cli(args);
         assert_eq!(code, 0, "{args:?}: {stderr}");
     }
+    // --damper oustaloup:N solves the approximated car by the same methods: near the
+    // fractional car, and not equal to it.
+    let (code, approximated, stderr) =
+        cli(&["response", "--t-end", "1", "--damper", "oustaloup:6"]);
+    assert_eq!(code, 0, "{stderr}");
+    let (_, exact, _) = cli(&["response", "--t-end", "1"]);
+    assert_eq!(approximated.lines().next(), exact.lines().next());
+    assert_ne!(approximated, exact);
+    let column = |csv: &str, name: &str| -> Vec<f64> {
+        let mut lines = csv.lines();
+        let at = lines
+            .next()
+            .unwrap()
+            .split(',')
+            .position(|c| c == name)
+            .unwrap();
+        lines
+            .map(|line| line.split(',').nth(at).unwrap().parse().unwrap())
+            .collect()
+    };
+    let error = relative_max_error(&column(&approximated, "zc_m"), &column(&exact, "zc_m"), 0);
+    assert!(error > 0.0 && error < 1e-2, "{error:e}");
+    for command in ["comfort", "road"] {
+        let (code, _, stderr) = cli(&[command, "--t-end", "2", "--damper", "oustaloup:4"]);
+        assert_eq!(code, 0, "{command}: {stderr}");
+    }
     for (args, expected) in [
+        (
+            &["response", "--damper", "oustaloup:4", "--method", "stepper"][..],
+            "--method laplace",
+        ),
+        (
+            &["response", "--damper", "oustaloup:0"][..],
+            "outside [1, 50]",
+        ),
+        (
+            &["comfort", "--damper", "oustaloup:many"][..],
+            "whole number in [1, 50]",
+        ),
         (&["equivalent", "--match-hz", "0"][..], "(0, 1e4]"),
         (&["equivalent", "--match-hz", "-3"][..], "(0, 1e4]"),
         (&["equivalent", "--fit-band", "5:5"][..], "0 < F1 < F2"),

@@ -4,6 +4,7 @@
 
 mod common;
 
+mod approximation;
 mod benchmark_3dof;
 mod beyond_paper;
 mod cli;

@@ -70,6 +70,11 @@ pub enum IgnoredReason {
         /// What is wrong with it.
         why: String,
     },
+    /// `compare=` cannot be read.
+    BadCompare {
+        /// What is wrong with it.
+        why: String,
+    },
     /// `study=` names no study (added by the app, which knows the studies).
     UnknownStudy {
         /// The valid study names.
@@ -111,6 +116,7 @@ impl IgnoredReason {
             }
             Self::MalformedPin { why } => format!("no pinned run: {why}"),
             Self::BadMap { why } => format!("the map keeps its settings: {why}"),
+            Self::BadCompare { why } => format!("no comparison: {why}"),
             Self::UnknownStudy { known } => {
                 format!("unknown study, one of {}", known.join(", "))
             }
@@ -135,6 +141,7 @@ impl IgnoredReason {
             Self::TooManySweepValues { .. } => ("sweeps with too many values", true),
             Self::MalformedPin { .. } => ("unusable pins", true),
             Self::BadMap { .. } => ("unusable map settings", true),
+            Self::BadCompare { .. } => ("unusable comparisons", true),
             Self::UnknownStudy { .. } => ("unknown studies", true),
         }
     }

@@ -4,7 +4,7 @@
 use super::central_view::CentralView;
 use super::channels::symbol;
 use super::layout::in_columns;
-use super::run::Run;
+use super::run::{current_and_pinned, Run};
 use crate::analysis::frf::FrfEntry;
 use crate::analysis::modes::mode_name;
 use crate::analysis::recompute::Analysis;
@@ -26,6 +26,8 @@ pub struct FrfView {
     pub entries: [bool; 8],
     /// Plot log10 |H| instead of |H|.
     pub log_amplitude: bool,
+    /// Plot the relative difference of the current run to the pinned one instead of |H|.
+    pub difference: bool,
 }
 
 impl Default for FrfView {
@@ -36,6 +38,7 @@ impl Default for FrfView {
         Self {
             entries,
             log_amplitude: false,
+            difference: false,
         }
     }
 }
@@ -76,8 +79,25 @@ impl CentralView for FrfView {
             }
             ui.separator();
             ui.checkbox(&mut self.log_amplitude, "log |H|");
+            ui.separator();
+            ui.add_enabled(
+                difference_of(runs).is_some(),
+                egui::Checkbox::new(&mut self.difference, "Difference to the pinned run"),
+            )
+            .on_hover_text(
+                "|H − H_pinned| / |H| of the selected entries, in %, on a log scale (pin a run, \
+                 or switch on the viscous equivalent): where the two cars differ, in frequency. \
+                 The viscous equivalent's dips to zero at its matching frequency. Needs one \
+                 current run and the same frequency grid for both.",
+            );
         });
         let selected: Vec<usize> = (0..8).filter(|&i| self.entries[i]).collect();
+        if self.difference {
+            if let Some((current, pinned)) = difference_of(runs) {
+                difference_ui(ui, current, pinned, &selected);
+                return;
+            }
+        }
         let live_runs = runs.iter().filter(|run| !run.ghost).count();
         let primary = runs.iter().find(|run| !run.ghost);
         let f_range = runs
@@ -248,6 +268,88 @@ impl CentralView for FrfView {
                 });
         }
     }
+}
+
+/// The current run and the pinned one, when their difference can be drawn: one current run, a
+/// pinned one, and the same frequency grid.
+fn difference_of<'r, 'a>(runs: &'r [Run<'a>]) -> Option<(&'r Run<'a>, &'r Run<'a>)> {
+    current_and_pinned(runs)
+        .filter(|(run, pinned)| run.analysis.frf.f_hz == pinned.analysis.frf.f_hz)
+}
+
+/// The smallest relative difference drawn, %: below it the log axis would stretch to the
+/// rounding of an exact match (1e−14 %) and flatten the rest.
+const DIFFERENCE_FLOOR_PERCENT: f64 = 1e-6;
+
+/// `100 |H − H_pinned| / |H|` of the `selected` entries against frequency, log–log, with the
+/// road's frequencies marked.
+fn difference_ui(ui: &mut Ui, current: &Run<'_>, pinned: &Run<'_>, selected: &[usize]) {
+    let f_hz = &current.analysis.frf.f_hz;
+    let f_range = (
+        f_hz.first().copied().unwrap_or(0.1),
+        f_hz.last().copied().unwrap_or(30.0),
+    );
+    let marks = runs_marks(std::slice::from_ref(current), f_range.0, f_range.1);
+    let mut entries: Vec<LegendEntry> = selected
+        .iter()
+        .map(|&entry| {
+            LegendEntry::line(
+                format!("Δ{}", FrfEntry::ALL[entry].key()),
+                ENTRY_COLORS[entry],
+            )
+        })
+        .collect();
+    entries.extend(mark_entries(&marks));
+    legend_row(ui, &entries);
+    ui.label(format!(
+        "relative difference of {} to {}",
+        current.name, pinned.name
+    ));
+    let height = (ui.available_height() * 0.62).max(200.0);
+    let shown = plot("frf difference")
+        .height(height)
+        .x_axis_label("f (Hz), logarithmic")
+        .y_axis_label("|H − H_pinned| / |H| (%), log scale")
+        .x_grid_spacer(log10_grid)
+        .x_axis_formatter(log10_tick_label)
+        .y_grid_spacer(log10_grid)
+        .y_axis_formatter(log10_tick_label)
+        .label_formatter(hover_label(
+            "f",
+            Scale::si("Hz"),
+            "log10 of the difference (%)".to_owned(),
+            Scale::si(""),
+            true,
+        ))
+        .show(ui, |plot_ui| {
+            draw_marks(plot_ui, &marks, true);
+            let (h, h_pinned) = (&current.analysis.frf.h, &pinned.analysis.frf.h);
+            for &entry in selected {
+                let points: PlotPoints<'_> = f_hz
+                    .iter()
+                    .zip(h.iter().zip(h_pinned))
+                    .filter_map(|(&f, (row, pinned_row))| {
+                        let reference = row[entry].norm();
+                        let percent = 100.0 * (row[entry] - pinned_row[entry]).norm() / reference;
+                        percent
+                            .is_finite()
+                            .then(|| [f.log10(), percent.max(DIFFERENCE_FLOOR_PERCENT).log10()])
+                    })
+                    .collect();
+                plot_ui.line(
+                    Line::new(format!("Δ{}", FrfEntry::ALL[entry].key()), points)
+                        .color(ENTRY_COLORS[entry])
+                        .width(1.6),
+                );
+            }
+        });
+    record_plot(
+        ui,
+        "frf difference",
+        &shown,
+        AxisKind::Log10,
+        AxisKind::Log10,
+    );
 }
 
 /// The time for a mode's envelope to fall to e⁻³ (5 %): 3/(ζ ω_n), s.

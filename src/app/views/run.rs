@@ -65,6 +65,17 @@ pub fn run_entries(runs: &[Run<'_>]) -> Vec<LegendEntry> {
     runs.iter().map(Run::legend_entry).collect()
 }
 
+/// The current run and the pinned one, when a view can draw the difference of the two: one
+/// current run (no sweep) and a pinned one.
+pub fn current_and_pinned<'r, 'a>(runs: &'r [Run<'a>]) -> Option<(&'r Run<'a>, &'r Run<'a>)> {
+    let pinned = runs.iter().find(|run| run.ghost)?;
+    let mut current = runs.iter().filter(|run| !run.ghost);
+    let (Some(run), None) = (current.next(), current.next()) else {
+        return None;
+    };
+    Some((run, pinned))
+}
+
 /// The legend entry of the time cursor's line.
 pub fn cursor_entry() -> LegendEntry {
     LegendEntry::line(CURSOR_NAME, CURSOR_COLOR)

@@ -4,7 +4,7 @@
 use super::central_view::CentralView;
 use super::channels::{channel_name, derivative_label, first_sample, symbol};
 use super::layout::{in_columns, labelled_drag, plot_height};
-use super::run::{cursor_entry, longest_window_s, run_entries, Run};
+use super::run::{current_and_pinned, cursor_entry, longest_window_s, run_entries, Run};
 use super::time_plot::{time_curve, TimePlot};
 use crate::analysis::recompute::Analysis;
 use crate::app::playback::Playback;
@@ -216,12 +216,8 @@ impl CentralView for TimeView {
 /// The current run and the pinned one, when a difference of the two can be drawn: one current
 /// run, a pinned one, and the same sample times.
 fn difference_of<'r, 'a>(runs: &'r [Run<'a>]) -> Option<(&'r Run<'a>, &'r Run<'a>)> {
-    let pinned = runs.iter().find(|run| run.ghost)?;
-    let mut current = runs.iter().filter(|run| !run.ghost);
-    let (Some(run), None) = (current.next(), current.next()) else {
-        return None;
-    };
-    (run.analysis.response.t_s == pinned.analysis.response.t_s).then_some((run, pinned))
+    current_and_pinned(runs)
+        .filter(|(run, pinned)| run.analysis.response.t_s == pinned.analysis.response.t_s)
 }
 
 /// The four degrees of freedom of `current − pinned` against time, both windows.

@@ -3,7 +3,7 @@
 use crate::error::CliError;
 use crate::flags::Flags;
 use crate::output::write_json;
-use crate::response::{full_response, FullResponse};
+use crate::response::{full_damped_response, FullResponse};
 use fracride::analysis::comfort;
 use fracride::analysis::iso2631::{IsoComfort, WeightedChannel, COMFORT_SCALE};
 use std::io::Write;
@@ -12,7 +12,8 @@ use std::io::Write;
 pub fn comfort_json(flags: &mut Flags, out: &mut dyn Write) -> Result<(), CliError> {
     let from = flags.take_number("from", "[0, t-end) s")?;
     let to = flags.take_number("to", "(from, t-end] s")?;
-    let params = crate::equivalent::take_damped_params(flags)?;
+    let damper = crate::equivalent::take_damper(flags, |_| {})?;
+    let params = *damper.params();
     let from = from.unwrap_or(0.0);
     let to = to.unwrap_or(params.t_end_s);
     if !(from >= 0.0 && to > from && to <= params.t_end_s) {
@@ -23,7 +24,7 @@ pub fn comfort_json(flags: &mut Flags, out: &mut dyn Write) -> Result<(), CliErr
     }
     let FullResponse {
         response: result, ..
-    } = full_response(&params)?;
+    } = full_damped_response(&damper)?;
     if flags.switch("iso") {
         let iso = IsoComfort::of(&result, &params, (from, to));
         let channels: serde_json::Map<String, serde_json::Value> = WeightedChannel::ALL

@@ -103,8 +103,8 @@ impl Flag {
 const DAMPER: Flag = Flag::value(
     "damper",
     "fractional|viscous-equivalent|oustaloup:N",
-    "the car as given, its viscous equivalent (matched as below), or (frf only) Oustaloup \
-     filters of N sections per side for s^α and s^β over 1e-4..3e4 Hz; default fractional",
+    "the car as given, its viscous equivalent (matched as below), or Oustaloup filters of N \
+     sections per side for s^α and s^β over 1e-4..3e4 Hz; default fractional",
 );
 /// The matching of the viscous equivalent: at a frequency.
 const MATCH_HZ: Flag = Flag::value("match-hz", "HZ", "match at this frequency, (0, 1e4] Hz");

@@ -4,6 +4,7 @@
 use crate::error::CliError;
 use crate::flags::Flags;
 use crate::output::write_json;
+use fracride::analysis::approximation::{RationalCar, DEFAULT_BAND_HZ};
 use fracride::analysis::equivalent::{viscous_equivalent, EquivalentError, Matching};
 use fracride::analysis::random_road::random_statistics;
 use fracride::analysis::recompute::{Analysis, Analyzer};
@@ -73,16 +74,24 @@ pub fn take_matching(flags: &mut Flags) -> Result<Matching, CliError> {
 }
 
 /// The car `--damper` asks for.
+// One per command run: the variants' sizes do not matter.
+#[allow(clippy::large_enum_variant)]
 pub enum Damper {
     /// The fractional car itself, or its viscous equivalent: a car the solver takes.
     Car(ValidParams),
-    /// The fractional car with Oustaloup filters of `order` sections per side for `s^α`, `s^β`.
-    Oustaloup {
-        /// The fractional car.
-        params: ValidParams,
-        /// Sections per side.
-        order: usize,
-    },
+    /// The fractional car with Oustaloup filters for `s^α`, `s^β` over [`DEFAULT_BAND_HZ`].
+    Oustaloup(RationalCar),
+}
+
+impl Damper {
+    /// The parameters of the car that is solved (for the Oustaloup car, the fractional car's:
+    /// only its powers differ).
+    pub fn params(&self) -> &ValidParams {
+        match self {
+            Self::Car(params) => params,
+            Self::Oustaloup(car) => car.params(),
+        }
+    }
 }
 
 /// The model flags as `--damper` asks: the fractional car itself (the default), its viscous
@@ -110,7 +119,9 @@ pub fn take_damper(
                 "--damper = '{damper}': N = {order} is outside [1, {MAX_ORDER}]"
             )));
         }
-        return Ok(Damper::Oustaloup { params, order });
+        let car = RationalCar::new(&params, order, DEFAULT_BAND_HZ)
+            .map_err(|error| CliError::usage(error.to_string()))?;
+        return Ok(Damper::Oustaloup(car));
     }
     match damper.as_str() {
         "fractional" => Ok(Damper::Car(params)),
@@ -120,26 +131,6 @@ pub fn take_damper(
         other => Err(CliError::usage(format!(
             "--damper = '{other}' is not a damper (valid: fractional, viscous-equivalent, oustaloup:N)"
         ))),
-    }
-}
-
-/// [`take_damper`] for the commands that need the time response: the Oustaloup car has only
-/// its FRF here.
-pub fn take_damped_params(flags: &mut Flags) -> Result<ValidParams, CliError> {
-    take_damped_params_with(flags, |_| {})
-}
-
-/// [`take_damped_params`] with `adjust` applied before the check.
-pub fn take_damped_params_with(
-    flags: &mut Flags,
-    adjust: impl FnOnce(&mut Params),
-) -> Result<ValidParams, CliError> {
-    match take_damper(flags, adjust)? {
-        Damper::Car(params) => Ok(params),
-        Damper::Oustaloup { .. } => Err(CliError::usage(
-            "--damper oustaloup:N gives the approximated car's FRF (fracride-cli frf); its time \
-             response and statistics are not computed: use fractional or viscous-equivalent here",
-        )),
     }
 }
 

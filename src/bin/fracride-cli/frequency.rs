@@ -4,7 +4,6 @@ use crate::equivalent::Damper;
 use crate::error::CliError;
 use crate::flags::Flags;
 use crate::output::write_json;
-use fracride::analysis::approximation::{RationalCar, DEFAULT_BAND_HZ};
 use fracride::analysis::csv::{self, Column, Csv};
 use fracride::analysis::outputs::Derived;
 use fracride::analysis::{frf, modes};
@@ -28,17 +27,15 @@ pub fn frf_csv(flags: &mut Flags, out: &mut dyn Write) -> Result<(), CliError> {
     let grid = frf::log_grid(f_min, f_max, points)?;
     let (params, result) = match damper {
         Damper::Car(params) => (params, frf::frf(&params, &grid)),
-        Damper::Oustaloup { params, order } => {
+        Damper::Oustaloup(car) => {
             if with_outputs {
                 return Err(CliError::usage(
                     "--outputs is not available with --damper oustaloup:N (the tire loads would \
                      mix the exact and the approximated s^β)",
                 ));
             }
-            let car = RationalCar::new(&params, order, DEFAULT_BAND_HZ)
-                .map_err(|error| CliError::usage(error.to_string()))?;
             let h = grid.iter().map(|&f| car.frf_at(f)).collect();
-            (params, frf::Frf { f_hz: grid, h })
+            (*car.params(), frf::Frf { f_hz: grid, h })
         }
     };
     let mut columns = vec![Column::new("f", "Hz", result.f_hz.clone())];

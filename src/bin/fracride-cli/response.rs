@@ -1,10 +1,11 @@
 //! `response` and `bump`: the time response CSV and its derived outputs.
 
+use crate::equivalent::Damper;
 use crate::error::CliError;
 use crate::flags::Flags;
 use fracride::analysis::csv::{self, Column, Csv};
 use fracride::analysis::outputs::{derived_series, static_tire_load_n, Derived};
-use fracride::analysis::random_road::realization_response;
+use fracride::analysis::random_road::{approximated_realization, realization_response};
 use fracride::analysis::{response, time_domain};
 use fracride::model::half_car::{Channel, Dof};
 use fracride::model::iso8608::RandomRoad;
@@ -23,15 +24,31 @@ pub struct FullResponse {
 /// Solves `params` on its road: the random road by harmonic superposition, the others by the
 /// inverse Laplace transform.
 pub fn full_response(params: &ValidParams) -> Result<FullResponse, CliError> {
+    full_damped_response(&Damper::Car(*params))
+}
+
+/// [`full_response`] of the car `--damper` chose (the Oustaloup car by the same methods, with
+/// its filters in place of `s^α`, `s^β`).
+pub fn full_damped_response(damper: &Damper) -> Result<FullResponse, CliError> {
+    let params = damper.params();
     let response = match params.road_profile {
         RoadProfile::Random => {
             let road = RandomRoad::new(params);
             if let Some(note) = &road.truncation {
                 eprintln!("note: {note}");
             }
-            realization_response(params, &road)
+            match damper {
+                Damper::Car(params) => realization_response(params, &road),
+                Damper::Oustaloup(car) => approximated_realization(car, &road),
+            }
         }
-        RoadProfile::Sine | RoadProfile::Bump => response::ResponseSolver::new().solve(params)?,
+        RoadProfile::Sine | RoadProfile::Bump => {
+            let mut solver = response::ResponseSolver::new();
+            match damper {
+                Damper::Car(params) => solver.solve(params)?,
+                Damper::Oustaloup(car) => solver.solve_approximated(car)?,
+            }
+        }
     };
     let derived = derived_series(&response, params);
     Ok(FullResponse { response, derived })
@@ -43,8 +60,14 @@ pub fn response_csv(flags: &mut Flags, out: &mut dyn Write) -> Result<(), CliErr
         .take_text("method")
         .unwrap_or_else(|| "laplace".to_owned());
     let substeps = flags.take_count("substeps", "[1, 64]")?;
-    let params = crate::equivalent::take_damped_params(flags)?;
-    write_response(&params, &method, substeps, out)
+    let damper = crate::equivalent::take_damper(flags, |_| {})?;
+    if method == "stepper" && matches!(damper, Damper::Oustaloup(_)) {
+        return Err(CliError::usage(
+            "--method stepper solves the exact fractional powers; the Oustaloup car is solved \
+             by --method laplace",
+        ));
+    }
+    write_response(&damper, &method, substeps, out)
 }
 
 /// The columns of a response CSV, and the channels unbounded at `t = 0` for the note on
@@ -56,8 +79,8 @@ struct ResponseTable {
 
 /// The table of the inverse-Laplace response with every derived column: time, the twelve
 /// channels, travels and tire loads, the weighted accelerations.
-fn laplace_table(params: &ValidParams) -> Result<ResponseTable, CliError> {
-    let FullResponse { response, derived } = full_response(params)?;
+fn laplace_table(damper: &Damper) -> Result<ResponseTable, CliError> {
+    let FullResponse { response, derived } = full_damped_response(damper)?;
     let unbounded = response
         .unbounded_at_zero
         .iter()
@@ -91,16 +114,16 @@ fn stepper_table(params: &ValidParams, substeps: Option<usize>) -> Result<Respon
     })
 }
 
-/// The response CSV of `params` by `method`.
+/// The response CSV of the car `damper` chose by `method`.
 fn write_response(
-    params: &ValidParams,
+    damper: &Damper,
     method: &str,
     substeps: Option<usize>,
     out: &mut dyn Write,
 ) -> Result<(), CliError> {
     let table = match method {
-        "laplace" => laplace_table(params)?,
-        "stepper" => stepper_table(params, substeps)?,
+        "laplace" => laplace_table(damper)?,
+        "stepper" => stepper_table(damper.params(), substeps)?,
         other => {
             return Err(CliError::usage(format!(
                 "--method = '{other}' is not a method; valid: laplace (inverse Laplace, default), stepper (BDF2 convolution quadrature)"
@@ -123,7 +146,7 @@ pub fn bump_csv(flags: &mut Flags, out: &mut dyn Write) -> Result<(), CliError> 
     params.road_profile = RoadProfile::Bump;
     let params = params.validate()?;
     let FullResponse { response, derived } = full_response(&params)?;
-    write_response(&params, "laplace", None, out)?;
+    write_response(&Damper::Car(params), "laplace", None, out)?;
     for output in Derived::ALL {
         let peak = derived[output as usize]
             .iter()

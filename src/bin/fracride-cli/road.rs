@@ -1,10 +1,15 @@
 //! `road`: the ISO 8608 random road's exact statistics and the seeded realization's.
 
+use crate::equivalent::Damper;
 use crate::error::CliError;
 use crate::flags::Flags;
 use crate::output::write_json;
-use fracride::analysis::random_road::statistics_rows;
-use fracride::analysis::recompute::Analyzer;
+use crate::response::{full_damped_response, FullResponse};
+use fracride::analysis::comfort::{comfort, DEFAULT_WINDOW_S};
+use fracride::analysis::iso2631::IsoComfort;
+use fracride::analysis::random_road::{
+    approximated_statistics, random_statistics, statistics_rows,
+};
 use fracride::model::half_car::Dof;
 use fracride::model::iso8608;
 use fracride::{Derivative, RoadProfile};
@@ -13,19 +18,16 @@ use std::io::Write;
 /// `road`: the random road's exact statistics and the realization's.
 pub fn road_json(flags: &mut Flags, out: &mut dyn Write) -> Result<(), CliError> {
     flags.alias("class", "road-class")?;
-    let params = crate::equivalent::take_damped_params_with(flags, |params| {
+    let damper = crate::equivalent::take_damper(flags, |params| {
         params.road_profile = RoadProfile::Random;
     })?;
-    let analysis = Analyzer::new().analyze(&params)?;
-    for note in &analysis.notes {
-        eprintln!("note: {note}");
-    }
-    let exact = analysis
-        .random
-        .as_ref()
-        .ok_or_else(|| CliError::runtime("the random road gave no statistics"))?;
+    let params = *damper.params();
+    let exact = match &damper {
+        Damper::Car(params) => random_statistics(params),
+        Damper::Oustaloup(car) => approximated_statistics(car),
+    };
+    let FullResponse { response, derived } = full_damped_response(&damper)?;
     let rms = |x: &[f64]| (x.iter().map(|v| v * v).sum::<f64>() / x.len().max(1) as f64).sqrt();
-    let response = &analysis.response;
     let mut realized: Vec<f64> = Vec::new();
     for dof in Dof::ALL {
         for derivative in Derivative::ALL {
@@ -33,10 +35,11 @@ pub fn road_json(flags: &mut Flags, out: &mut dyn Write) -> Result<(), CliError>
         }
     }
     realized.extend(response.weighted.iter().map(|x| rms(x)));
-    realized.extend(analysis.derived.iter().map(|x| rms(x)));
-    realized.push(analysis.comfort.overall_rms_mps2);
-    realized.push(analysis.iso_comfort.total_mps2);
-    let rows: Vec<serde_json::Value> = statistics_rows(exact)
+    realized.extend(derived.iter().map(|x| rms(x)));
+    let whole_record = (0.0, params.t_end_s);
+    realized.push(comfort(&response, &params, DEFAULT_WINDOW_S, whole_record).overall_rms_mps2);
+    realized.push(IsoComfort::of(&response, &params, whole_record).total_mps2);
+    let rows: Vec<serde_json::Value> = statistics_rows(&exact)
         .into_iter()
         .zip(realized)
         .map(|((key, label, unit, value), realization)| {
