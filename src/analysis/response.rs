@@ -166,6 +166,22 @@ struct SingularPlan {
     dofs: Vec<DofPlan>,
     /// The shifted powers `(s+λ)^p` that all parts are combinations of.
     basis: ShiftedPowerBasis,
+    /// The pieces grouped by their delay, with each coordinate's displacement parts summed over
+    /// the group: what the remainders subtract at every node.
+    delay_groups: Vec<DelayGroup>,
+}
+
+/// The road pieces that start at one time, and the sum of their displacement parts.
+struct DelayGroup {
+    /// When they start, s.
+    delay_s: f64,
+    /// Their indices among the road's pieces.
+    pieces: Vec<usize>,
+    /// The summed parts' coefficients, dense and basis-major: `[i][dof]` at `4 i + dof` for
+    /// basis term `i` and coordinate `dof` (in [`Dof::ALL`] order). At each node one pass over
+    /// the basis forms the four coordinates' parts together, instead of a sparse sum per piece
+    /// and coordinate.
+    coefficients: Vec<[f64; 4]>,
 }
 
 /// The sample buffers of one solve: the twelve response channels at their
@@ -344,7 +360,39 @@ impl SingularPlan {
                     .collect()
             });
         }
-        Self { dofs, basis }
+        let width = basis.len();
+        let mut delay_groups: Vec<DelayGroup> = Vec::new();
+        for (index, piece) in pieces.iter().enumerate() {
+            let at = match delay_groups
+                .iter()
+                .position(|group| group.delay_s == piece.delay_s)
+            {
+                Some(at) => at,
+                None => {
+                    delay_groups.push(DelayGroup {
+                        delay_s: piece.delay_s,
+                        pieces: Vec::new(),
+                        coefficients: vec![[0.0; 4]; width],
+                    });
+                    delay_groups.len() - 1
+                }
+            };
+            let group = &mut delay_groups[at];
+            group.pieces.push(index);
+            let mut row = vec![0.0; width];
+            for (dof, plan) in dofs.iter().enumerate() {
+                row.fill(0.0);
+                plan.combinations[Derivative::Displacement as usize][index].add_to(&mut row);
+                for (coefficients, value) in group.coefficients.iter_mut().zip(&row) {
+                    coefficients[dof] += value;
+                }
+            }
+        }
+        Self {
+            dofs,
+            basis,
+            delay_groups,
+        }
     }
 
     /// Samples the remainders at the NILT nodes into `samples` (resized to [`BUFFERS`]
@@ -374,16 +422,9 @@ impl SingularPlan {
             fractional,
             powers,
         } = at_nodes;
-        let mut scratch = vec![Complex64::new(0.0, 0.0); self.basis.len()];
+        let width = self.basis.len();
+        let mut scratch = vec![Complex64::new(0.0, 0.0); width];
         let mut inputs = vec![Complex64::new(0.0, 0.0); pieces.len()];
-        // Each piece's displacement parts, a sparse combination per coordinate.
-        let parts: Vec<[&BasisCombination; 4]> = (0..pieces.len())
-            .map(|p| {
-                std::array::from_fn(|dof| {
-                    &self.dofs[dof].combinations[Derivative::Displacement as usize][p]
-                })
-            })
-            .collect();
         // `n` is the node number (it gives s), not just an index into `samples`.
         #[allow(clippy::needless_range_loop)]
         for n in 0..nodes {
@@ -394,21 +435,27 @@ impl SingularPlan {
             let zero = Complex64::new(0.0, 0.0);
             let mut remainders = [zero; 4];
             let mut wholes = [zero; 4];
-            for ((piece, parts), &input) in pieces.iter().zip(&parts).zip(&inputs) {
-                let column = &transfer[piece.wheel as usize];
-                // An undelayed piece's factor is 1: its product is left out.
-                let delay = (piece.delay_s > 0.0).then(|| (-s * piece.delay_s).exp());
+            for group in &self.delay_groups {
+                let mut responses = [zero; 4];
+                for &p in &group.pieces {
+                    let column = &transfer[pieces[p].wheel as usize];
+                    for (response, &entry) in responses.iter_mut().zip(column.iter()) {
+                        *response += entry * inputs[p];
+                    }
+                }
+                // An undelayed group's factor is 1: its product is left out.
+                let delay = (group.delay_s > 0.0).then(|| (-s * group.delay_s).exp());
+                let parts = combine_four(&group.coefficients, powers);
                 for dof in 0..4 {
-                    let response = column[dof] * input;
-                    let remainder = response - parts[dof].combine_complex(powers);
+                    let remainder = responses[dof] - parts[dof];
                     match delay {
                         Some(delay) => {
                             remainders[dof] += delay * remainder;
-                            wholes[dof] += delay * response;
+                            wholes[dof] += delay * responses[dof];
                         }
                         None => {
                             remainders[dof] += remainder;
-                            wholes[dof] += response;
+                            wholes[dof] += responses[dof];
                         }
                     }
                 }
@@ -487,6 +534,9 @@ impl SingularPlan {
                         .fold(0.0_f64, |m, c| m.max(c.abs()))
                 })
                 .collect();
+            let transposed: Vec<[f64; Channel::COUNT]> = (0..width)
+                .map(|i| std::array::from_fn(|channel| matrix[channel * width + i]))
+                .collect();
             let mut largest = 0.0_f64;
             for (k, &t) in t_s.iter().enumerate() {
                 let local = t - delay_s;
@@ -503,15 +553,18 @@ impl SingularPlan {
                 if size < 1e-17 / Channel::COUNT as f64 * largest && lambda * local > 1.0 {
                     break;
                 }
-                for (closed, row) in closed_forms.iter_mut().zip(matrix.chunks_exact(width)) {
+                // One pass over the basis for all channels (basis-major: it vectorises).
+                let mut sums = [0.0; Channel::COUNT];
+                for (column, &value) in transposed.iter().zip(&basis_values) {
+                    for (sum, &c) in sums.iter_mut().zip(column) {
+                        *sum += c * value;
+                    }
+                }
+                for (closed, sum) in closed_forms.iter_mut().zip(sums) {
                     if closed.len() <= k {
                         closed.resize(k + 1, 0.0);
                     }
-                    closed[k] += row
-                        .iter()
-                        .zip(&basis_values)
-                        .map(|(c, b)| c * b)
-                        .sum::<f64>();
+                    closed[k] += sum;
                 }
             }
         }
@@ -579,6 +632,20 @@ impl SingularPlan {
             weighted_error_estimate,
         })
     }
+}
+
+/// `Σ_i coefficients[i][d] values[i]` for the four `d` at once: real coefficients over complex
+/// values, real and imaginary parts in separate four-lane sums that the compiler vectorises.
+#[inline]
+fn combine_four(coefficients: &[[f64; 4]], values: &[Complex64]) -> [Complex64; 4] {
+    let (mut re, mut im) = ([0.0; 4], [0.0; 4]);
+    for (row, value) in coefficients.iter().zip(values) {
+        for lane in 0..4 {
+            re[lane] += row[lane] * value.re;
+            im[lane] += row[lane] * value.im;
+        }
+    }
+    std::array::from_fn(|lane| Complex64::new(re[lane], im[lane]))
 }
 
 /// The time response for `params` with default settings (plans a fresh FFT): the one-call
