@@ -30,6 +30,7 @@ mod equations;
 mod equivalent_panel;
 pub mod experiments;
 mod export;
+mod fonts;
 mod grid_store;
 mod link;
 mod number_field;
@@ -112,6 +113,8 @@ pub struct FracrideApp {
     teaching: Teaching,
     /// Whether the next frame makes the compute worker panic (a `dev` link's `crash-worker`).
     crash_worker: bool,
+    /// Whether the app's fonts ([`fonts`]) are in the context yet.
+    fonts_installed: bool,
 }
 
 /// The ghost's name while it is the viscous equivalent.
@@ -147,6 +150,7 @@ impl FracrideApp {
             bench,
             study: None,
             crash_worker: false,
+            fonts_installed: false,
         };
         if let Some(key) = &options.study {
             // An unknown name gets the link's note (the web passes it in the link as well).
@@ -241,6 +245,11 @@ impl FracrideApp {
 
     /// One frame; `frame_cpu_ms` is eframe's measurement of the previous frame, for the bench.
     fn frame_ui(&mut self, ui: &mut egui::Ui, frame_cpu_ms: Option<f64>) {
+        if !self.fonts_installed {
+            // Before any text of the first pass, so that they apply at once.
+            ui.ctx().set_fonts(fonts::definitions());
+            self.fonts_installed = true;
+        }
         let clock = AppClock;
         let start_ms = clock.now_ms();
         #[cfg(target_arch = "wasm32")]

@@ -842,6 +842,26 @@ fn equivalent_prints_the_springs_dashpots_and_both_cars() {
         let (code, _, stderr) = cli(&[command, "--t-end", "2", "--damper", "oustaloup:4"]);
         assert_eq!(code, 0, "{command}: {stderr}");
     }
+    // Each element's stiffness error, smaller at every frequency for the higher order.
+    let errors = |order: &str| {
+        let damper = format!("oustaloup:{order}");
+        let (code, csv, stderr) = cli(&[
+            "frf",
+            "--points",
+            "7",
+            "--damper",
+            &damper,
+            "--element-errors",
+        ]);
+        assert_eq!(code, 0, "{stderr}");
+        column(&csv, "error_front-suspension")
+    };
+    let (coarse, fine) = (errors("2"), errors("6"));
+    assert_eq!(coarse.len(), 7);
+    assert!(
+        coarse.iter().zip(&fine).all(|(c, f)| 0.0 < *f && f < c),
+        "{coarse:?} {fine:?}"
+    );
     for (args, expected) in [
         (
             &["response", "--damper", "oustaloup:4", "--method", "stepper"][..],
@@ -850,6 +870,10 @@ fn equivalent_prints_the_springs_dashpots_and_both_cars() {
         (
             &["response", "--damper", "oustaloup:0"][..],
             "outside [1, 50]",
+        ),
+        (
+            &["frf", "--element-errors"][..],
+            "needs --damper oustaloup:N",
         ),
         (
             &["comfort", "--damper", "oustaloup:many"][..],

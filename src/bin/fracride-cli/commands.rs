@@ -208,6 +208,11 @@ pub const COMMANDS: &[Command] = &[
                 "outputs",
                 "also travel1,2 (m/m) and tire_load1,2 (N/m) per unit input at z01, z02",
             ),
+            Flag::switch(
+                "element-errors",
+                "with --damper oustaloup:N, also each element's relative complex-stiffness \
+                 error |h (O(iω) − (iω)^q)| / |k + h (iω)^q|",
+            ),
             DAMPER,
             MATCH_HZ,
             MATCH,

@@ -23,9 +23,16 @@ pub fn frf_csv(flags: &mut Flags, out: &mut dyn Write) -> Result<(), CliError> {
         .take_count("points", "[2, 1000000]")?
         .unwrap_or(frf::DEFAULT_POINTS);
     let with_outputs = flags.switch("outputs");
+    let with_element_errors = flags.switch("element-errors");
     let damper = crate::equivalent::take_damper(flags, |_| {})?;
     let grid = frf::log_grid(f_min, f_max, points)?;
+    let mut element_errors = Vec::new();
     let (params, result) = match damper {
+        Damper::Car(_) if with_element_errors => {
+            return Err(CliError::usage(
+                "--element-errors needs --damper oustaloup:N (the errors of its filters)",
+            ))
+        }
         Damper::Car(params) => (params, frf::frf(&params, &grid)),
         Damper::Oustaloup(car) => {
             if with_outputs {
@@ -33,6 +40,9 @@ pub fn frf_csv(flags: &mut Flags, out: &mut dyn Write) -> Result<(), CliError> {
                     "--outputs is not available with --damper oustaloup:N (the tire loads would \
                      mix the exact and the approximated s^β)",
                 ));
+            }
+            if with_element_errors {
+                element_errors = grid.iter().map(|&f| car.element_errors(f)).collect();
             }
             let h = grid.iter().map(|&f| car.frf_at(f)).collect();
             (*car.params(), frf::Frf { f_hz: grid, h })
@@ -64,6 +74,23 @@ pub fn frf_csv(flags: &mut Flags, out: &mut dyn Write) -> Result<(), CliError> {
                 ));
             }
         }
+    }
+    // The elements in `RationalCar::element_errors` order.
+    for (index, element) in [
+        "front-suspension",
+        "rear-suspension",
+        "front-tire",
+        "rear-tire",
+    ]
+    .into_iter()
+    .enumerate()
+    .filter(|_| !element_errors.is_empty())
+    {
+        columns.push(Column::new(
+            &format!("error_{element}"),
+            "",
+            element_errors.iter().map(|errors| errors[index]).collect(),
+        ));
     }
     write!(out, "{}", Csv(&columns))?;
     Ok(())
