@@ -99,27 +99,12 @@ fn oustaloup_reference(params: &ValidParams, order: usize, substeps: usize) -> [
         params.rear_axle_mass_kg,
     ];
     // Front and rear suspension (order α), front and rear tire (order β).
+    let element = |k: f64, h: f64, q: f64| (k, h, Cascade::new(q, order));
     let elements = [
-        (
-            params.k2_n_per_m,
-            params.h2,
-            Cascade::new(params.alpha, order),
-        ),
-        (
-            params.k4_n_per_m,
-            params.h4,
-            Cascade::new(params.alpha, order),
-        ),
-        (
-            params.k1_n_per_m,
-            params.h1,
-            Cascade::new(params.beta, order),
-        ),
-        (
-            params.k3_n_per_m,
-            params.h3,
-            Cascade::new(params.beta, order),
-        ),
+        element(params.k2_n_per_m, params.h2, params.alpha),
+        element(params.k4_n_per_m, params.h4, params.alpha),
+        element(params.k1_n_per_m, params.h1, params.beta),
+        element(params.k3_n_per_m, params.h3, params.beta),
     ];
     let width = 2 * order + 1;
     let len = 8 + 4 * width;
