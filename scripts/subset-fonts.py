@@ -40,7 +40,7 @@ DEFAULT_FONTS_CRATE = ("epaint_default_fonts", "0.37.0")
 
 
 def default_fonts_dir() -> pathlib.Path:
-    """The fonts folder of the epaint_default_fonts crate (the app no longer depends on it):
+    """The fonts folder of the epaint_default_fonts crate (the app does not depend on it):
     cargo fetches it into its registry for a scratch manifest that names it."""
     name, version = DEFAULT_FONTS_CRATE
     with tempfile.TemporaryDirectory() as scratch:

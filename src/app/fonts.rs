@@ -1,8 +1,8 @@
 //! The app's fonts: subsets of egui's default Ubuntu Light and Hack (`assets/fonts/`, written
 //! by `scripts/subset-fonts.py`), with Basic Latin, Latin-1, the Greek letters and every other
-//! character the sources use. The full fonts were 0.67 MB of the web app; the subsets are
-//! 96 kB. The same fonts natively, so that the tests draw what the page draws (and, with
-//! egui_kittest's missing-glyph panic, fail on a character the subsets lack).
+//! character the sources use: 96 kB, where the full fonts are 0.67 MB of the web app. The
+//! same fonts natively, so that the tests draw what the page draws (and, with egui_kittest's
+//! missing-glyph panic, fail on a character the subsets lack).
 
 use egui::{FontData, FontDefinitions, FontFamily};
 use std::sync::Arc;
