@@ -16,6 +16,7 @@ pub mod random_road;
 pub mod recompute;
 pub mod reproduction;
 pub mod response;
+mod singular_plan;
 pub mod spectrum;
 pub mod steady;
 pub mod studies;
