@@ -43,8 +43,8 @@ impl NiltGrid {
     /// A grid with step `dt` whose first half period covers `[0, t_end]`, for aliasing error
     /// `relative_error` (`c = ln(1/Er)/(2T)`, the `niltv` choice for abscissa of convergence 0).
     ///
-    /// The FFT length is the smallest `2^a 3^b 5^c` with `N·dt/2 ≥ t_end`: the internal window
-    /// `[0, T]` then ends at or after `t_end`, never before it.
+    /// The FFT length is the [fast length](fast_fft_len_at_least) at least `2·t_end/dt`: the
+    /// internal window `[0, T]` then ends at or after `t_end`, never before it.
     pub fn covering(t_end: f64, dt: f64, relative_error: f64) -> Self {
         Self::covering_fraction(t_end, dt, relative_error, 0.5)
     }
@@ -61,7 +61,7 @@ impl NiltGrid {
     ) -> Self {
         let fraction = window_fraction.clamp(0.05, 0.8);
         let steps = (t_end / dt).round().max(1.0) as usize;
-        let fft_len = smooth_len_at_least(((steps + 1) as f64 / fraction).ceil() as usize);
+        let fft_len = fast_fft_len_at_least(((steps + 1) as f64 / fraction).ceil() as usize);
         let half_period = fft_len as f64 * dt / 2.0;
         Self {
             fft_len,
@@ -87,9 +87,20 @@ impl NiltGrid {
     }
 }
 
-/// The smallest integer ≥ `n` with no prime factor above 5 (fast FFT sizes).
-fn smooth_len_at_least(n: usize) -> usize {
-    (n.max(2)..)
+/// The FFT length used for at least `n` points: the smallest `2^a 3^b 5^c ≥ n` whose
+/// power of two is at least `2^⌊log₂(n)/2⌋`.
+///
+/// Lengths with a small power of two are slow: rustfft's radix-5 and radix-3 passes cost more
+/// per point than its radix-2 and radix-4 ones. For the default 4001 samples (at least 6156
+/// points) the smallest smooth length, 6250 = 2·5⁵, took 33.6 µs per transform on the
+/// development machine against 20.7 µs for 6400 = 2⁸·5² (AVX planner; 86 against 66 µs with
+/// the scalar planner, which is what wasm gets). At thirteen sizes from 700 to 30 553 points
+/// the rule's length was never slower than the smallest smooth one and within 14 % (AVX) or
+/// 23 % (scalar) of the fastest of the next eight (`docs/inversion.md` §2).
+pub fn fast_fft_len_at_least(n: usize) -> usize {
+    let n = n.max(2);
+    let least_power_of_two = 1_usize << (n.ilog2() / 2);
+    (n..)
         .find(|&candidate| {
             let mut rest = candidate;
             for prime in [2, 3, 5] {
@@ -97,7 +108,7 @@ fn smooth_len_at_least(n: usize) -> usize {
                     rest /= prime;
                 }
             }
-            rest == 1
+            rest == 1 && candidate % least_power_of_two == 0
         })
         .unwrap_or(n)
 }
@@ -441,9 +452,14 @@ mod tests {
     }
 
     #[test]
-    fn fft_sizes_are_smooth() {
-        assert_eq!(smooth_len_at_least(8002), 8100);
-        assert_eq!(smooth_len_at_least(1025), 1080);
+    fn fft_lengths_are_smooth_with_a_large_power_of_two() {
+        // 8100 = 2²·3⁴·5² and 6250 = 2·5⁵ are the smallest smooth lengths; their powers of
+        // two are below 2^6.
+        assert_eq!(fast_fft_len_at_least(8002), 8192);
+        assert_eq!(fast_fft_len_at_least(6156), 6400);
+        assert_eq!(fast_fft_len_at_least(1025), 1152);
+        assert_eq!(fast_fft_len_at_least(700), 720);
+        assert_eq!(fast_fft_len_at_least(1), 2);
         let grid = NiltGrid::covering(20.0, 0.005, 1e-10);
         assert!(grid.half_period >= 20.0);
     }
