@@ -1,5 +1,6 @@
 //! The full default recompute (what the app does on every slider move) and its parts, the
-//! full recompute while α changes, and the full recompute on the random road and over the bump.
+//! full recompute while α changes and through the runs of an α sweep, and the full recompute
+//! on the random road and over the bump.
 //!
 //! `cargo bench --bench recompute`; `fracride-cli bench` prints the same median as JSON.
 
@@ -16,18 +17,33 @@ fn recompute(c: &mut Criterion) {
     c.bench_function("full default recompute", |b| {
         b.iter(|| analyzer.analyze(black_box(&params)).expect("valid"))
     });
-    // α changes on every call, as while its slider moves: the node tables that depend on the
-    // orders are refilled each time.
-    let orders = [0.5, 0.505].map(|alpha| Params { alpha, ..params });
+    // α changes on every call, as while its slider moves: seven values in turn, more than the
+    // analyzer keeps node tables for, so they are refilled each time.
+    let orders =
+        [0.5, 0.505, 0.51, 0.515, 0.52, 0.525, 0.53].map(|alpha| Params { alpha, ..params });
     let mut call = 0;
     c.bench_function("full recompute, α changing every call", |b| {
         b.iter(|| {
             call += 1;
             analyzer
-                .analyze(black_box(&orders[call % 2]))
+                .analyze(black_box(&orders[call % orders.len()]))
                 .expect("valid")
         })
     });
+    // The app's α sweep while another slider moves: the current run and the four curves, one
+    // after another, each with its own orders.
+    let sweep = [0.5, 0.3, 0.5, 0.7, 1.0].map(|alpha| Params { alpha, ..params });
+    c.bench_function(
+        "full recompute, the five runs of an α sweep in turn",
+        |b| {
+            b.iter(|| {
+                call += 1;
+                analyzer
+                    .analyze(black_box(&sweep[call % sweep.len()]))
+                    .expect("valid")
+            })
+        },
+    );
     let mut solver = ResponseSolver::new();
     let valid = params.validate().expect("the defaults are valid");
     c.bench_function(

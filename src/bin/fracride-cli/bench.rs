@@ -8,7 +8,8 @@ use fracride::analysis::recompute::Analyzer;
 use fracride::{Params, RoadClass, RoadProfile};
 use std::io::Write;
 
-/// `bench`: the median wall time of `--runs` full recomputes and of their parts.
+/// `bench`: the median wall time of `--runs` full recomputes and of their parts, of as many
+/// through the runs of an α sweep, and of two maps.
 pub fn bench_json(flags: &mut Flags, out: &mut dyn Write) -> Result<(), CliError> {
     let runs = flags.take_count("runs", "[1, 10000]")?.unwrap_or(50);
     if !(1..=10_000).contains(&runs) {
@@ -33,6 +34,16 @@ pub fn bench_json(flags: &mut Flags, out: &mut dyn Write) -> Result<(), CliError
             part.push(value);
         }
     }
+    // The app's α sweep (0.3, 0.5, 0.7, 1) while another slider moves: the current run and
+    // the four curves in turn, each recompute with other orders than the one before.
+    let mut sweep = Vec::with_capacity(runs);
+    for run in 0..runs {
+        let alpha = [0.5, 0.3, 0.5, 0.7, 1.0][run % 5];
+        let swept = Params { alpha, ..*params };
+        let start = std::time::Instant::now();
+        analyzer.analyze(&swept)?;
+        sweep.push(start.elapsed().as_secs_f64() * 1e3);
+    }
     let median = |values: &mut Vec<f64>| {
         values.sort_by(f64::total_cmp);
         values[values.len() / 2]
@@ -47,6 +58,7 @@ pub fn bench_json(flags: &mut Flags, out: &mut dyn Write) -> Result<(), CliError
     }
     let json = serde_json::json!({
         "recompute_median_ms": median(&mut total),
+        "recompute_alpha_sweep_median_ms": median(&mut sweep),
         "map_steady_128x128_median_ms": median(&mut steady_map),
         "map_random_32x32_median_ms": median(&mut random_map),
         "runs": runs,
