@@ -167,7 +167,7 @@ impl Clock for SystemClock {
 
 /// Runs full recomputes, keeping FFT plans, the solver's tables and buffers, and the FRF grid
 /// between them.
-#[derive(Debug, Default)]
+#[derive(Debug)]
 pub struct Analyzer {
     solver: ResponseSolver,
     planner: Planner,
@@ -184,10 +184,21 @@ impl std::fmt::Debug for Planner {
     }
 }
 
+impl Default for Analyzer {
+    fn default() -> Self {
+        Self::new()
+    }
+}
+
 impl Analyzer {
-    /// A new analyzer.
+    /// A new analyzer (see [`keep_freed_memory`] for what it asks of the allocator).
     pub fn new() -> Self {
-        Self::default()
+        keep_freed_memory();
+        Self {
+            solver: ResponseSolver::new(),
+            planner: Planner::default(),
+            frf_grid: Vec::new(),
+        }
     }
 
     /// The full recompute for `params`, timed with the system clock.
@@ -294,6 +305,24 @@ impl Analyzer {
                 comfort_ms: end - after_frf,
             },
         })
+    }
+}
+
+/// Asks glibc's malloc to keep memory that results free, once per process.
+///
+/// A full recompute hands out about 1.5 MB of fresh vectors (the default record and FRF), and
+/// the result before it, dropped, frees as much. glibc returns free memory at the top of its
+/// heap to the system once more than its trim threshold lies there (twice its mmap threshold,
+/// which starts at 128 KiB and rises to the size of the largest mmapped block freed, up to
+/// 32 MiB), so each recompute faulted its result's pages back in one by one: 14 % of its time
+/// natively (perf, `fracride-cli bench`). Freeing one untouched 16 MiB block raises the
+/// thresholds to 16 and 32 MiB. Elsewhere (other C libraries, wasm's allocator, which never
+/// returns memory) there is nothing to do.
+fn keep_freed_memory() {
+    #[cfg(all(target_os = "linux", target_env = "gnu"))]
+    {
+        static ONCE: std::sync::Once = std::sync::Once::new();
+        ONCE.call_once(|| drop(std::hint::black_box(Vec::<u8>::with_capacity(16 << 20))));
     }
 }
 
