@@ -249,8 +249,8 @@ impl ResponseSolver {
             weighted_error_estimate,
         } = assembled.map_err(|channel| SolveError::NonFinite { channel })?;
         Ok(Response {
-            road_front_m: t_s.iter().map(|&t| road.height(Wheel::Front, t)).collect(),
-            road_rear_m: t_s.iter().map(|&t| road.height(Wheel::Rear, t)).collect(),
+            road_front_m: road.heights(Wheel::Front, params.dt_s, t_s.len()),
+            road_rear_m: road.heights(Wheel::Rear, params.dt_s, t_s.len()),
             t_s,
             values,
             error_estimate,

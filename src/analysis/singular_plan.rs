@@ -32,6 +32,40 @@ pub(crate) struct SingularPlan {
     delay_groups: Vec<DelayGroup>,
 }
 
+/// The delay factors `e^{−s_n d}` at the nodes `s_n = c − inΩ`, taken in order of `n`.
+///
+/// They are geometric in `n` (ratio `e^{iΩd}`): each is the last one times the ratio, which
+/// saves a complex exponential (an exp, a sine and a cosine) per node, and every
+/// [`Self::REANCHOR_NODES`]-th is formed afresh, so the products' rounding stays within about
+/// that many ulps.
+struct DelayFactors {
+    delay_s: f64,
+    ratio: Complex64,
+    last: Complex64,
+}
+
+impl DelayFactors {
+    const REANCHOR_NODES: usize = 64;
+
+    fn new(delay_s: f64, grid: &NiltGrid) -> Self {
+        Self {
+            delay_s,
+            ratio: Complex64::from_polar(1.0, std::f64::consts::PI / grid.half_period * delay_s),
+            last: Complex64::new(0.0, 0.0),
+        }
+    }
+
+    /// `e^{−s d}` at node `n` (`s` = its value), after node `n − 1`.
+    fn at(&mut self, n: usize, s: Complex64) -> Complex64 {
+        self.last = if n % Self::REANCHOR_NODES == 0 {
+            (-s * self.delay_s).exp()
+        } else {
+            self.last * self.ratio
+        };
+        self.last
+    }
+}
+
 /// The road pieces that start at one time, and the sum of their displacement parts.
 struct DelayGroup {
     /// When they start, s.
@@ -175,6 +209,11 @@ impl SingularPlan {
         let width = self.basis.len();
         let mut scratch = vec![Complex64::new(0.0, 0.0); width];
         let mut inputs = vec![Complex64::new(0.0, 0.0); pieces.len()];
+        let mut delays: Vec<Option<DelayFactors>> = self
+            .delay_groups
+            .iter()
+            .map(|group| (group.delay_s > 0.0).then(|| DelayFactors::new(group.delay_s, grid)))
+            .collect();
         // `n` is the node number (it gives s), not just an index into `samples`.
         #[allow(clippy::needless_range_loop)]
         for n in 0..nodes {
@@ -185,7 +224,7 @@ impl SingularPlan {
             let zero = Complex64::new(0.0, 0.0);
             let mut remainders = [zero; 4];
             let mut wholes = [zero; 4];
-            for group in &self.delay_groups {
+            for (group, delay) in self.delay_groups.iter().zip(&mut delays) {
                 let mut responses = [zero; 4];
                 for &p in &group.pieces {
                     let column = &transfer[pieces[p].wheel as usize];
@@ -194,7 +233,7 @@ impl SingularPlan {
                     }
                 }
                 // An undelayed group's factor is 1: its product is left out.
-                let delay = (group.delay_s > 0.0).then(|| (-s * group.delay_s).exp());
+                let delay = delay.as_mut().map(|factors| factors.at(n, s));
                 let parts = combine_four(&group.coefficients, powers);
                 for dof in 0..4 {
                     let remainder = responses[dof] - parts[dof];

@@ -454,6 +454,42 @@ impl Road {
         }
     }
 
+    /// [`Self::front`] or [`Self::rear`] at `t_k = k·dt`, `k < len`.
+    ///
+    /// The sine is rotated from sample to sample (`(sin, cos)` times the rotation by `ω dt`)
+    /// and formed afresh every [`Self::REANCHOR_SAMPLES`]-th sample, so it agrees with the
+    /// direct sine to about that many ulps of `A` at a fraction of the cost (this runs for
+    /// both wheels on every recompute).
+    pub fn samples(&self, wheel: Wheel, dt: f64, len: usize) -> Vec<f64> {
+        let (phase, delay) = match (wheel, self.rear_input) {
+            (Wheel::Front, _) => (0.0, 0.0),
+            (Wheel::Rear, RearInput::PaperPhaseLead) => (self.rear_phase_rad, 0.0),
+            (Wheel::Rear, RearInput::Delayed) => (0.0, self.rear_delay_s),
+        };
+        let (step_sin, step_cos) = (self.omega_rad_s * dt).sin_cos();
+        let mut samples = vec![0.0; len];
+        let mut rotor: Option<(f64, f64)> = None;
+        for (k, sample) in samples.iter_mut().enumerate() {
+            let local = k as f64 * dt - delay;
+            if local < 0.0 {
+                continue;
+            }
+            let (sin, cos) = match rotor {
+                Some((sin, cos)) if k % Self::REANCHOR_SAMPLES != 0 => (
+                    sin * step_cos + cos * step_sin,
+                    cos * step_cos - sin * step_sin,
+                ),
+                _ => (self.omega_rad_s * local + phase).sin_cos(),
+            };
+            rotor = Some((sin, cos));
+            *sample = self.amplitude_m * sin;
+        }
+        samples
+    }
+
+    /// How often [`Self::samples`] forms its sine afresh.
+    const REANCHOR_SAMPLES: usize = 64;
+
     /// Both inputs' transforms `(Z01, Z02 without its delay factor)`: `Z01 = Aω/(s² + ω²)`
     /// (paper eq. 27); `Z02` is the paper's `A(s sin φ + ω cos φ)/(s² + ω²)` (eq. 28), or `Z01`
     /// for the delayed model, whose full transform is `e^{−sτ} Z01`. One reciprocal of
@@ -517,6 +553,38 @@ mod tests {
             assert_eq!(channel.index(), index);
         }
         assert_eq!(Channel::ALL[5].key(), "theta_a");
+    }
+
+    #[test]
+    fn rotated_road_samples_match_the_direct_sine() {
+        for rear_input in [RearInput::PaperPhaseLead, RearInput::Delayed] {
+            let params = Params {
+                rear_input,
+                speed_kmh: 37.0,
+                ..Params::default()
+            };
+            let road = Road::new(&params);
+            let (dt, len) = (0.005, 120_001);
+            for wheel in [Wheel::Front, Wheel::Rear] {
+                let samples = road.samples(wheel, dt, len);
+                for (k, sample) in samples.iter().enumerate() {
+                    let t = k as f64 * dt;
+                    let direct = match wheel {
+                        Wheel::Front => road.front(t),
+                        Wheel::Rear => road.rear(t),
+                    };
+                    // The direct sine is as uncertain as its argument ω·(k·dt), rounded
+                    // twice (an ulp of it grows with t); the rotation adds up to two ulps per
+                    // step between re-formed samples.
+                    let angle = road.omega_rad_s * t + road.rear_phase_rad;
+                    let ulps = 4.0 * angle.abs() + 2.0 * Road::REANCHOR_SAMPLES as f64;
+                    assert!(
+                        (sample - direct).abs() <= ulps * f64::EPSILON * road.amplitude_m,
+                        "{rear_input:?} {wheel:?} t = {t}: {sample} against {direct}"
+                    );
+                }
+            }
+        }
     }
 
     #[test]

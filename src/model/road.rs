@@ -259,6 +259,18 @@ impl LaplaceRoad {
     }
 }
 
+impl LaplaceRoad {
+    /// [`Self::height`] at the sample times `t_k = k·dt`, `k < len`.
+    pub fn heights(&self, wheel: Wheel, dt: f64, len: usize) -> Vec<f64> {
+        match self {
+            Self::Sine(road) => road.samples(wheel, dt, len),
+            Self::Bump { .. } => (0..len)
+                .map(|k| self.height(wheel, k as f64 * dt))
+                .collect(),
+        }
+    }
+}
+
 /// The road height under each wheel against time, for every profile: what a time stepper
 /// needs.
 #[derive(Clone, Debug, PartialEq)]
