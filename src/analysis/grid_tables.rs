@@ -41,7 +41,6 @@ const MAX_TABLED_POWERS: usize = 1 << 20;
 /// The most bytes each kind of table keeps for bases or orders other than the last one.
 const KEPT_BYTES: usize = 16 << 20;
 
-
 /// The powers `(s_n+λ)^p` of the subtracted basis at the nodes.
 pub(crate) enum BasisPowers<'a> {
     /// Tabulated node after node, `width` per node.
