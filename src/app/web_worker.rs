@@ -5,7 +5,10 @@
 //! from any static host.
 //!
 //! The worker says `null` once its wasm has loaded (messages sent before that would be lost,
-//! so the first request waits for it), then one byte buffer per request. The page keeps one
+//! so the first request waits for it), then one byte buffer per request. The page's
+//! `index.html` starts the first worker while the app's own wasm loads; the app adopts it, with
+//! what it said meanwhile, so that its first result does not wait for a worker started in the
+//! first frame. The page keeps one
 //! request in flight: the queue behind it is the engine's newest wish list. A panic in the worker
 //! arrives as a string before the worker dies; a failure to load as an `error` event. Either is
 //! a crash: the engine then restarts the worker.
@@ -115,15 +118,46 @@ fn pump(worker: &web_sys::Worker, shared: &RefCell<Shared>) {
     }
 }
 
+/// The worker that `index.html` started, if it is still there to take (only the first start
+/// finds it): the worker, whether it said it is ready, and why it stopped if it did.
+fn adopt_early_worker() -> Option<(web_sys::Worker, bool, Option<String>)> {
+    let window = web_sys::window()?;
+    let key = JsValue::from_str("fracrideEarlyWorker");
+    let early = js_sys::Reflect::get(&window, &key).ok()?;
+    // Taken once: a restarted worker is a new one.
+    js_sys::Reflect::delete_property(&window, &key).ok()?;
+    let field = |name: &str| js_sys::Reflect::get(&early, &JsValue::from_str(name)).ok();
+    let worker = field("worker")?.dyn_into::<web_sys::Worker>().ok()?;
+    let ready = field("ready").and_then(|ready| ready.as_bool()) == Some(true);
+    let failed = field("failed").and_then(|failed| failed.as_string());
+    Some((worker, ready, failed))
+}
+
 impl Running {
     fn start(ctx: &egui::Context) -> Result<Self, String> {
-        let worker = web_sys::Worker::new(WORKER_SCRIPT).map_err(|error| {
-            format!(
-                "the compute worker could not be started: {}",
-                describe(&error)
-            )
-        })?;
         let shared = Rc::new(RefCell::new(Shared::default()));
+        // The handlers below replace the early ones in this same task, so no message of the
+        // worker can fall between what they recorded and what these see.
+        let worker = match adopt_early_worker() {
+            Some((worker, ready, failed)) => {
+                let mut state = shared.borrow_mut();
+                state.ready = ready;
+                if let Some(reason) = failed {
+                    state.events.push(WorkerEvent::Crashed {
+                        reason,
+                        request_id: None,
+                    });
+                }
+                drop(state);
+                worker
+            }
+            None => web_sys::Worker::new(WORKER_SCRIPT).map_err(|error| {
+                format!(
+                    "the compute worker could not be started: {}",
+                    describe(&error)
+                )
+            })?,
+        };
         let on_message = {
             let (shared, worker, ctx) = (Rc::clone(&shared), worker.clone(), ctx.clone());
             Closure::<dyn FnMut(web_sys::MessageEvent)>::new(
