@@ -4,7 +4,8 @@
 //! line with the median and 95th percentile of the frame and recompute times, and of the
 //! latency: from the frame that set a slider value to the first frame that shows a result for
 //! it (one latency per sweep curve that shows a new result; values superseded before their
-//! result came are never shown and count nowhere).
+//! result came are never shown and count nowhere), in ms and in frames (which carries over to
+//! a display of another refresh rate).
 
 use crate::Params;
 use std::collections::VecDeque;
@@ -35,8 +36,10 @@ pub struct Bench {
     recompute_ms: Vec<f64>,
     /// From setting a value to the first frame that shows its result, ms.
     latency_ms: Vec<f64>,
-    /// The recently driven values of k2 and when each was set, ms.
-    driven: VecDeque<(f64, f64)>,
+    /// The same in frames: 1 when the frame after the one that set it shows it.
+    latency_frames: Vec<f64>,
+    /// The recently driven values of k2, when each was set (ms) and in which frame.
+    driven: VecDeque<(f64, f64, usize)>,
     /// The k2 of each run shown in the last frame.
     shown_k2: Vec<f64>,
     last_start_ms: Option<f64>,
@@ -57,9 +60,10 @@ impl Bench {
         if self
             .driven
             .back()
-            .is_none_or(|&(k2, _)| k2 != params.k2_n_per_m)
+            .is_none_or(|&(k2, _, _)| k2 != params.k2_n_per_m)
         {
-            self.driven.push_back((params.k2_n_per_m, now_ms));
+            self.driven
+                .push_back((params.k2_n_per_m, now_ms, self.frame));
             // A cycle's worth: older values are long superseded.
             if self.driven.len() > 2 * CYCLE_FRAMES as usize {
                 self.driven.pop_front();
@@ -91,14 +95,15 @@ impl Bench {
             }
             *last = k2;
             // The newest time it was set: the swing revisits its values every cycle.
-            let set_ms = self
+            let set = self
                 .driven
                 .iter()
                 .rev()
-                .find(|&&(driven, _)| driven == k2)
-                .map(|&(_, set_ms)| set_ms);
-            if let (true, Some(set_ms)) = (self.frame >= WARMUP, set_ms) {
+                .find(|&&(driven, _, _)| driven == k2)
+                .map(|&(_, set_ms, set_frame)| (set_ms, set_frame));
+            if let (true, Some((set_ms, set_frame))) = (self.frame >= WARMUP, set) {
                 self.latency_ms.push(start_ms + ui_ms - set_ms);
+                self.latency_frames.push((self.frame - set_frame) as f64);
             }
         }
         if self.frame >= WARMUP {
@@ -131,6 +136,7 @@ impl Bench {
                 "frame_interval_ms": stats(&self.interval_ms),
                 "recompute_ms": stats(&self.recompute_ms),
                 "latency_ms": stats(&self.latency_ms),
+                "latency_frames": stats(&self.latency_frames),
             }
         });
         Some(line.to_string())
@@ -190,5 +196,28 @@ mod tests {
         assert_eq!(percentile(&values, 0.5), Some(10.0));
         assert_eq!(percentile(&values, 0.95), Some(19.0));
         assert_eq!(percentile(&[], 0.5), None);
+    }
+
+    #[test]
+    fn a_result_shown_one_frame_late_has_a_latency_of_one_frame() {
+        let mut bench = Bench::default();
+        let mut params = Params::default();
+        let mut line = None;
+        let mut previous = None;
+        for frame in 0..WARMUP + FRAMES {
+            let start_ms = 20.0 * frame as f64;
+            bench.drive(&mut params, start_ms);
+            // Each frame shows the result of the value set in the frame before.
+            let shown: Vec<Params> = previous.into_iter().collect();
+            line = bench.record(Some(5.0), start_ms, 5.0, &[3.0], &shown).or(line);
+            previous = Some(params);
+        }
+        let json: serde_json::Value = serde_json::from_str(&line.expect("the last frame reports"))
+            .expect("the line is JSON");
+        let bench = &json[MARKER];
+        assert_eq!(bench["latency_frames"]["median"], 1.0);
+        assert_eq!(bench["latency_frames"]["p95"], 1.0);
+        // Set at a frame's start, shown at the end (5 ms) of the next one, 20 ms later.
+        assert_eq!(bench["latency_ms"]["median"], 25.0);
     }
 }
