@@ -209,11 +209,13 @@ mod tests {
             bench.drive(&mut params, start_ms);
             // Each frame shows the result of the value set in the frame before.
             let shown: Vec<Params> = previous.into_iter().collect();
-            line = bench.record(Some(5.0), start_ms, 5.0, &[3.0], &shown).or(line);
+            line = bench
+                .record(Some(5.0), start_ms, 5.0, &[3.0], &shown)
+                .or(line);
             previous = Some(params);
         }
-        let json: serde_json::Value = serde_json::from_str(&line.expect("the last frame reports"))
-            .expect("the line is JSON");
+        let json: serde_json::Value =
+            serde_json::from_str(&line.expect("the last frame reports")).expect("the line is JSON");
         let bench = &json[MARKER];
         assert_eq!(bench["latency_frames"]["median"], 1.0);
         assert_eq!(bench["latency_frames"]["p95"], 1.0);
