@@ -53,7 +53,7 @@ impl Evaluation {
             fourth_powers += 0.5 * (a.powi(4) + b.powi(4));
         }
         let rms = (squares * dt_s / duration).sqrt();
-        let peak = part.iter().fold(0.0_f64, |acc, v| acc.max(v.abs()));
+        let peak = crate::numerics::signal::abs_max(part);
         let squared: Vec<f64> = part.iter().map(|v| v * v).collect();
         let cumulative = cumulative_integral(&squared, dt_s);
         let mtvv = running_rms_of(&cumulative, &squared, dt_s, 1.0, RecordStart::ZeroBefore)

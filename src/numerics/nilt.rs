@@ -224,15 +224,13 @@ impl Nilt {
             );
         let mut values: Vec<f64> = head[..len].iter().map(|sum| sum.re).collect();
         tail.add_real_parts(&self.z_re[..len], &self.z_im[..len], &mut values);
-        let mut peak = 0.0_f64;
         for (value, &growth) in values.iter_mut().zip(&self.growth) {
             *value = growth * (*value - 0.5 * f0);
-            peak = peak.max(value.abs());
         }
         if let Some(first) = values.first_mut() {
             *first *= 2.0;
-            peak = peak.max(first.abs());
         }
+        let peak = crate::numerics::signal::abs_max(&values);
         let last_growth = self.growth[len.saturating_sub(1)];
         let rounding = f64::EPSILON * last_growth * magnitude_sum;
         Inverted {

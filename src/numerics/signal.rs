@@ -1,5 +1,22 @@
-//! Pure functions on uniformly sampled signals: the cumulative trapezoidal integral and the
-//! running RMS of ISO 2631-1 (eq. 2), which both comfort measures use.
+//! Pure functions on uniformly sampled signals: the largest magnitude, the cumulative
+//! trapezoidal integral and the running RMS of ISO 2631-1 (eq. 2), which both comfort measures
+//! use.
+
+/// `max |v|` over `values` (0 for none; NaN values are passed over).
+///
+/// By comparisons rather than `f64::max`: wasm's own `f64.max` propagates NaN, so there
+/// `f64::max` is a call to a library function, which had been 2.6 % of the compute worker's
+/// recompute (node `--cpu-prof`), most of it in these maxima.
+pub fn abs_max(values: &[f64]) -> f64 {
+    values.iter().fold(0.0, |largest, value| {
+        let magnitude = value.abs();
+        if magnitude > largest {
+            magnitude
+        } else {
+            largest
+        }
+    })
+}
 
 /// The cumulative trapezoidal integral of `values` sampled every `dt`, starting at 0.
 pub fn cumulative_integral(values: &[f64], dt: f64) -> Vec<f64> {
@@ -57,4 +74,16 @@ pub fn running_rms_of<'a>(
             (false, RecordStart::ZeroBefore) => 0.0,
         }
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn abs_max_is_the_largest_magnitude_and_passes_over_nan() {
+        assert_eq!(abs_max(&[]), 0.0);
+        assert_eq!(abs_max(&[1.0, -3.5, f64::NAN, 2.0]), 3.5);
+        assert_eq!(abs_max(&[f64::NAN]), 0.0);
+    }
 }
