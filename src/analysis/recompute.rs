@@ -312,9 +312,9 @@ impl Analyzer {
 ///
 /// A full recompute hands out about 1.5 MB of fresh vectors (the default record and FRF), and
 /// the result before it, dropped, frees as much. glibc returns free memory at the top of its
-/// heap to the system once more than its trim threshold lies there (twice its mmap threshold,
-/// which starts at 128 KiB and rises to the size of the largest mmapped block freed, up to
-/// 32 MiB), so each recompute faulted its result's pages back in one by one: 14 % of its time
+/// heap to the system once more than its trim threshold lies there (128 KiB at first; once a
+/// freed mmapped block has raised its mmap threshold to that block's size, up to 32 MiB, twice
+/// that), so each recompute faulted its result's pages back in one by one: 14 % of its time
 /// natively (perf, `fracride-cli bench`). Freeing one untouched 16 MiB block raises the
 /// thresholds to 16 and 32 MiB. Elsewhere (other C libraries, wasm's allocator, which never
 /// returns memory) there is nothing to do.
