@@ -5,3 +5,4 @@ pub mod iso2631_weighting;
 pub mod iso8608;
 pub mod params;
 pub mod road;
+pub mod sine_road;

@@ -3,9 +3,10 @@
 //! The car's front wheel is at `x = v t` at time `t` (it reaches `x = 0` at `t = 0`), the rear
 //! wheel `a + b` behind it.
 
-use crate::model::half_car::{Road, Wheel};
+use crate::model::half_car::Wheel;
 use crate::model::iso8608::RandomRoad;
 use crate::model::params::{Params, RoadProfile};
+use crate::model::sine_road::Road;
 use crate::numerics::series::{reciprocal, PowerSeries};
 use num_complex::Complex64;
 

@@ -1,6 +1,7 @@
 //! Shared helpers of the integration tests: independent references and error measures.
 
-use fracride::model::half_car::{Dof, HalfCar, Road};
+use fracride::model::half_car::{Dof, HalfCar};
+use fracride::model::sine_road::Road;
 use fracride::{Derivative, Params, RearInput};
 use nalgebra::{Matrix4, Vector4};
 
