@@ -6,7 +6,7 @@
 
 use criterion::{criterion_group, criterion_main, Criterion};
 use fracride::analysis::frf;
-use fracride::analysis::recompute::Analyzer;
+use fracride::analysis::recompute::{Analyzer, ALPHA_SWEEP_RUNS};
 use fracride::analysis::response::ResponseSolver;
 use fracride::{Params, RoadProfile};
 use std::hint::black_box;
@@ -32,7 +32,7 @@ fn recompute(c: &mut Criterion) {
     });
     // The app's α sweep while another slider moves: the current run and the four curves, one
     // after another, each with its own orders.
-    let sweep = [0.5, 0.3, 0.5, 0.7, 1.0].map(|alpha| Params { alpha, ..params });
+    let sweep = ALPHA_SWEEP_RUNS.map(|alpha| Params { alpha, ..params });
     c.bench_function(
         "full recompute, the five runs of an α sweep in turn",
         |b| {

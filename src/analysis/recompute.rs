@@ -21,6 +21,11 @@ use crate::model::params::{Params, RoadProfile};
 use crate::model::road::RoadSurface;
 use rustfft::FftPlanner;
 
+/// The orders α of the runs that the app recomputes in turn while a slider moves with its
+/// default α sweep shown: the current run's 0.5, then the sweep's 0.3, 0.5, 0.7 and 1. What
+/// `fracride-cli bench`, the criterion bench and the wasm bench time as the "α sweep" case.
+pub const ALPHA_SWEEP_RUNS: [f64; 5] = [0.5, 0.3, 0.5, 0.7, 1.0];
+
 /// How long each part of a recompute took, ms (wall clock; zero where no clock exists).
 #[derive(Clone, Copy, Debug, Default, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Timings {

@@ -139,6 +139,13 @@ mod tests {
     }
 
     #[test]
+    fn the_benchmarks_alpha_sweep_is_the_default_one() {
+        let runs = crate::analysis::recompute::ALPHA_SWEEP_RUNS;
+        assert_eq!(runs[0], Params::default().alpha);
+        assert_eq!(runs[1..], default_values(ParamId::Alpha));
+    }
+
+    #[test]
     fn spread_values_lie_on_the_slider() {
         for spec in crate::model::params::PARAMS {
             for value in default_values(spec.id) {

@@ -4,7 +4,7 @@ use crate::error::CliError;
 use crate::flags::Flags;
 use crate::output::write_json;
 use fracride::analysis::explore::{Axis, Evaluator, MapSpec, Metric};
-use fracride::analysis::recompute::Analyzer;
+use fracride::analysis::recompute::{Analyzer, ALPHA_SWEEP_RUNS};
 use fracride::{Params, RoadClass, RoadProfile};
 use std::io::Write;
 
@@ -34,11 +34,11 @@ pub fn bench_json(flags: &mut Flags, out: &mut dyn Write) -> Result<(), CliError
             part.push(value);
         }
     }
-    // The app's α sweep (0.3, 0.5, 0.7, 1) while another slider moves: the current run and
-    // the four curves in turn, each recompute with other orders than the one before.
+    // The app's α sweep while another slider moves: the current run and the four curves in
+    // turn, each recompute with other orders than the one before.
     let mut sweep = Vec::with_capacity(runs);
     for run in 0..runs {
-        let alpha = [0.5, 0.3, 0.5, 0.7, 1.0][run % 5];
+        let alpha = ALPHA_SWEEP_RUNS[run % ALPHA_SWEEP_RUNS.len()];
         let swept = Params { alpha, ..*params };
         let start = std::time::Instant::now();
         analyzer.analyze(&swept)?;
