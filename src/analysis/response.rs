@@ -15,6 +15,7 @@ use crate::model::half_car::{Channel, Derivative, Dof, FractionalPowers, HalfCar
 use crate::model::params::{ParamError, Params, ValidParams};
 use crate::model::road::LaplaceRoad;
 use crate::numerics::nilt::NiltGrid;
+use crate::numerics::signal::abs_max;
 use num_complex::Complex64;
 use rustfft::FftPlanner;
 
@@ -109,10 +110,7 @@ impl Response {
         for dof in Dof::ALL {
             for derivative in Derivative::ALL {
                 let values = self.series(dof, derivative);
-                let peak = values
-                    .iter()
-                    .skip(1)
-                    .fold(0.0_f64, |acc, v| acc.max(v.abs()));
+                let peak = abs_max(values.get(1..).unwrap_or(&[]));
                 if peak > 0.0 {
                     worst =
                         worst.max(self.error_estimate[dof as usize][derivative as usize] / peak);

@@ -267,6 +267,28 @@ mod tests {
     }
 
     #[test]
+    fn envelope_keeps_each_buckets_first_extremes_in_order() {
+        // 1000 samples in buckets of 4: the reduction is checked bucket by bucket against
+        // the extremes found by sorting, ties resolved to the first occurrence.
+        let x: Vec<f64> = (0..1000).map(f64::from).collect();
+        // Values 0 to 4 with many ties within a bucket (0, 0, 1, 2 first).
+        let y: Vec<f64> = (0..1000_u32).map(|k| f64::from(k * 2 % 13 / 3)).collect();
+        let points = envelope(&x, &y, 0.0, 999.0, 0);
+        let mut expected = Vec::new();
+        for start in (0..1000).step_by(4) {
+            let mut indices: Vec<usize> = (start..(start + 4).min(1000)).collect();
+            indices.sort_by(|&a, &b| y[a].total_cmp(&y[b]).then(a.cmp(&b)));
+            let lo = indices[0];
+            let top = y[*indices.last().unwrap()];
+            let hi = *indices.iter().find(|&&k| y[k] == top).unwrap();
+            let mut pair = vec![lo.min(hi), lo.max(hi)];
+            pair.dedup();
+            expected.extend(pair.into_iter().map(|k| [x[k], y[k]]));
+        }
+        assert_eq!(points, expected);
+    }
+
+    #[test]
     fn envelope_honours_the_window_and_the_skipped_sample() {
         let x = [0.0, 1.0, 2.0, 3.0];
         let y = [9.0, 1.0, 2.0, 3.0];

@@ -176,7 +176,13 @@ impl Running {
                             state.queue.clear();
                         } else {
                             state.in_flight = None;
-                            let bytes = js_sys::Uint8Array::new(&data).to_vec();
+                            // The reply arrives as a Uint8Array over the transferred buffer:
+                            // taken as it is, since `Uint8Array::new` of a typed array copies
+                            // it (that copy was a tenth of the page's main-thread time).
+                            let bytes = data.dyn_into::<js_sys::Uint8Array>().map_or_else(
+                                |other| js_sys::Uint8Array::new(&other).to_vec(),
+                                |array| array.to_vec(),
+                            );
                             state.events.push(match Reply::decode(&bytes) {
                                 Ok(reply) => WorkerEvent::Reply(reply),
                                 Err(error) => WorkerEvent::Crashed {

@@ -38,7 +38,12 @@ fn main() {
     let analyzer = RefCell::new(Analyzer::new());
     let reply_scope = scope.clone();
     let on_message = Closure::<dyn FnMut(MessageEvent)>::new(move |message: MessageEvent| {
-        let bytes = js_sys::Uint8Array::new(&message.data()).to_vec();
+        // A Uint8Array over the transferred buffer, taken as it is (`Uint8Array::new` would
+        // copy it first).
+        let bytes = message.data().dyn_into::<js_sys::Uint8Array>().map_or_else(
+            |other| js_sys::Uint8Array::new(&other).to_vec(),
+            |array| array.to_vec(),
+        );
         let reply = match Request::decode(&bytes) {
             Ok(request) => serve(&mut analyzer.borrow_mut(), &request, &clock),
             Err(error) => Reply::unreadable(0, error.to_string()),
