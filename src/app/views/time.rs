@@ -3,7 +3,7 @@
 
 use super::central_view::CentralView;
 use super::channels::{channel_name, derivative_label, first_sample, symbol};
-use super::layout::{in_columns, labelled_drag, plot_height};
+use super::layout::{in_columns, labelled_drag, plot_height, row_if_visible};
 use super::run::{current_and_pinned, cursor_entry, longest_window_s, run_entries, Run};
 use super::time_plot::{time_curve, TimePlot};
 use crate::analysis::recompute::Analysis;
@@ -160,52 +160,58 @@ impl CentralView for TimeView {
         ];
         egui::ScrollArea::vertical().show(ui, |ui| {
             for dof in Dof::ALL {
-                let name = channel_name(dof, derivative);
-                let scale = time_scale(runs, dof, derivative, show_road);
-                let unit = scale.unit();
-                in_columns(ui, windows.len(), |column, index| {
-                    let (window, t_min, t_max) = windows[index];
-                    column.label(format!(
-                        "{} · {window} [{}, {}] s",
-                        dof.label(),
-                        t_min,
-                        format_value(t_max)
-                    ));
-                    let plot = TimePlot {
-                        record_name: format!("time {} {window}", symbol(dof)),
-                        window: (t_min, t_max),
-                        t_end,
-                        y_name: name.clone(),
-                        y_axis: format!("{name} ({unit})"),
-                        scale,
-                        height,
-                        from_zero: false,
-                    };
-                    plot.show(column, ("time", dof as usize, window), cursor, |plot_ui| {
-                        let mut drawn_roads: Vec<&[f64]> = Vec::new();
-                        for run in runs {
-                            let response = &run.analysis.response;
-                            let first = first_sample(run.analysis, dof, derivative);
-                            let series = response.series(dof, derivative);
-                            let points = time_curve(response, series, (t_min, t_max), first, scale);
-                            plot_ui.line(run.line(run.name.clone(), points));
-                            let road =
-                                road_of(dof, run.analysis).filter(|_| show_road && !run.ghost);
-                            if let Some((road_name, road)) = road {
-                                // The same road under every sweep value is drawn once.
-                                if !drawn_roads.contains(&road) {
-                                    drawn_roads.push(road);
-                                    let points =
-                                        time_curve(response, road, (t_min, t_max), 0, scale);
-                                    plot_ui.line(
-                                        Line::new(format!("{road_name} · {}", run.name), points)
+                row_if_visible(ui, ("time row", dof as usize), |ui| {
+                    let name = channel_name(dof, derivative);
+                    let scale = time_scale(runs, dof, derivative, show_road);
+                    let unit = scale.unit();
+                    in_columns(ui, windows.len(), |column, index| {
+                        let (window, t_min, t_max) = windows[index];
+                        column.label(format!(
+                            "{} · {window} [{}, {}] s",
+                            dof.label(),
+                            t_min,
+                            format_value(t_max)
+                        ));
+                        let plot = TimePlot {
+                            record_name: format!("time {} {window}", symbol(dof)),
+                            window: (t_min, t_max),
+                            t_end,
+                            y_name: name.clone(),
+                            y_axis: format!("{name} ({unit})"),
+                            scale,
+                            height,
+                            from_zero: false,
+                        };
+                        plot.show(column, ("time", dof as usize, window), cursor, |plot_ui| {
+                            let mut drawn_roads: Vec<&[f64]> = Vec::new();
+                            for run in runs {
+                                let response = &run.analysis.response;
+                                let first = first_sample(run.analysis, dof, derivative);
+                                let series = response.series(dof, derivative);
+                                let points =
+                                    time_curve(response, series, (t_min, t_max), first, scale);
+                                plot_ui.line(run.line(run.name.clone(), points));
+                                let road =
+                                    road_of(dof, run.analysis).filter(|_| show_road && !run.ghost);
+                                if let Some((road_name, road)) = road {
+                                    // The same road under every sweep value is drawn once.
+                                    if !drawn_roads.contains(&road) {
+                                        drawn_roads.push(road);
+                                        let points =
+                                            time_curve(response, road, (t_min, t_max), 0, scale);
+                                        plot_ui.line(
+                                            Line::new(
+                                                format!("{road_name} · {}", run.name),
+                                                points,
+                                            )
                                             .color(run.color.gamma_multiply(0.6))
                                             .style(LineStyle::dashed_dense())
                                             .width(1.0),
-                                    );
+                                        );
+                                    }
                                 }
                             }
-                        }
+                        });
                     });
                 });
             }
@@ -243,48 +249,51 @@ fn difference_ui(
     let windows = [("transient", transient_s.min(t_end)), ("long-term", t_end)];
     egui::ScrollArea::vertical().show(ui, |ui| {
         for dof in Dof::ALL {
-            let first = first_sample(current.analysis, dof, derivative).max(first_sample(
-                pinned.analysis,
-                dof,
-                derivative,
-            ));
-            let difference: Vec<f64> = response
-                .series(dof, derivative)
-                .iter()
-                .zip(pinned.analysis.response.series(dof, derivative))
-                .map(|(a, b)| a - b)
-                .collect();
-            let scale = Scale::pick(
-                derivative.unit(dof),
-                max_abs(difference.get(first..).unwrap_or(&[])),
-            );
-            let channel = channel_name(dof, derivative);
-            in_columns(ui, windows.len(), |column, index| {
-                let (window, t_max) = windows[index];
-                column.label(format!(
-                    "difference of {} · {window} [0, {}] s",
-                    dof.label(),
-                    format_value(t_max)
+            row_if_visible(ui, ("time difference row", dof as usize), |ui| {
+                let first = first_sample(current.analysis, dof, derivative).max(first_sample(
+                    pinned.analysis,
+                    dof,
+                    derivative,
                 ));
-                let plot = TimePlot {
-                    record_name: format!("time difference {} {window}", symbol(dof)),
-                    window: (0.0, t_max),
-                    t_end,
-                    y_name: format!("Δ{channel}"),
-                    y_axis: format!("Δ{channel} ({})", scale.unit()),
-                    scale,
-                    height,
-                    from_zero: false,
-                };
-                plot.show(
-                    column,
-                    ("time difference", dof as usize, window),
-                    cursor,
-                    |plot_ui| {
-                        let points = time_curve(response, &difference, (0.0, t_max), first, scale);
-                        plot_ui.line(current.line(name.clone(), points));
-                    },
+                let difference: Vec<f64> = response
+                    .series(dof, derivative)
+                    .iter()
+                    .zip(pinned.analysis.response.series(dof, derivative))
+                    .map(|(a, b)| a - b)
+                    .collect();
+                let scale = Scale::pick(
+                    derivative.unit(dof),
+                    max_abs(difference.get(first..).unwrap_or(&[])),
                 );
+                let channel = channel_name(dof, derivative);
+                in_columns(ui, windows.len(), |column, index| {
+                    let (window, t_max) = windows[index];
+                    column.label(format!(
+                        "difference of {} · {window} [0, {}] s",
+                        dof.label(),
+                        format_value(t_max)
+                    ));
+                    let plot = TimePlot {
+                        record_name: format!("time difference {} {window}", symbol(dof)),
+                        window: (0.0, t_max),
+                        t_end,
+                        y_name: format!("Δ{channel}"),
+                        y_axis: format!("Δ{channel} ({})", scale.unit()),
+                        scale,
+                        height,
+                        from_zero: false,
+                    };
+                    plot.show(
+                        column,
+                        ("time difference", dof as usize, window),
+                        cursor,
+                        |plot_ui| {
+                            let points =
+                                time_curve(response, &difference, (0.0, t_max), first, scale);
+                            plot_ui.line(current.line(name.clone(), points));
+                        },
+                    );
+                });
             });
         }
     });
