@@ -137,8 +137,14 @@ pub fn hover_label(
 
 /// A plot with the app's grids and tick labels (see `plot_axis`). Its legend is not drawn
 /// over the data: the views put a [`legend_row`] above their plots.
+///
+/// The mouse wheel scrolls the view, not the plot: egui_plot pans a plot under a turning wheel
+/// (and leaves its automatic bounds) while the scroll area around it scrolls too, so scrolling
+/// down a view shifted every plot that passed under the pointer. Zooming (Ctrl and the wheel, or
+/// a pinch) and dragging where a view allows it still move a plot; a double click resets it.
 pub fn plot<'a>(id_salt: impl egui::AsIdSalt) -> Plot<'a> {
     Plot::new(id_salt)
+        .allow_scroll(false)
         .x_grid_spacer(grid_x)
         .y_grid_spacer(grid_y)
         .x_axis_formatter(tick_label)

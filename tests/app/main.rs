@@ -2,7 +2,7 @@
 //! it compiles and links once: `kittest` drives the controls and views, `teaching` the URL
 //! state, the shared cursor, presets and guided experiments, `equivalent` the viscous
 //! comparison, `explore` the map and the trade-off, `fonts` the font subsets' coverage,
-//! `worker` the recomputes off the UI thread.
+//! `scrolling` the views' scrolling, `worker` the recomputes off the UI thread.
 
 #![cfg(feature = "app")]
 
@@ -10,6 +10,7 @@ mod equivalent;
 mod explore;
 mod fonts;
 mod kittest;
+mod scrolling;
 mod teaching;
 mod worker;
 

@@ -241,7 +241,6 @@ impl MapView {
                 .height(height)
                 .allow_drag(false)
                 .allow_zoom(false)
-                .allow_scroll(false)
                 .x_axis_label(self.x.title())
                 .y_axis_label(self.y.title())
                 .include_x(self.x.to_plot(self.x.from))

@@ -275,7 +275,6 @@ impl ParetoView {
             .height(height)
             .allow_drag(false)
             .allow_zoom(false)
-            .allow_scroll(false)
             .x_axis_label(format!(
                 "{} ({})",
                 x_spec.label,
