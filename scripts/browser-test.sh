@@ -12,14 +12,8 @@ export PATH="$PWD/web/node_modules/.bin:$PATH"
 trunk build --release
 
 port="${PORT:-8093}"
-python3 -m http.server "$port" --bind 127.0.0.1 --directory dist >target/browser-test-server.log 2>&1 &
-server=$!
-trap 'kill "$server" 2>/dev/null || true' EXIT
-for _ in $(seq 50); do
-    if python3 -c "import urllib.request; urllib.request.urlopen('http://127.0.0.1:$port/index.html')" 2>/dev/null; then
-        break
-    fi
-    sleep 0.2
-done
+source scripts/serve-in-background.sh
+trap 'kill "${server:-}" 2>/dev/null || true' EXIT
+serve_in_background dist "$port" target/browser-test-server.log
 
 node tests/browser/app-test.mjs "http://127.0.0.1:$port/index.html" target

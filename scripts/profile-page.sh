@@ -19,13 +19,7 @@ grep -q -- '--debuginfo' "$copy" || { echo "profile-page: the app's rust link in
 trunk build --release --dist target/profile-dist "$copy"
 
 port="${PORT:-8094}"
-python3 -m http.server "$port" --bind 127.0.0.1 --directory target/profile-dist >target/profile-server.log 2>&1 &
-server=$!
-trap 'rm -f "$copy"; kill "$server" 2>/dev/null || true' EXIT
-for _ in $(seq 50); do
-    if python3 -c "import urllib.request; urllib.request.urlopen('http://127.0.0.1:$port/index.html')" 2>/dev/null; then
-        break
-    fi
-    sleep 0.2
-done
+source scripts/serve-in-background.sh
+trap 'rm -f "$copy"; kill "${server:-}" 2>/dev/null || true' EXIT
+serve_in_background target/profile-dist "$port" target/profile-server.log
 node tests/browser/profile-bench.mjs "http://127.0.0.1:$port/index.html" target/bench.cpuprofile
