@@ -10,8 +10,8 @@
 //! the drawing of a frame) is in `car_scene`.
 
 use super::car_scene::{damper, spring, CarState, MotionRange, Scene, LEGEND_WIDTH, VISCOUS_ORDER};
+use super::drawn_plots::record_drawing;
 use super::playback::{Playback, RATE_RANGE};
-use super::plot_axis::record_drawing;
 use super::plot_util::format_value;
 use crate::analysis::recompute::Analysis;
 use egui::{Color32, Painter, Pos2, Rect, Sense, Stroke, Ui, Vec2};

@@ -25,6 +25,7 @@ mod compute_thread;
 mod console;
 mod controls;
 mod drawer;
+mod drawn_plots;
 mod engine;
 mod equations;
 mod equivalent_panel;
@@ -51,7 +52,7 @@ mod web_canvas;
 #[cfg(target_arch = "wasm32")]
 mod web_worker;
 
-pub use plot_axis::{drawn_plots, DrawnPlot};
+pub use drawn_plots::{drawn_plots, DrawnPlot};
 pub use sweep::SweepSettings;
 pub use views::View;
 

@@ -8,8 +8,9 @@ use super::run::{current_and_pinned, Run};
 use crate::analysis::frf::FrfEntry;
 use crate::analysis::modes::mode_name;
 use crate::analysis::recompute::Analysis;
+use crate::app::drawn_plots::record_plot;
 use crate::app::playback::Playback;
-use crate::app::plot_axis::{max_abs, record_plot, AxisKind, Scale};
+use crate::app::plot_axis::{max_abs, AxisKind, Scale};
 use crate::app::plot_util::{
     format_value, hover_label, legend_row, log10_grid, log10_tick_label, plot, LegendEntry, Swatch,
     ENTRY_COLORS, GHOST_COLOR,

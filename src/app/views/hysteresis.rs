@@ -8,8 +8,9 @@ use super::run::Run;
 use crate::analysis::hysteresis::{
     hysteresis_loop, HysteresisError, HysteresisLoop, FIGURE_2_CASES,
 };
+use crate::app::drawn_plots::record_plot;
 use crate::app::playback::Playback;
-use crate::app::plot_axis::{max_abs, record_plot, AxisKind, Scale};
+use crate::app::plot_axis::{max_abs, AxisKind, Scale};
 use crate::app::plot_util::{format_value, hover_label, legend_row, plot, LegendEntry, RUN_COLORS};
 use egui::{RichText, Slider, Ui};
 use egui_plot::Line;

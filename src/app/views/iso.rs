@@ -6,8 +6,9 @@ use super::layout::in_columns;
 use super::run::{cursor_entry, longest_window_s, Run};
 use super::time_plot::{time_curve, TimePlot};
 use crate::analysis::iso2631::{WeightedChannel, Weighting, COMFORT_SCALE};
+use crate::app::drawn_plots::record_plot;
 use crate::app::playback::Playback;
-use crate::app::plot_axis::{max_abs, record_plot, AxisKind, Scale};
+use crate::app::plot_axis::{max_abs, AxisKind, Scale};
 use crate::app::plot_util::{
     format_value, hover_label, legend_row, log10_grid, log10_tick_label, plot, LegendEntry,
 };

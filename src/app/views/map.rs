@@ -9,8 +9,9 @@ use super::heat_map::{colour_bar_ui, image_placement, pixel, texture, value_rang
 use super::layout::{labelled_count, labelled_drag};
 use crate::analysis::explore::{Axis, GridJob, MapSpec, Metric};
 use crate::analysis::recompute::Analysis;
+use crate::app::drawn_plots::record_plot;
 use crate::app::grid_store::{GridStore, GridValues};
-use crate::app::plot_axis::{format_value, record_plot, AxisKind};
+use crate::app::plot_axis::{format_value, AxisKind};
 use crate::app::plot_util::{log10_grid, log10_tick_label, plot};
 use crate::model::params::{ParamId, Params, RoadProfile, PARAMS};
 use egui::{Color32, Ui};

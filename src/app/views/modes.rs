@@ -5,8 +5,9 @@ use super::central_view::CentralView;
 use super::layout::in_columns;
 use super::run::Run;
 use crate::analysis::modes::{mode_name, root_locus, LocusPoint, Mode};
+use crate::app::drawn_plots::record_plot;
 use crate::app::playback::Playback;
-use crate::app::plot_axis::{record_plot, AxisKind, Scale};
+use crate::app::plot_axis::{AxisKind, Scale};
 use crate::app::plot_util::{
     format_value, hover_label, legend_row, plot, LegendEntry, ENTRY_COLORS,
 };

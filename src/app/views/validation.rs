@@ -4,8 +4,9 @@
 use super::central_view::CentralView;
 use super::run::Run;
 use crate::analysis::benchmark::{self, BenchmarkResult};
+use crate::app::drawn_plots::record_plot;
 use crate::app::playback::Playback;
-use crate::app::plot_axis::{max_abs, record_plot, AxisKind, Scale};
+use crate::app::plot_axis::{max_abs, AxisKind, Scale};
 use crate::app::plot_util::{
     envelope, hover_label, legend_row, plot, LegendEntry, Swatch, RUN_COLORS,
 };
