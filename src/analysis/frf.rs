@@ -138,7 +138,89 @@ pub fn frf(params: &ValidParams, f_hz: &[f64]) -> Frf {
     }
 }
 
+/// [`frf`] on `grid` with every entry's peaks, and with frequencies added where the grid is
+/// too coarse for a peak: a resonance narrower than the grid's spacing would be drawn far
+/// below its height. Each peak (refined on the exact `|H|`, see [`Frf::peaks`]) whose grid
+/// value is below 99 % of it gets the peak frequency itself, a ladder of points approaching
+/// it geometrically from both sides from the grid's spacing down to an eighth of its
+/// half-power width, and points every quarter width across ±2 widths, so that the drawn
+/// curve reaches the peak and shows its shape. The peaks are those of the grid given.
+pub fn frf_with_peaks(params: &ValidParams, grid: &[f64]) -> (Frf, Vec<Vec<FrfPeak>>) {
+    let car = HalfCar::new(params);
+    let mut result = frf(params, grid);
+    let peaks: Vec<Vec<FrfPeak>> = (0..8).map(|entry| result.peaks(&car, entry)).collect();
+    let mut added: Vec<f64> = Vec::new();
+    for (entry, entry_peaks) in peaks.iter().enumerate() {
+        for peak in entry_peaks {
+            added.extend(result.points_resolving(entry, peak));
+        }
+    }
+    added.retain(|f| f.is_finite() && *f > grid[0] && *f < grid[grid.len() - 1]);
+    if !added.is_empty() {
+        added.sort_by(f64::total_cmp);
+        added.dedup();
+        let mut merged: Vec<(f64, [Complex64; 8])> =
+            result.f_hz.into_iter().zip(result.h).collect();
+        // Next to an all but undamped root the system matrix is singular to rounding; an
+        // added point there says nothing the grid does not, so it is left out.
+        merged.extend(
+            added
+                .into_iter()
+                .map(|f| (f, frf_at(&car, f)))
+                .filter(|(_, h)| h.iter().all(|h| h.is_finite())),
+        );
+        merged.sort_by(|x, y| x.0.total_cmp(&y.0));
+        merged.dedup_by(|x, kept| x.0 == kept.0);
+        let (f_hz, h) = merged.into_iter().unzip();
+        result = Frf { f_hz, h };
+    }
+    (result, peaks)
+}
+
+/// The most points [`frf_with_peaks`] adds for one peak.
+const MAX_POINTS_PER_PEAK: usize = 120;
+
 impl Frf {
+    /// The frequencies that resolve `peak` of `entry` (see [`frf_with_peaks`]); none when the
+    /// grid already draws it within 1 %.
+    fn points_resolving(&self, entry: usize, peak: &FrfPeak) -> Vec<f64> {
+        let nearest = self.f_hz.partition_point(|&f| f < peak.f_hz);
+        let neighbours = [nearest.saturating_sub(1), nearest.min(self.f_hz.len() - 1)];
+        let Some(&closest) = neighbours
+            .iter()
+            .max_by(|&&a, &&b| self.h[a][entry].norm().total_cmp(&self.h[b][entry].norm()))
+        else {
+            return Vec::new();
+        };
+        let drawn = self.h[closest][entry].norm();
+        if drawn >= 0.99 * peak.amplitude || peak.amplitude <= 0.0 {
+            return Vec::new();
+        }
+        // A resonance near its peak is a Lorentzian in ln f: |H|/|H|max = w/sqrt(δ² + w²) at a
+        // distance δ, which gives its half-power half-width w from the grid's point.
+        let ratio = drawn / peak.amplitude;
+        let distance = (self.f_hz[closest] / peak.f_hz).ln().abs();
+        let width = (distance * ratio / (1.0 - ratio * ratio).sqrt()).max(1e-12);
+        let spacing = if self.f_hz.len() > 1 {
+            (self.f_hz[self.f_hz.len() - 1] / self.f_hz[0]).ln() / (self.f_hz.len() - 1) as f64
+        } else {
+            distance
+        };
+        let mut points = vec![peak.f_hz];
+        let mut offset = spacing;
+        while offset > width / 8.0 && points.len() < MAX_POINTS_PER_PEAK / 2 {
+            points.push(peak.f_hz * offset.exp());
+            points.push(peak.f_hz * (-offset).exp());
+            offset *= 0.5;
+        }
+        for quarter in 1..=8 {
+            let offset = 0.25 * width * quarter as f64;
+            points.push(peak.f_hz * offset.exp());
+            points.push(peak.f_hz * (-offset).exp());
+        }
+        points
+    }
+
     /// `|H|` of one entry over the grid.
     pub fn amplitude(&self, entry: usize) -> Vec<f64> {
         self.h.iter().map(|row| row[entry].norm()).collect()

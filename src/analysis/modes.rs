@@ -141,6 +141,12 @@ pub fn natural_frequencies(params: &ValidParams, seeds_hz: &[f64]) -> Vec<Mode> 
     modes_of(&car, roots_from(&car, &extra))
 }
 
+/// The roots of `det M(s)` of `car` in the upper half plane with their modes, ascending in
+/// damped frequency, from the undamped modes' seeds alone.
+pub fn car_modes(car: &HalfCar) -> Vec<Mode> {
+    modes_of(car, roots_from(car, &[]))
+}
+
 /// The roots at one value of a root locus.
 #[derive(Clone, Debug, PartialEq, serde::Serialize)]
 pub struct LocusPoint {

@@ -11,10 +11,12 @@ use crate::analysis::frf::{self, Frf, FrfError, FrfPeak};
 use crate::analysis::iso2631::IsoComfort;
 use crate::analysis::modes::{natural_frequencies, Mode};
 use crate::analysis::outputs::{derived_series, TireContact};
-use crate::analysis::random_road::{random_statistics, realization_response, RandomStatistics};
+use crate::analysis::random_road::{
+    random_statistics, realization_resolution_note, realization_response, StatisticsResult,
+};
 use crate::analysis::response::{Response, ResponseSolver, SolveError};
 use crate::analysis::spectrum::{amplitude_spectrum, steady_spectrum, Spectrum};
-use crate::model::half_car::{Channel, Derivative, Dof, HalfCar};
+use crate::model::half_car::{Channel, Derivative, Dof};
 use crate::model::iso2631_weighting::WeightedChannel;
 use crate::model::iso8608::RandomRoad;
 use crate::model::params::{Params, RoadProfile};
@@ -65,8 +67,8 @@ pub struct Analysis {
     /// The road surface against position, for drawing (the random road with its heights
     /// tabulated at the samples, not summed on every animation frame).
     pub surface: RoadSurface,
-    /// The exact stationary statistics, on the random road.
-    pub random: Option<RandomStatistics>,
+    /// The exact stationary statistics, on the random road (or why they are infinite).
+    pub random: Option<StatisticsResult>,
     /// Whether and when a tire would leave the road, and how much rougher the road could be
     /// before one does.
     pub tire_contact: TireContact,
@@ -114,6 +116,11 @@ pub enum NoteKind {
     NotSettled,
     /// The seat's vibration holds shocks that its RMS underrates.
     Shocks,
+    /// The random road's statistics are infinite: a mode in its band is undamped.
+    Unbounded,
+    /// The random road's realization cannot resolve a resonance narrower than the spacing of
+    /// its harmonics.
+    CoarseRealization,
 }
 
 /// A note on a result: its kind and a sentence (lower case, no final full stop, so that it
@@ -231,6 +238,19 @@ impl Analyzer {
                 }));
                 let response = realization_response(params, &road);
                 let statistics = random_statistics(params);
+                if let Err(unbounded) = &statistics {
+                    notes.push(Note {
+                        kind: NoteKind::Unbounded,
+                        text: format!(
+                            "{unbounded}: the exact RMS values are infinite, and the realization \
+                             only shows how the response grows with the record"
+                        ),
+                    });
+                }
+                notes.extend(realization_resolution_note(params, &road).map(|text| Note {
+                    kind: NoteKind::CoarseRealization,
+                    text,
+                }));
                 // The front wheel's input samples are the road at x = v t: the drawn surface's
                 // table, for free.
                 let surface = RoadSurface::random(params, road, response.road_front_m.clone());
@@ -271,15 +291,13 @@ impl Analyzer {
                 frf::DEFAULT_POINTS,
             )?;
         }
-        let frf = frf::frf(params, &self.frf_grid);
+        let (frf, frf_peaks) = frf::frf_with_peaks(params, &self.frf_grid);
         let derived_frf = frf
             .f_hz
             .iter()
             .zip(&frf.h)
             .map(|(&f, h)| crate::analysis::outputs::derived_frf(params, f, h))
             .collect();
-        let car = HalfCar::new(params);
-        let frf_peaks: Vec<Vec<FrfPeak>> = (0..8).map(|entry| frf.peaks(&car, entry)).collect();
         let seeds: Vec<f64> = frf_peaks.iter().flatten().map(|peak| peak.f_hz).collect();
         let modes = natural_frequencies(params, &seeds);
         let after_frf = clock.now_ms();

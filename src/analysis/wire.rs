@@ -6,7 +6,7 @@
 //! [`serve`] is the worker's whole job, the same on every target, so that a result computed
 //! in the worker is bit for bit the one computed in place.
 
-use crate::analysis::explore::{Evaluator, GridJob};
+use crate::analysis::explore::{GridChunk, GridJob};
 use crate::analysis::recompute::{Analysis, Analyzer, Clock};
 use crate::Params;
 
@@ -66,8 +66,8 @@ pub enum ReplyBody {
         job: GridJob,
         /// The first point.
         start: usize,
-        /// `job.values_per_point()` values per point, `None` where a point has none.
-        values: Vec<Option<f64>>,
+        /// The points' values and why some have none.
+        chunk: GridChunk,
     },
 }
 
@@ -170,7 +170,7 @@ pub fn serve(analyzer: &mut Analyzer, request: &Request, clock: &dyn Clock) -> R
         Task::Grid { job, start, end } => ReplyBody::Grid {
             job: job.clone(),
             start: *start,
-            values: job.evaluate(&mut Evaluator::default(), *start, *end),
+            chunk: job.evaluate(*start, *end),
         },
         Task::Panic => panic!("the compute worker was asked to panic (a developer's check)"),
     };

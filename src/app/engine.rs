@@ -19,7 +19,7 @@ use super::console::log_line;
 use super::grid_store::GridStore;
 #[cfg(target_arch = "wasm32")]
 use super::web_worker::ComputeWorker;
-use crate::analysis::explore::{Evaluator, GridJob};
+use crate::analysis::explore::GridJob;
 use crate::analysis::recompute::{Analysis, Analyzer, Clock};
 use crate::analysis::wire::{ReplyBody, Request, Task, WorkerEvent};
 use crate::Params;
@@ -193,8 +193,8 @@ impl Engine {
                             self.insert(params, outcome.map(|analysis| Arc::new(*analysis)));
                         }
                     }
-                    ReplyBody::Grid { job, start, values } => {
-                        self.grids.insert(&job, start, &values, reply.compute_ms);
+                    ReplyBody::Grid { job, start, chunk } => {
+                        self.grids.insert(&job, start, &chunk, reply.compute_ms);
                     }
                 },
                 WorkerEvent::Crashed { reason, request_id } => {
@@ -265,15 +265,14 @@ impl Engine {
                 }
                 // The maps' chunks after the recomputes, in what is left of the budget (one
                 // at least when nothing else ran, so that a map always progresses).
-                let mut evaluator = Evaluator::default();
                 for (job, start, end) in grids {
                     if ran && clock.now_ms() - frame_start_ms >= INLINE_BUDGET_MS {
                         break;
                     }
                     let chunk_start = clock.now_ms();
-                    let values = job.evaluate(&mut evaluator, start, end);
+                    let chunk = job.evaluate(start, end);
                     self.grids
-                        .insert(&job, start, &values, clock.now_ms() - chunk_start);
+                        .insert(&job, start, &chunk, clock.now_ms() - chunk_start);
                     ran = true;
                 }
             }

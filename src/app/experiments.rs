@@ -273,11 +273,10 @@ fn disguise_answer() -> String {
             .first()
             .map_or((f64::NAN, f64::NAN), |peak| (peak.f_hz, peak.amplitude))
     };
-    let road = |params: &Params| {
-        params
-            .validate()
-            .map(|valid| random_statistics(&valid).weighted[0])
-            .unwrap_or(f64::NAN)
+    let road = |params: &Params| match params.validate().map(|valid| random_statistics(&valid)) {
+        Ok(Ok(statistics)) => format_value(statistics.weighted[0]),
+        Ok(Err(_)) => "∞ (unbounded)".to_owned(),
+        Err(_) => "–".to_owned(),
     };
     let (f_frac, h_frac) = peak(&fractional);
     let (f_visc, h_visc) = peak(&viscous);
@@ -309,8 +308,8 @@ fn disguise_answer() -> String {
         format_value(match_hz),
         settling(&fractional),
         settling(&viscous),
-        format_value(road(&Params::default())),
-        format_value(road(&equivalent.params)),
+        road(&Params::default()),
+        road(&equivalent.params),
         format_value(Params::default().alpha * 90.0),
     )
 }

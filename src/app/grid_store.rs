@@ -2,8 +2,8 @@
 //! engine computes them; and which of them the views want this frame.
 
 use super::console::log_line;
-use crate::analysis::explore::GridJob;
-use std::collections::VecDeque;
+use crate::analysis::explore::{GridChunk, GridJob};
+use std::collections::{BTreeMap, VecDeque};
 
 /// How many maps and grids are kept: the map and its coarse preview, the trade-off and its
 /// current design, and a few recent settings of each.
@@ -16,6 +16,8 @@ pub struct GridValues {
     pub job: GridJob,
     /// `values_per_point` values per point; `None` where not computed yet or without value.
     values: Vec<Option<f64>>,
+    /// Why points computed without values have none, by point.
+    gaps: BTreeMap<usize, String>,
     /// Which chunks of `job.chunk_points()` points have arrived.
     done: Vec<bool>,
     /// When it was first wanted (the app's clock), ms.
@@ -37,6 +39,7 @@ impl GridValues {
         let chunks = job.count().div_ceil(job.chunk_points());
         Self {
             values: vec![None; job.count() * job.values_per_point()],
+            gaps: BTreeMap::new(),
             done: vec![false; chunks],
             job,
             started_ms: None,
@@ -61,6 +64,17 @@ impl GridValues {
         let per = self.job.values_per_point();
         self.has(index)
             .then(|| &self.values[index * per..(index + 1) * per])
+    }
+
+    /// Why point `index` has no value, if it has been computed without one.
+    pub fn gap(&self, index: usize) -> Option<&str> {
+        self.gaps.get(&index).map(String::as_str)
+    }
+
+    /// How many computed points have no value, and the first one's reason.
+    pub fn gaps(&self) -> Option<(usize, &str)> {
+        let (_, first) = self.gaps.first_key_value()?;
+        Some((self.gaps.len(), first.as_str()))
     }
 
     /// Which state of which job these values are: a number the store gives anew whenever a
@@ -92,16 +106,17 @@ impl GridValues {
     }
 
     /// Stores the values of the chunk that starts at point `start`.
-    fn insert(&mut self, start: usize, values: &[Option<f64>]) {
+    fn insert(&mut self, start: usize, chunk: &GridChunk) {
         let per = self.job.values_per_point();
-        let chunk = self.job.chunk_points();
-        if start % chunk != 0 || start >= self.job.count() {
+        let chunk_points = self.job.chunk_points();
+        if start % chunk_points != 0 || start >= self.job.count() {
             return;
         }
         let first = start * per;
-        let end = (first + values.len()).min(self.values.len());
-        self.values[first..end].copy_from_slice(&values[..end - first]);
-        self.done[start / chunk] = true;
+        let end = (first + chunk.values.len()).min(self.values.len());
+        self.values[first..end].copy_from_slice(&chunk.values[..end - first]);
+        self.done[start / chunk_points] = true;
+        self.gaps.extend(chunk.gaps.iter().cloned());
     }
 
     /// Marks the chunk at `start` as computed without values (its computation failed).
@@ -200,9 +215,9 @@ impl GridStore {
     }
 
     /// Stores the values of one chunk, computed in `compute_ms`.
-    pub fn insert(&mut self, job: &GridJob, start: usize, values: &[Option<f64>], compute_ms: f64) {
+    pub fn insert(&mut self, job: &GridJob, start: usize, chunk: &GridChunk, compute_ms: f64) {
         if let Some(grid) = self.grids.iter_mut().find(|grid| &grid.job == job) {
-            grid.insert(start, values);
+            grid.insert(start, chunk);
             self.revision += 1;
             grid.revision = self.revision;
             grid.compute_ms += compute_ms;

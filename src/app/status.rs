@@ -95,6 +95,10 @@ pub enum WarningKind {
     RoadTruncated,
     /// The seat's vibration holds shocks that the RMS underrates.
     Shocks,
+    /// The random road's exact statistics are infinite (an undamped mode in its band).
+    Unbounded,
+    /// The random road's realization cannot resolve a narrow resonance.
+    CoarseRealization,
 }
 
 impl WarningKind {
@@ -103,7 +107,11 @@ impl WarningKind {
     pub fn is_alarm(self) -> bool {
         matches!(
             self,
-            Self::ErrorEstimate | Self::CoarseSampling | Self::ShortWindow | Self::NotSettled
+            Self::ErrorEstimate
+                | Self::CoarseSampling
+                | Self::ShortWindow
+                | Self::NotSettled
+                | Self::Unbounded
         )
     }
 
@@ -117,6 +125,8 @@ impl WarningKind {
             Self::TireLiftOff => "Note, tire lift-off",
             Self::RoadTruncated => "Note, road band cut",
             Self::Shocks => "Note, shocks",
+            Self::Unbounded => "Unbounded response",
+            Self::CoarseRealization => "Note, realization too coarse",
         }
     }
 }
@@ -214,6 +224,8 @@ pub fn warnings(analysis: &Analysis) -> Vec<Warning> {
             NoteKind::RoadTruncated => WarningKind::RoadTruncated,
             NoteKind::NotSettled => WarningKind::NotSettled,
             NoteKind::Shocks => WarningKind::Shocks,
+            NoteKind::Unbounded => WarningKind::Unbounded,
+            NoteKind::CoarseRealization => WarningKind::CoarseRealization,
         };
         found.push(Warning {
             kind,

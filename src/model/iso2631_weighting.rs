@@ -119,6 +119,34 @@ impl Weighting {
         Self::ALL.map(|weighting| band * weighting.shaping(s))
     }
 
+    /// `[|Wk(iω)|², |Wd(iω)|², |We(iω)|²]` in real arithmetic: each quadratic factor
+    /// `c0 + c1 s + c2 s²` of [`Self::at`] has `|·|² = (c0 − c2 ω²)² + c1² ω²` on the imaginary
+    /// axis (the random road's statistics need only the gains, at every quadrature node).
+    pub fn all_squared_gains(omega: f64) -> [f64; 3] {
+        let w2 = omega * omega;
+        let quadratic = |c0: f64, c1: f64, c2: f64| (c0 - c2 * w2).powi(2) + c1 * c1 * w2;
+        let (w1, w2_corner) = (TAU * F1_HZ, TAU * F2_HZ);
+        let q1 = FRAC_1_SQRT_2;
+        let band = w2 * w2 * w2_corner.powi(4)
+            / (quadratic(w1 * w1, w1 / q1, 1.0)
+                * quadratic(w2_corner * w2_corner, w2_corner / q1, 1.0));
+        Self::ALL.map(|weighting| {
+            let corners = weighting.corners();
+            let (w3, w4) = (TAU * corners.f3, TAU * corners.f4);
+            let transition = quadratic(1.0, 1.0 / w3, 0.0)
+                / quadratic(1.0, 1.0 / (corners.q4 * w4), 1.0 / (w4 * w4));
+            let step = match corners.step {
+                Some((f5, q5, f6, q6)) => {
+                    let (w5, w6) = (TAU * f5, TAU * f6);
+                    quadratic(1.0, 1.0 / (q5 * w5), 1.0 / (w5 * w5)) * (w5 / w6).powi(4)
+                        / quadratic(1.0, 1.0 / (q6 * w6), 1.0 / (w6 * w6))
+                }
+                None => 1.0,
+            };
+            band * transition * step
+        })
+    }
+
     /// `|W(i 2π f)|`, the weighting factor at frequency `f_hz`.
     pub fn gain(self, f_hz: f64) -> f64 {
         self.at(Complex64::new(0.0, TAU * f_hz)).norm()

@@ -21,7 +21,11 @@ pub const HARMONICS: usize = 200;
 
 /// The displacement PSD `Gd(n)` of a class at spatial frequency `n` (cycles/m), m³.
 pub fn displacement_psd_m3(class: RoadClass, n_cycles_per_m: f64) -> f64 {
-    class.mean_gd_m3() * (n_cycles_per_m / N0_CYCLES_PER_M).powf(-WAVINESS)
+    // w = 2 by the standard: the power by multiplication, not `powf`, which is a tenth of the
+    // random-road statistics' time.
+    const _: () = assert!(WAVINESS == 2.0);
+    let ratio = N0_CYCLES_PER_M / n_cycles_per_m;
+    class.mean_gd_m3() * ratio * ratio
 }
 
 /// The RMS height of a class over a band of spatial frequencies, `sqrt(∫ Gd dn)`, m (closed

@@ -3,5 +3,6 @@
 pub mod fractional;
 pub mod nilt;
 pub mod oustaloup;
+pub mod quadrature;
 pub mod series;
 pub mod signal;

@@ -263,7 +263,7 @@ fn the_oustaloup_time_response_and_statistics_approach_the_fractional_ones() {
     }
     .validate()
     .unwrap();
-    let exact_random = random_statistics(&random);
+    let exact_random = random_statistics(&random).unwrap();
     let mut table = Vec::new();
     for order in 1..=10 {
         let car = RationalCar::new(&params, order, DEFAULT_BAND_HZ).unwrap();
@@ -280,7 +280,8 @@ fn the_oustaloup_time_response_and_statistics_approach_the_fractional_ones() {
             })
             .fold(0.0, f64::max);
         let statistics =
-            approximated_statistics(&RationalCar::new(&random, order, DEFAULT_BAND_HZ).unwrap());
+            approximated_statistics(&RationalCar::new(&random, order, DEFAULT_BAND_HZ).unwrap())
+                .unwrap();
         let a_wz =
             (statistics.weighted[0] - exact_random.weighted[0]).abs() / exact_random.weighted[0];
         println!(

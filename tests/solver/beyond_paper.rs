@@ -7,9 +7,7 @@
 use crate::common::{relative_max_error, viscous_reference};
 use fracride::analysis::modes::{natural_frequencies, root_locus};
 use fracride::analysis::outputs::{derived_series, HarmonicResponse};
-use fracride::analysis::random_road::{
-    random_statistics, random_statistics_with, realization_response,
-};
+use fracride::analysis::random_road::{random_statistics, realization_response};
 use fracride::analysis::response::simulate;
 use fracride::analysis::time_domain::{simulate_stepped, Scheme};
 use fracride::model::half_car::{Dof, HalfCar};
@@ -283,28 +281,6 @@ fn tire_load_by_newton_matches_the_tire_law() {
 }
 
 #[test]
-fn random_statistics_converge() {
-    let params = Params {
-        road_profile: RoadProfile::Random,
-        ..Params::default()
-    };
-    let coarse = random_statistics_with(&params.validate().unwrap(), 1001);
-    let fine = random_statistics_with(&params.validate().unwrap(), 8001);
-    let change = (coarse.iso_total_mps2 / fine.iso_total_mps2 - 1.0)
-        .abs()
-        .max((coarse.derived[2] / fine.derived[2] - 1.0).abs())
-        .max((coarse.dof[0][2] / fine.dof[0][2] - 1.0).abs());
-    println!("random statistics, 1001 vs 8001 nodes: largest relative change {change:.1e}");
-    assert!(change < 1e-6);
-    // The road's own RMS against the closed form for w = 2.
-    let road = fracride::model::iso8608::band_rms_m(
-        params.road_class,
-        fracride::model::iso8608::BAND_CYCLES_PER_M,
-    );
-    assert!((coarse.road_rms_m / road - 1.0).abs() < 1e-8);
-}
-
-#[test]
 fn realization_rms_tends_to_the_exact_statistics() {
     // A 600 s realization of class C at 70 km/h: its RMS values against the exact
     // frequency-domain ones. Two things separate them: 200 harmonics instead of the
@@ -315,7 +291,7 @@ fn realization_rms_tends_to_the_exact_statistics() {
         dt_s: 0.0025,
         ..Params::default()
     };
-    let exact = random_statistics(&params.validate().unwrap());
+    let exact = random_statistics(&params.validate().unwrap()).unwrap();
     let road = RandomRoad::new(&params);
     assert!(road.truncation.is_none());
     let response = realization_response(&params.validate().unwrap(), &road);

@@ -2,20 +2,8 @@
 //! error, 1 for a run-time failure, each with one line on stderr; 0 and no message when the
 //! reader of the output goes away).
 
-use crate::common::relative_max_error;
+use crate::common::{cli, relative_max_error};
 use std::process::Command;
-
-fn cli(args: &[&str]) -> (i32, String, String) {
-    let output = Command::new(env!("CARGO_BIN_EXE_fracride-cli"))
-        .args(args)
-        .output()
-        .expect("the CLI runs");
-    (
-        output.status.code().unwrap_or(-1),
-        String::from_utf8_lossy(&output.stdout).into_owned(),
-        String::from_utf8_lossy(&output.stderr).into_owned(),
-    )
-}
 
 #[test]
 fn response_csv_has_the_documented_header_and_rows() {
@@ -75,7 +63,17 @@ fn frf_modes_validate_comfort_hysteresis_run() {
     assert!(
         stdout.starts_with("f_hz,h_zc_z01_mpm,h_zc_z02_mpm,h_theta_z01_radpm,h_theta_z02_radpm,h_z1_z01_mpm,h_z1_z02_mpm,h_z2_z01_mpm,h_z2_z02_mpm\n")
     );
-    assert_eq!(stdout.lines().count(), 6);
+    // The five grid points, plus the points that bring each resonance peak within 1 %.
+    let rows: Vec<f64> = stdout
+        .lines()
+        .skip(1)
+        .map(|line| line.split(',').next().unwrap().parse().unwrap())
+        .collect();
+    assert!(rows.len() > 5, "{} rows", rows.len());
+    assert!(rows.windows(2).all(|w| w[0] < w[1]), "frequencies not increasing");
+    use fracride::analysis::frf;
+    let grid = frf::log_grid(frf::DEFAULT_F_MIN_HZ, frf::DEFAULT_F_MAX_HZ, 5).unwrap();
+    assert!(grid.iter().all(|f| rows.iter().any(|r| (r - f).abs() <= 1e-12 * f)));
     let (code, stdout, _) = cli(&["modes"]);
     assert_eq!(code, 0);
     let json: serde_json::Value = serde_json::from_str(&stdout).unwrap();

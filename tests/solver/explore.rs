@@ -2,7 +2,7 @@
 //! Pareto flags against a brute-force check, and the axes' edges.
 
 use fracride::analysis::explore::{
-    non_dominated, Axis, DesignSpace, Evaluator, ExploreError, MapSpec, Metric,
+    non_dominated, Axis, DesignSpace, ExploreError, MapSpec, Metric,
 };
 use fracride::analysis::random_road::random_statistics;
 use fracride::analysis::response::simulate;
@@ -104,7 +104,7 @@ fn random_reference(params: &Params, metric: Metric) -> f64 {
     }
     .validate()
     .expect("valid");
-    let stats = random_statistics(&checked);
+    let stats = random_statistics(&checked).expect("a damped car");
     metric.of_random(&stats).expect("a random-road metric")
 }
 
@@ -122,11 +122,10 @@ fn the_default_map_has_a_value_at_every_pixel_up_to_83_hz() {
         Params::default().check_ranges().unwrap(),
     )
     .unwrap();
-    let mut evaluator = Evaluator::default();
     let corner = map.pixel_params(127, 0);
     assert!((corner.excitation_hz() - 83.33).abs() < 0.01);
     for ix in 0..128 {
-        for value in map.column(&mut evaluator, ix, 0..128) {
+        for value in map.column(ix, 0..128) {
             let value = value.unwrap();
             assert!(value.is_finite() && value > 0.0);
         }
@@ -136,7 +135,7 @@ fn the_default_map_has_a_value_at_every_pixel_up_to_83_hz() {
         .map(|&(ix, iy)| {
             let params = map.pixel_params(ix, iy);
             relative(
-                map.pixel(&mut evaluator, ix, iy).unwrap(),
+                map.pixel(ix, iy).unwrap(),
                 steady_reference(&params, Metric::ZcAmplitude),
             )
         })
@@ -224,8 +223,8 @@ fn build_axis(spec: (usize, f64, f64, usize, bool)) -> Axis {
 }
 
 /// One pixel of the map over the random axes `x`, `y` around `base`, and its parameters. A
-/// whole column is computed first, so that the pixel comes from an evaluator that has reused
-/// its quadrature (random road) and its car (steady state) across parameter sets.
+/// whole column is computed first, so that the pixel comes from a column that has reused its
+/// car (steady state) across parameter sets.
 fn pixel_of_map(
     x: (usize, f64, f64, usize, bool),
     y: (usize, f64, f64, usize, bool),
@@ -241,8 +240,8 @@ fn pixel_of_map(
     )
     .unwrap();
     let (ix, iy) = (pixel.0 % map.x.count, pixel.1 % map.y.count);
-    let column = map.column(&mut Evaluator::default(), ix, 0..map.y.count);
-    (column[iy].unwrap(), *map.pixel_params(ix, iy))
+    let column = map.column(ix, 0..map.y.count);
+    (column[iy].clone().unwrap(), *map.pixel_params(ix, iy))
 }
 
 proptest! {
@@ -342,10 +341,7 @@ fn the_default_trade_off_has_a_front_with_fractional_designs_on_it() {
     // The second axis is inner: design 5 is α[1], h[1], with h2 and h4 tied.
     let design = space.design_params(5);
     assert_eq!((design.alpha, design.h2, design.h4), (0.4, 7000.0, 7000.0));
-    let mut evaluator = Evaluator::default();
-    let points: Vec<Option<Vec<f64>>> = (0..16)
-        .map(|i| space.evaluate(&mut evaluator, i).ok())
-        .collect();
+    let points: Vec<Option<Vec<f64>>> = (0..16).map(|i| space.evaluate(i).ok()).collect();
     let front = non_dominated(&points);
     assert!(front.iter().any(|&on| on));
     let fractional_on_front = (0..16).any(|i| front[i] && space.design_params(i).alpha < 1.0);

@@ -2,6 +2,7 @@
 //! which list the band-limited weighting factors ×1000 at the one-third-octave frequencies.
 
 use fracride::analysis::iso2631::Weighting;
+use num_complex::Complex64;
 
 /// `(nominal frequency Hz, factor × 1000)` from ISO 2631-1:1997 Tables 3 and 4.
 const WK: [(f64, f64); 30] = [
@@ -133,8 +134,34 @@ fn weightings_match_the_standards_tables() {
     }
 }
 
+/// The random road's statistics take the weightings' squared gains in real arithmetic, as
+/// products of `|quadratic|²`; the complex filters give the same numbers another way.
 #[test]
-fn issue_spot_values() {
+fn squared_gains_in_real_arithmetic_match_the_complex_filters() {
+    let mut worst = 0.0_f64;
+    for k in 0..=600 {
+        let f_hz = 0.01 * 10f64.powf(k as f64 / 100.0);
+        let omega = std::f64::consts::TAU * f_hz;
+        let gains = Weighting::all_squared_gains(omega);
+        for (weighting, gain) in [Weighting::Wk, Weighting::Wd, Weighting::We]
+            .iter()
+            .zip(gains)
+        {
+            let complex = weighting.at(Complex64::new(0.0, omega)).norm_sqr();
+            let relative = (gain - complex).abs() / complex;
+            worst = worst.max(relative);
+            assert!(
+                relative < 1e-12,
+                "{} at {f_hz} Hz: {gain:e} against {complex:e}",
+                weighting.name()
+            );
+        }
+    }
+    println!("squared gains, 0.01 Hz to 10 kHz: largest relative difference {worst:.1e}");
+}
+
+#[test]
+fn spot_values() {
     assert!((Weighting::Wk.gain(1.0) - 0.482).abs() < 2e-3);
     assert!((Weighting::Wk.gain(6.3) - 1.054).abs() < 5e-3);
     assert!((Weighting::Wd.gain(2.0) - 0.890).abs() < 5e-3);

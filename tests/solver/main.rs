@@ -18,5 +18,6 @@ mod iso2631;
 mod layering;
 mod paper_claims;
 mod proptest_params;
+mod random_road_exact;
 mod time_domain_agreement;
 mod transform_pairs;

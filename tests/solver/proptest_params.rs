@@ -80,14 +80,17 @@ fn all_finite(analysis: &fracride::analysis::recompute::Analysis) -> bool {
         && r.weighted.iter().flatten().all(|v| v.is_finite())
         && analysis.derived.iter().flatten().all(|v| v.is_finite())
         && analysis.iso_comfort.total_mps2.is_finite()
-        && analysis.random.as_ref().is_none_or(|stats| {
-            stats
+        && analysis.random.as_ref().is_none_or(|stats| match stats {
+            // Finite values with finite error estimates, or a reason there are none.
+            Ok(stats) => stats
                 .dof
                 .iter()
                 .flatten()
                 .chain(&stats.weighted)
                 .chain(&stats.derived)
-                .all(|v| v.is_finite())
+                .chain(stats.error_estimate.dof.iter().flatten())
+                .all(|v| v.is_finite()),
+            Err(unbounded) => unbounded.zeta.abs() < 1e-9,
         })
         && r.error_estimate
             .iter()

@@ -1,7 +1,7 @@
 //! A batch of points to evaluate, cut into chunks that a compute worker answers one at a time:
 //! a map's pixels, a design grid's designs, or one parameter set's objectives.
 
-use super::{DesignSpace, Evaluator, MapSpec, Metric};
+use super::{evaluate_metrics, DesignSpace, MapSpec, Metric, PixelError};
 use crate::model::params::InRangeParams;
 
 /// What is evaluated, point by point.
@@ -18,6 +18,27 @@ pub enum GridJob {
         /// The metrics, all on its road.
         metrics: Vec<Metric>,
     },
+}
+
+/// The values of a run of points and, for those without one, why.
+#[derive(Clone, Debug, Default, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct GridChunk {
+    /// `values_per_point` values per point, in order; `None` where a point has no value.
+    pub values: Vec<Option<f64>>,
+    /// The points without values, as (index in the job, reason), in order.
+    pub gaps: Vec<(usize, String)>,
+}
+
+impl GridChunk {
+    fn push(&mut self, point: usize, outcome: Result<Vec<f64>, PixelError>, per_point: usize) {
+        match outcome {
+            Ok(values) => self.values.extend(values.into_iter().map(Some)),
+            Err(error) => {
+                self.values.extend(std::iter::repeat_n(None, per_point));
+                self.gaps.push((point, error.to_string()));
+            }
+        }
+    }
 }
 
 impl GridJob {
@@ -40,7 +61,7 @@ impl GridJob {
     }
 
     /// Points per chunk: about 50 ms of work in the browser for a random-road chunk (a point
-    /// integrates a thousand nodes) and under 10 ms for a steady-state one (a point solves
+    /// evaluates the car at one to three thousand frequencies) and under 10 ms for a steady-state one (a point solves
     /// once). Each chunk's reply is taken in by the page between its frames, so fewer, larger
     /// chunks keep the worker busy while the page draws; a recompute asked for meanwhile waits
     /// behind one chunk at most.
@@ -51,49 +72,46 @@ impl GridJob {
             Self::Point { metrics, .. } => metrics.iter().any(|m| m.is_random()),
         };
         if random {
-            256
+            128
         } else {
             16384
         }
     }
 
-    /// The values of the points `start..end` (clamped to the job), `values_per_point` per
-    /// point in order; `None` where a point has no value.
-    pub fn evaluate(
-        &self,
-        evaluator: &mut Evaluator,
-        start: usize,
-        end: usize,
-    ) -> Vec<Option<f64>> {
+    /// The values of the points `start..end` (clamped to the job), with the reasons of
+    /// those that have none.
+    pub fn evaluate(&self, start: usize, end: usize) -> GridChunk {
         let end = end.min(self.count());
         let start = start.min(end);
+        let per_point = self.values_per_point();
+        let mut chunk = GridChunk {
+            values: Vec::with_capacity((end - start) * per_point),
+            gaps: Vec::new(),
+        };
         match self {
             Self::Map(map) => {
                 let ny = map.y.count;
-                let mut values = Vec::with_capacity(end - start);
                 let mut point = start;
                 while point < end {
                     let (ix, iy) = (point / ny, point % ny);
                     let last = (end - ix * ny).min(ny);
-                    values.extend(
-                        map.column(evaluator, ix, iy..last)
-                            .into_iter()
-                            .map(Result::ok),
-                    );
+                    for (k, value) in map.column(ix, iy..last).into_iter().enumerate() {
+                        chunk.push(point + k, value.map(|v| vec![v]), per_point);
+                    }
                     point = ix * ny + last;
                 }
-                values
             }
-            Self::Designs(space) => (start..end)
-                .flat_map(|design| match space.evaluate(evaluator, design) {
-                    Ok(values) => values.into_iter().map(Some).collect(),
-                    Err(_) => vec![None; space.objectives.len()],
-                })
-                .collect(),
-            Self::Point { params, metrics } => match evaluator.evaluate(params, metrics) {
-                Ok(values) => values.into_iter().map(Some).collect(),
-                Err(_) => vec![None; metrics.len()],
-            },
+            Self::Designs(space) => {
+                for design in start..end {
+                    chunk.push(design, space.evaluate(design), per_point);
+                }
+            }
+            Self::Point { params, metrics } => {
+                if start < end {
+                    chunk.push(0, evaluate_metrics(params, metrics), per_point);
+                }
+            }
         }
+        chunk
     }
 }

@@ -1,6 +1,8 @@
 //! A map: one metric over a grid of two parameters, every other parameter fixed.
 
-use super::{check_road, Axis, Evaluator, ExploreError, Metric, PixelError};
+use super::{
+    check_road, evaluate_metric, evaluate_metric_with_car, Axis, ExploreError, Metric, PixelError,
+};
 use crate::model::half_car::HalfCar;
 use crate::model::params::InRangeParams;
 
@@ -65,7 +67,6 @@ impl MapSpec {
     /// change it (a speed × wavelength map builds 128 cars, not 16 384).
     pub fn column(
         &self,
-        evaluator: &mut Evaluator,
         ix: usize,
         rows: impl IntoIterator<Item = usize>,
     ) -> Vec<Result<f64, PixelError>> {
@@ -77,8 +78,8 @@ impl MapSpec {
                 let mut params = column_params;
                 self.y.apply(&mut params, self.y.value(iy));
                 match &car {
-                    Some(car) => evaluator.evaluate_with_car(&params, car, self.metric),
-                    None => evaluator.evaluate_one(&params, self.metric),
+                    Some(car) => evaluate_metric_with_car(&params, car, self.metric),
+                    None => evaluate_metric(&params, self.metric),
                 }
             })
             .collect()
@@ -104,13 +105,8 @@ impl MapSpec {
     /// The value of pixel `(ix, iy)`.
     ///
     /// # Errors
-    /// The value is not finite.
-    pub fn pixel(
-        &self,
-        evaluator: &mut Evaluator,
-        ix: usize,
-        iy: usize,
-    ) -> Result<f64, PixelError> {
-        evaluator.evaluate_one(&self.pixel_params(ix, iy), self.metric)
+    /// The value is not finite, or the random road's statistics are unbounded.
+    pub fn pixel(&self, ix: usize, iy: usize) -> Result<f64, PixelError> {
+        evaluate_metric(&self.pixel_params(ix, iy), self.metric)
     }
 }

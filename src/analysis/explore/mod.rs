@@ -14,12 +14,12 @@ mod metric;
 mod pareto;
 
 pub use axis::{Axis, MAX_POINTS};
-pub use job::GridJob;
+pub use job::{GridChunk, GridJob};
 pub use map::{MapSpec, MAX_PIXELS};
 pub use metric::{Metric, MetricSpec};
 pub use pareto::{non_dominated, DesignSpace};
 
-use crate::analysis::random_road::StatisticsEvaluator;
+use crate::analysis::random_road::{in_range_statistics, Unbounded};
 use crate::analysis::steady::SteadyState;
 use crate::model::half_car::HalfCar;
 use crate::model::params::{InRangeParams, Params, RoadProfile};
@@ -80,9 +80,13 @@ pub enum ExploreError {
 
 /// Why one pixel (or design) has no value. Its parameters always pass the range checks (the
 /// axes lie inside the ranges, the rest was checked once), so what is left is a value that is
-/// not a number: an undamped resonance hit exactly.
-#[derive(Clone, Copy, Debug, PartialEq, thiserror::Error)]
+/// infinite: an undamped mode in the random road's band, or an undamped resonance hit
+/// exactly by the sinusoid.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
 pub enum PixelError {
+    /// The random road's statistics are unbounded.
+    #[error(transparent)]
+    Unbounded(#[from] Unbounded),
     /// The value is not finite.
     #[error("the value is not finite ({0})")]
     NotFinite(f64),
@@ -108,62 +112,47 @@ fn check_road(metrics: &[Metric], params: &Params) -> Result<(), ExploreError> {
     Ok(())
 }
 
-/// Evaluates metrics of many parameter sets, reusing the random road's quadrature between
-/// them (see [`StatisticsEvaluator`]). One per thread.
-#[derive(Clone, Debug, Default)]
-pub struct Evaluator {
-    statistics: StatisticsEvaluator,
+/// The values of `metrics` (all on one road) for `params`, in their order.
+///
+/// # Errors
+/// A value is not finite, or the random road's statistics are unbounded.
+pub fn evaluate_metrics(
+    params: &InRangeParams,
+    metrics: &[Metric],
+) -> Result<Vec<f64>, PixelError> {
+    if metrics.iter().any(|metric| metric.is_random()) {
+        let stats = in_range_statistics(params)?;
+        metrics
+            .iter()
+            .map(|metric| finite(metric.of_random(&stats)))
+            .collect()
+    } else {
+        let steady = SteadyState::of(&HalfCar::new(params), params);
+        metrics
+            .iter()
+            .map(|metric| finite(metric.of_steady(&steady, params)))
+            .collect()
+    }
 }
 
-impl Evaluator {
-    /// The values of `metrics` (all on one road) for `params`, in their order.
-    ///
-    /// # Errors
-    /// A value is not finite.
-    pub fn evaluate(
-        &mut self,
-        params: &InRangeParams,
-        metrics: &[Metric],
-    ) -> Result<Vec<f64>, PixelError> {
-        if metrics.iter().any(|metric| metric.is_random()) {
-            let stats = self.statistics.statistics(params);
-            metrics
-                .iter()
-                .map(|metric| finite(metric.of_random(&stats)))
-                .collect()
-        } else {
-            let steady = SteadyState::of(&HalfCar::new(params), params);
-            metrics
-                .iter()
-                .map(|metric| finite(metric.of_steady(&steady, params)))
-                .collect()
-        }
-    }
+/// The value of one metric for `params` (a map's pixel).
+///
+/// # Errors
+/// The value is not finite, or the random road's statistics are unbounded.
+pub fn evaluate_metric(params: &InRangeParams, metric: Metric) -> Result<f64, PixelError> {
+    evaluate_metric_with_car(params, &HalfCar::new(params), metric)
+}
 
-    /// The value of one metric for `params` (a map's pixel).
-    ///
-    /// # Errors
-    /// The value is not finite.
-    pub fn evaluate_one(
-        &mut self,
-        params: &InRangeParams,
-        metric: Metric,
-    ) -> Result<f64, PixelError> {
-        self.evaluate_with_car(params, &HalfCar::new(params), metric)
-    }
-
-    /// [`Self::evaluate_one`] with the car of `params` already built.
-    pub(crate) fn evaluate_with_car(
-        &mut self,
-        params: &InRangeParams,
-        car: &HalfCar,
-        metric: Metric,
-    ) -> Result<f64, PixelError> {
-        if metric.is_random() {
-            finite(metric.of_random(&self.statistics.statistics(params)))
-        } else {
-            finite(metric.of_steady(&SteadyState::of(car, params), params))
-        }
+/// [`evaluate_metric`] with the car of `params` already built.
+pub(crate) fn evaluate_metric_with_car(
+    params: &InRangeParams,
+    car: &HalfCar,
+    metric: Metric,
+) -> Result<f64, PixelError> {
+    if metric.is_random() {
+        finite(metric.of_random(&in_range_statistics(params)?))
+    } else {
+        finite(metric.of_steady(&SteadyState::of(car, params), params))
     }
 }
 

@@ -1,6 +1,6 @@
 //! The trade-off between objectives over a grid of designs, and its non-dominated front.
 
-use super::{check_road, Axis, Evaluator, ExploreError, Metric, PixelError, MAX_PIXELS};
+use super::{check_road, evaluate_metrics, Axis, ExploreError, Metric, PixelError, MAX_PIXELS};
 use crate::model::params::InRangeParams;
 
 /// A grid of designs: 1 to 3 design axes (the first outermost), 2 or 3 objectives to
@@ -113,12 +113,8 @@ impl DesignSpace {
     ///
     /// # Errors
     /// A value is not finite.
-    pub fn evaluate(
-        &self,
-        evaluator: &mut Evaluator,
-        index: usize,
-    ) -> Result<Vec<f64>, PixelError> {
-        evaluator.evaluate(&self.design_params(index), &self.objectives)
+    pub fn evaluate(&self, index: usize) -> Result<Vec<f64>, PixelError> {
+        evaluate_metrics(&self.design_params(index), &self.objectives)
     }
 }
 

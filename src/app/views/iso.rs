@@ -3,7 +3,7 @@
 
 use super::central_view::CentralView;
 use super::layout::in_columns;
-use super::run::{cursor_entry, longest_window_s, Run};
+use super::run::{cursor_entry, exact_rms_cell, longest_window_s, Run};
 use super::time_plot::{time_curve, TimePlot};
 use crate::analysis::iso2631::{WeightedChannel, Weighting, COMFORT_SCALE};
 use crate::app::drawn_plots::record_plot;
@@ -228,10 +228,14 @@ fn evaluation_table(ui: &mut Ui, runs: &[Run<'_>]) {
                     ui.label(format!("{} {unit}", format_value(evaluation.mtvv)));
                     ui.label(format!("{} {dose_unit}", format_value(evaluation.vdv)));
                     ui.label(format_value(evaluation.crest_factor));
-                    if let Some(stats) = &run.analysis.random {
-                        ui.label(format!("{} {unit}", format_value(stats.weighted[index])));
-                    } else if random {
-                        ui.label("–");
+                    if random {
+                        exact_rms_cell(
+                            ui,
+                            run.analysis.random.as_ref(),
+                            |stats| (stats.weighted[index], stats.error_estimate.weighted[index]),
+                            1.0,
+                            unit,
+                        );
                     }
                     ui.end_row();
                 }

@@ -3,7 +3,7 @@
 
 use super::central_view::CentralView;
 use super::layout::{in_columns, scale_y};
-use super::run::{cursor_entry, longest_window_s, run_entries, Run};
+use super::run::{cursor_entry, exact_rms_cell, longest_window_s, run_entries, Run};
 use super::time_plot::{time_curve, TimePlot};
 use crate::analysis::outputs::{static_tire_load_n, Derived};
 use crate::app::drawn_plots::record_plot;
@@ -257,13 +257,18 @@ fn table(ui: &mut Ui, runs: &[Run<'_>]) {
                 ui.label(output.label());
                 ui.label(format!("{} {unit}", format_value(peak * factor)));
                 ui.label(format!("{} {unit}", format_value(rms * factor)));
-                match &run.analysis.random {
-                    Some(stats) => ui.label(format!(
-                        "{} {unit}",
-                        format_value(stats.derived[output as usize] * factor)
-                    )),
-                    None => ui.label("–"),
-                };
+                exact_rms_cell(
+                    ui,
+                    run.analysis.random.as_ref(),
+                    |stats| {
+                        (
+                            stats.derived[output as usize],
+                            stats.error_estimate.derived[output as usize],
+                        )
+                    },
+                    factor,
+                    unit,
+                );
                 if output.is_tire_load() {
                     let ratio = peak / static_tire_load_n(&run.analysis.params, output.wheel());
                     ui.label(format!("{} %", format_value(100.0 * ratio)));

@@ -499,9 +499,10 @@ fn hover_text(map: &MapSpec, values: &GridValues, x: f64, y: f64) -> Option<Stri
     };
     let (ix, iy) = (nearest(&map.x, x)?, nearest(&map.y, y)?);
     let spec = map.metric.spec();
-    let value = match values.point(ix * map.y.count + iy) {
+    let point = ix * map.y.count + iy;
+    let value = match values.point(point) {
         None => "not computed yet".to_owned(),
-        Some([None]) => "no value".to_owned(),
+        Some([None]) => format!("no value: {}", values.gap(point).unwrap_or("not finite")),
         Some(point) => format!(
             "{} {}",
             format_value(point[0].unwrap_or(f64::NAN)),
@@ -536,8 +537,12 @@ fn caption(map: &MapSpec, values: &GridValues) -> String {
     } else {
         format!(" — computing, {:.0} %", 100.0 * values.fraction_done())
     };
+    let gaps = match values.gaps() {
+        Some((count, reason)) => format!(" — {count} without value (blank), e.g. {reason}"),
+        None => String::new(),
+    };
     format!(
-        "{} {road}, {}×{} points{progress}",
+        "{} {road}, {}×{} points{progress}{gaps}",
         map.metric.title(),
         map.x.count,
         map.y.count

@@ -166,8 +166,12 @@ impl ParetoView {
         } else {
             format!(" — computing, {:.0} %", 100.0 * values.fraction_done())
         };
+        let gaps = match values.gaps() {
+            Some((count, reason)) => format!(" — {count} without value (not drawn), e.g. {reason}"),
+            None => String::new(),
+        };
         ui.label(format!(
-            "The comfort / road-holding / rattle-space trade-off: {} designs on the {road}; the non-dominated front (no design better in every objective) joined{progress}",
+            "The comfort / road-holding / rattle-space trade-off: {} designs on the {road}; the non-dominated front (no design better in every objective) joined{progress}{gaps}",
             space.count()
         ));
         self.plot_ui(ui, &space, &points, &front, current)

@@ -1,10 +1,12 @@
 //! The runs the views draw: an analysis with its legend name, colour and line style, in the
 //! order the plots draw them.
 
+use crate::analysis::random_road::{RandomStatistics, StatisticsResult};
 use crate::analysis::recompute::Analysis;
 use crate::app::playback::{CURSOR_COLOR, CURSOR_NAME};
+use crate::app::plot_axis::format_value;
 use crate::app::plot_util::{LegendEntry, Swatch};
-use egui::Color32;
+use egui::{Color32, Ui};
 use egui_plot::{Line, LineStyle, PlotPoints};
 
 /// One curve family to draw: an analysis with its legend name and colour.
@@ -105,4 +107,34 @@ pub fn drawing_order(runs: Vec<Run<'_>>) -> Vec<Run<'_>> {
     }
     drawn.append(&mut pinned);
     drawn
+}
+
+/// A table cell with one exact random-road RMS value, `value(statistics)` times `factor` in
+/// `unit`, its error estimate on hover; `∞ (unbounded)` with the reason where the statistics
+/// are infinite, `–` where the run has none (another road).
+pub fn exact_rms_cell(
+    ui: &mut Ui,
+    statistics: Option<&StatisticsResult>,
+    value: impl Fn(&RandomStatistics) -> (f64, f64),
+    factor: f64,
+    unit: &str,
+) {
+    match statistics {
+        Some(Ok(statistics)) => {
+            let (rms, error) = value(statistics);
+            ui.label(format!("{} {unit}", format_value(rms * factor)))
+                .on_hover_text(format!(
+                    "The stationary RMS over ISO 8608's band, by adaptive quadrature; \
+                     its error estimate: {} {unit}",
+                    format_value(error * factor)
+                ));
+        }
+        Some(Err(unbounded)) => {
+            ui.label("∞ (unbounded)")
+                .on_hover_text(format!("{unbounded}: the RMS has no finite value"));
+        }
+        None => {
+            ui.label("–");
+        }
+    }
 }

@@ -3,13 +3,13 @@
 use crate::error::CliError;
 use crate::flags::Flags;
 use crate::output::write_json;
-use fracride::analysis::explore::{Axis, Evaluator, MapSpec, Metric};
+use fracride::analysis::explore::{Axis, MapSpec, Metric};
 use fracride::analysis::recompute::{Analyzer, ALPHA_SWEEP_RUNS};
 use fracride::{Params, RoadClass, RoadProfile};
 use std::io::Write;
 
 /// `bench`: the median wall time of `--runs` full recomputes and of their parts, of as many
-/// through the runs of an α sweep, and of two maps.
+/// through the runs of an α sweep, and of three maps.
 pub fn bench_json(flags: &mut Flags, out: &mut dyn Write) -> Result<(), CliError> {
     let runs = flags.take_count("runs", "[1, 10000]")?.unwrap_or(50);
     if !(1..=10_000).contains(&runs) {
@@ -49,18 +49,24 @@ pub fn bench_json(flags: &mut Flags, out: &mut dyn Write) -> Result<(), CliError
         values[values.len() / 2]
     };
     let (steady, random) = (default_steady_map()?, default_random_map()?);
+    let light = lightly_damped_random_map()?;
     let (mut steady_map, mut random_map) = (Vec::new(), Vec::new());
+    let mut light_map = Vec::new();
     for _ in 0..runs.min(20) {
         steady_map.push(time_map(&steady)?);
     }
+    // The two random-road maps alternately, so that a drift of the machine's speed falls on
+    // both alike.
     for _ in 0..runs.min(5) {
         random_map.push(time_map(&random)?);
+        light_map.push(time_map(&light)?);
     }
     let json = serde_json::json!({
         "recompute_median_ms": median(&mut total),
         "recompute_alpha_sweep_median_ms": median(&mut sweep),
         "map_steady_128x128_median_ms": median(&mut steady_map),
         "map_random_32x32_median_ms": median(&mut random_map),
+        "map_random_light_32x32_median_ms": median(&mut light_map),
         "runs": runs,
         "parts_median_ms": {
             "response_nilt_12_channels": median(&mut parts[0]),
@@ -99,13 +105,29 @@ fn default_random_map() -> Result<MapSpec, CliError> {
     )?)
 }
 
+/// `awz-rms` over α 0.05–1 × h2 = h4 100–2000 N·s^α/m on a class C road, 32×32: its corner
+/// of low order and light damping holds modes of ζ down to about 1e−4, which the
+/// quadrature resolves with panels of their width.
+fn lightly_damped_random_map() -> Result<MapSpec, CliError> {
+    let base = Params {
+        road_profile: RoadProfile::Random,
+        road_class: RoadClass::C,
+        ..Params::default()
+    };
+    Ok(MapSpec::new(
+        Axis::parse("alpha:0.05:1:32", false)?,
+        Axis::parse("h2=h4:100:2000:32", false)?,
+        Metric::AwzRms,
+        base.check_ranges()?,
+    )?)
+}
+
 /// The wall time of one whole map on this thread, ms (every pixel must have a value).
 fn time_map(map: &MapSpec) -> Result<f64, CliError> {
     let start = std::time::Instant::now();
-    let mut evaluator = Evaluator::default();
     let mut sum = 0.0;
     for ix in 0..map.x.count {
-        for value in map.column(&mut evaluator, ix, 0..map.y.count) {
+        for value in map.column(ix, 0..map.y.count) {
             sum += value.map_err(|error| CliError::runtime(error.to_string()))?;
         }
     }

@@ -290,11 +290,13 @@ pub const COMMANDS: &[Command] = &[
     },
     Command {
         name: "bench",
-        summary: "JSON: median wall time of a full recompute and of its parts, and of two maps",
+        summary: "JSON: median wall time of a full recompute and of its parts, and of three maps",
         details: "recompute_alpha_sweep_median_ms: recomputes through the app's alpha sweep\n\
                   (0.5, 0.3, 0.5, 0.7, 1 in turn), as while a slider moves with it shown;\n\
                   map_steady_128x128_median_ms: the default zc-amplitude map (speed × wavelength);\n\
-                  map_random_32x32_median_ms: awz-rms over alpha × h2 on a class C road; one thread.",
+                  map_random_32x32_median_ms: awz-rms over alpha × h2 on a class C road; one thread;\n\
+                  map_random_light_32x32_median_ms: the same over alpha 0.05–1 × h2=h4 100–2000,\n\
+                  whose lightly damped corner the quadrature resolves.",
         operand: None,
         model_flags: true,
         flags: &[Flag::value(

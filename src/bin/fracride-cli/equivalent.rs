@@ -152,11 +152,20 @@ fn figures(params: &ValidParams, analysis: &Analysis) -> serde_json::Value {
         },
         "max_av_mps2": analysis.comfort.max_av_mps2,
         "iso_total_mps2": analysis.iso_comfort.total_mps2,
-        "random_road": {
-            "awz_rms_mps2": stats.weighted[WeightedChannel::SeatVertical as usize],
-            "iso_total_rms_mps2": stats.iso_total_mps2,
-            "travel1_rms_m": stats.derived[0],
-            "tire_load1_rms_n": stats.derived[2],
+        "random_road": match &stats {
+            Ok(stats) => serde_json::json!({
+                "awz_rms_mps2": stats.weighted[WeightedChannel::SeatVertical as usize],
+                "iso_total_rms_mps2": stats.iso_total_mps2,
+                "travel1_rms_m": stats.derived[0],
+                "tire_load1_rms_n": stats.derived[2],
+            }),
+            Err(unbounded) => serde_json::json!({
+                "awz_rms_mps2": null,
+                "iso_total_rms_mps2": null,
+                "travel1_rms_m": null,
+                "tire_load1_rms_n": null,
+                "unbounded": unbounded.to_string(),
+            }),
         },
     })
 }

@@ -9,7 +9,7 @@
 use crate::error::CliError;
 use crate::flags::{closest, Flags};
 use fracride::analysis::explore::{
-    non_dominated, Axis, DesignSpace, Evaluator, ExploreError, MapSpec, Metric, PixelError,
+    non_dominated, Axis, DesignSpace, ExploreError, MapSpec, Metric, PixelError,
 };
 use fracride::{InRangeParams, ParamId, PARAMS};
 use std::io::{BufRead, Write};
@@ -87,21 +87,20 @@ fn metric(key: &str) -> Result<Metric, CliError> {
         .ok_or_else(|| ExploreError::UnknownMetric(key.trim().to_owned()).into())
 }
 
-/// Computes `compute(evaluator, item)` for the items `0..count` held by `shard` on `threads`
+/// Computes `compute(item)` for the items `0..count` held by `shard` on `threads`
 /// threads, handing the results to `emit` in order, a batch at a time (so a map of any size
 /// streams in bounded memory).
 fn in_parallel<T: Send>(
     count: usize,
     shard: Shard,
     threads: usize,
-    compute: impl Fn(&mut Evaluator, usize) -> T + Sync,
+    compute: impl Fn(usize) -> T + Sync,
     mut emit: impl FnMut(usize, T) -> Result<(), CliError>,
 ) -> Result<(), CliError> {
     let items: Vec<usize> = (shard.index..count).step_by(shard.count).collect();
     if threads == 1 {
-        let mut evaluator = Evaluator::default();
         for &item in &items {
-            emit(item, compute(&mut evaluator, item))?;
+            emit(item, compute(item))?;
         }
         return Ok(());
     }
@@ -112,14 +111,11 @@ fn in_parallel<T: Send>(
         let results: Mutex<Vec<Option<T>>> = Mutex::new((0..chunk.len()).map(|_| None).collect());
         std::thread::scope(|scope| {
             for _ in 0..threads.min(chunk.len()) {
-                scope.spawn(|| {
-                    let mut evaluator = Evaluator::default();
-                    loop {
-                        let k = next.fetch_add(1, Ordering::Relaxed);
-                        let Some(&item) = chunk.get(k) else { break };
-                        let value = compute(&mut evaluator, item);
-                        results.lock().expect("no thread panics holding it")[k] = Some(value);
-                    }
+                scope.spawn(|| loop {
+                    let k = next.fetch_add(1, Ordering::Relaxed);
+                    let Some(&item) = chunk.get(k) else { break };
+                    let value = compute(item);
+                    results.lock().expect("no thread panics holding it")[k] = Some(value);
                 });
             }
         });
@@ -210,7 +206,7 @@ pub fn map_csv(flags: &mut Flags, out: &mut dyn Write) -> Result<(), CliError> {
         map.x.count,
         Shard { index: 0, count: 1 },
         threads,
-        |evaluator, ix| map.column(evaluator, ix, held(ix)),
+        |ix| map.column(ix, held(ix)),
         |ix, values| {
             let xv = map.x.value(ix);
             for (iy, value) in held(ix).zip(values) {
@@ -262,7 +258,7 @@ pub fn pareto_csv(flags: &mut Flags, out: &mut dyn Write) -> Result<(), CliError
         space.count(),
         shard,
         threads,
-        |evaluator, design| space.evaluate(evaluator, design),
+        |design| space.evaluate(design),
         |design, value| {
             rows.push((design, value));
             Ok(())

@@ -33,7 +33,7 @@ pub fn frf_csv(flags: &mut Flags, out: &mut dyn Write) -> Result<(), CliError> {
                 "--element-errors needs --damper oustaloup:N (the errors of its filters)",
             ))
         }
-        Damper::Car(params) => (params, frf::frf(&params, &grid)),
+        Damper::Car(params) => (params, frf::frf_with_peaks(&params, &grid).0),
         Damper::Oustaloup(car) => {
             if with_outputs {
                 return Err(CliError::usage(

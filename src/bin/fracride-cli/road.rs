@@ -8,10 +8,10 @@ use crate::response::{full_damped_response, FullResponse};
 use fracride::analysis::comfort::{comfort, DEFAULT_WINDOW_S};
 use fracride::analysis::iso2631::IsoComfort;
 use fracride::analysis::random_road::{
-    approximated_statistics, random_statistics, statistics_rows,
+    approximated_statistics, random_statistics, realization_resolution_note, statistics_rows,
 };
 use fracride::model::half_car::Dof;
-use fracride::model::iso8608;
+use fracride::model::iso8608::{self, RandomRoad};
 use fracride::{Derivative, RoadProfile};
 use std::io::Write;
 
@@ -39,16 +39,34 @@ pub fn road_json(flags: &mut Flags, out: &mut dyn Write) -> Result<(), CliError>
     let whole_record = (0.0, params.t_end_s);
     realized.push(comfort(&response, &params, DEFAULT_WINDOW_S, whole_record).overall_rms_mps2);
     realized.push(IsoComfort::of(&response, &params, whole_record).total_mps2);
-    let rows: Vec<serde_json::Value> = statistics_rows(&exact)
+    let finite = |value: f64| value.is_finite().then_some(value);
+    let rows: Vec<serde_json::Value> = statistics_rows(exact.as_ref().ok())
         .into_iter()
         .zip(realized)
-        .map(|((key, label, unit, value), realization)| {
+        .map(|(row, realization)| {
             serde_json::json!({
-                "output": key, "label": label, "unit": unit,
-                "exact_rms": value, "realization_rms": realization,
+                "output": row.key, "label": row.label, "unit": row.unit,
+                "exact_rms": finite(row.rms),
+                "exact_rms_error_estimate": finite(row.error_estimate),
+                "realization_rms": realization,
             })
         })
         .collect();
+    let road = RandomRoad::new(&params);
+    // The realization's own note (its truncation) is printed where it is made.
+    let mut notes: Vec<String> = realization_resolution_note(&params, &road)
+        .into_iter()
+        .collect();
+    if let Err(unbounded) = &exact {
+        notes.push(format!(
+            "{unbounded}: the exact RMS values are infinite (null)"
+        ));
+    }
+    for note in &notes {
+        eprintln!("note: {note}");
+    }
+    notes.splice(0..0, road.truncation.iter().cloned());
+    let statistics = exact.as_ref().ok();
     let (low, high) = iso8608::BAND_CYCLES_PER_M;
     let json = serde_json::json!({
         "class": params.road_class.key(),
@@ -58,10 +76,13 @@ pub fn road_json(flags: &mut Flags, out: &mut dyn Write) -> Result<(), CliError>
         "waviness": iso8608::WAVINESS,
         "band_cycles_per_m": [low, high],
         "speed_kmh": params.speed_kmh,
-        "road_rms_m": exact.road_rms_m,
+        "road_rms_m": statistics.map(|stats| stats.road_rms_m),
+        "unbounded": exact.as_ref().err().map(ToString::to_string),
+        "quadrature_evaluations": statistics.map(|stats| stats.evaluations),
+        "notes": notes,
         "seed": params.road_seed,
         "realization_window_s": params.t_end_s,
-        "iso_verdict": fracride::analysis::iso2631::verdict(exact.iso_total_mps2),
+        "iso_verdict": statistics.map(|stats| fracride::analysis::iso2631::verdict(stats.iso_total_mps2)),
         "outputs": rows,
     });
     write_json(out, &json)?;
