@@ -8,7 +8,8 @@ use super::views::{HysteresisSettings, Views};
 use super::View;
 use crate::analysis::benchmark;
 use crate::analysis::csv::{self, Column, Csv};
-use crate::analysis::explore::{non_dominated, GridJob};
+use crate::analysis::explore::batch_file::Body;
+use crate::analysis::explore::{non_dominated, GridJob, Manifest, Shard};
 use crate::analysis::frf::FrfEntry;
 use crate::analysis::hysteresis::hysteresis_loop;
 use crate::analysis::recompute::Analysis;
@@ -213,39 +214,40 @@ fn download(name: &str, bytes: &[u8], mime: &str) -> Result<(), wasm_bindgen::Js
     web_sys::Url::revoke_object_url(&url)
 }
 
-/// The CSV of the map or the trade-off, as `fracride-cli map` and `pareto` write it (what is
-/// computed so far; a point not yet computed has an empty value, and the pareto column is
-/// over the computed designs).
+/// The CSV of the map or the trade-off, as `fracride-cli map` and `pareto` write it, with its
+/// manifest and end line (what is computed so far; a point not yet computed has an empty
+/// value, and the pareto column is over the computed designs).
 pub fn design_space_csv(
     view: View,
     views: &Views,
     params: &Params,
     grids: &mut GridStore,
 ) -> String {
-    let mut text = String::new();
-    let mut line = |row: String| {
-        text.push_str(&row);
-        text.push('\n');
-    };
-    if view == View::Map {
+    let mut file: Vec<u8> = Vec::new();
+    let written = if view == View::Map {
         let Ok(map) = views.map.spec(params, None) else {
-            return text;
+            return String::new();
         };
         let job = GridJob::Map(map.clone());
         grids.want(&job);
         let values = grids.get(&job).expect("wanted above");
-        line(map.csv_header());
-        for ix in 0..map.x.count {
-            for iy in 0..map.y.count {
-                let value = values
-                    .point(ix * map.y.count + iy)
-                    .and_then(|point| point[0]);
-                line(map.csv_row(ix, iy, value));
-            }
-        }
+        Manifest::of_map(&map, Shard::WHOLE)
+            .write(&mut file)
+            .and_then(|()| {
+                let mut body = Body::new(&mut file, &map.csv_header())?;
+                for ix in 0..map.x.count {
+                    for iy in 0..map.y.count {
+                        let value = values
+                            .point(ix * map.y.count + iy)
+                            .and_then(|point| point[0]);
+                        body.row(&map.csv_row(ix, iy, value))?;
+                    }
+                }
+                body.finish()
+            })
     } else {
         let Ok(space) = views.pareto.space(params) else {
-            return text;
+            return String::new();
         };
         let job = GridJob::Designs(space.clone());
         grids.want(&job);
@@ -258,17 +260,65 @@ pub fn design_space_csv(
             })
             .collect();
         let front = non_dominated(&points);
-        line(space.csv_header());
-        for (index, (point, on_front)) in points.iter().zip(front).enumerate() {
-            line(space.csv_row(index, point.as_deref(), on_front));
-        }
-    }
-    text
+        Manifest::of_design_space(&space, Shard::WHOLE)
+            .write(&mut file)
+            .and_then(|()| {
+                let mut body = Body::new(&mut file, &space.csv_header())?;
+                for (index, (point, on_front)) in points.iter().zip(front).enumerate() {
+                    body.row(&space.csv_row(index, point.as_deref(), on_front))?;
+                }
+                body.finish()
+            })
+    };
+    written.expect("writing to memory does not fail");
+    String::from_utf8(file).expect("the rows are UTF-8")
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_map_export_is_the_batch_file_the_cli_writes() {
+        let (views, params) = (Views::default(), Params::default());
+        let map = views.map.spec(&params, None).expect("the default map");
+        let mut grids = GridStore::default();
+        grids.want(&GridJob::Map(map.clone()));
+        loop {
+            let missing = grids.missing();
+            if missing.is_empty() {
+                break;
+            }
+            for (job, start, end) in missing {
+                grids.insert(&job, start, &job.evaluate(start, end), 0.0);
+            }
+        }
+        let csv = design_space_csv(View::Map, &views, &params, &mut grids);
+        let lines: Vec<&str> = csv.lines().collect();
+        assert!(lines[0].starts_with("# fracride map "));
+        assert_eq!(
+            lines[3],
+            format!("# shard 0/1: {0} of {0} rows", map.pixels())
+        );
+        assert_eq!(lines[4], map.csv_header());
+        let rows = &lines[5..lines.len() - 1];
+        assert_eq!(rows.len(), map.pixels());
+        for (item, row) in rows.iter().enumerate() {
+            let (ix, iy) = (item / map.y.count, item % map.y.count);
+            assert_eq!(*row, map.csv_row(ix, iy, map.pixel(ix, iy).ok()));
+        }
+        // FNV-1a over the body, from its definition.
+        let hash = lines[4..lines.len() - 1]
+            .iter()
+            .flat_map(|line| line.bytes().chain(std::iter::once(b'\n')))
+            .fold(0xcbf2_9ce4_8422_2325_u64, |hash, byte| {
+                (hash ^ u64::from(byte)).wrapping_mul(0x0100_0000_01b3)
+            });
+        assert_eq!(
+            lines[lines.len() - 1],
+            format!("# end: {} rows, fnv1a64 {hash:016x}", map.pixels())
+        );
+    }
 
     #[test]
     fn file_names_carry_the_view_and_the_changed_parameters() {

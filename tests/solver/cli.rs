@@ -70,10 +70,15 @@ fn frf_modes_validate_comfort_hysteresis_run() {
         .map(|line| line.split(',').next().unwrap().parse().unwrap())
         .collect();
     assert!(rows.len() > 5, "{} rows", rows.len());
-    assert!(rows.windows(2).all(|w| w[0] < w[1]), "frequencies not increasing");
+    assert!(
+        rows.windows(2).all(|w| w[0] < w[1]),
+        "frequencies not increasing"
+    );
     use fracride::analysis::frf;
     let grid = frf::log_grid(frf::DEFAULT_F_MIN_HZ, frf::DEFAULT_F_MAX_HZ, 5).unwrap();
-    assert!(grid.iter().all(|f| rows.iter().any(|r| (r - f).abs() <= 1e-12 * f)));
+    assert!(grid
+        .iter()
+        .all(|f| rows.iter().any(|r| (r - f).abs() <= 1e-12 * f)));
     let (code, stdout, _) = cli(&["modes"]);
     assert_eq!(code, 0);
     let json: serde_json::Value = serde_json::from_str(&stdout).unwrap();
@@ -569,7 +574,11 @@ fn map_writes_one_row_per_pixel_x_outer_with_the_ends_included() {
         "--log-y",
     ]);
     assert_eq!(code, 0);
-    let lines: Vec<&str> = stdout.lines().collect();
+    // The CSV between the manifest and the end line (comment lines, `#` first).
+    let lines: Vec<&str> = stdout
+        .lines()
+        .filter(|line| !line.starts_with('#'))
+        .collect();
     assert_eq!(lines[0], "speed-kmh,wavelength,zc-amplitude");
     assert_eq!(lines.len(), 1 + 12);
     assert!(lines[1].starts_with("20,0.5,"));
@@ -635,7 +644,10 @@ fn merged_shards_equal_the_unsharded_output_byte_for_byte() {
     ];
     let (code, whole, stderr) = cli(&pareto);
     assert_eq!(code, 0, "{stderr}");
-    let lines: Vec<&str> = whole.lines().collect();
+    let lines: Vec<&str> = whole
+        .lines()
+        .filter(|line| !line.starts_with('#'))
+        .collect();
     assert_eq!(
         lines[0],
         "alpha,h2,h4,awz-rms,tire-load1-rms,travel1-rms,pareto"
@@ -685,6 +697,11 @@ fn bad_maps_exit_2_with_one_line_naming_the_problem() {
             "10000000",
         ),
         (&["map", "--shard", "3/3"][..], "0 ≤ I < N"),
+        (&["map", "--shard", "0/0"][..], "0 ≤ I < N"),
+        (
+            &["map", "--out", "/nonexistent-folder/map.csv"][..],
+            "the folder '/nonexistent-folder' does not exist",
+        ),
         (&["map", "--threads", "0"][..], "[1, 256]"),
         (&["pareto", "--objectives", "awz-rms"][..], "2 or 3"),
         (&["merge"][..], "FILE"),

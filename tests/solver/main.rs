@@ -5,6 +5,7 @@
 mod common;
 
 mod approximation;
+mod batch;
 mod benchmark_3dof;
 mod beyond_paper;
 mod cli;

@@ -392,7 +392,13 @@ fn an_undamped_car_has_no_finite_statistics_anywhere() {
     ]
     .concat());
     assert_eq!(code, 0, "{err}");
-    assert!(out.lines().skip(1).all(|line| line.ends_with(',')), "{out}");
+    assert!(
+        out.lines()
+            .filter(|line| !line.starts_with('#'))
+            .skip(1)
+            .all(|line| line.ends_with(',')),
+        "{out}"
+    );
     assert!(err.contains(&reason), "{err}");
     let (code, out, err) = cli(&[
         &["pareto", "--road", "random", "--design", "alpha:0.5:1:2"][..],
@@ -403,7 +409,10 @@ fn an_undamped_car_has_no_finite_statistics_anywhere() {
     assert_eq!(code, 0, "{err}");
     assert!(err.contains("unbounded"), "{err}");
     assert!(
-        out.lines().skip(1).all(|line| !line.contains("inf")),
+        out.lines()
+            .filter(|line| !line.starts_with('#'))
+            .skip(1)
+            .all(|line| !line.contains("inf")),
         "{out}"
     );
     let (code, out, err) = cli(&[&["equivalent", "--road", "random"][..], &flags].concat());
@@ -443,7 +452,7 @@ fn maps_over_every_order_agree_pixel_by_pixel_with_the_statistics() {
         "--metric",
         "awz-rms",
     ]);
-    for line in out.lines().skip(1) {
+    for line in out.lines().filter(|line| !line.starts_with('#')).skip(1) {
         let fields: Vec<&str> = line.split(',').collect();
         let (_, road, _) = cli(&[
             "road", "--alpha", fields[0], "--h2", fields[1], "--h4", fields[1],

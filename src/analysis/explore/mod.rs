@@ -8,12 +8,14 @@
 //! parameters leave their valid range is an empty value, not a failed map.
 
 mod axis;
+pub mod batch_file;
 mod job;
 mod map;
 mod metric;
 mod pareto;
 
 pub use axis::{Axis, MAX_POINTS};
+pub use batch_file::{Manifest, Shard};
 pub use job::{GridChunk, GridJob};
 pub use map::{MapSpec, MAX_PIXELS};
 pub use metric::{Metric, MetricSpec};

@@ -4,7 +4,8 @@
 use crate::error::CliError;
 use crate::flags::Flags;
 use crate::{
-    bench, comfort, equivalent, explore, frequency, help, hysteresis, response, road, studies,
+    bench, comfort, equivalent, explore, frequency, help, hysteresis, merge, response, road,
+    studies,
 };
 use std::io::Write;
 
@@ -334,7 +335,9 @@ pub const COMMANDS: &[Command] = &[
                   default) or the stationary RMS on the random road (--road random --road-class C).\n\
                   A pixel whose parameters leave their range has an empty value and a note on\n\
                   stderr. Defaults: --x speed-kmh:20:150:128 --y wavelength:0.5:20:128\n\
-                  --metric zc-amplitude. KEY may tie parameters to one value: h2=h4.",
+                  --metric zc-amplitude. KEY may tie parameters to one value: h2=h4. Comment\n\
+                  lines (#) before and after the rows name the run and the shard and end with\n\
+                  a checksum (read with pandas' comment='#'); see docs/batch.md.",
         operand: None,
         model_flags: true,
         flags: &[
@@ -345,6 +348,7 @@ pub const COMMANDS: &[Command] = &[
             Flag::switch("log-y", "space y evenly in log(value)"),
             Flag::value("threads", "N", "threads, [1, 256], default: every core"),
             Flag::value("shard", "I/N", "compute the rows I, I+N, I+2N, … only (merge joins them)"),
+            Flag::value("out", "FILE", "write FILE (renamed into place when complete), not stdout"),
             Flag::switch("list-metrics", "every metric with its unit and road, instead"),
         ],
         run: explore::map_csv,
@@ -364,6 +368,7 @@ pub const COMMANDS: &[Command] = &[
             Flag::value("objectives", "M1,M2[,M3]", "the metrics to minimise"),
             Flag::value("threads", "N", "threads, [1, 256], default: every core"),
             Flag::value("shard", "I/N", "compute the designs I, I+N, … only (merge joins them)"),
+            Flag::value("out", "FILE", "write FILE (renamed into place when complete), not stdout"),
         ],
         run: explore::pareto_csv,
     },
@@ -371,11 +376,15 @@ pub const COMMANDS: &[Command] = &[
         name: "merge",
         summary: "the shards of one map or pareto run as one CSV, equal to the unsharded run",
         details: "The files may be given in any order; a pareto merge recomputes the pareto column\n\
-                  over all designs.",
+                  over all designs. It refuses (exit 2, one line per problem) files of different\n\
+                  runs, a shard given twice or missing, and a truncated or changed file.",
         operand: Some("FILE…"),
         model_flags: false,
-        flags: &[],
-        run: explore::merge_csv,
+        flags: &[
+            Flag::value("out", "FILE", "write FILE (renamed into place when complete), not stdout"),
+            Flag::switch("allow-partial", "merge without the missing shards: their rows empty"),
+        ],
+        run: merge::merge_csv,
     },
     Command {
         name: "study",

@@ -2,17 +2,19 @@
 //! the shards of a batch scheduler's job array.
 //!
 //! A map's CSV has one row per pixel, x outer, `KEYX,KEYY,METRIC`; a design grid's one row per
-//! design: its parameters, its objectives and `pareto` (1 on the non-dominated front). Shard
-//! `I/N` computes every N-th row from row I, so `merge` can restore the whole table by the
-//! rows' own coordinates, in any order of its files.
+//! design: its parameters, its objectives and `pareto` (1 on the non-dominated front). Both
+//! are batch files (`batch`): a manifest before the rows, an end line with a checksum after.
+//! Shard `I/N` computes every N-th row from row I, and `merge` joins the shards.
 
+use crate::batch::{take_shard, Output};
 use crate::error::CliError;
 use crate::flags::{closest, Flags};
+use fracride::analysis::explore::batch_file::Body;
 use fracride::analysis::explore::{
-    non_dominated, Axis, DesignSpace, ExploreError, MapSpec, Metric, PixelError,
+    non_dominated, Axis, DesignSpace, ExploreError, Manifest, MapSpec, Metric, PixelError, Shard,
 };
-use fracride::{InRangeParams, ParamId, PARAMS};
-use std::io::{BufRead, Write};
+use fracride::{InRangeParams, PARAMS};
+use std::io::Write;
 use std::sync::atomic::{AtomicUsize, Ordering};
 use std::sync::Mutex;
 
@@ -37,33 +39,6 @@ const NOTES_SHOWN: usize = 10;
 
 /// The most threads `--threads` accepts.
 const MAX_THREADS: usize = 256;
-
-/// `--shard I/N`: this job computes the rows `I, I+N, I+2N, …`.
-#[derive(Clone, Copy, Debug)]
-struct Shard {
-    index: usize,
-    count: usize,
-}
-
-impl Shard {
-    fn parse(flags: &mut Flags) -> Result<Self, CliError> {
-        let Some(text) = flags.take_text("shard") else {
-            return Ok(Self { index: 0, count: 1 });
-        };
-        let bad = || {
-            CliError::usage(format!(
-                "--shard = '{text}': expected I/N with 0 ≤ I < N, N ≥ 1 (e.g. 3/16)"
-            ))
-        };
-        let (index, count) = text.split_once('/').ok_or_else(bad)?;
-        let index: usize = index.trim().parse().map_err(|_| bad())?;
-        let count: usize = count.trim().parse().map_err(|_| bad())?;
-        if count == 0 || index >= count {
-            return Err(bad());
-        }
-        Ok(Self { index, count })
-    }
-}
 
 fn threads(flags: &mut Flags) -> Result<usize, CliError> {
     let range = format!("[1, {MAX_THREADS}]");
@@ -170,11 +145,8 @@ fn list_metrics(out: &mut dyn Write) -> Result<(), CliError> {
     Ok(())
 }
 
-/// `map`: CSV `KEYX,KEYY,METRIC`, one row per pixel, x outer, endpoints included.
-pub fn map_csv(flags: &mut Flags, out: &mut dyn Write) -> Result<(), CliError> {
-    if flags.switch("list-metrics") {
-        return list_metrics(out);
-    }
+/// The map that `map`'s flags describe (also read back from a batch file's manifest).
+pub fn map_spec(flags: &mut Flags) -> Result<MapSpec, CliError> {
     let x = flags
         .take_text("x")
         .unwrap_or_else(|| "speed-kmh:20:150:128".into());
@@ -188,23 +160,27 @@ pub fn map_csv(flags: &mut Flags, out: &mut dyn Write) -> Result<(), CliError> {
             .take_text("metric")
             .unwrap_or_else(|| "zc-amplitude".into()),
     )?;
-    let shard = Shard::parse(flags)?;
+    Ok(MapSpec::new(x, y, metric, base_params(flags)?)?)
+}
+
+/// `map`: CSV `KEYX,KEYY,METRIC`, one row per pixel, x outer, endpoints included.
+pub fn map_csv(flags: &mut Flags, out: &mut dyn Write) -> Result<(), CliError> {
+    if flags.switch("list-metrics") {
+        return list_metrics(out);
+    }
+    let map = map_spec(flags)?;
+    let shard = take_shard(flags)?;
     let threads = threads(flags)?;
-    let map = MapSpec::new(x, y, metric, base_params(flags)?)?;
-    writeln!(
-        out,
-        "{},{},{}",
-        map.x.name(),
-        map.y.name(),
-        metric.spec().key
-    )?;
+    let mut output = Output::take(flags, out)?;
+    Manifest::of_map(&map, shard).write(output.writer())?;
+    let mut body = Body::new(output.writer(), &map.csv_header())?;
     let mut notes = Notes::default();
     let ny = map.y.count;
     // Whole columns (one x) go to a thread; the shard's pixels of each column are computed.
-    let held = |ix: usize| (0..ny).filter(move |iy| (ix * ny + iy) % shard.count == shard.index);
+    let held = |ix: usize| (0..ny).filter(move |iy| shard.holds(ix * ny + iy));
     in_parallel(
         map.x.count,
-        Shard { index: 0, count: 1 },
+        Shard::WHOLE,
         threads,
         |ix| map.column(ix, held(ix)),
         |ix, values| {
@@ -217,17 +193,19 @@ pub fn map_csv(flags: &mut Flags, out: &mut dyn Write) -> Result<(), CliError> {
                         error,
                     );
                 }
-                writeln!(out, "{}", map.csv_row(ix, iy, value.as_ref().ok().copied()))?;
+                body.row(&map.csv_row(ix, iy, value.as_ref().ok().copied()))?;
             }
             Ok(())
         },
     )?;
+    body.finish()?;
+    output.finish()?;
     notes.finish();
     Ok(())
 }
 
-/// `pareto`: one row per design, its parameters, its objectives and `pareto`.
-pub fn pareto_csv(flags: &mut Flags, out: &mut dyn Write) -> Result<(), CliError> {
+/// The design grid that `pareto`'s flags describe (also read back from a manifest).
+pub fn design_space(flags: &mut Flags) -> Result<DesignSpace, CliError> {
     let designs = flags.take_all("design");
     let designs = if designs.is_empty() {
         vec![
@@ -249,10 +227,15 @@ pub fn pareto_csv(flags: &mut Flags, out: &mut dyn Write) -> Result<(), CliError
         .split(',')
         .map(metric)
         .collect::<Result<Vec<_>, _>>()?;
-    let shard = Shard::parse(flags)?;
+    Ok(DesignSpace::new(axes, objectives, base_params(flags)?)?)
+}
+
+/// `pareto`: one row per design, its parameters, its objectives and `pareto`.
+pub fn pareto_csv(flags: &mut Flags, out: &mut dyn Write) -> Result<(), CliError> {
+    let space = design_space(flags)?;
+    let shard = take_shard(flags)?;
     let threads = threads(flags)?;
-    let space = DesignSpace::new(axes, objectives, base_params(flags)?)?;
-    writeln!(out, "{}", space.csv_header())?;
+    let mut output = Output::take(flags, out)?;
     let mut rows: Vec<(usize, Result<Vec<f64>, PixelError>)> = Vec::new();
     in_parallel(
         space.count(),
@@ -269,154 +252,18 @@ pub fn pareto_csv(flags: &mut Flags, out: &mut dyn Write) -> Result<(), CliError
         .map(|(_, value)| value.as_ref().ok().cloned())
         .collect();
     let front = non_dominated(&points);
+    Manifest::of_design_space(&space, shard).write(output.writer())?;
+    let mut body = Body::new(output.writer(), &space.csv_header())?;
     let mut notes = Notes::default();
     for ((design, value), on_front) in rows.iter().zip(front) {
         if let Err(error) = value {
             notes.note(|| format!("design {design}"), error);
         }
         let objectives = value.as_ref().ok().map(Vec::as_slice);
-        writeln!(out, "{}", space.csv_row(*design, objectives, on_front))?;
+        body.row(&space.csv_row(*design, objectives, on_front))?;
     }
+    body.finish()?;
+    output.finish()?;
     notes.finish();
-    Ok(())
-}
-
-/// One CSV file being merged: its header and its rows, read as they are needed.
-struct ShardFile {
-    name: String,
-    lines: std::io::Lines<std::io::BufReader<std::fs::File>>,
-    header: String,
-}
-
-fn open_shard(name: &str) -> Result<ShardFile, CliError> {
-    let file = std::fs::File::open(name)
-        .map_err(|error| CliError::usage(format!("cannot read {name}: {error}")))?;
-    let mut lines = std::io::BufReader::new(file).lines();
-    let header = match lines.next() {
-        Some(line) => line.map_err(|error| CliError::runtime(format!("{name}: {error}")))?,
-        None => {
-            return Err(CliError::usage(format!(
-                "{name} is empty: not a map or pareto CSV"
-            )))
-        }
-    };
-    Ok(ShardFile {
-        name: name.to_owned(),
-        lines,
-        header,
-    })
-}
-
-/// The coordinates that order a row: the leading `keys` numeric cells.
-fn row_key(file: &str, line: &str, keys: usize) -> Result<Vec<f64>, CliError> {
-    line.split(',')
-        .take(keys)
-        .map(|cell| {
-            cell.parse::<f64>().map_err(|_| {
-                CliError::usage(format!(
-                    "{file}: '{line}' does not start with {keys} numbers"
-                ))
-            })
-        })
-        .collect()
-}
-
-fn compare(a: &[f64], b: &[f64]) -> std::cmp::Ordering {
-    a.iter()
-        .zip(b)
-        .map(|(x, y)| x.total_cmp(y))
-        .find(|ordering| ordering.is_ne())
-        .unwrap_or(std::cmp::Ordering::Equal)
-}
-
-/// `merge`: the shards of one `map` or `pareto` run, as the unsharded run writes it.
-pub fn merge_csv(flags: &mut Flags, out: &mut dyn Write) -> Result<(), CliError> {
-    let names = flags.operands();
-    if names.is_empty() {
-        return Err(CliError::usage(
-            "merge needs the shards' files: fracride-cli merge FILE…",
-        ));
-    }
-    let mut files = names
-        .iter()
-        .map(|name| open_shard(name))
-        .collect::<Result<Vec<_>, _>>()?;
-    let header = files[0].header.clone();
-    if let Some(other) = files.iter().find(|file| file.header != header) {
-        return Err(CliError::usage(format!(
-            "{} has the header '{}', {} has '{header}': not shards of one run",
-            other.name, other.header, files[0].name
-        )));
-    }
-    let columns: Vec<&str> = header.split(',').collect();
-    writeln!(out, "{header}")?;
-    if columns.last() == Some(&"pareto") {
-        let designs = columns
-            .iter()
-            .take_while(|column| ParamId::from_key(column).is_some())
-            .count();
-        let objectives = columns.len() - 1 - designs;
-        let mut rows: Vec<(Vec<f64>, Vec<String>)> = Vec::new();
-        for file in &mut files {
-            for line in file.lines.by_ref() {
-                let line =
-                    line.map_err(|error| CliError::runtime(format!("{}: {error}", file.name)))?;
-                let key = row_key(&file.name, &line, designs)?;
-                let cells: Vec<String> = line.split(',').map(str::to_owned).collect();
-                if cells.len() != columns.len() {
-                    return Err(CliError::usage(format!(
-                        "{}: '{line}' has {} cells, the header {}",
-                        file.name,
-                        cells.len(),
-                        columns.len()
-                    )));
-                }
-                rows.push((key, cells));
-            }
-        }
-        rows.sort_by(|a, b| compare(&a.0, &b.0));
-        let points: Vec<Option<Vec<f64>>> = rows
-            .iter()
-            .map(|(_, cells)| {
-                cells[designs..designs + objectives]
-                    .iter()
-                    .map(|cell| cell.parse::<f64>().ok())
-                    .collect()
-            })
-            .collect();
-        for ((_, cells), on_front) in rows.iter().zip(non_dominated(&points)) {
-            let mut cells = cells.clone();
-            *cells.last_mut().expect("a pareto row has cells") = u8::from(on_front).to_string();
-            writeln!(out, "{}", cells.join(","))?;
-        }
-        return Ok(());
-    }
-    // A map: each shard is in order already, so a k-way merge streams them.
-    let mut heads: Vec<Option<(Vec<f64>, String)>> = Vec::with_capacity(files.len());
-    let next = |file: &mut ShardFile| -> Result<Option<(Vec<f64>, String)>, CliError> {
-        match file.lines.next() {
-            None => Ok(None),
-            Some(line) => {
-                let line =
-                    line.map_err(|error| CliError::runtime(format!("{}: {error}", file.name)))?;
-                Ok(Some((row_key(&file.name, &line, 2)?, line)))
-            }
-        }
-    };
-    for file in &mut files {
-        heads.push(next(file)?);
-    }
-    loop {
-        let smallest = heads
-            .iter()
-            .enumerate()
-            .filter_map(|(i, head)| head.as_ref().map(|(key, _)| (i, key)))
-            .min_by(|a, b| compare(a.1, b.1))
-            .map(|(i, _)| i);
-        let Some(i) = smallest else { break };
-        let (_, line) = heads[i].take().expect("chosen among the present");
-        writeln!(out, "{line}")?;
-        heads[i] = next(&mut files[i])?;
-    }
     Ok(())
 }

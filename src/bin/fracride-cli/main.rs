@@ -7,6 +7,7 @@
 
 #![forbid(unsafe_code)]
 
+mod batch;
 mod bench;
 mod comfort;
 mod commands;
@@ -17,6 +18,7 @@ mod flags;
 mod frequency;
 mod help;
 mod hysteresis;
+mod merge;
 mod output;
 mod response;
 mod road;
