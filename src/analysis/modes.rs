@@ -55,10 +55,21 @@ pub fn mode_name(dof: Dof) -> &'static str {
     }
 }
 
+/// A mode whose damping ratio is below this in size is undamped: its root is on the imaginary
+/// axis to within rounding. The transfer near it is formed to about `ε/ζ` relative, so below
+/// `1e−9` no digit of a quantity that grows as `1/ζ` (a mean square, a decay time) could be
+/// trusted.
+pub const UNDAMPED_ZETA: f64 = 1e-9;
+
 impl Mode {
     /// The root as a complex number.
     pub fn root(&self) -> Complex64 {
         Complex64::new(self.s[0], self.s[1])
+    }
+
+    /// Whether the mode is undamped: `|ζ|` below [`UNDAMPED_ZETA`].
+    pub fn is_undamped(&self) -> bool {
+        self.zeta.abs() < UNDAMPED_ZETA
     }
 }
 

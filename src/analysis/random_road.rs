@@ -23,10 +23,9 @@ use std::f64::consts::TAU;
 /// one's error estimate is below this share of its value (an RMS to half of it).
 pub const RELATIVE_TOLERANCE: f64 = 1e-10;
 
-/// A mode whose damping ratio is below this, with its frequency in the road's band, makes the
-/// statistics unbounded: the transfer there is formed to about `ε/ζ` relative, so below
-/// `1e−9` no digit of the mean square, which grows as `1/ζ`, could be trusted.
-pub const UNDAMPED_ZETA: f64 = 1e-9;
+/// A mode that is undamped ([`UNDAMPED_ZETA`]) with its frequency in the road's band makes the
+/// statistics unbounded.
+pub use crate::analysis::modes::UNDAMPED_ZETA;
 
 /// The most integrand evaluations of one set of statistics (the paper's car takes about a
 /// thousand, a mode of ζ = 1e−6 a few thousand).

@@ -9,7 +9,7 @@
 use crate::analysis::comfort::{comfort, Comfort, DEFAULT_WINDOW_S};
 use crate::analysis::frf::{self, Frf, FrfError, FrfPeak};
 use crate::analysis::iso2631::IsoComfort;
-use crate::analysis::modes::{natural_frequencies, Mode};
+use crate::analysis::modes::{mode_name, natural_frequencies, Mode};
 use crate::analysis::outputs::{derived_series, TireContact};
 use crate::analysis::random_road::{
     random_statistics, realization_resolution_note, realization_response, StatisticsResult,
@@ -121,6 +121,8 @@ pub enum NoteKind {
     /// The random road's realization cannot resolve a resonance narrower than the spacing of
     /// its harmonics.
     CoarseRealization,
+    /// A mode is undamped: once excited it never decays.
+    Undamped,
 }
 
 /// A note on a result: its kind and a sentence (lower case, no final full stop, so that it
@@ -300,6 +302,7 @@ impl Analyzer {
             .collect();
         let seeds: Vec<f64> = frf_peaks.iter().flatten().map(|peak| peak.f_hz).collect();
         let modes = natural_frequencies(params, &seeds);
+        notes.extend(undamped_note(&modes));
         let after_frf = clock.now_ms();
 
         let comfort = comfort(&response, params, DEFAULT_WINDOW_S, (0.0, params.t_end_s));
@@ -409,4 +412,27 @@ fn result_notes(
         });
     }
     notes
+}
+
+/// The note on the undamped modes, if there are any: what ζ = 0 means for the response.
+fn undamped_note(modes: &[Mode]) -> Option<Note> {
+    let undamped: Vec<String> = modes
+        .iter()
+        .filter(|mode| mode.is_undamped())
+        .map(|mode| format!("{} ({:.3} Hz)", mode_name(mode.dominant), mode.f_n_hz))
+        .collect();
+    let (last, rest) = undamped.split_last()?;
+    let (names, is, decays) = if rest.is_empty() {
+        (format!("the {last} mode"), "is", "it never decays")
+    } else {
+        let names = format!("the {} and {last} modes", rest.join(", "));
+        (names, "are", "they never decay")
+    };
+    Some(Note {
+        kind: NoteKind::Undamped,
+        text: format!(
+            "{names} {is} undamped (ζ = 0): once excited {decays}, and a road that drives \
+             one at its frequency makes the response grow without bound"
+        ),
+    })
 }

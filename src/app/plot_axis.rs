@@ -338,7 +338,11 @@ pub fn axis_labels(
 /// A number with four significant digits (trailing zeros dropped), in scientific notation when
 /// very small or large: `3.889`, `0.3`, `22741`, `1.5e-5`.
 pub fn format_value(value: f64) -> String {
-    if value == 0.0 || !value.is_finite() {
+    if value == 0.0 {
+        // Never "-0".
+        return "0".to_owned();
+    }
+    if !value.is_finite() {
         return format!("{value}");
     }
     let magnitude = value.abs().log10().floor() as i32;

@@ -26,7 +26,7 @@ pub fn slowest_settle(analysis: &Analysis) -> Option<(f64, &'static str)> {
     analysis
         .modes
         .iter()
-        .filter(|mode| mode.zeta > 0.0 && mode.f_n_hz > 0.0)
+        .filter(|mode| !mode.is_undamped() && mode.zeta > 0.0 && mode.f_n_hz > 0.0)
         .map(|mode| {
             (
                 settle_time_s(mode.zeta, mode.f_n_hz),
@@ -99,6 +99,8 @@ pub enum WarningKind {
     Unbounded,
     /// The random road's realization cannot resolve a narrow resonance.
     CoarseRealization,
+    /// A mode is undamped: its response never decays.
+    Undamped,
 }
 
 impl WarningKind {
@@ -112,6 +114,7 @@ impl WarningKind {
                 | Self::ShortWindow
                 | Self::NotSettled
                 | Self::Unbounded
+                | Self::Undamped
         )
     }
 
@@ -127,6 +130,7 @@ impl WarningKind {
             Self::Shocks => "Note, shocks",
             Self::Unbounded => "Unbounded response",
             Self::CoarseRealization => "Note, realization too coarse",
+            Self::Undamped => "Undamped mode",
         }
     }
 }
@@ -226,6 +230,7 @@ pub fn warnings(analysis: &Analysis) -> Vec<Warning> {
             NoteKind::Shocks => WarningKind::Shocks,
             NoteKind::Unbounded => WarningKind::Unbounded,
             NoteKind::CoarseRealization => WarningKind::CoarseRealization,
+            NoteKind::Undamped => WarningKind::Undamped,
         };
         found.push(Warning {
             kind,

@@ -2,7 +2,8 @@
 //! it compiles and links once: `kittest` drives the controls and views, `teaching` the URL
 //! state, the shared cursor, presets and guided experiments, `equivalent` the viscous
 //! comparison, `explore` the map and the trade-off, `fonts` the font subsets' coverage,
-//! `scrolling` the views' scrolling, `worker` the recomputes off the UI thread.
+//! `scrolling` the views' scrolling, `undamped` a car without damping in words, `worker` the
+//! recomputes off the UI thread.
 
 #![cfg(feature = "app")]
 
@@ -12,6 +13,7 @@ mod fonts;
 mod kittest;
 mod scrolling;
 mod teaching;
+mod undamped;
 mod worker;
 
 /// The app in a laptop-sized window, its first frames run, stepping at most `max_steps` per

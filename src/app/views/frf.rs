@@ -6,7 +6,7 @@ use super::channels::symbol;
 use super::layout::in_columns;
 use super::run::{current_and_pinned, Run};
 use crate::analysis::frf::FrfEntry;
-use crate::analysis::modes::mode_name;
+use crate::analysis::modes::{mode_name, Mode};
 use crate::analysis::recompute::Analysis;
 use crate::app::drawn_plots::record_plot;
 use crate::app::playback::Playback;
@@ -358,6 +358,25 @@ pub fn settle_time_s(zeta: f64, f_n_hz: f64) -> f64 {
     3.0 / (zeta * 2.0 * std::f64::consts::PI * f_n_hz)
 }
 
+/// A mode's ζ as the tables show it: 0 for an undamped mode (never a negative zero or the
+/// rounding's sign).
+pub fn zeta_text(mode: &Mode) -> String {
+    if mode.is_undamped() {
+        "0".to_owned()
+    } else {
+        format_value(mode.zeta)
+    }
+}
+
+/// A mode's decay time 3/(ζ ω_n) as the tables show it, "∞ (undamped)" for an undamped mode.
+pub fn settle_time_text(mode: &Mode) -> String {
+    if mode.is_undamped() {
+        "∞ (undamped)".to_owned()
+    } else {
+        format_value(settle_time_s(mode.zeta, mode.f_n_hz))
+    }
+}
+
 fn modes_table(ui: &mut Ui, analysis: &Analysis, run_name: &str) {
     ui.label(RichText::new(format!("Complex natural frequencies ({run_name})")).strong());
     egui::Grid::new("modes").striped(true).show(ui, |ui| {
@@ -369,8 +388,8 @@ fn modes_table(ui: &mut Ui, analysis: &Analysis, run_name: &str) {
             ui.label(mode_name(mode.dominant));
             ui.label(format_value(mode.f_n_hz));
             ui.label(format_value(mode.f_d_hz));
-            ui.label(format_value(mode.zeta));
-            ui.label(format_value(settle_time_s(mode.zeta, mode.f_n_hz)));
+            ui.label(zeta_text(mode));
+            ui.label(settle_time_text(mode));
             ui.end_row();
         }
     });

@@ -2,6 +2,7 @@
 //! changes (a root locus), and the selected mode's shape drawn on the half car.
 
 use super::central_view::CentralView;
+use super::frf::zeta_text;
 use super::layout::in_columns;
 use super::run::Run;
 use crate::analysis::modes::{mode_name, root_locus, LocusPoint, Mode};
@@ -116,7 +117,7 @@ impl CentralView for ModesView {
                         "Shape of the {} mode: f_d = {} Hz, ζ = {} (body, axles and springs; deflections exaggerated)",
                         mode_name(mode.dominant),
                         format_value(mode.f_d_hz),
-                        format_value(mode.zeta)
+                        zeta_text(mode)
                     ));
                     let time = if self.animate {
                         column.ctx().request_repaint();
@@ -307,7 +308,7 @@ fn modes_table(ui: &mut Ui, modes: &[Mode]) {
                 ui.label(RichText::new(mode_name(mode.dominant)).color(mode_color(mode.dominant)));
                 ui.label(format_value(mode.f_n_hz));
                 ui.label(format_value(mode.f_d_hz));
-                ui.label(format_value(mode.zeta));
+                ui.label(zeta_text(mode));
                 for [re, im] in mode.shape {
                     ui.label(format!(
                         "{}, {}°",
