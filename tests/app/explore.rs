@@ -85,6 +85,39 @@ fn the_map_fills_and_a_click_sets_both_parameters() {
 }
 
 #[test]
+fn a_click_on_a_map_sets_its_axes_parameters_without_recomputing_it() {
+    let mut harness = harness(View::Map);
+    // A random-road map: hundreds of milliseconds of computing, over several frames.
+    harness
+        .state_mut()
+        .apply_link("view=map&map=alpha:0.1:1:48,h2:500:20000:48,awz-rms");
+    harness.run_steps(2);
+    until_computed(&mut harness);
+    let plot = drawn_plots(&harness.ctx)
+        .into_iter()
+        .find(|plot| plot.name == "map")
+        .expect("the map is drawn");
+    click(&mut harness, plot.rect.center());
+    let params = *harness.state().params();
+    assert!((params.alpha - 0.55).abs() < 0.05, "{}", params.alpha);
+    assert!((params.h2 - 10_250.0).abs() < 1500.0, "{}", params.h2);
+    for _ in 0..3 {
+        harness.run_steps(1);
+        assert!(harness
+            .query_all_by_label_contains("48×48 points")
+            .next()
+            .is_some());
+        assert!(
+            harness
+                .query_all_by_label_contains("points — computing")
+                .next()
+                .is_none(),
+            "the click restarted the map"
+        );
+    }
+}
+
+#[test]
 fn a_map_link_restores_its_settings_and_a_bad_one_says_why() {
     let mut harness = harness(View::Map);
     harness

@@ -18,14 +18,15 @@ pub struct MapSpec {
     pub y: Axis,
     /// What each pixel shows.
     pub metric: Metric,
-    /// Every parameter not on an axis (its road profile is the metric's road).
+    /// Every parameter not on an axis (its road profile is the metric's road); the axes'
+    /// parameters at their first values.
     pub base: InRangeParams,
 }
 
 impl MapSpec {
     /// A map, checked: the axes share no parameter, at most [`MAX_PIXELS`] pixels, the metric
     /// on `base`'s road. (The axes' values lie in their parameters' ranges, so every pixel's
-    /// parameters do.)
+    /// parameters do.) The axes' parameters in `base` are set to their first values.
     ///
     /// # Errors
     /// The first check that fails.
@@ -46,6 +47,12 @@ impl MapSpec {
             });
         }
         check_road(&[metric], &base)?;
+        // Every pixel sets the axes' parameters, so their values in `base` do not matter: one
+        // value for them makes two maps that differ only there one map (a click on the map,
+        // which sets both, does not make a new one; shards of such runs merge).
+        let mut base = base;
+        x.apply(&mut base, x.from);
+        y.apply(&mut base, y.from);
         Ok(Self { x, y, metric, base })
     }
 

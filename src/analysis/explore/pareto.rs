@@ -11,7 +11,7 @@ pub struct DesignSpace {
     pub axes: Vec<Axis>,
     /// The objectives, each minimised.
     pub objectives: Vec<Metric>,
-    /// Every parameter not on an axis.
+    /// Every parameter not on an axis; the axes' parameters at their first values.
     pub base: InRangeParams,
 }
 
@@ -49,6 +49,12 @@ impl DesignSpace {
             });
         }
         check_road(&objectives, &base)?;
+        // As for a map: every design sets the axes' parameters, so one value for them in
+        // `base` makes loading a design keep the grid.
+        let mut base = base;
+        for axis in &axes {
+            axis.apply(&mut base, axis.from);
+        }
         Ok(Self {
             axes,
             objectives,
