@@ -3,12 +3,17 @@
 //!
 //! The paper plots a "time-dependent" a_v and its maximum without naming the averaging; here
 //! it is the running RMS over the preceding `window_s` seconds (1 s by default, the
-//! integration time of ISO 2631-1's running RMS), over `[0, t]` while `t` is shorter than the
-//! window.
+//! integration time of ISO 2631-1's running RMS). While `t` is shorter than the window it
+//! depends on where the record starts ([`start_of_record`]): on the sinusoid and the bump
+//! the car starts at rest, so the mean is over `[0, t]` (the paper's figures and the
+//! reproduced maxima); on the random road the record is a window into a stationary ride, and
+//! a mean over a few samples would be an artefact (the largest value of the record, at the
+//! first sample), so the signal counts as zero before `t = 0` and the mean is over the whole
+//! window, as ISO 2631-1's running RMS does.
 
 use crate::analysis::response::Response;
 use crate::model::half_car::{Derivative, Dof};
-use crate::model::params::Params;
+use crate::model::params::{Params, RoadProfile};
 use crate::numerics::signal::{cumulative_integral, running_rms_of, RecordStart};
 
 /// The running RMS window, s.
@@ -43,6 +48,15 @@ pub fn combined_acceleration_squared(response: &Response, params: &Params) -> Ve
         .collect()
 }
 
+/// What the running a_v is while the window is not yet filled: the mean so far for a record
+/// that starts at rest (sinusoid, bump), zero before the record on the random road.
+pub fn start_of_record(road: RoadProfile) -> RecordStart {
+    match road {
+        RoadProfile::Random => RecordStart::ZeroBefore,
+        RoadProfile::Sine | RoadProfile::Bump => RecordStart::AverageSoFar,
+    }
+}
+
 /// a_v of `response`: running RMS over `window_s`, its maximum, and the overall RMS over
 /// `interval_s` (clamped to the record; trapezoidal integration throughout).
 pub fn comfort(
@@ -59,7 +73,7 @@ pub fn comfort(
         &squared,
         dt,
         window_s,
-        RecordStart::AverageSoFar,
+        start_of_record(params.road_profile),
     )
     .collect();
     let (max_index, max_av) =

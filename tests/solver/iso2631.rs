@@ -1,5 +1,6 @@
 //! ISO 2631-1 weightings against the standard's own tables (Table 3: Wk, Wd; Table 4: We),
-//! which list the band-limited weighting factors ×1000 at the one-third-octave frequencies.
+//! which list the band-limited weighting factors ×1000 at the one-third-octave frequencies;
+//! and the running RMS of the paper's a_v on the random road, against its definition.
 
 use fracride::analysis::iso2631::Weighting;
 use num_complex::Complex64;
@@ -165,4 +166,60 @@ fn spot_values() {
     assert!((Weighting::Wk.gain(1.0) - 0.482).abs() < 2e-3);
     assert!((Weighting::Wk.gain(6.3) - 1.054).abs() < 5e-3);
     assert!((Weighting::Wd.gain(2.0) - 0.890).abs() < 5e-3);
+}
+
+/// On the random road the record is a window into a stationary ride: the paper's running a_v
+/// counts the signal as zero before t = 0 (ISO 2631-1's running RMS), so its first values are
+/// no artefact of a mean over a few samples. Class D at 100 km/h gave 6.2 m/s² at t = 0.005 s
+/// against an overall RMS of 1.9 when the mean was over [0, t].
+#[test]
+fn the_running_av_on_a_random_road_has_no_start_up_artefact() {
+    use fracride::analysis::recompute::Analyzer;
+    use fracride::model::half_car::Dof;
+    use fracride::{Derivative, Params, RoadClass, RoadProfile};
+    let params = Params {
+        road_profile: RoadProfile::Random,
+        road_class: RoadClass::D,
+        speed_kmh: 100.0,
+        ..Params::default()
+    };
+    let analysis = Analyzer::new().analyze(&params).unwrap();
+    let comfort = &analysis.comfort;
+    let response = &analysis.response;
+    let pitch = response.series(Dof::Pitch, Derivative::Acceleration);
+    let bounce = response.series(Dof::Bounce, Derivative::Acceleration);
+    let squared: Vec<f64> = pitch
+        .iter()
+        .zip(bounce)
+        .map(|(p, z)| (1.4 * 1.0 * p).powi(2) + z.powi(2))
+        .collect();
+    // The running RMS from its definition: the trapezoidal integral of the squares over the
+    // preceding second, zero before the record, divided by one second.
+    let dt = params.dt_s;
+    let window = (1.0 / dt).round() as usize;
+    for k in (0..squared.len()).step_by(37) {
+        let first = k.saturating_sub(window);
+        let integral: f64 = (first..k)
+            .map(|j| 0.5 * (squared[j] + squared[j + 1]) * dt)
+            .sum();
+        let expected = (integral / (window as f64 * dt)).sqrt();
+        let got = comfort.running_av_mps2[k];
+        assert!(
+            (got - expected).abs() <= 1e-9 * expected.max(1e-12),
+            "t = {} s: {got} against {expected}",
+            k as f64 * dt
+        );
+    }
+    assert_eq!(comfort.running_av_mps2[0], 0.0);
+    assert!(
+        comfort.max_av_mps2 < 2.0 * comfort.overall_rms_mps2,
+        "max {} against overall RMS {}",
+        comfort.max_av_mps2,
+        comfort.overall_rms_mps2
+    );
+    assert!(
+        comfort.max_at_s >= 0.5,
+        "the maximum at {} s",
+        comfort.max_at_s
+    );
 }

@@ -11,6 +11,7 @@ use crate::app::plot_axis::{max_abs, AxisKind, Scale};
 use crate::app::plot_util::{
     format_value, hover_label, legend_row, plot, LegendEntry, Swatch, EXCITATION_COLOR,
 };
+use crate::RoadProfile;
 use egui::{RichText, Ui};
 use egui_plot::{Line, MarkerShape, Points};
 
@@ -47,8 +48,12 @@ fn comfort_ui(
 ) {
     if let Some(run) = runs.iter().find(|run| !run.ghost) {
         let params = run.analysis.params;
+        let start = match params.road_profile {
+            RoadProfile::Random => "zero before t = 0, as ISO 2631's running RMS: the record is a window into a stationary ride",
+            RoadProfile::Sine | RoadProfile::Bump => "over [0, t] while t is shorter: the car starts at rest",
+        };
         ui.label(format!(
-            "a_v = sqrt(kx² (L θ'')² + kz² zc''²), kx = {}, kz = {}, L = {} m, running RMS over the preceding {} s (no frequency weighting, as in the paper).",
+            "a_v = sqrt(kx² (L θ'')² + kz² zc''²), kx = {}, kz = {}, L = {} m, running RMS over the preceding {} s ({start}; no frequency weighting, as in the paper).",
             format_value(params.comfort_kx),
             format_value(params.comfort_kz),
             format_value(params.comfort_length_m),

@@ -6,6 +6,7 @@ use crate::output::write_json;
 use crate::response::{full_damped_response, FullResponse};
 use fracride::analysis::comfort;
 use fracride::analysis::iso2631::{IsoComfort, WeightedChannel, COMFORT_SCALE};
+use fracride::numerics::signal::RecordStart;
 use std::io::Write;
 
 /// `comfort`: the running a_v and overall RMS over an interval, or the ISO evaluation.
@@ -69,6 +70,10 @@ pub fn comfort_json(flags: &mut Flags, out: &mut dyn Write) -> Result<(), CliErr
         "overall_rms_mps2": value.overall_rms_mps2,
         "interval_s": [value.interval_s.0, value.interval_s.1],
         "running_window_s": value.window_s,
+        "running_start": match comfort::start_of_record(params.road_profile) {
+            RecordStart::ZeroBefore => "zero-before",
+            RecordStart::AverageSoFar => "mean-so-far",
+        },
         "weighting": "none (paper eq. 31): a_v = sqrt(kx^2 (L theta'')^2 + kz^2 zc''^2)",
     });
     write_json(out, &json)?;
