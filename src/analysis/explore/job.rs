@@ -60,11 +60,12 @@ impl GridJob {
         }
     }
 
-    /// Points per chunk: about 50 ms of work in the browser for a random-road chunk (a point
-    /// evaluates the car at one to three thousand frequencies) and under 10 ms for a steady-state one (a point solves
-    /// once). Each chunk's reply is taken in by the page between its frames, so fewer, larger
-    /// chunks keep the worker busy while the page draws; a recompute asked for meanwhile waits
-    /// behind one chunk at most.
+    /// Points per chunk: about 130 ms of work in the browser for a random-road chunk (a point
+    /// evaluates the car at one to three thousand frequencies) and under 10 ms for a
+    /// steady-state one (a point solves once). Each chunk's reply is taken in by the page
+    /// between its frames, so fewer, larger chunks keep the fill from waiting on frames (a
+    /// 32 × 32 random-road map in 128-point chunks took 2.0 s to fill for 0.54 s of
+    /// computing); a recompute asked for meanwhile waits behind one chunk at most.
     pub fn chunk_points(&self) -> usize {
         let random = match self {
             Self::Map(map) => map.metric.is_random(),
@@ -72,7 +73,7 @@ impl GridJob {
             Self::Point { metrics, .. } => metrics.iter().any(|m| m.is_random()),
         };
         if random {
-            128
+            256
         } else {
             16384
         }
