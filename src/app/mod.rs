@@ -445,6 +445,14 @@ impl FracrideApp {
                 self.views
                     .explore_ui(self.view, ui, &self.params, current.as_deref(), grids);
             if let Some(params) = chosen {
+                // A point of a random-road map or trade-off stands for the car on that road.
+                if params.road_profile != self.params.road_profile {
+                    self.teaching.show_message(format!(
+                        "Road profile set to {} (was {}): the values you clicked are computed on it",
+                        params.road_profile.label(),
+                        self.params.road_profile.label()
+                    ));
+                }
                 self.params = params;
             }
             return;

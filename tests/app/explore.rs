@@ -187,4 +187,12 @@ fn the_trade_off_draws_its_front_and_a_click_loads_a_design() {
     assert_ne!(after, before);
     assert_eq!(after.h2, after.h4, "the pair is set together");
     assert_eq!(after.k2_n_per_m, after.k4_n_per_m);
+    // The default trade-off is on the random road, the app starts on the sinusoid: it says so.
+    assert_eq!(before.road_profile, fracride::RoadProfile::Sine);
+    assert_eq!(after.road_profile, fracride::RoadProfile::Random);
+    harness.run_steps(1);
+    assert!(harness
+        .query_all_by_label_contains("Road profile set to random (ISO 8608) (was sinusoid (paper))")
+        .next()
+        .is_some());
 }
