@@ -20,8 +20,9 @@ use crate::Params;
 const VALIDATION_WINDOW: (f64, f64) = (50.0, 0.01);
 
 /// A short stem for file names: `fracride-time-alpha-0.7_speed-kmh-100`, or
-/// `fracride-time-paper-default` for the defaults.
-pub fn file_stem(view: View, params: &Params) -> String {
+/// `fracride-time-paper-default` for the defaults, then what else the export holds (`held`:
+/// `sweep-alpha`, `pinned`, `viscous equivalent`, as words made file-name safe).
+pub fn file_stem(view: View, params: &Params, held: &[String]) -> String {
     let view_slug: String = view
         .label()
         .to_lowercase()
@@ -35,6 +36,15 @@ pub fn file_stem(view: View, params: &Params) -> String {
         state.replace('=', "-").replace('&', "_")
     };
     let mut stem = format!("fracride-{view_slug}-{state}");
+    for part in held {
+        let slug: String = part
+            .to_lowercase()
+            .chars()
+            .map(|c| if c.is_ascii_alphanumeric() { c } else { '-' })
+            .collect();
+        stem.push('_');
+        stem.push_str(slug.trim_matches('-'));
+    }
     // File systems limit names to 255 bytes; a link of every parameter is longer.
     stem.truncate(160);
     stem
@@ -323,7 +333,7 @@ mod tests {
     #[test]
     fn file_names_carry_the_view_and_the_changed_parameters() {
         assert_eq!(
-            file_stem(View::Time, &Params::default()),
+            file_stem(View::Time, &Params::default(), &[]),
             "fracride-time-paper-default"
         );
         let params = Params {
@@ -332,8 +342,22 @@ mod tests {
             ..Params::default()
         };
         assert_eq!(
-            file_stem(View::Frf, &params),
+            file_stem(View::Frf, &params, &[]),
             "fracride-frf-alpha-0.7_speed-kmh-100"
+        );
+        // A sweep with a pinned run, a compared viscous equivalent: named after what it holds.
+        let held = ["sweep-alpha".to_owned(), "pinned".to_owned()];
+        assert_eq!(
+            file_stem(View::Frf, &Params::default(), &held),
+            "fracride-frf-paper-default_sweep-alpha_pinned"
+        );
+        assert_eq!(
+            file_stem(
+                View::Frf,
+                &Params::default(),
+                &["viscous equivalent".to_owned()]
+            ),
+            "fracride-frf-paper-default_viscous-equivalent"
         );
     }
 }

@@ -518,10 +518,26 @@ impl FracrideApp {
             }
             Request::ExportCsv => self.export_csv(),
             Request::SavePng => {
-                let name = format!("{}.png", export::file_stem(self.view, &self.params));
+                let name = format!("{}.png", self.file_stem());
                 self.teaching.request_screenshot(ctx, name);
             }
         }
+    }
+
+    /// The name of an export of what the view shows: the view and the parameters, then the
+    /// sweep and the compared or pinned run if they are drawn (`…_sweep-alpha_pinned`).
+    fn file_stem(&self) -> String {
+        let mut held = Vec::new();
+        if !self.view.explores() {
+            if self.sweep.enabled {
+                held.push(format!("sweep-{}", self.sweep.param.spec().key));
+            }
+            let runs = self.results.runs(self.ghost.as_deref(), &self.sweep);
+            if let Some(ghost) = runs.iter().find(|run| run.ghost) {
+                held.push(ghost.name.clone());
+            }
+        }
+        export::file_stem(self.view, &self.params, &held)
     }
 
     fn export_csv(&mut self) {
@@ -536,7 +552,7 @@ impl FracrideApp {
         } else {
             export::view_csv(self.view, &named, &self.views.hysteresis.settings)
         };
-        let name = format!("{}.csv", export::file_stem(self.view, &self.params));
+        let name = format!("{}.csv", self.file_stem());
         let outcome = export::save(&name, csv.as_bytes(), "text/csv");
         self.teaching
             .show_message(outcome.unwrap_or_else(|error| error));
