@@ -51,15 +51,17 @@ pub fn file_stem(view: View, params: &Params, held: &[String]) -> String {
 }
 
 /// The CSV of what `view` draws, in the columns of [`crate::analysis::csv`]: the runs'
-/// columns (each suffixed `@run` when there are several), one row per sample, empty cells
-/// where a run has fewer samples. The hysteresis and validation views export their own data.
+/// columns (each suffixed `@run` when there are several, see [`run_tag`]), one row per
+/// sample, empty cells where a run has fewer samples. The hysteresis and validation views
+/// export their own data.
 pub fn view_csv(view: View, runs: &[(&str, &Analysis)], hysteresis: &HysteresisSettings) -> String {
     let several = runs.len() > 1;
     let mut columns: Vec<Column> = Vec::new();
     for (name, analysis) in runs {
+        let tag = run_tag(name);
         let of_run = |column: Column| {
             if several {
-                column.of_run(name)
+                column.of_run(&tag)
             } else {
                 column
             }
@@ -86,6 +88,21 @@ pub fn view_csv(view: View, runs: &[(&str, &Analysis)], hysteresis: &HysteresisS
         _ => {}
     }
     Csv(&columns).to_string()
+}
+
+/// A run's legend name as a column suffix: a swept value alone (`α = 0.3` → `0.3`,
+/// `k2 = k4 = 15000 N/m` → `15000`), other names in lower case with hyphens for spaces
+/// (`viscous equivalent` → `viscous-equivalent`); never a comma.
+pub fn run_tag(name: &str) -> String {
+    let tag = match name.rsplit_once(" = ") {
+        Some((_, value)) => value.split_whitespace().next().unwrap_or(value).to_owned(),
+        None => name
+            .to_lowercase()
+            .split_whitespace()
+            .collect::<Vec<_>>()
+            .join("-"),
+    };
+    tag.replace(',', ";")
 }
 
 /// The columns one run contributes to `view`'s CSV (none for the views that export data of
@@ -328,6 +345,28 @@ mod tests {
             lines[lines.len() - 1],
             format!("# end: {} rows, fnv1a64 {hash:016x}", map.pixels())
         );
+    }
+
+    #[test]
+    fn several_runs_suffix_their_columns_with_a_short_tag() {
+        assert_eq!(run_tag("α = 0.3"), "0.3");
+        assert_eq!(run_tag("k2 = k4 = 15000 N/m"), "15000");
+        assert_eq!(run_tag("pinned"), "pinned");
+        assert_eq!(run_tag("viscous equivalent"), "viscous-equivalent");
+        let analysis = crate::analysis::recompute::Analyzer::new()
+            .analyze(&Params {
+                t_end_s: 1.0,
+                ..Params::default()
+            })
+            .unwrap();
+        let csv = view_csv(
+            View::Time,
+            &[("pinned", &analysis), ("α = 0.3", &analysis)],
+            &HysteresisSettings::default(),
+        );
+        let header = csv.lines().next().unwrap();
+        assert!(header.contains(",zc_m@pinned,"), "{header}");
+        assert!(header.contains(",zc_m@0.3,"), "{header}");
     }
 
     #[test]
