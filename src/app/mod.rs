@@ -182,6 +182,11 @@ impl FracrideApp {
     fn apply_study(&mut self, request: StudyRequest) {
         match request {
             StudyRequest::Study(study) => {
+                // A study draws its own four runs: a pinned run or a compared equivalent left
+                // from before would be drawn among them as if it were part of it.
+                self.equivalent.enabled = false;
+                self.results.ghost_name = "";
+                self.pin(None);
                 self.params = study.params(0, self.params.rear_input);
                 self.sweep.enabled = true;
                 self.sweep.param = study.swept[0];

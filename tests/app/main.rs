@@ -2,8 +2,8 @@
 //! it compiles and links once: `kittest` drives the controls and views, `teaching` the URL
 //! state, the shared cursor, presets and guided experiments, `equivalent` the viscous
 //! comparison, `explore` the map and the trade-off, `fonts` the font subsets' coverage,
-//! `scrolling` the views' scrolling, `undamped` a car without damping in words, `worker` the
-//! recomputes off the UI thread.
+//! `scrolling` the views' scrolling, `study_start` a study without what came before,
+//! `undamped` a car without damping in words, `worker` the recomputes off the UI thread.
 
 #![cfg(feature = "app")]
 
@@ -12,6 +12,7 @@ mod explore;
 mod fonts;
 mod kittest;
 mod scrolling;
+mod study_start;
 mod teaching;
 mod undamped;
 mod worker;
