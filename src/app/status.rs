@@ -5,6 +5,9 @@
 //! to each run's full sentence) instead of one paragraph per run: four runs' paragraphs would
 //! take the views' space. Alarms (the numbers may be wrong) are drawn in the warning colour;
 //! notes (the numbers are right, but say something the model leaves out) in the normal one.
+//!
+//! About 600 lines, kept together: the warnings' kinds, their sentences and their grouping
+//! over a sweep's runs are one list, read and extended in one place.
 
 use super::plot_util::format_value;
 use super::views::settle_time_s;

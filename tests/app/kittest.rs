@@ -1,6 +1,9 @@
 //! The app, headless (egui_kittest without a GPU): it starts on the paper's default case,
 //! reacts to its sliders and typed values, refuses out-of-range values without moving any
 //! control, renders every view and sweeps.
+//!
+//! About 700 lines of short tests over one harness; the other subjects have modules of their
+//! own (see `main.rs`).
 
 use egui::accesskit::Role;
 use egui_kittest::kittest::{NodeT as _, Queryable as _};

@@ -2,6 +2,8 @@
 //! sweep and the pin; every kind of malformed entry; the note about them, short and out of the
 //! way), the shared time cursor, presets and guided experiments, in the headless
 //! app where a widget is involved.
+//!
+//! About 750 lines: the URL state's malformed entries are many, each a test of a few lines.
 
 use egui::accesskit::Role;
 use egui_kittest::kittest::{NodeT as _, Queryable as _};

@@ -1,4 +1,5 @@
-//! The import graph between the files of the library, read from their source.
+//! The import graph between the files of the library, read from their source. About 650
+//! lines: the path resolver and the rules it checks are read together.
 //!
 //! Every `use` declaration and every path in code (`crate::…`, `super::…`, `self::…`, or from
 //! a submodule's name) is resolved to

@@ -90,36 +90,31 @@ fn default_steady_map() -> Result<MapSpec, CliError> {
     )?)
 }
 
-/// `awz-rms` over α 0.1–1 × h2 500–20000 N·s^α/m on a class C road, 32×32.
-fn default_random_map() -> Result<MapSpec, CliError> {
+/// `awz-rms` over the axes `x` × `y` on a class C road.
+fn class_c_awz_map(x: &str, y: &str) -> Result<MapSpec, CliError> {
     let base = Params {
         road_profile: RoadProfile::Random,
         road_class: RoadClass::C,
         ..Params::default()
     };
     Ok(MapSpec::new(
-        Axis::parse("alpha:0.1:1:32", false)?,
-        Axis::parse("h2:500:20000:32", false)?,
+        Axis::parse(x, false)?,
+        Axis::parse(y, false)?,
         Metric::AwzRms,
         base.check_ranges()?,
     )?)
+}
+
+/// `awz-rms` over α 0.1–1 × h2 500–20000 N·s^α/m on a class C road, 32×32.
+fn default_random_map() -> Result<MapSpec, CliError> {
+    class_c_awz_map("alpha:0.1:1:32", "h2:500:20000:32")
 }
 
 /// `awz-rms` over α 0.05–1 × h2 = h4 100–2000 N·s^α/m on a class C road, 32×32: its corner
 /// of low order and light damping holds modes of ζ down to about 1e−4, which the
 /// quadrature resolves with panels of their width.
 fn lightly_damped_random_map() -> Result<MapSpec, CliError> {
-    let base = Params {
-        road_profile: RoadProfile::Random,
-        road_class: RoadClass::C,
-        ..Params::default()
-    };
-    Ok(MapSpec::new(
-        Axis::parse("alpha:0.05:1:32", false)?,
-        Axis::parse("h2=h4:100:2000:32", false)?,
-        Metric::AwzRms,
-        base.check_ranges()?,
-    )?)
+    class_c_awz_map("alpha:0.05:1:32", "h2=h4:100:2000:32")
 }
 
 /// The wall time of one whole map on this thread, ms (every pixel must have a value).
