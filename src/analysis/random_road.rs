@@ -148,7 +148,7 @@ fn statistics_with(
     let in_band = |f_hz: f64| (v * low..=v * high).contains(&f_hz);
     if let Some(mode) = modes
         .iter()
-        .filter(|mode| in_band(mode.f_d_hz) && mode.zeta.abs() < UNDAMPED_ZETA)
+        .filter(|mode| in_band(mode.f_d_hz) && mode.is_undamped())
         .min_by(|x, y| x.f_d_hz.total_cmp(&y.f_d_hz))
     {
         return Err(Unbounded {
