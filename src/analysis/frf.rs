@@ -250,7 +250,7 @@ impl Frf {
 
 /// Maximises a unimodal `f` on `[lo, hi]` by golden-section search (to 1e−9 relative in the
 /// abscissa, far below the 4 digits a peak frequency is shown with).
-fn golden_max(f: impl Fn(f64) -> f64, mut lo: f64, mut hi: f64) -> (f64, f64) {
+pub(crate) fn golden_max(f: impl Fn(f64) -> f64, mut lo: f64, mut hi: f64) -> (f64, f64) {
     let ratio = (5.0_f64.sqrt() - 1.0) / 2.0;
     let mut x1 = hi - ratio * (hi - lo);
     let mut x2 = lo + ratio * (hi - lo);

@@ -167,12 +167,16 @@ pub struct LocusPoint {
     pub modes: Vec<Mode>,
 }
 
-/// How the roots move as one parameter (α, β, or any other of [`ParamId`]) steps through
-/// `values`: a root locus. Every step seeds Newton with the previous step's roots as well as
-/// the undamped modes, so that each root is followed continuously.
+/// How the roots move as the parameters `ids` (one, or several tied to one value, such as
+/// `k2` and `k4`) step together through `values`: a root locus. Every step seeds Newton with
+/// the previous step's roots as well as the undamped modes, so that each root is followed
+/// continuously. Only the parameters' ranges are checked (the roots need no time grid).
+///
+/// # Errors
+/// The first value that puts a parameter outside its valid range.
 pub fn root_locus(
     params: &Params,
-    id: ParamId,
+    ids: &[ParamId],
     values: &[f64],
 ) -> Result<Vec<LocusPoint>, ParamError> {
     let mut previous: Vec<Complex64> = Vec::new();
@@ -180,8 +184,10 @@ pub fn root_locus(
         .iter()
         .map(|&value| {
             let mut stepped = *params;
-            stepped.set(id, value);
-            let car = HalfCar::new(stepped.validate()?.params());
+            for &id in ids {
+                stepped.set(id, value);
+            }
+            let car = HalfCar::new(stepped.check_ranges()?.params());
             let roots = roots_from(&car, &previous);
             previous = roots.clone();
             Ok(LocusPoint {

@@ -86,14 +86,14 @@ impl Derived {
 /// The static load of a tire, N: its share of the body's weight (by the lever rule) plus its
 /// axle's weight. A dynamic load beyond it lifts the wheel, which the linear model ignores.
 pub fn static_tire_load_n(params: &Params, wheel: Wheel) -> f64 {
-    let wheelbase = params.a_m + params.b_m;
+    let body = params.loaded_body();
+    let wheelbase = body.a_m + body.b_m;
     match wheel {
         Wheel::Front => {
-            GRAVITY_MPS2
-                * (params.body_mass_kg * params.b_m / wheelbase + params.front_axle_mass_kg)
+            GRAVITY_MPS2 * (body.mass_kg * body.b_m / wheelbase + params.front_axle_mass_kg)
         }
         Wheel::Rear => {
-            GRAVITY_MPS2 * (params.body_mass_kg * params.a_m / wheelbase + params.rear_axle_mass_kg)
+            GRAVITY_MPS2 * (body.mass_kg * body.a_m / wheelbase + params.rear_axle_mass_kg)
         }
     }
 }
@@ -252,8 +252,9 @@ pub fn derived_series(response: &Response, params: &Params) -> [Vec<f64>; 4] {
     let series = |dof, derivative| response.series(dof, derivative);
     let displacement = Derivative::Displacement;
     let acceleration = Derivative::Acceleration;
-    let (a, b) = (params.a_m, params.b_m);
-    let (m, inertia) = (params.body_mass_kg, params.inertia_kgm2);
+    let body = params.loaded_body();
+    let (a, b) = (body.a_m, body.b_m);
+    let (m, inertia) = (body.mass_kg, body.inertia_kgm2);
     let (zc, theta) = (
         series(Dof::Bounce, displacement),
         series(Dof::Pitch, displacement),
@@ -396,6 +397,7 @@ pub(crate) fn derived_receptances(
     let tire_front = params.k1_n_per_m + params.h1 * powers.s_beta;
     let tire_rear = params.k3_n_per_m + params.h3 * powers.s_beta;
     let own = |wheel: usize, own_wheel: usize| if wheel == own_wheel { 1.0 } else { 0.0 };
+    let body = params.loaded_body();
     let mut out = [Complex64::new(0.0, 0.0); 8];
     for (wheel, column) in h.iter().enumerate() {
         let (zc, theta) = (column[Dof::Bounce as usize], column[Dof::Pitch as usize]);
@@ -403,8 +405,8 @@ pub(crate) fn derived_receptances(
             column[Dof::FrontAxle as usize],
             column[Dof::RearAxle as usize],
         );
-        out[wheel] = zc - params.a_m * theta - z1;
-        out[2 + wheel] = zc + params.b_m * theta - z2;
+        out[wheel] = zc - body.a_m * theta - z1;
+        out[2 + wheel] = zc + body.b_m * theta - z2;
         out[4 + wheel] = -tire_front * (z1 - own(wheel, 0));
         out[6 + wheel] = -tire_rear * (z2 - own(wheel, 1));
     }

@@ -78,7 +78,9 @@ pub fn simulate_stepped(
     let w_one: Vec<f64> = scheme.weights(1.0, 3).iter().map(|w| w / h).collect();
     let w_two: Vec<f64> = scheme.weights(2.0, 5).iter().map(|w| w / (h * h)).collect();
 
-    let (a, b) = (params.a_m, params.b_m);
+    // The geometry of the loaded body, as `HalfCar` takes it.
+    let body = params.loaded_body();
+    let (a, b) = (body.a_m, body.b_m);
     let (k1, k2, k3, k4) = (
         params.k1_n_per_m,
         params.k2_n_per_m,

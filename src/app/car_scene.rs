@@ -174,7 +174,8 @@ impl Scene {
         exaggeration: f64,
         legend_inside: bool,
     ) -> Self {
-        let (a_m, b_m) = (params.a_m, params.b_m);
+        let body = params.loaded_body();
+        let (a_m, b_m) = (body.a_m, body.b_m);
         let car_length_m = a_m + b_m + 2.0 * OVERHANG_M + 2.0 * ROAD_MARGIN_M;
         let (low_m, high_m) = range.vertical_extent_m(a_m, b_m, exaggeration);
         let low_m = low_m - GROUND_BELOW_M;

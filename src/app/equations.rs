@@ -35,13 +35,15 @@ pub fn substituted(params: &Params) -> Vec<String> {
             n(params.rear_delay_s())
         ),
     };
-    vec![
-        format!("{} zc'' + F2 + F4 = 0", n(params.body_mass_kg)),
+    // The body with its payload: the loaded mass, inertia and axle distances.
+    let body = params.loaded_body();
+    let mut lines = vec![
+        format!("{} zc'' + F2 + F4 = 0", n(body.mass_kg)),
         format!(
             "{} θ'' − {} F2 + {} F4 = 0",
-            n(params.inertia_kgm2),
-            n(params.a_m),
-            n(params.b_m)
+            n(body.inertia_kgm2),
+            n(body.a_m),
+            n(body.b_m)
         ),
         format!("{} z1'' − F2 + F1 = 0", n(params.front_axle_mass_kg)),
         format!("{} z2'' − F4 + F3 = 0", n(params.rear_axle_mass_kg)),
@@ -67,8 +69,8 @@ pub fn substituted(params: &Params) -> Vec<String> {
         ),
         format!(
             "zc1 = zc − {} θ,  zc2 = zc + {} θ",
-            n(params.a_m),
-            n(params.b_m)
+            n(body.a_m),
+            n(body.b_m)
         ),
         format!(
             "z01 = {} sin({} t)    (v = {} m/s, l = {} m, f = v/l = {} Hz)",
@@ -79,7 +81,17 @@ pub fn substituted(params: &Params) -> Vec<String> {
             n(params.excitation_hz())
         ),
         rear,
-    ]
+    ];
+    if params.payload_kg > 0.0 {
+        lines.push(format!(
+            "loaded body: m + m_p = {} + {} kg, x_c = m_p x_p / (m + m_p) = {} m, I' = I + m x_c² + m_p (x_p − x_c)² = {} kg·m², a' = a − x_c, b' = b + x_c",
+            n(params.body_mass_kg),
+            n(params.payload_kg),
+            n(body.com_shift_m),
+            n(body.inertia_kgm2),
+        ));
+    }
+    lines
 }
 
 /// The panel's contents.

@@ -179,7 +179,9 @@ fn run_columns(view: View, analysis: &Analysis) -> Vec<Column> {
             }
             columns
         }
-        View::Hysteresis | View::Validation | View::Map | View::Pareto => Vec::new(),
+        View::Hysteresis | View::Validation | View::Map | View::Pareto | View::Payload => {
+            Vec::new()
+        }
     }
 }
 

@@ -6,8 +6,8 @@ use crate::analysis::explore::{GridChunk, GridJob};
 use std::collections::{BTreeMap, VecDeque};
 
 /// How many maps and grids are kept: the map and its coarse preview, the trade-off and its
-/// current design, and a few recent settings of each.
-const CAPACITY: usize = 8;
+/// current design, the root locus, the load sweep, and a few recent settings of each.
+const CAPACITY: usize = 10;
 
 /// One job's values so far.
 #[derive(Clone, Debug, PartialEq)]
@@ -200,6 +200,9 @@ impl GridStore {
                     GridJob::Map(_) => "map",
                     GridJob::Designs(_) => "design grid",
                     GridJob::Point { .. } => continue,
+                    GridJob::Locus { .. } => "root locus",
+                    GridJob::Load { .. } => "load sweep",
+                    GridJob::Steps { .. } => "step responses",
                 };
                 log_line(&format!(
                     "fracride: {kind} of {} points complete in {:.0} ms over {} frames \

@@ -69,7 +69,7 @@ use std::sync::Arc;
 use studies_view::{LoadedStudy, StudyRequest};
 use teach::{Request, Teaching};
 use url_state::LinkState;
-use views::{drawing_order, Views};
+use views::{drawing_order, ViewContext, Views};
 
 /// How the app was started.
 #[derive(Clone, Debug, Default, PartialEq, Eq)]
@@ -474,15 +474,24 @@ impl FracrideApp {
             ..
         } = self;
         let cursor = &mut teaching.playback;
+        // The store is taken out while the runs borrow the results, and put back after.
+        let mut grids = std::mem::take(&mut results.engine.grids);
         let runs = drawing_order(results.runs(ghost.as_deref(), sweep));
         if runs.is_empty() && view.draws_runs() {
             ui.label("No valid result yet: see the status line.");
-            return;
+        } else {
+            views.comfort.sweep = sweep_points;
+            if let Some(central) = views.get_mut(*view) {
+                let mut context = ViewContext {
+                    runs: &runs,
+                    cursor,
+                    grids: &mut grids,
+                };
+                central.ui(ui, &mut context);
+            }
         }
-        views.comfort.sweep = sweep_points;
-        if let Some(central) = views.get_mut(*view) {
-            central.ui(ui, &runs, cursor);
-        }
+        drop(runs);
+        results.engine.grids = grids;
     }
 }
 

@@ -234,7 +234,7 @@ impl Teaching {
     /// Whether the car strip goes above `view`: a view of the half car's runs, but not the
     /// modal view, which animates its own half car.
     pub fn car_strip_shown(&self, view: View) -> bool {
-        self.car_shown && view.draws_runs() && view != View::Modes
+        self.car_shown && view.draws_runs() && !matches!(view, View::Modes | View::Payload)
     }
 
     /// The car on the road driven by `analysis` (named `run_name` when it is one of several).

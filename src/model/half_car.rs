@@ -205,13 +205,14 @@ where
 impl HalfCar {
     /// Assembles the matrices of `params` (not validated here: see [`Params::validate`]).
     pub fn new(params: &Params) -> Self {
-        let (a, b) = (params.a_m, params.b_m);
+        let body = params.loaded_body();
+        let (a, b) = (body.a_m, body.b_m);
         Self {
             alpha: params.alpha,
             beta: params.beta,
             mass: Vector4::new(
-                params.body_mass_kg,
-                params.inertia_kgm2,
+                body.mass_kg,
+                body.inertia_kgm2,
                 params.front_axle_mass_kg,
                 params.rear_axle_mass_kg,
             ),

@@ -177,7 +177,7 @@ pub fn weighted_accelerations(
 ) -> [Complex64; 3] {
     let [wk, wd, we] = weightings;
     [
-        wk * (bounce - params.seat_offset_m * pitch),
+        wk * (bounce - params.loaded_seat_offset_m() * pitch),
         wd * (params.comfort_length_m * pitch),
         we * pitch,
     ]

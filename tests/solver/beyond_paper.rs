@@ -391,7 +391,7 @@ fn mode_shapes_are_null_vectors_and_the_locus_is_continuous() {
     }
     let values: Vec<f64> = (0..=20).map(|k| 0.3 + 0.035 * k as f64).collect();
     assert_eq!(*values.last().unwrap(), 1.0);
-    let locus = root_locus(&params, ParamId::Alpha, &values).unwrap();
+    let locus = root_locus(&params, &[ParamId::Alpha], &values).unwrap();
     for step in locus.windows(2) {
         let (before, after) = (&step[0].modes, &step[1].modes);
         assert_eq!(before.len(), 4, "four modes at α = {}", step[0].value);

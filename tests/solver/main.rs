@@ -17,6 +17,7 @@ mod hysteresis;
 mod integer_order;
 mod iso2631;
 mod layering;
+mod load;
 mod paper_claims;
 mod proptest_params;
 mod random_road_exact;

@@ -1,7 +1,12 @@
 //! A batch of points to evaluate, cut into chunks that a compute worker answers one at a time:
-//! a map's pixels, a design grid's designs, or one parameter set's objectives.
+//! a map's pixels, a design grid's designs, one parameter set's objectives, a root locus or a
+//! load sweep.
 
-use super::{evaluate_metrics, DesignSpace, MapSpec, Metric, PixelError};
+use super::{evaluate_metrics, Axis, DesignSpace, MapSpec, Metric, PixelError};
+use crate::analysis::load::{load_sweep, LoadModel, LoadPoint};
+use crate::analysis::modes::{root_locus, Mode};
+use crate::analysis::sdof::Sdof;
+use crate::model::half_car::Dof;
 use crate::model::params::InRangeParams;
 
 /// What is evaluated, point by point.
@@ -18,6 +23,113 @@ pub enum GridJob {
         /// The metrics, all on its road.
         metrics: Vec<Metric>,
     },
+    /// The roots as the axis' parameters step through its values, [`LOCUS_VALUES`] per
+    /// point (see [`locus_roots`]); one chunk, since each step starts from the one before.
+    Locus {
+        /// The car.
+        params: InRangeParams,
+        /// What varies.
+        axis: Axis,
+    },
+    /// The three models' ride at each payload of the axis, [`LOAD_VALUES`] per point (see
+    /// [`load_points`]); one chunk.
+    Load {
+        /// The car (its payload is replaced by the axis' values).
+        params: InRangeParams,
+        /// The payloads: an axis of `payload`.
+        payloads: Axis,
+    },
+    /// Unit-step responses of single masses on fractional elements, each on its own time
+    /// scale ([`Sdof::time_scale_rad_s`]): point `i` is the scaled time
+    /// `scaled_end · i / (count − 1)`, one value per element; one chunk.
+    Steps {
+        /// The elements with their masses.
+        elements: Vec<Sdof>,
+        /// The end of the scaled time axis (`ω t`).
+        scaled_end: f64,
+        /// Samples of each response, at least 2.
+        count: usize,
+    },
+}
+
+/// The most roots a locus point holds (the half car has four modes).
+const LOCUS_ROOTS: usize = 4;
+
+/// Values per point of a locus: for each of [`LOCUS_ROOTS`] roots `Re s`, `Im s` and the
+/// index of its dominant degree of freedom in [`Dof::ALL`], `None` past the roots found.
+pub const LOCUS_VALUES: usize = 3 * LOCUS_ROOTS;
+
+/// Values of one model at one payload of a load sweep, in [`LoadPoint`]'s order.
+const LOAD_QUANTITIES: usize = 6;
+
+/// Values per point of a load sweep: [`LOAD_QUANTITIES`] for each of [`LoadModel::ALL`].
+pub const LOAD_VALUES: usize = LOAD_QUANTITIES * LoadModel::ALL.len();
+
+/// A locus point's values (see [`LOCUS_VALUES`]).
+fn locus_values(modes: &[Mode]) -> Vec<Option<f64>> {
+    (0..LOCUS_ROOTS)
+        .flat_map(|k| match modes.get(k) {
+            Some(mode) => [
+                Some(mode.s[0]),
+                Some(mode.s[1]),
+                Some(mode.dominant as usize as f64),
+            ],
+            None => [None; 3],
+        })
+        .collect()
+}
+
+/// The roots of one locus point from its values: `(s, dominant)` each.
+pub fn locus_roots(values: &[Option<f64>]) -> Vec<([f64; 2], Dof)> {
+    values
+        .chunks_exact(3)
+        .filter_map(|root| match root {
+            [Some(re), Some(im), Some(dof)] => {
+                Dof::ALL.get(*dof as usize).map(|&dof| ([*re, *im], dof))
+            }
+            _ => None,
+        })
+        .collect()
+}
+
+/// A load point's values for every model (see [`LOAD_VALUES`]).
+fn load_values(points: &[LoadPoint]) -> Vec<Option<f64>> {
+    points
+        .iter()
+        .flat_map(|p| {
+            [
+                p.bounce_zeta,
+                p.bounce_fn_hz,
+                p.pitch_zeta,
+                p.pitch_fn_hz,
+                p.bounce_peak,
+                p.bump_overshoot,
+            ]
+        })
+        .collect()
+}
+
+/// The models' points at `payload_kg` from a load sweep's values, in [`LoadModel::ALL`]
+/// order.
+pub fn load_points(payload_kg: f64, values: &[Option<f64>]) -> Vec<(LoadModel, LoadPoint)> {
+    LoadModel::ALL
+        .iter()
+        .zip(values.chunks_exact(LOAD_QUANTITIES))
+        .map(|(&model, v)| {
+            (
+                model,
+                LoadPoint {
+                    payload_kg,
+                    bounce_zeta: v[0],
+                    bounce_fn_hz: v[1],
+                    pitch_zeta: v[2],
+                    pitch_fn_hz: v[3],
+                    bounce_peak: v[4],
+                    bump_overshoot: v[5],
+                },
+            )
+        })
+        .collect()
 }
 
 /// The values of a run of points and, for those without one, why.
@@ -31,8 +143,22 @@ pub struct GridChunk {
 
 impl GridChunk {
     fn push(&mut self, point: usize, outcome: Result<Vec<f64>, PixelError>, per_point: usize) {
+        self.push_partial(
+            point,
+            outcome.map(|v| v.into_iter().map(Some).collect()),
+            per_point,
+        );
+    }
+
+    /// As [`Self::push`], for points whose values may each be missing.
+    fn push_partial(
+        &mut self,
+        point: usize,
+        outcome: Result<Vec<Option<f64>>, PixelError>,
+        per_point: usize,
+    ) {
         match outcome {
-            Ok(values) => self.values.extend(values.into_iter().map(Some)),
+            Ok(values) => self.values.extend(values),
             Err(error) => {
                 self.values.extend(std::iter::repeat_n(None, per_point));
                 self.gaps.push((point, error.to_string()));
@@ -48,6 +174,9 @@ impl GridJob {
             Self::Map(map) => map.pixels(),
             Self::Designs(space) => space.count(),
             Self::Point { .. } => 1,
+            Self::Locus { axis, .. } => axis.count,
+            Self::Load { payloads, .. } => payloads.count,
+            Self::Steps { count, .. } => *count,
         }
     }
 
@@ -57,6 +186,9 @@ impl GridJob {
             Self::Map(_) => 1,
             Self::Designs(space) => space.objectives.len(),
             Self::Point { metrics, .. } => metrics.len(),
+            Self::Locus { .. } => LOCUS_VALUES,
+            Self::Load { .. } => LOAD_VALUES,
+            Self::Steps { elements, .. } => elements.len(),
         }
     }
 
@@ -68,6 +200,9 @@ impl GridJob {
     /// computing); a recompute asked for meanwhile waits behind one chunk at most.
     pub fn chunk_points(&self) -> usize {
         let random = match self {
+            Self::Locus { .. } | Self::Load { .. } | Self::Steps { .. } => {
+                return self.count().max(1)
+            }
             Self::Map(map) => map.metric.is_random(),
             Self::Designs(space) => space.objectives.iter().any(|m| m.is_random()),
             Self::Point { metrics, .. } => metrics.iter().any(|m| m.is_random()),
@@ -110,6 +245,59 @@ impl GridJob {
             Self::Point { params, metrics } => {
                 if start < end {
                     chunk.push(0, evaluate_metrics(params, metrics), per_point);
+                }
+            }
+            Self::Locus { params, axis } => {
+                let values: Vec<f64> = (0..axis.count).map(|i| axis.value(i)).collect();
+                match root_locus(params, &axis.keys, &values) {
+                    Ok(points) => {
+                        for (index, point) in points.iter().enumerate().take(end).skip(start) {
+                            chunk.push_partial(index, Ok(locus_values(&point.modes)), per_point);
+                        }
+                    }
+                    Err(error) => {
+                        for index in start..end {
+                            chunk.push(index, Err(error.clone().into()), per_point);
+                        }
+                    }
+                }
+            }
+            Self::Load { params, payloads } => {
+                let values: Vec<f64> = (start..end).map(|i| payloads.value(i)).collect();
+                match load_sweep(params, &values) {
+                    Ok(curves) => {
+                        for (k, index) in (start..end).enumerate() {
+                            let points: Vec<LoadPoint> =
+                                curves.iter().map(|curve| curve.points[k]).collect();
+                            chunk.push_partial(index, Ok(load_values(&points)), per_point);
+                        }
+                    }
+                    Err(error) => {
+                        for index in start..end {
+                            chunk.push(index, Err(PixelError::Load(error.clone())), per_point);
+                        }
+                    }
+                }
+            }
+            Self::Steps {
+                elements,
+                scaled_end,
+                count,
+            } => {
+                let steps = count.saturating_sub(1).max(1) as f64;
+                let responses: Vec<Vec<f64>> = elements
+                    .iter()
+                    .map(|element| {
+                        let t_end = scaled_end / element.time_scale_rad_s();
+                        element
+                            .step_response(t_end, t_end / steps)
+                            .map(|samples| samples.into_iter().map(|(_, x)| x).collect())
+                            .unwrap_or_default()
+                    })
+                    .collect();
+                for index in start..end {
+                    let values = responses.iter().map(|r| r.get(index).copied()).collect();
+                    chunk.push_partial(index, Ok(values), per_point);
                 }
             }
         }

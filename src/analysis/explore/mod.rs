@@ -16,7 +16,7 @@ mod pareto;
 
 pub use axis::{Axis, MAX_POINTS};
 pub use batch_file::{Manifest, Shard};
-pub use job::{GridChunk, GridJob};
+pub use job::{load_points, locus_roots, GridChunk, GridJob, LOAD_VALUES, LOCUS_VALUES};
 pub use map::{MapSpec, MAX_PIXELS};
 pub use metric::{Metric, MetricSpec};
 pub use pareto::{non_dominated, DesignSpace};
@@ -92,6 +92,12 @@ pub enum PixelError {
     /// The value is not finite.
     #[error("the value is not finite ({0})")]
     NotFinite(f64),
+    /// A parameter set of the batch is out of range.
+    #[error(transparent)]
+    Params(#[from] crate::model::params::ParamError),
+    /// A load sweep cannot be made.
+    #[error(transparent)]
+    Load(crate::analysis::load::LoadError),
 }
 
 /// Checks that every metric is defined on `params`' road.

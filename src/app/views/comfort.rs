@@ -1,7 +1,7 @@
 //! The paper's ride comfort: the running a_v without frequency weighting, its maximum, and with
 //! a sweep the maximum against the swept value.
 
-use super::central_view::CentralView;
+use super::central_view::{CentralView, ViewContext};
 use super::layout::{in_columns, plot_columns, plot_height};
 use super::run::{cursor_entry, longest_window_s, run_entries, Run};
 use super::time_plot::{time_curve, TimePlot};
@@ -35,7 +35,9 @@ pub struct ComfortView {
 impl CentralView for ComfortView {
     /// Running a_v over time with its maximum and the shared time cursor marked; with a sweep,
     /// maximum a_v against the swept value.
-    fn ui(&mut self, ui: &mut Ui, runs: &[Run<'_>], cursor: &mut Playback) {
+    fn ui(&mut self, ui: &mut Ui, context: &mut ViewContext<'_, '_>) {
+        let runs = context.runs;
+        let cursor = &mut *context.cursor;
         comfort_ui(ui, runs, self.sweep.as_ref(), cursor);
     }
 }

@@ -1,7 +1,7 @@
 //! The FRF view: the frequency response functions with their peaks, the natural frequencies
 //! and the road's frequencies marked, and the modes and peaks listed.
 
-use super::central_view::CentralView;
+use super::central_view::{CentralView, ViewContext};
 use super::channels::symbol;
 use super::layout::in_columns;
 use super::run::{current_and_pinned, Run};
@@ -9,7 +9,6 @@ use crate::analysis::frf::FrfEntry;
 use crate::analysis::modes::{mode_name, Mode};
 use crate::analysis::recompute::Analysis;
 use crate::app::drawn_plots::record_plot;
-use crate::app::playback::Playback;
 use crate::app::plot_axis::{max_abs, AxisKind, Scale};
 use crate::app::plot_util::{
     format_value, hover_label, legend_row, log10_grid, log10_tick_label, plot, LegendEntry, Swatch,
@@ -68,7 +67,8 @@ fn frf_unit(scale: &Scale, selected: &[usize]) -> String {
 impl CentralView for FrfView {
     /// |H| of the selected FRF entries on a logarithmic frequency axis, with the peaks, the
     /// natural frequencies and the road's frequencies marked, and the modes and peaks listed.
-    fn ui(&mut self, ui: &mut Ui, runs: &[Run<'_>], _cursor: &mut Playback) {
+    fn ui(&mut self, ui: &mut Ui, context: &mut ViewContext<'_, '_>) {
+        let runs = context.runs;
         ui.horizontal_wrapped(|ui| {
             for (entry, shown) in FrfEntry::ALL.iter().zip(self.entries.iter_mut()) {
                 ui.checkbox(shown, entry.key()).on_hover_text(format!(

@@ -2,14 +2,12 @@
 //! displacement loop of `F = k y + c D^α y` under `y = Y sin ωt`, with its own k, c, α; and
 //! the paper's Figure 2: the loops for varied k, c and α with their energies.
 
-use super::central_view::CentralView;
+use super::central_view::{CentralView, ViewContext};
 use super::layout::plot_columns;
-use super::run::Run;
 use crate::analysis::hysteresis::{
     hysteresis_loop, HysteresisError, HysteresisLoop, FIGURE_2_CASES,
 };
 use crate::app::drawn_plots::record_plot;
-use crate::app::playback::Playback;
 use crate::app::plot_axis::{max_abs, AxisKind, Scale};
 use crate::app::plot_util::{format_value, hover_label, legend_row, plot, LegendEntry, RUN_COLORS};
 use egui::{RichText, Slider, Ui};
@@ -105,7 +103,7 @@ const FIGURE_2_PANELS: [(&str, &str); 3] = [
 impl CentralView for HysteresisView {
     /// The Figure 2 switch, then Figure 2 or the element set by hand (the element stands on
     /// its own: no run is drawn).
-    fn ui(&mut self, ui: &mut Ui, _runs: &[Run<'_>], _cursor: &mut Playback) {
+    fn ui(&mut self, ui: &mut Ui, _context: &mut ViewContext<'_, '_>) {
         ui.checkbox(
             &mut self.figure_2,
             "The paper's Figure 2: loops for varied k, c and α",

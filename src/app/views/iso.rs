@@ -1,7 +1,7 @@
 //! The ISO 2631-1 comfort view: the weighted accelerations, their evaluation values, the
 //! overall total with the comfort scale's verdict, and the weighting curves themselves.
 
-use super::central_view::CentralView;
+use super::central_view::{CentralView, ViewContext};
 use super::layout::in_columns;
 use super::run::{cursor_entry, exact_rms_cell, longest_window_s, Run};
 use super::time_plot::{time_curve, TimePlot};
@@ -27,7 +27,9 @@ const WEIGHTING_COLORS: [Color32; 3] = [
 pub struct IsoView;
 
 impl CentralView for IsoView {
-    fn ui(&mut self, ui: &mut Ui, runs: &[Run<'_>], cursor: &mut Playback) {
+    fn ui(&mut self, ui: &mut Ui, context: &mut ViewContext<'_, '_>) {
+        let runs = context.runs;
+        let cursor = &mut *context.cursor;
         // A vertical scroll keeps every plot full height under the car strip on a short window.
         // The plot row takes what the window leaves below the text and tables (about 260 pt).
         let height = (ui.available_height() - 260.0).clamp(200.0, 420.0);

@@ -1,7 +1,7 @@
 //! Suspension travel and dynamic tire load against time: what packaging (bump stops) and
 //! safety (road holding) limit.
 
-use super::central_view::CentralView;
+use super::central_view::{CentralView, ViewContext};
 use super::layout::{in_columns, scale_y};
 use super::run::{cursor_entry, exact_rms_cell, longest_window_s, run_entries, Run};
 use super::time_plot::{time_curve, TimePlot};
@@ -29,7 +29,9 @@ fn scale(output: Derived) -> (f64, &'static str) {
 pub struct LoadsView;
 
 impl CentralView for LoadsView {
-    fn ui(&mut self, ui: &mut Ui, runs: &[Run<'_>], cursor: &mut Playback) {
+    fn ui(&mut self, ui: &mut Ui, context: &mut ViewContext<'_, '_>) {
+        let runs = context.runs;
+        let cursor = &mut *context.cursor;
         // A vertical scroll keeps every plot full height under the car strip on a short window.
         // Three plot rows share what the window leaves below the table (about 200 pt).
         let height = ((ui.available_height() - 200.0) / 3.0).clamp(180.0, 300.0);

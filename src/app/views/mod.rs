@@ -21,6 +21,7 @@ mod map;
 mod map_link;
 mod modes;
 mod pareto;
+mod payload;
 mod phase;
 mod run;
 mod spectra;
@@ -28,7 +29,7 @@ mod time;
 mod time_plot;
 mod validation;
 
-pub use central_view::CentralView;
+pub use central_view::{CentralView, ViewContext};
 pub use comfort::{ComfortView, SweepPoint};
 pub use frf::{settle_time_s, FrfView};
 pub use hysteresis::{HysteresisSettings, HysteresisView};
@@ -37,6 +38,7 @@ pub use loads::LoadsView;
 pub use map::MapView;
 pub use modes::ModesView;
 pub use pareto::ParetoView;
+pub use payload::PayloadView;
 pub use phase::PhaseView;
 pub use run::{drawing_order, Run};
 pub use spectra::SpectraView;
@@ -63,6 +65,8 @@ pub enum View {
     Loads,
     /// Complex roots, root locus, mode shapes.
     Modes,
+    /// The ride against payload: the load robustness of the damper law.
+    Payload,
     /// One metric over two parameters.
     Map,
     /// The trade-off between objectives over a grid of designs.
@@ -75,7 +79,7 @@ pub enum View {
 
 impl View {
     /// All views, in tab order.
-    pub const ALL: [Self; 12] = [
+    pub const ALL: [Self; 13] = [
         Self::Time,
         Self::Phase,
         Self::Spectra,
@@ -84,6 +88,7 @@ impl View {
         Self::Iso,
         Self::Loads,
         Self::Modes,
+        Self::Payload,
         Self::Hysteresis,
         Self::Validation,
         Self::Map,
@@ -101,6 +106,7 @@ impl View {
             Self::Iso => "iso",
             Self::Loads => "loads",
             Self::Modes => "modes",
+            Self::Payload => "payload",
             Self::Map => "map",
             Self::Pareto => "pareto",
             Self::Hysteresis => "hysteresis",
@@ -138,6 +144,7 @@ impl View {
             Self::Iso => "ISO 2631",
             Self::Loads => "Loads",
             Self::Modes => "Modes",
+            Self::Payload => "Payload",
             Self::Map => "Map",
             Self::Pareto => "Trade-off",
             Self::Hysteresis => "Hysteresis",
@@ -159,7 +166,12 @@ impl View {
             Self::Loads => {
                 "Suspension travel and dynamic tire load, in time and per unit road input"
             }
-            Self::Modes => "Complex natural frequencies, their root locus in α or β, mode shapes",
+            Self::Modes => {
+                "Complex natural frequencies, their root locus over any parameter, mode shapes"
+            }
+            Self::Payload => {
+                "Does fractional damping keep the ride when the car is loaded? ζ, f_n, peaks against payload"
+            }
             Self::Map => {
                 "One metric over two parameters: where the car resonates, and how that moves"
             }
@@ -193,6 +205,8 @@ pub struct Views {
     pub loads: LoadsView,
     /// Modal view.
     pub modes: ModesView,
+    /// Payload view.
+    pub payload: PayloadView,
     /// Map view.
     pub map: MapView,
     /// Trade-off view.
@@ -232,6 +246,7 @@ impl Views {
             View::Iso => &mut self.iso,
             View::Loads => &mut self.loads,
             View::Modes => &mut self.modes,
+            View::Payload => &mut self.payload,
             View::Hysteresis => &mut self.hysteresis,
             View::Validation => &mut self.validation,
             View::Map | View::Pareto => return None,

@@ -1,45 +1,115 @@
-//! The modal view: the complex roots of det M(s) in the s-plane, how they move as α or β
-//! changes (a root locus), and the selected mode's shape drawn on the half car.
+//! The modal view: the complex roots of det M(s) in the s-plane, how they move as one
+//! parameter changes (a root locus, computed by the compute worker), and the selected mode's
+//! shape drawn on the half car.
 
-use super::central_view::CentralView;
+use super::central_view::{CentralView, ViewContext};
 use super::frf::zeta_text;
 use super::layout::in_columns;
-use super::run::Run;
-use crate::analysis::modes::{mode_name, root_locus, LocusPoint, Mode};
+use crate::analysis::explore::{locus_roots, Axis, GridJob};
+use crate::analysis::modes::{mode_name, Mode};
 use crate::app::drawn_plots::record_plot;
-use crate::app::playback::Playback;
 use crate::app::plot_axis::{AxisKind, Scale};
 use crate::app::plot_util::{
     format_value, hover_label, legend_row, plot, LegendEntry, ENTRY_COLORS,
 };
 use crate::model::half_car::Dof;
+use crate::model::params::{ParamGroup, PARAMS};
 use crate::{ParamId, Params};
 use egui::{Color32, RichText, Stroke, Ui};
 use egui_plot::{Line, MarkerShape, Points};
 
-/// Steps of the locus between 0.05 and 1.
-const LOCUS_STEPS: usize = 40;
+/// Values of the locus across its range.
+const LOCUS_STEPS: usize = 41;
+
+/// What a root locus can vary: one parameter of the car, or a front/rear pair tied to one
+/// value.
+#[derive(Clone, Debug, PartialEq)]
+pub struct LocusKeys(pub Vec<ParamId>);
+
+impl LocusKeys {
+    /// The choices offered: the orders first, the tied pairs, then every parameter of the
+    /// suspension, the tires and the body (the road, the window and the comfort factors do not
+    /// move the roots).
+    fn choices() -> Vec<Self> {
+        let mut choices = vec![
+            Self(vec![ParamId::Alpha]),
+            Self(vec![ParamId::Beta]),
+            Self(vec![ParamId::Payload]),
+            Self(vec![ParamId::K2, ParamId::K4]),
+            Self(vec![ParamId::H2, ParamId::H4]),
+            Self(vec![ParamId::K1, ParamId::K3]),
+            Self(vec![ParamId::H1, ParamId::H3]),
+        ];
+        for spec in PARAMS {
+            let moves_roots = matches!(
+                spec.group,
+                ParamGroup::Suspension | ParamGroup::Tires | ParamGroup::BodyAndAxles
+            );
+            let single = Self(vec![spec.id]);
+            if moves_roots && !choices.contains(&single) {
+                choices.push(single);
+            }
+        }
+        choices
+    }
+
+    /// `k2=k4`, as the CLI's `--locus` takes it.
+    fn key(&self) -> String {
+        self.0
+            .iter()
+            .map(|id| id.spec().key)
+            .collect::<Vec<_>>()
+            .join("=")
+    }
+
+    /// `k2 = k4 (N/m)`, for the menu and the caption.
+    fn title(&self) -> String {
+        let symbols: Vec<&str> = self.0.iter().map(|id| id.spec().symbol).collect();
+        let unit = self.0[0].spec().unit;
+        if unit.is_empty() {
+            symbols.join(" = ")
+        } else {
+            format!("{} ({unit})", symbols.join(" = "))
+        }
+    }
+
+    /// The range the locus covers: 0.05–1 for an order, else the slider's.
+    fn range(&self) -> (f64, f64) {
+        match self.0[0] {
+            ParamId::Alpha | ParamId::Beta => (0.05, 1.0),
+            id => id.spec().slider,
+        }
+    }
+
+    /// The locus job for the car `params`, if its range fits the parameters' valid ranges.
+    fn job(&self, params: &Params) -> Option<GridJob> {
+        let (from, to) = self.range();
+        let spec = self.0[0].spec();
+        let axis = Axis::new(self.0.clone(), from, to, LOCUS_STEPS, spec.logarithmic).ok()?;
+        Some(GridJob::Locus {
+            params: params.check_ranges().ok()?,
+            axis,
+        })
+    }
+}
 
 /// State of the modal view.
 #[derive(Clone, Debug, PartialEq)]
 pub struct ModesView {
-    /// The order the locus varies: α or β.
-    pub order: ParamId,
+    /// What the locus varies.
+    pub locus: LocusKeys,
     /// The mode whose shape is drawn (index into the current run's modes).
     pub selected: usize,
     /// Whether the shape oscillates (a repaint each frame, never a recompute).
     pub animate: bool,
-    /// The locus computed for these parameters and order.
-    locus: Option<(Params, ParamId, Vec<LocusPoint>)>,
 }
 
 impl Default for ModesView {
     fn default() -> Self {
         Self {
-            order: ParamId::Alpha,
+            locus: LocusKeys(vec![ParamId::Alpha]),
             selected: 0,
             animate: true,
-            locus: None,
         }
     }
 }
@@ -49,21 +119,37 @@ fn mode_color(dof: Dof) -> Color32 {
     ENTRY_COLORS[2 * dof as usize]
 }
 
+/// One locus value's roots: `(value, [(s, dominant)])`.
+type LocusPoint = (f64, Vec<([f64; 2], Dof)>);
+
 impl CentralView for ModesView {
-    /// The view for the current run (the locus is recomputed only when its parameters or the
-    /// order change).
-    fn ui(&mut self, ui: &mut Ui, runs: &[Run<'_>], _cursor: &mut Playback) {
-        let Some(current) = runs.iter().find(|run| !run.ghost) else {
+    /// The view for the current run; the locus is asked of the compute worker and drawn as
+    /// it arrives.
+    fn ui(&mut self, ui: &mut Ui, context: &mut ViewContext<'_, '_>) {
+        let Some(current) = context.runs.iter().find(|run| !run.ghost) else {
             return;
         };
         let params = current.analysis.params;
         let modes = &current.analysis.modes;
         ui.horizontal_wrapped(|ui| {
-            ui.label("Root locus against");
-            ui.selectable_value(&mut self.order, ParamId::Alpha, "suspension order α")
-                .on_hover_text("Move α from 0.05 to 1 with everything else fixed");
-            ui.selectable_value(&mut self.order, ParamId::Beta, "tire order β")
-                .on_hover_text("Move β from 0.05 to 1 with everything else fixed");
+            egui::ComboBox::from_label("Root locus against")
+                .selected_text(self.locus.title())
+                .show_ui(ui, |ui| {
+                    for choice in LocusKeys::choices() {
+                        let (from, to) = choice.range();
+                        let title = choice.title();
+                        ui.selectable_value(&mut self.locus, choice.clone(), title)
+                            .on_hover_text(format!(
+                                "Move {} from {} to {} with everything else fixed (--locus {})",
+                                choice.key(),
+                                format_value(from),
+                                format_value(to),
+                                choice.key()
+                            ));
+                    }
+                })
+                .response
+                .on_hover_text("The parameter the root locus varies, over its slider's range");
             ui.separator();
             egui::ComboBox::from_label("Mode shape")
                 .selected_text(
@@ -89,26 +175,22 @@ impl CentralView for ModesView {
             ui.checkbox(&mut self.animate, "Animate")
                 .on_hover_text("Let the mode shape oscillate (the shape is Re[φ e^{iωt}])");
         });
-        let stale =
-            !matches!(&self.locus, Some((p, order, _)) if *p == params && *order == self.order);
-        if stale {
-            let values: Vec<f64> = (0..=LOCUS_STEPS)
-                .map(|k| 0.05 + 0.95 * k as f64 / LOCUS_STEPS as f64)
-                .collect();
-            // Every value is in (0, 1], so only an invalid base set can fail; then no locus.
-            let locus = root_locus(&params, self.order, &values).unwrap_or_default();
-            self.locus = Some((params, self.order, locus));
+        let job = self.locus.job(&params);
+        let mut locus: Vec<LocusPoint> = Vec::new();
+        let mut progress = None;
+        if let Some(job) = &job {
+            context.grids.want(job);
+            if let (Some(values), GridJob::Locus { axis, .. }) = (context.grids.get(job), job) {
+                if !values.is_complete() {
+                    progress = Some(values.fraction_done());
+                }
+                locus = (0..axis.count)
+                    .filter_map(|i| Some((axis.value(i), locus_roots(values.point(i)?))))
+                    .collect();
+            }
         }
-        let locus = self
-            .locus
-            .as_ref()
-            .map(|(_, _, points)| points.as_slice())
-            .unwrap_or(&[]);
-        let symbol = if self.order == ParamId::Alpha {
-            "α"
-        } else {
-            "β"
-        };
+        let (from, to) = self.locus.range();
+        let symbol = self.locus.title();
         let height = (ui.available_height() - 150.0).clamp(200.0, 520.0);
         in_columns(ui, 2, |column, index| {
             if index == 1 {
@@ -130,7 +212,10 @@ impl CentralView for ModesView {
                 return;
             }
             column.label(format!(
-                "Roots of det M(s) in the s-plane; the traces follow {symbol} from 0.05 (open) to 1 (filled), the large markers are the current roots"
+                "Roots of det M(s) in the s-plane; the traces follow {symbol} from {} (open) to {} (filled), the large markers are the current roots{}",
+                format_value(from),
+                format_value(to),
+                if progress.is_some() { " (the locus is being computed)" } else { "" }
             ));
             let entries: Vec<LegendEntry> = Dof::ALL
                 .into_iter()
@@ -153,8 +238,8 @@ impl CentralView for ModesView {
                     for dof in Dof::ALL {
                         let trace: Vec<[f64; 2]> = locus
                             .iter()
-                            .flat_map(|point| point.modes.iter().filter(|m| m.dominant == dof))
-                            .map(|m| [m.s[0], m.f_d_hz])
+                            .flat_map(|(_, roots)| roots.iter().filter(|(_, d)| *d == dof))
+                            .map(|([re, im], _)| [*re, im / std::f64::consts::TAU])
                             .collect();
                         if trace.is_empty() {
                             continue;
@@ -212,18 +297,19 @@ fn draw_shape(ui: &mut Ui, params: &Params, mode: &Mode, time: f64, height: f32)
         let [re, im] = mode.shape[dof as usize];
         re * phase.cos() - im * phase.sin()
     };
-    let wheelbase = params.a_m + params.b_m;
+    let body = params.loaded_body();
+    let wheelbase = body.a_m + body.b_m;
     // x: rear axle at the left. The largest deflection drawn (a body end or an axle) spans a
     // fifth of the height, whatever the mode's normalisation.
     let magnitude = |[re, im]: [f64; 2]| re.hypot(im);
     let [zc_m, theta_m, z1_m, z2_m] = mode.shape.map(magnitude);
-    let largest = (zc_m + params.a_m * theta_m)
-        .max(zc_m + params.b_m * theta_m)
+    let largest = (zc_m + body.a_m * theta_m)
+        .max(zc_m + body.b_m * theta_m)
         .max(z1_m)
         .max(z2_m)
         .max(1e-12);
     let scale_x = rect.width() * 0.8 / wheelbase as f32;
-    let x_of = |x_m: f64| rect.left() + rect.width() * 0.1 + (x_m + params.b_m) as f32 * scale_x;
+    let x_of = |x_m: f64| rect.left() + rect.width() * 0.1 + (x_m + body.b_m) as f32 * scale_x;
     let amplitude = rect.height() * 0.2 / largest as f32;
     let body_y = rect.top() + rect.height() * 0.3;
     let axle_y = rect.top() + rect.height() * 0.65;
@@ -238,15 +324,15 @@ fn draw_shape(ui: &mut Ui, params: &Params, mode: &Mode, time: f64, height: f32)
     );
     // Body points above the axles: zc − aθ (front, x = a) and zc + bθ (rear, x = −b).
     let body_at = |x_m: f64| body_y - amplitude * (zc - x_m * theta) as f32;
-    let (rear_x, front_x) = (x_of(-params.b_m), x_of(params.a_m));
+    let (rear_x, front_x) = (x_of(-body.b_m), x_of(body.a_m));
     painter.line_segment(
         [egui::pos2(rear_x, body_y), egui::pos2(front_x, body_y)],
         faint,
     );
     painter.line_segment(
         [
-            egui::pos2(rear_x, body_at(-params.b_m)),
-            egui::pos2(front_x, body_at(params.a_m)),
+            egui::pos2(rear_x, body_at(-body.b_m)),
+            egui::pos2(front_x, body_at(body.a_m)),
         ],
         Stroke::new(6.0, mode_color(mode.dominant)),
     );
@@ -255,7 +341,7 @@ fn draw_shape(ui: &mut Ui, params: &Params, mode: &Mode, time: f64, height: f32)
         4.0,
         ui.visuals().text_color(),
     );
-    for (x, z, x_m) in [(rear_x, z2, -params.b_m), (front_x, z1, params.a_m)] {
+    for (x, z, x_m) in [(rear_x, z2, -body.b_m), (front_x, z1, body.a_m)] {
         let axle = egui::pos2(x, axle_y - amplitude * z as f32);
         painter.line_segment([egui::pos2(x, body_at(x_m)), axle], stroke);
         painter.circle_stroke(egui::pos2(x, axle_y), 12.0, faint);

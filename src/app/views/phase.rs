@@ -1,13 +1,13 @@
 //! The phase view: each degree of freedom's velocity against its displacement, with the
 //! state at the shared time cursor marked.
 
-use super::central_view::CentralView;
+use super::central_view::{CentralView, ViewContext};
 use super::channels::{channel_name, first_sample, symbol};
 use super::layout::{in_columns, labelled_drag, plot_height};
 use super::run::{run_entries, Run};
 use crate::analysis::recompute::Analysis;
 use crate::app::drawn_plots::record_plot;
-use crate::app::playback::{sample_at, Playback, CURSOR_COLOR, CURSOR_NAME};
+use crate::app::playback::{sample_at, CURSOR_COLOR, CURSOR_NAME};
 use crate::app::plot_axis::{max_abs, AxisKind, Scale};
 use crate::app::plot_util::{
     format_value, hover_label, legend_row, plot, thinned_pairs, LegendEntry, Swatch,
@@ -37,7 +37,9 @@ fn phase_start(run: &Run<'_>, dof: Dof, from_s: f64) -> usize {
 impl CentralView for PhaseView {
     /// Displacement against velocity for each degree of freedom, with a marker at the state of
     /// the shared time cursor.
-    fn ui(&mut self, ui: &mut Ui, runs: &[Run<'_>], cursor: &mut Playback) {
+    fn ui(&mut self, ui: &mut Ui, context: &mut ViewContext<'_, '_>) {
+        let runs = context.runs;
+        let cursor = &mut *context.cursor;
         ui.horizontal_wrapped(|ui| {
             labelled_drag(ui, "Plot from t =", &mut self.from_s, 0.0..=3600.0, " s");
             ui.label("(raise it to see the steady-state orbit without the transient)");

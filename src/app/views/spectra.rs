@@ -1,12 +1,11 @@
 //! The spectra view: the amplitude spectra of bounce and pitch over the analysed part of the
 //! record, with the road's frequencies marked.
 
-use super::central_view::CentralView;
+use super::central_view::{CentralView, ViewContext};
 use super::channels::symbol;
 use super::layout::{in_columns, labelled_drag, plot_columns, plot_height, scale_y};
-use super::run::{run_entries, Run};
+use super::run::run_entries;
 use crate::app::drawn_plots::record_plot;
-use crate::app::playback::Playback;
 use crate::app::plot_axis::{max_abs, AxisKind, Scale};
 use crate::app::plot_util::{envelope, hover_label, legend_row, plot};
 use crate::app::road_marks::{draw_marks, mark_entries, runs_marks, spectrum_window_text};
@@ -29,7 +28,8 @@ impl Default for SpectraView {
 impl CentralView for SpectraView {
     /// Amplitude spectra of bounce and pitch over the analysed part of the record, with the
     /// road's frequencies marked.
-    fn ui(&mut self, ui: &mut Ui, runs: &[Run<'_>], _cursor: &mut Playback) {
+    fn ui(&mut self, ui: &mut Ui, context: &mut ViewContext<'_, '_>) {
+        let runs = context.runs;
         ui.horizontal_wrapped(|ui| {
             labelled_drag(
                 ui,

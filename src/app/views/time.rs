@@ -1,7 +1,7 @@
 //! The time view: the four degrees of freedom against time, in a transient and a long-term
 //! window, with the road overlaid on request.
 
-use super::central_view::CentralView;
+use super::central_view::{CentralView, ViewContext};
 use super::channels::{channel_name, derivative_label, first_sample, symbol};
 use super::layout::{in_columns, labelled_drag, plot_height, row_if_visible};
 use super::run::{current_and_pinned, cursor_entry, longest_window_s, run_entries, Run};
@@ -68,7 +68,9 @@ fn time_scale(runs: &[Run<'_>], dof: Dof, derivative: Derivative, with_road: boo
 impl CentralView for TimeView {
     /// The four degrees of freedom against time, in a transient and a long-term window, with
     /// the shared time cursor (a click or a drag on a plot sets it).
-    fn ui(&mut self, ui: &mut Ui, runs: &[Run<'_>], cursor: &mut Playback) {
+    fn ui(&mut self, ui: &mut Ui, context: &mut ViewContext<'_, '_>) {
+        let runs = context.runs;
+        let cursor = &mut *context.cursor;
         let Some(t_end) = longest_window_s(runs) else {
             return;
         };

@@ -1,11 +1,9 @@
 //! The paper's validation benchmark (§3.5, Figure 8): the 3-DOF free vibration through the same
 //! numerical inverse Laplace transform as the half car, against its analytic modal solution.
 
-use super::central_view::CentralView;
-use super::run::Run;
+use super::central_view::{CentralView, ViewContext};
 use crate::analysis::benchmark::{self, BenchmarkResult};
 use crate::app::drawn_plots::record_plot;
-use crate::app::playback::Playback;
 use crate::app::plot_axis::{max_abs, AxisKind, Scale};
 use crate::app::plot_util::{
     envelope, hover_label, legend_row, plot, LegendEntry, Swatch, RUN_COLORS,
@@ -29,7 +27,7 @@ pub struct ValidationView {
 impl CentralView for ValidationView {
     /// The three coordinates, numerical (lines) against exact (markers), and the maximum error
     /// (the benchmark stands on its own: no run is drawn).
-    fn ui(&mut self, ui: &mut Ui, _runs: &[Run<'_>], _cursor: &mut Playback) {
+    fn ui(&mut self, ui: &mut Ui, _context: &mut ViewContext<'_, '_>) {
         let result = self
             .result
             .get_or_insert_with(|| benchmark::run(T_END_S, DT_S));

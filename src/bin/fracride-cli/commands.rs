@@ -4,7 +4,7 @@
 use crate::error::CliError;
 use crate::flags::Flags;
 use crate::{
-    bench, comfort, equivalent, explore, frequency, help, hysteresis, merge, response, road,
+    bench, comfort, equivalent, explore, frequency, help, hysteresis, load, merge, response, road,
     studies,
 };
 use std::io::Write;
@@ -225,8 +225,8 @@ pub const COMMANDS: &[Command] = &[
     Command {
         name: "modes",
         summary: "JSON: excitation frequency, FRF peaks, complex natural frequencies",
-        details: "Each root has s, f_d_hz, f_n_hz and zeta; --locus gives the roots as one order\n\
-                  varies instead.",
+        details: "Each root has s, f_d_hz, f_n_hz and zeta; --locus gives the roots as one\n\
+                  parameter (or several tied, k2=k4) varies instead, each point keyed by its name.",
         operand: None,
         model_flags: true,
         flags: &[
@@ -234,10 +234,22 @@ pub const COMMANDS: &[Command] = &[
                 "shapes",
                 "each mode's shape (|phi|, phase in degrees per DOF)",
             ),
-            Flag::value("locus", "alpha|beta", "the roots as this order varies"),
-            Flag::value("from", "X", "first order of the locus, (0, 1], default 0.1"),
-            Flag::value("to", "X", "last order of the locus, (0, 1], default 1"),
-            Flag::value("steps", "N", "orders in the locus, [2, 1000], default 19"),
+            Flag::value(
+                "locus",
+                "KEY[=KEY…]",
+                "the roots as this parameter varies (any model key: alpha, payload, m, k2=k4, h2=h4)",
+            ),
+            Flag::value(
+                "from",
+                "X",
+                "first value of the locus, default 0.1 for an order, else the slider's lower end",
+            ),
+            Flag::value(
+                "to",
+                "X",
+                "last value of the locus, default 1 for an order, else the slider's upper end",
+            ),
+            Flag::value("steps", "N", "values in the locus, [2, 1000], default 19"),
         ],
         run: frequency::modes_json,
     },
@@ -288,6 +300,50 @@ pub const COMMANDS: &[Command] = &[
             Flag::switch("json", "the loop and its energies as JSON instead"),
         ],
         run: hysteresis::hysteresis_csv,
+    },
+    Command {
+        name: "load",
+        summary: "CSV of the ride against payload: this car, its viscous equivalent, integer order",
+        details: "Columns payload_kg,bounce_zeta,bounce_fn_hz,pitch_zeta,pitch_fn_hz,bounce_peak,\n\
+                  bump_overshoot,model; model is fractional (the car as given), viscous-equivalent\n\
+                  (matched unloaded at the bounce natural frequency, then loaded the same way) or\n\
+                  integer-order (alpha = 1, the same h). bounce_peak: the peak of |zc/z01| near the\n\
+                  bounce; bump_overshoot: max |zc| over the bump (--bump-height, --bump-length) per\n\
+                  unit of its height. The payload sits at --payload-position. A one-line verdict on\n\
+                  stderr.",
+        operand: None,
+        model_flags: true,
+        flags: &[
+            Flag::value(
+                "payload",
+                "FROM:TO:N",
+                "N payloads from FROM to TO kg, default 0:400:17 (replaces --payload's value)",
+            ),
+            Flag::value(
+                "damper",
+                "fractional|viscous-equivalent|integer-order",
+                "only this model's rows (default all three)",
+            ),
+        ],
+        run: load::load_csv,
+    },
+    Command {
+        name: "sdof",
+        summary: "CSV t_s,x_m: a mass on k + h s^nu after a unit step of its base",
+        details: "The CRONE idea in its pure form: with k = 0 the roots lie at the angle pi/(2-nu)\n\
+                  for every mass and the response is 1 - E_{2-nu}(-(h/M) t^(2-nu)). The root's zeta,\n\
+                  the unit frequency (h/M)^(1/(2-nu)) and the corner (k/h)^(1/nu) on stderr.",
+        operand: None,
+        model_flags: false,
+        flags: &[
+            Flag::required("mass", "KG", "the mass M, (0, 1e6] kg"),
+            Flag::required("k", "N/M", "the spring, [0, 1e9] N/m"),
+            Flag::required("h", "H", "the coefficient of h s^nu, (0, 1e9] N·s^nu/m"),
+            Flag::required("order", "NU", "the order nu, (0, 1]"),
+            Flag::required("t-end", "S", "the end of the response, (0, 1e6] s"),
+            Flag::value("dt", "S", "the sampling interval, (0, t-end] s, default t-end/1000"),
+        ],
+        run: load::sdof_csv,
     },
     Command {
         name: "bench",

@@ -5,6 +5,7 @@ use crate::error::CliError;
 use crate::flags::Flags;
 use crate::output::write_json;
 use fracride::analysis::csv::{self, Column, Csv};
+use fracride::analysis::explore::Axis;
 use fracride::analysis::outputs::Derived;
 use fracride::analysis::{frf, modes};
 use fracride::model::half_car::{Dof, HalfCar};
@@ -100,8 +101,8 @@ pub fn frf_csv(flags: &mut Flags, out: &mut dyn Write) -> Result<(), CliError> {
 pub fn modes_json(flags: &mut Flags, out: &mut dyn Write) -> Result<(), CliError> {
     let shapes = flags.switch("shapes");
     let locus = flags.take_text("locus");
-    let from = flags.take_number("from", "(0, 1]")?;
-    let to = flags.take_number("to", "(0, 1]")?;
+    let from = flags.take_number("from", "the parameter's valid range")?;
+    let to = flags.take_number("to", "the parameter's valid range")?;
     let steps = flags.take_count("steps", "[2, 1000]")?;
     let params = flags.take_params()?;
     let mode_json = |mode: &modes::Mode| {
@@ -130,29 +131,43 @@ pub fn modes_json(flags: &mut Flags, out: &mut dyn Write) -> Result<(), CliError
         }
         value
     };
-    if let Some(order) = locus {
-        let id = match order.as_str() {
-            "alpha" => ParamId::Alpha,
-            "beta" => ParamId::Beta,
-            other => {
-                return Err(CliError::usage(format!(
-                    "--locus = '{other}' is not an order; valid: alpha, beta"
-                )))
-            }
+    if let Some(key) = locus {
+        let keys = key
+            .split('=')
+            .map(|name| {
+                ParamId::from_key(name.trim()).ok_or_else(|| {
+                    CliError::usage(format!(
+                        "--locus = '{key}': '{name}' is not a parameter; valid: any model key \
+                         (alpha, beta, payload, m, k2=k4, h2=h4, …)"
+                    ))
+                })
+            })
+            .collect::<Result<Vec<ParamId>, CliError>>()?;
+        let is_order = matches!(keys[0], ParamId::Alpha | ParamId::Beta);
+        let (default_from, default_to) = if is_order {
+            (0.1, 1.0)
+        } else {
+            keys[0].spec().slider
         };
-        let (from, to, steps) = (from.unwrap_or(0.1), to.unwrap_or(1.0), steps.unwrap_or(19));
-        if !(from > 0.0 && to <= 1.0 && from < to && (2..=1000).contains(&steps)) {
+        let (from, to, steps) = (
+            from.unwrap_or(default_from),
+            to.unwrap_or(default_to),
+            steps.unwrap_or(19),
+        );
+        if !(2..=1000).contains(&steps) {
             return Err(CliError::usage(format!(
-                "--from = {from}, --to = {to}, --steps = {steps}: need 0 < from < to ≤ 1 and 2 ≤ steps ≤ 1000"
+                "--steps = {steps} is outside its valid range [2, 1000]"
             )));
         }
-        let values: Vec<f64> = (0..steps)
-            .map(|k| from + (to - from) * k as f64 / (steps - 1) as f64)
-            .collect();
-        let points: Vec<serde_json::Value> = modes::root_locus(&params, id, &values)?
+        let axis = Axis::new(keys, from, to, steps, false).map_err(|error| {
+            CliError::usage(format!("--locus {key} --from {from} --to {to}: {error}"))
+        })?;
+        let values: Vec<f64> = (0..axis.count).map(|i| axis.value(i)).collect();
+        let name = axis.name();
+        let points: Vec<serde_json::Value> = modes::root_locus(&params, &axis.keys, &values)?
             .iter()
             .map(|point| {
-                serde_json::json!({ order.as_str(): point.value, "roots": point.modes.iter().map(mode_json).collect::<Vec<_>>() })
+                serde_json::json!({ name.as_str(): point.value, "roots": point.modes.iter().map(mode_json).collect::<Vec<_>>() })
             })
             .collect();
         write_json(out, &serde_json::json!({ "locus": points }))?;

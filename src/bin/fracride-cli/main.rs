@@ -18,6 +18,7 @@ mod flags;
 mod frequency;
 mod help;
 mod hysteresis;
+mod load;
 mod merge;
 mod output;
 mod response;

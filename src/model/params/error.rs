@@ -17,6 +17,19 @@ pub enum ParamError {
         /// Its unit.
         unit: &'static str,
     },
+    /// The payload is placed outside the wheelbase, where it would lift an axle off.
+    #[error(
+        "payload-position = {position} m is outside the wheelbase; valid range \
+         [{rear}, {front}] m (from −b behind the centre of mass to a ahead of it)"
+    )]
+    PayloadOutsideWheelbase {
+        /// The requested position, m forward of the unloaded centre of mass.
+        position: f64,
+        /// The rear axle's position, `−b`, m.
+        rear: f64,
+        /// The front axle's position, `a`, m.
+        front: f64,
+    },
     /// The sampling interval is too coarse for the fastest frequency in the response.
     #[error(
         "dt = {dt} s is too coarse: the {what} at {freq_hz:.3} Hz needs dt ≤ {max_dt:.3e} s \

@@ -10,11 +10,13 @@
 //! The table is in `table`, the named options in `choices`, the checks in `validation` and
 //! their errors in `error`; every item is re-exported here.
 
+mod body;
 mod choices;
 mod error;
 mod table;
 mod validation;
 
+pub use body::LoadedBody;
 pub use choices::{ChoiceId, ChoiceSpec, RearInput, RoadClass, RoadProfile, CHOICES};
 pub use error::ParamError;
 pub use table::{
@@ -63,6 +65,10 @@ pub struct Params {
     pub a_m: f64,
     /// Centre of mass to rear axle b, m.
     pub b_m: f64,
+    /// Payload m_p carried by the body, kg.
+    pub payload_kg: f64,
+    /// Payload position x_p forward of the unloaded centre of mass, m.
+    pub payload_position_m: f64,
     /// Road amplitude A, m.
     pub amplitude_m: f64,
     /// Road wavelength l, m.
@@ -114,6 +120,8 @@ impl Default for Params {
             h4: 0.0,
             a_m: 0.0,
             b_m: 0.0,
+            payload_kg: 0.0,
+            payload_position_m: 0.0,
             amplitude_m: 0.0,
             wavelength_m: 0.0,
             speed_kmh: 0.0,
@@ -245,6 +253,8 @@ param_accessors! {
     H4 => h4,
     A => a_m,
     B => b_m,
+    Payload => payload_kg,
+    PayloadPosition => payload_position_m,
     Amplitude => amplitude_m,
     Wavelength => wavelength_m,
     SpeedKmh => speed_kmh,

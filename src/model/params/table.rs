@@ -55,6 +55,10 @@ param_ids! {
     A,
     /// Distance from the centre of mass to the rear axle.
     B,
+    /// Payload carried by the body (passengers, luggage).
+    Payload,
+    /// Where the payload sits, forward of the unloaded body's centre of mass.
+    PayloadPosition,
     /// Vehicle speed v.
     SpeedKmh,
     /// Road wavelength l.
@@ -261,6 +265,12 @@ pub const PARAMS: &[ParamSpec] = &[
     spec(P::B, "b", "CoM to rear axle", "b", "m",
         "Horizontal distance from the body's centre of mass to the rear axle.",
         1.705, open_above_zero(20.0), (0.3, 3.0), false, G::BodyAndAxles),
+    spec(P::Payload, "payload", "Payload", "m_p", "kg",
+        "Mass carried by the body (passengers, luggage): it adds to m, moves the centre of mass towards itself and adds to the pitch inertia.",
+        0.0, from_zero(1.0e4), (0.0, 1000.0), false, G::BodyAndAxles),
+    spec(P::PayloadPosition, "payload-position", "Payload position", "x_p", "m",
+        "Where the payload sits, measured forward from the unloaded body's centre of mass; it must lie within the wheelbase, from −b to a.",
+        0.0, ValidRange { min: -20.0, min_inclusive: true, max: 20.0 }, (-1.705, 1.3), false, G::BodyAndAxles),
     spec(P::SpeedKmh, "speed-kmh", "Speed", "v", "km/h",
         "Constant forward speed of the car.",
         70.0, open_above_zero(500.0), (5.0, 200.0), false, G::Road),

@@ -117,6 +117,14 @@ impl Params {
         for spec in PARAMS {
             check_range(spec, self.get(spec.id))?;
         }
+        let position = self.payload_position_m;
+        if !(-self.b_m..=self.a_m).contains(&position) {
+            return Err(ParamError::PayloadOutsideWheelbase {
+                position,
+                rear: -self.b_m,
+                front: self.a_m,
+            });
+        }
         Ok(InRangeParams(*self))
     }
 
