@@ -5,6 +5,7 @@
 use super::plot_util::format_value;
 use super::View;
 use crate::analysis::equivalent::{viscous_equivalent, Matching, ViscousEquivalent};
+use crate::analysis::load::{load_sweep, verdict};
 use crate::analysis::random_road::random_statistics;
 use crate::analysis::recompute::Analysis;
 use crate::analysis::recompute::Analyzer;
@@ -236,7 +237,59 @@ pub const EXPERIMENTS: &[Experiment] = &[
         },
         answer: |_| disguise_answer(),
     },
+    Experiment {
+        key: "payload",
+        title: "Does fractional damping keep the ride when the car is loaded?",
+        setup_text:
+            "The paper's car in the Payload view: 0 to 400 kg of payload at the centre of mass,                      for the car, its viscous equivalent (matched unloaded at the bounce                      frequency) and the same car with α = 1. Watch the bounce ζ.",
+        question: "By how much does the bounce damping ratio change from empty to 400 kg with                    each suspension? And for a car with soft springs and strong dampers                    (k2 = k4 = 10 000 N/m, h2 = h4 = 8000 N·s^α/m)?",
+        setup: || ExperimentSetup {
+            params: Params::default(),
+            ghost: None,
+            sweep: None,
+            view: View::Payload,
+        },
+        answer: |_| payload_answer(),
+    },
 ];
+
+/// The soft-spring, strong-damper car of the payload experiment: the springpots dominate
+/// the springs at the bounce frequency.
+fn springpot_dominated_car() -> Params {
+    Params {
+        k2_n_per_m: 10_000.0,
+        k4_n_per_m: 10_000.0,
+        h2: 8000.0,
+        h4: 8000.0,
+        ..Params::default()
+    }
+}
+
+/// The answer of the payload experiment: both cars' load sweeps over 0–400 kg.
+fn payload_answer() -> String {
+    let payloads: Vec<f64> = (0..17).map(|k| 25.0 * k as f64).collect();
+    let sweep = |params: Params| {
+        params
+            .check_ranges()
+            .map_err(|error| error.to_string())
+            .and_then(|checked| load_sweep(&checked, &payloads).map_err(|e| e.to_string()))
+            .map_or_else(
+                |error| format!("no sweep ({error})"),
+                |curves| verdict(&curves),
+            )
+    };
+    let paper = Params::default();
+    let corner = |params: &Params| {
+        (params.k2_n_per_m / params.h2).powf(1.0 / params.alpha) / std::f64::consts::TAU
+    };
+    format!(
+        "The paper's car: {}. Its springs dominate at the bounce frequency (the front          suspension acts as a springpot only above (k2/h2)^(1/α) = {} Hz), so most of the          springpot's invariance is lost, yet not all of it. With k2 = k4 = 10 000 N/m and          h2 = h4 = 8000 N·s^α/m (corner {} Hz): {}. The viscous car's ζ = c/(2√(km)) falls as          1/√m whatever its tuning; the fractional one keeps more of its damping the more the          springpot, not the spring, carries the motion.",
+        sweep(paper),
+        format_value(corner(&paper)),
+        format_value(corner(&springpot_dominated_car())),
+        sweep(springpot_dominated_car()),
+    )
+}
 
 /// The viscous equivalent of the paper's car, matched at its excitation frequency.
 fn disguise_equivalent() -> Option<ViscousEquivalent> {

@@ -11,6 +11,7 @@ mod equivalent;
 mod explore;
 mod fonts;
 mod kittest;
+mod payload;
 mod scrolling;
 mod study_start;
 mod teaching;

@@ -678,7 +678,7 @@ fn each_bad_state_entry_gives_its_note() {
     assert_eq!(restored.pin.map(|pin| pin.beta), Some(0.9));
     let note = restored.note().expect("a note");
     for expected in [
-        "view=graphs: unknown view, one of time, phase, spectra, frf, comfort, iso, loads, modes, hysteresis, validation, map, pareto",
+        "view=graphs: unknown view, one of time, phase, spectra, frf, comfort, iso, loads, modes, payload, hysteresis, validation, map, pareto",
         "ignored 2 sweeps of an unknown parameter: sweep=colour:1,2, sweep=k2+k3:1000",
         "5 sweep values, the first 4 are used",
         "sweep value 2 is out of range, valid range (0, 1]",

@@ -61,7 +61,17 @@ pub fn bench_json(flags: &mut Flags, out: &mut dyn Write) -> Result<(), CliError
         random_map.push(time_map(&random)?);
         light_map.push(time_map(&light)?);
     }
+    // The Payload view's sweep: 17 payloads, three models each.
+    let mut load = Vec::with_capacity(runs);
+    let payloads: Vec<f64> = (0..17).map(|k| 25.0 * k as f64).collect();
+    let in_range = params.in_range();
+    for _ in 0..runs {
+        let start = std::time::Instant::now();
+        fracride::analysis::load::load_sweep(&in_range, &payloads)?;
+        load.push(start.elapsed().as_secs_f64() * 1e3);
+    }
     let json = serde_json::json!({
+        "load_sweep_17_median_ms": median(&mut load),
         "recompute_median_ms": median(&mut total),
         "recompute_alpha_sweep_median_ms": median(&mut sweep),
         "map_steady_128x128_median_ms": median(&mut steady_map),

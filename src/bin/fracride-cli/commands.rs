@@ -353,7 +353,9 @@ pub const COMMANDS: &[Command] = &[
                   map_steady_128x128_median_ms: the default zc-amplitude map (speed × wavelength);\n\
                   map_random_32x32_median_ms: awz-rms over alpha × h2 on a class C road; one thread;\n\
                   map_random_light_32x32_median_ms: the same over alpha 0.05–1 × h2=h4 100–2000,\n\
-                  whose lightly damped corner the quadrature resolves.",
+                  whose lightly damped corner the quadrature resolves;\n\
+                  load_sweep_17_median_ms: the Payload view's sweep, 0–400 kg in 17 payloads for\n\
+                  the car, its viscous equivalent and the integer-order car.",
         operand: None,
         model_flags: true,
         flags: &[Flag::value(
