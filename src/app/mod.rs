@@ -419,11 +419,26 @@ impl FracrideApp {
 
     fn central_ui(&mut self, ui: &mut egui::Ui) {
         ui.horizontal_wrapped(|ui| {
-            for view in View::ALL {
-                ui.selectable_value(&mut self.view, view, view.label())
-                    .on_hover_text(view.description());
+            for view in View::ALL.into_iter().filter(|view| view.has_tab()) {
+                let selected = self.view == view || self.view.tab() == view;
+                if ui
+                    .selectable_label(selected, view.label())
+                    .on_hover_text(view.description())
+                    .clicked()
+                {
+                    self.view = view;
+                }
             }
         });
+        // The payload study is a mode of the Modes tab: the row of tabs fits 1280 px.
+        if matches!(self.view, View::Modes | View::Payload) {
+            ui.horizontal_wrapped(|ui| {
+                for view in [View::Modes, View::Payload] {
+                    ui.selectable_value(&mut self.view, view, view.mode_label())
+                        .on_hover_text(view.description());
+                }
+            });
+        }
         if let Some(loaded) = &self.study {
             if self.view.draws_runs() {
                 let edited = loaded.study.params(0, self.params.rear_input) != self.params

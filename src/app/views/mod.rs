@@ -133,6 +133,28 @@ impl View {
         matches!(self, Self::Map | Self::Pareto)
     }
 
+    /// Whether the view has a tab of its own: the payload study is a mode of the Modes tab
+    /// (see [`View::tab`]).
+    pub fn has_tab(self) -> bool {
+        self != Self::Payload
+    }
+
+    /// The tab that shows the view: its own, or Modes for the payload study.
+    pub fn tab(self) -> Self {
+        match self {
+            Self::Payload => Self::Modes,
+            view => view,
+        }
+    }
+
+    /// The text of the Modes tab's two modes.
+    pub fn mode_label(self) -> &'static str {
+        match self {
+            Self::Payload => "Under load: ζ against payload",
+            _ => "Roots and locus",
+        }
+    }
+
     /// The tab's text: short, so that all tabs fit one row at 1280 px.
     pub fn label(self) -> &'static str {
         match self {

@@ -59,7 +59,7 @@ fn model_style(model: LoadModel) -> LineStyle {
     match model {
         LoadModel::Fractional => LineStyle::Solid,
         LoadModel::ViscousEquivalent => LineStyle::dashed_loose(),
-        LoadModel::IntegerOrder => LineStyle::dotted_dense(),
+        LoadModel::IntegerOrder => LineStyle::dashed_dense(),
     }
 }
 
@@ -148,7 +148,8 @@ impl CentralView for PayloadView {
                 _ => LegendEntry::dashed(model.label(), model_color(model)),
             }),
         );
-        let height = ((ui.available_height() - 260.0) / 2.0).clamp(140.0, 300.0);
+        // Three rows of plots (two of the sweep, one of the single mass) share the height.
+        let height = ((ui.available_height() - 330.0) / 3.0).clamp(120.0, 300.0);
         type Quantity = fn(&LoadPoint) -> Option<f64>;
         let panels: [(&str, &str, Quantity, Option<Quantity>); 4] = [
             (
@@ -285,7 +286,7 @@ fn single_mass_ui(ui: &mut Ui, context: &mut ViewContext<'_, '_>, params: &Param
                     let style = [
                         LineStyle::Solid,
                         LineStyle::dashed_loose(),
-                        LineStyle::dotted_dense(),
+                        LineStyle::dashed_dense(),
                     ][j];
                     plot_ui.line(
                         Line::new(format!("{factor} M"), points)
