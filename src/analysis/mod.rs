@@ -6,6 +6,7 @@ pub mod comfort;
 pub mod csv;
 pub mod equivalent;
 pub mod explore;
+pub mod fit;
 pub mod frf;
 mod grid_tables;
 pub mod hysteresis;

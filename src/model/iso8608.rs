@@ -111,16 +111,17 @@ impl RandomRoad {
 }
 
 /// SplitMix64 (Steele, Lea & Flood 2014): a tiny generator whose stream is fixed forever, so
-/// that a seed in a shared link gives the same road in every version.
-struct SplitMix64(u64);
+/// that a seed in a shared link gives the same road in every version (and the same example
+/// data: `analysis::fit::examples`).
+pub(crate) struct SplitMix64(u64);
 
 impl SplitMix64 {
-    fn new(seed: u64) -> Self {
+    pub(crate) fn new(seed: u64) -> Self {
         Self(seed)
     }
 
     /// A uniform number in [0, 1).
-    fn next_unit(&mut self) -> f64 {
+    pub(crate) fn next_unit(&mut self) -> f64 {
         self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
         let mut z = self.0;
         z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);

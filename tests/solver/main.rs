@@ -12,6 +12,7 @@ mod cli;
 mod contour_reference;
 mod equivalent;
 mod explore;
+mod fit;
 mod frequency_domain;
 mod hysteresis;
 mod integer_order;

@@ -4,7 +4,7 @@
 use crate::error::CliError;
 use crate::flags::Flags;
 use crate::{
-    bench, comfort, equivalent, explore, frequency, help, hysteresis, merge, response, road,
+    bench, comfort, equivalent, explore, fit, frequency, help, hysteresis, merge, response, road,
     studies,
 };
 use std::io::Write;
@@ -288,6 +288,32 @@ pub const COMMANDS: &[Command] = &[
             Flag::switch("json", "the loop and its energies as JSON instead"),
         ],
         run: hysteresis::hysteresis_csv,
+    },
+    Command {
+        name: "fit",
+        summary: "JSON: element models fitted to measured data, each with standard errors, AIC, BIC",
+        details: "A file is a table f_hz,storage_n_per_m,loss_n_per_m (or f_hz,magnitude_n_per_m,\n\
+                  loss_angle_deg) or rig records t_s,x_m,f_n[,test] of harmonic tests (each\n\
+                  test's frequency found from x_m, its first periods dropped). Keys: data, fits\n\
+                  [{model, params, std_errors, relative_rms_residual, aic, bic}], best (lowest\n\
+                  AIC); with --as also car (the fitted Kelvin element as model flags). The\n\
+                  car has one α for both suspensions and one β for both tires: suspensions and\n\
+                  tires take two files (front, rear), fitted with one order, and give sets.\n\
+                  Example: fracride-cli response $(fracride-cli fit --data F.csv --data R.csv\n\
+                  --as suspensions --flags).",
+        operand: None,
+        model_flags: false,
+        flags: &[
+            Flag::repeated("data", "FILE", "a measurement (CSV); give it once per file"),
+            Flag::value("model", "kelvin|viscous|zener|all", "the models to fit, default all"),
+            Flag::value(
+                "as",
+                "front-suspension|rear-suspension|suspensions|front-tire|rear-tire|tires",
+                "also the fitted Kelvin element for this place in the car",
+            ),
+            Flag::switch("flags", "with --as, print only the model flags (--k2 … --h2 … --alpha …)"),
+        ],
+        run: fit::fit_json,
     },
     Command {
         name: "bench",

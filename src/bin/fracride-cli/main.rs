@@ -14,6 +14,7 @@ mod commands;
 mod equivalent;
 mod error;
 mod explore;
+mod fit;
 mod flags;
 mod frequency;
 mod help;

@@ -1,0 +1,175 @@
+//! A fitted fractional Kelvin element put into the car: which parameters each position sets,
+//! the check against their valid ranges, and the model flags that say it on a command line.
+//!
+//! The car has one order α for both suspensions and one β for both tires, so a fit to both
+//! suspensions (or both tires) from two data sets fits the order jointly.
+
+use super::{fit_kelvin_shared_order, fit_model, FitError, Model, StiffnessPoint};
+use crate::model::params::ParamId;
+
+/// Where in the car a fitted element goes.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum CarPosition {
+    /// The front suspension: k2, h2 and α.
+    FrontSuspension,
+    /// The rear suspension: k4, h4 and α.
+    RearSuspension,
+    /// Both suspensions from two data sets (front, then rear), α shared.
+    Suspensions,
+    /// The front tire: k1, h1 and β.
+    FrontTire,
+    /// The rear tire: k3, h3 and β.
+    RearTire,
+    /// Both tires from two data sets (front, then rear), β shared.
+    Tires,
+}
+
+impl CarPosition {
+    /// Every position, in the order of the CLI's help.
+    pub const ALL: [CarPosition; 6] = [
+        Self::FrontSuspension,
+        Self::RearSuspension,
+        Self::Suspensions,
+        Self::FrontTire,
+        Self::RearTire,
+        Self::Tires,
+    ];
+
+    /// The CLI name: `front-suspension`, …, `tires`.
+    pub fn key(self) -> &'static str {
+        match self {
+            Self::FrontSuspension => "front-suspension",
+            Self::RearSuspension => "rear-suspension",
+            Self::Suspensions => "suspensions",
+            Self::FrontTire => "front-tire",
+            Self::RearTire => "rear-tire",
+            Self::Tires => "tires",
+        }
+    }
+
+    /// The position called `key`, if any.
+    pub fn from_key(key: &str) -> Option<Self> {
+        Self::ALL.into_iter().find(|p| p.key() == key)
+    }
+
+    /// The `(stiffness, damping)` parameters of each element the position sets, front first.
+    pub fn elements(self) -> &'static [(ParamId, ParamId)] {
+        match self {
+            Self::FrontSuspension => &[(ParamId::K2, ParamId::H2)],
+            Self::RearSuspension => &[(ParamId::K4, ParamId::H4)],
+            Self::Suspensions => &[(ParamId::K2, ParamId::H2), (ParamId::K4, ParamId::H4)],
+            Self::FrontTire => &[(ParamId::K1, ParamId::H1)],
+            Self::RearTire => &[(ParamId::K3, ParamId::H3)],
+            Self::Tires => &[(ParamId::K1, ParamId::H1), (ParamId::K3, ParamId::H3)],
+        }
+    }
+
+    /// The order the position sets: α for the suspensions, β for the tires.
+    pub fn order(self) -> ParamId {
+        match self {
+            Self::FrontSuspension | Self::RearSuspension | Self::Suspensions => ParamId::Alpha,
+            Self::FrontTire | Self::RearTire | Self::Tires => ParamId::Beta,
+        }
+    }
+}
+
+/// The car's parameters that a fitted element sets, with the values to give them.
+#[derive(Clone, Debug, PartialEq)]
+pub struct CarElements {
+    /// Where the elements go.
+    pub position: CarPosition,
+    /// `(parameter, value)`, each element's stiffness and damping, then the order.
+    pub values: Vec<(ParamId, f64)>,
+    /// What the reader must know: the joint order, and any value outside its valid range.
+    pub notes: Vec<String>,
+}
+
+impl CarElements {
+    /// The values outside the car's valid ranges, each as a sentence naming the range.
+    pub fn out_of_range(&self) -> Vec<String> {
+        self.values
+            .iter()
+            .filter(|(id, value)| !id.spec().valid.contains(*value))
+            .map(|(id, value)| {
+                let spec = id.spec();
+                format!(
+                    "the fitted {} = {value} is outside the car's valid range {} {} for --{}",
+                    spec.symbol, spec.valid, spec.unit, spec.key
+                )
+            })
+            .collect()
+    }
+
+    /// The model flags, `--k2 … --h2 … --alpha …`, for any command that takes them.
+    pub fn flags(&self) -> String {
+        self.values
+            .iter()
+            .map(|(id, value)| format!("--{} {value}", id.spec().key))
+            .collect::<Vec<_>>()
+            .join(" ")
+    }
+}
+
+/// Fits the Kelvin element of each data set for `position`: one set for a single element, two
+/// (front, then rear) with one shared order for both suspensions or both tires.
+pub fn fit_for_car(
+    position: CarPosition,
+    sets: &[&[StiffnessPoint]],
+) -> Result<CarElements, CarFitError> {
+    let elements = position.elements();
+    if sets.len() != elements.len() {
+        return Err(CarFitError::DataSets {
+            position,
+            given: sets.len(),
+        });
+    }
+    let mut notes = Vec::new();
+    let (pairs, order) = if sets.len() == 1 {
+        let fit = fit_model(sets[0], Model::Kelvin)?;
+        (vec![(fit.params[0], fit.params[1])], fit.params[2])
+    } else {
+        let fit = fit_kelvin_shared_order(sets)?;
+        let symbol = position.order().spec().symbol;
+        notes.push(format!(
+            "the car has one order {symbol} for both elements: {symbol} = {} ± {} is fitted \
+             to both data sets jointly",
+            fit.alpha, fit.alpha_std_error
+        ));
+        (fit.elements, fit.alpha)
+    };
+    let mut values = Vec::new();
+    for (&(k_id, h_id), (k, h)) in elements.iter().zip(pairs) {
+        values.push((k_id, k));
+        values.push((h_id, h));
+    }
+    values.push((position.order(), order));
+    let mut car = CarElements {
+        position,
+        values,
+        notes,
+    };
+    let problems = car.out_of_range();
+    car.notes.extend(problems);
+    Ok(car)
+}
+
+/// Why a fit for the car could not be made.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+pub enum CarFitError {
+    /// The number of data sets does not match the position.
+    #[error(
+        "{} takes {} data set(s) (front first), but {given} were given",
+        position.key(),
+        position.elements().len()
+    )]
+    DataSets {
+        /// The position asked for.
+        position: CarPosition,
+        /// How many data sets were given.
+        given: usize,
+    },
+    /// The least squares failed.
+    #[error(transparent)]
+    Fit(#[from] FitError),
+}

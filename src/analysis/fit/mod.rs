@@ -1,0 +1,258 @@
+//! Fitting element models to measured data: from a rig test or a dynamic-stiffness table to
+//! the fractional Kelvin element the car takes.
+//!
+//! [`data`] reads the measurements (a table of K′ and K″, or of |K*| and the loss angle, or
+//! the time records of harmonic rig tests, which [`rig`] reduces to a table); [`models`]
+//! holds the three models' complex stiffnesses; [`fit_models`] fits them by weighted
+//! least squares and reports each parameter's standard error, the residual and AIC/BIC;
+//! [`car`] puts a fitted Kelvin element into the car's parameters; [`examples`] makes the
+//! shipped example data.
+
+pub mod car;
+pub mod data;
+pub mod examples;
+mod least_squares;
+pub mod models;
+pub mod rig;
+
+use least_squares::{solve, Layout};
+pub use models::Model;
+use num_complex::Complex64;
+use std::f64::consts::TAU;
+
+/// The fewest frequencies a data set must hold: a model of three parameters needs more than
+/// three residual pairs' worth of freedom to give standard errors.
+pub const MIN_FREQUENCIES: usize = 3;
+
+/// One measured point of the complex stiffness `K* = K′ + i K″`.
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct StiffnessPoint {
+    /// Frequency, Hz (positive).
+    pub f_hz: f64,
+    /// Storage stiffness K′, N/m.
+    pub storage_n_per_m: f64,
+    /// Loss stiffness K″, N/m.
+    pub loss_n_per_m: f64,
+}
+
+impl StiffnessPoint {
+    /// Angular frequency ω = 2πf, rad/s.
+    pub fn omega(&self) -> f64 {
+        TAU * self.f_hz
+    }
+
+    /// `K′ + i K″`.
+    pub fn complex(&self) -> Complex64 {
+        Complex64::new(self.storage_n_per_m, self.loss_n_per_m)
+    }
+
+    /// `|K*|`, N/m.
+    pub fn modulus(&self) -> f64 {
+        self.complex().norm()
+    }
+
+    /// The loss angle `atan2(K″, K′)`, rad.
+    pub fn loss_angle(&self) -> f64 {
+        self.loss_n_per_m.atan2(self.storage_n_per_m)
+    }
+}
+
+/// One model fitted to one data set.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ModelFit {
+    /// Which model.
+    pub model: Model,
+    /// The parameters, in the order of [`Model::param_names`].
+    pub params: Vec<f64>,
+    /// Their standard errors (NaN where the Jacobian leaves a parameter undetermined).
+    pub std_errors: Vec<f64>,
+    /// `sqrt(mean(r²))` of the residuals relative to |K*|.
+    pub relative_rms_residual: f64,
+    /// The small-sample corrected Akaike criterion AICc (lower is better).
+    pub aic: f64,
+    /// The Bayesian information criterion (lower is better).
+    pub bic: f64,
+}
+
+impl ModelFit {
+    /// The parameters with their names.
+    pub fn named_params(&self) -> impl Iterator<Item = (&'static str, f64, f64)> + '_ {
+        self.model
+            .param_names()
+            .iter()
+            .zip(self.params.iter().zip(&self.std_errors))
+            .map(|(name, (value, se))| (*name, *value, *se))
+    }
+
+    /// The value of the parameter called `name`.
+    pub fn param(&self, name: &str) -> Option<f64> {
+        self.named_params()
+            .find(|(n, _, _)| *n == name)
+            .map(|(_, value, _)| value)
+    }
+
+    /// `K*(ω)` of the fitted element.
+    pub fn stiffness(&self, omega: f64) -> Complex64 {
+        self.model.stiffness(&self.params, omega)
+    }
+}
+
+/// Why a fit could not be made.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+pub enum FitError {
+    /// Too few points for the model's parameters.
+    #[error(
+        "{points} frequencies are too few to fit the {} model's {unknowns} parameters; \
+         at least {MIN_FREQUENCIES} are needed",
+        model.key()
+    )]
+    TooFewPoints {
+        /// The model.
+        model: Model,
+        /// Frequencies given.
+        points: usize,
+        /// Parameters fitted.
+        unknowns: usize,
+    },
+    /// The least squares found no finite optimum from any start.
+    #[error("the {} model's least squares did not converge", model.key())]
+    NoConvergence {
+        /// The model.
+        model: Model,
+    },
+}
+
+fn check_count(points: &[StiffnessPoint], model: Model) -> Result<(), FitError> {
+    if points.len() < MIN_FREQUENCIES {
+        return Err(FitError::TooFewPoints {
+            model,
+            points: points.len(),
+            unknowns: model.param_names().len(),
+        });
+    }
+    Ok(())
+}
+
+/// Fits one model to the points.
+pub fn fit_model(points: &[StiffnessPoint], model: Model) -> Result<ModelFit, FitError> {
+    check_count(points, model)?;
+    let layout = Layout {
+        sets: vec![points],
+        model,
+        shared: Vec::new(),
+    };
+    let solution = solve(&layout, &starts(points, model))?;
+    Ok(ModelFit {
+        model,
+        params: solution.values,
+        std_errors: solution.std_errors,
+        relative_rms_residual: solution.relative_rms_residual,
+        aic: solution.aic,
+        bic: solution.bic,
+    })
+}
+
+/// Fits each model to the points.
+pub fn fit_models(points: &[StiffnessPoint], models: &[Model]) -> Result<Vec<ModelFit>, FitError> {
+    models
+        .iter()
+        .map(|&model| fit_model(points, model))
+        .collect()
+}
+
+/// How much lower than a simpler model's AIC a larger model's must be to be chosen: within
+/// 2 of the lowest, a model has substantial support (Burnham & Anderson 2002, §2.6), and the
+/// one of fewer parameters is kept. Without it AIC picks the fractional element over a
+/// viscous one (its special case α = 1) for about one data set in six.
+pub const AIC_SUPPORT: f64 = 2.0;
+
+/// The chosen model: of those whose AIC is within [`AIC_SUPPORT`] of the lowest, the one of
+/// fewest parameters (then the lowest AIC).
+pub fn best_by_aic(fits: &[ModelFit]) -> Option<Model> {
+    let lowest = fits.iter().map(|fit| fit.aic).min_by(f64::total_cmp)?;
+    fits.iter()
+        .filter(|fit| fit.aic <= lowest + AIC_SUPPORT)
+        .min_by(|a, b| {
+            let count = |fit: &ModelFit| fit.params.len();
+            count(a).cmp(&count(b)).then(a.aic.total_cmp(&b.aic))
+        })
+        .map(|fit| fit.model)
+}
+
+/// Starting points for the least squares: the computed starting values, and for the models
+/// with an order, the same at other orders (the Zener element's least squares has more than
+/// one valley, and the best of a few starts costs little).
+fn starts(points: &[StiffnessPoint], model: Model) -> Vec<Vec<f64>> {
+    let computed = model.starting_values(points);
+    let mut starts = vec![computed.clone()];
+    if model == Model::Zener {
+        for alpha in [0.3, 0.6, 0.9] {
+            for tau_factor in [0.1, 1.0, 10.0] {
+                let mut start = computed.clone();
+                start[2] *= tau_factor;
+                start[3] = alpha;
+                starts.push(start);
+            }
+        }
+    }
+    starts
+}
+
+/// Fractional Kelvin elements fitted to several data sets with one order α shared by all:
+/// the car has one order for both suspensions and one for both tires.
+#[derive(Clone, Debug, PartialEq)]
+pub struct SharedOrderFit {
+    /// `(k, h)` of each data set, N/m and N·s^α/m.
+    pub elements: Vec<(f64, f64)>,
+    /// `(se(k), se(h))` of each data set.
+    pub element_std_errors: Vec<(f64, f64)>,
+    /// The shared order α.
+    pub alpha: f64,
+    /// Its standard error.
+    pub alpha_std_error: f64,
+    /// The relative RMS residual over every set.
+    pub relative_rms_residual: f64,
+    /// AICc of the joint fit.
+    pub aic: f64,
+    /// BIC of the joint fit.
+    pub bic: f64,
+}
+
+/// Fits one fractional Kelvin element to each set, all with the same order α.
+pub fn fit_kelvin_shared_order(sets: &[&[StiffnessPoint]]) -> Result<SharedOrderFit, FitError> {
+    for set in sets {
+        check_count(set, Model::Kelvin)?;
+    }
+    let layout = Layout {
+        sets: sets.to_vec(),
+        model: Model::Kelvin,
+        shared: vec![2],
+    };
+    // Each set's own computed start, at the mean of their orders.
+    let per_set: Vec<Vec<f64>> = sets
+        .iter()
+        .map(|set| Model::Kelvin.starting_values(set))
+        .collect();
+    let alpha = per_set.iter().map(|s| s[2]).sum::<f64>() / sets.len() as f64;
+    let mut start = vec![0.0; layout.unknowns()];
+    for (set, values) in per_set.iter().enumerate() {
+        start[layout.index(set, 0)] = values[0];
+        start[layout.index(set, 1)] = values[1];
+    }
+    start[layout.index(0, 2)] = alpha;
+    let solution = solve(&layout, &[start])?;
+    let at = |set, j| layout.index(set, j);
+    Ok(SharedOrderFit {
+        elements: (0..sets.len())
+            .map(|s| (solution.values[at(s, 0)], solution.values[at(s, 1)]))
+            .collect(),
+        element_std_errors: (0..sets.len())
+            .map(|s| (solution.std_errors[at(s, 0)], solution.std_errors[at(s, 1)]))
+            .collect(),
+        alpha: solution.values[at(0, 2)],
+        alpha_std_error: solution.std_errors[at(0, 2)],
+        relative_rms_residual: solution.relative_rms_residual,
+        aic: solution.aic,
+        bic: solution.bic,
+    })
+}
