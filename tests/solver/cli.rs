@@ -347,6 +347,7 @@ const ONE_RUN_PER_COMMAND: &[&[&str]] = &[
         "zc-amplitude,z1-amplitude",
     ],
     &["merge", "ONE_MAP"],
+    &["fit", "--data", "assets/data/fractional-damper.csv"],
     &["study", "--list"],
     &["reproduce"],
     &["help"],

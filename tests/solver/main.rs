@@ -13,6 +13,7 @@ mod contour_reference;
 mod equivalent;
 mod explore;
 mod fit;
+mod fit_cli;
 mod frequency_domain;
 mod hysteresis;
 mod integer_order;

@@ -93,9 +93,20 @@ impl CarElements {
             .filter(|(id, value)| !id.spec().valid.contains(*value))
             .map(|(id, value)| {
                 let spec = id.spec();
+                let unit = if spec.unit.is_empty() {
+                    String::new()
+                } else {
+                    format!(" {}", spec.unit)
+                };
+                // An order above 1 is what a viscous damper's data give within their noise.
+                let hint = if spec.valid.max == 1.0 && *value > 1.0 {
+                    " (data this close to viscous go in as the viscous fit's c with order 1)"
+                } else {
+                    ""
+                };
                 format!(
-                    "the fitted {} = {value} is outside the car's valid range {} {} for --{}",
-                    spec.symbol, spec.valid, spec.unit, spec.key
+                    "the fitted {} = {value} is outside the car's valid range {}{unit} for --{}{hint}",
+                    spec.symbol, spec.valid, spec.key
                 )
             })
             .collect()

@@ -12,6 +12,14 @@ use num_complex::Complex64;
 /// Where the Zener element's time constant sits among its parameters; the least squares moves
 /// `ln τ`, which keeps τ positive and makes its decades equally easy to cross.
 const ZENER_TAU: usize = 2;
+/// The relative change of the sum of squares and of the unknowns at which the least squares
+/// stops: far below the statistical uncertainty of any measurement, and reached in a few
+/// steps more than the default of 30 ε, which a noise-free fit reaches anyway.
+const RELATIVE_TOLERANCE: f64 = 1e-12;
+/// Residual evaluations per unknown (plus one) before the least squares gives up.
+const PATIENCE: usize = 40;
+/// How many of the best-ranked starts the least squares runs from.
+const MINIMISED_STARTS: usize = 3;
 
 /// One or more data sets fitted by one model, some of its parameters shared by every set (the
 /// car's one order α for both suspensions), the others per set.
@@ -65,6 +73,34 @@ struct Problem<'a, 'b> {
     layout: &'b Layout<'a>,
     scale: DVector<f64>,
     x: DVector<f64>,
+}
+
+impl<'a, 'b> Problem<'a, 'b> {
+    /// The problem at `start` (the model's own variables, τ not ln τ), each unknown scaled
+    /// by its starting size.
+    fn at(layout: &'b Layout<'a>, start: &[f64]) -> Self {
+        let n = layout.unknowns();
+        let mut problem = Problem {
+            layout,
+            scale: DVector::from_element(n, 1.0),
+            x: DVector::zeros(n),
+        };
+        for (i, &value) in start.iter().enumerate() {
+            let (value, scale) = if is_log_unknown(layout, i) {
+                // ln τ is of order one already.
+                (value.ln(), 1.0)
+            } else {
+                (value, value.abs())
+            };
+            problem.scale[i] = if scale.is_finite() && scale > 0.0 {
+                scale
+            } else {
+                1.0
+            };
+            problem.x[i] = value / problem.scale[i];
+        }
+        problem
+    }
 }
 
 impl Problem<'_, '_> {
@@ -160,33 +196,22 @@ pub(super) fn solve(layout: &Layout, starts: &[Vec<f64>]) -> Result<Solution, Fi
             unknowns: n,
         });
     }
+    // The starts are ranked by their own sum of squares and the least squares runs from the
+    // best few: on data without a finite high-frequency stiffness the Zener element's
+    // optimum lies at τ → 0, which every start would otherwise walk to for hundreds of steps.
+    let mut ranked: Vec<(f64, Problem)> = starts
+        .iter()
+        .map(|start| Problem::at(layout, start))
+        .filter_map(|problem| Some((problem.residuals()?.norm_squared(), problem)))
+        .collect();
+    ranked.sort_by(|a, b| a.0.total_cmp(&b.0));
+    let solver = LevenbergMarquardt::new()
+        .with_ftol(RELATIVE_TOLERANCE)
+        .with_xtol(RELATIVE_TOLERANCE)
+        .with_patience(PATIENCE);
     let mut best: Option<(f64, Problem)> = None;
-    for start in starts {
-        let mut problem = Problem {
-            layout,
-            scale: DVector::from_element(n, 1.0),
-            x: DVector::zeros(n),
-        };
-        let internal: Vec<f64> = start
-            .iter()
-            .enumerate()
-            .map(|(i, &v)| if is_log_unknown(layout, i) { v.ln() } else { v })
-            .collect();
-        for (i, &value) in internal.iter().enumerate() {
-            // ln τ and α are of order one already; stiffnesses and dampings take their own size.
-            let scale = if is_log_unknown(layout, i) {
-                1.0
-            } else {
-                value.abs()
-            };
-            problem.scale[i] = if scale.is_finite() && scale > 0.0 {
-                scale
-            } else {
-                1.0
-            };
-            problem.x[i] = value / problem.scale[i];
-        }
-        let (problem, report) = LevenbergMarquardt::new().minimize(problem);
+    for (_, problem) in ranked.into_iter().take(MINIMISED_STARTS) {
+        let (problem, report) = solver.minimize(problem);
         let Some(residuals) = problem.residuals() else {
             continue;
         };

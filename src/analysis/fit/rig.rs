@@ -80,7 +80,8 @@ pub(super) fn reduce_test(
     let rough = crossing_frequency(&t, &x).ok_or_else(too_short)?;
     let omega = gauss_newton_frequency(&t, &x, refine_frequency(&t, &x, rough));
     let duration = t[t.len() - 1] - t[0];
-    let periods = (duration * omega / TAU).floor() as usize;
+    // A record of whole periods may measure a hair short of them through noise on ω.
+    let periods = (duration * omega / TAU + 1e-3).floor() as usize;
     if periods < 2 {
         return Err(too_short());
     }

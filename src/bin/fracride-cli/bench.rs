@@ -1,9 +1,13 @@
-//! `bench`: how long a full recompute takes; `digest`: a fingerprint of its result.
+//! `bench`: how long a full recompute, the maps and the fits take; `digest`: a fingerprint of
+//! a recompute's result.
 
 use crate::error::CliError;
 use crate::flags::Flags;
 use crate::output::write_json;
 use fracride::analysis::explore::{Axis, MapSpec, Metric};
+use fracride::analysis::fit::data::parse_measurement;
+use fracride::analysis::fit::examples::{Format, Recipe};
+use fracride::analysis::fit::{fit_models, Model};
 use fracride::analysis::recompute::{Analyzer, ALPHA_SWEEP_RUNS};
 use fracride::{Params, RoadClass, RoadProfile};
 use std::io::Write;
@@ -61,12 +65,20 @@ pub fn bench_json(flags: &mut Flags, out: &mut dyn Write) -> Result<(), CliError
         random_map.push(time_map(&random)?);
         light_map.push(time_map(&light)?);
     }
+    let (mut fit_table, mut fit_rig) = (Vec::new(), Vec::new());
+    let (table, rig) = (FIT_TABLE_50.generate(), FIT_RIG_10000_ROWS.generate());
+    for _ in 0..runs.min(20) {
+        fit_table.push(time_fit(FIT_TABLE_50.name, &table)?);
+        fit_rig.push(time_fit(FIT_RIG_10000_ROWS.name, &rig)?);
+    }
     let json = serde_json::json!({
         "recompute_median_ms": median(&mut total),
         "recompute_alpha_sweep_median_ms": median(&mut sweep),
         "map_steady_128x128_median_ms": median(&mut steady_map),
         "map_random_32x32_median_ms": median(&mut random_map),
         "map_random_light_32x32_median_ms": median(&mut light_map),
+        "fit_three_models_50_median_ms": median(&mut fit_table),
+        "fit_rig_10000_rows_median_ms": median(&mut fit_rig),
         "runs": runs,
         "parts_median_ms": {
             "response_nilt_12_channels": median(&mut parts[0]),
@@ -78,6 +90,51 @@ pub fn bench_json(flags: &mut Flags, out: &mut dyn Write) -> Result<(), CliError
     });
     write_json(out, &json)?;
     Ok(())
+}
+
+/// A fractional damper's table of 50 frequencies, 0.1–100 Hz, 1 % noise.
+const FIT_TABLE_50: Recipe = Recipe {
+    name: "bench-table.csv",
+    model: Model::Kelvin,
+    params: &[21000.0, 3500.0, 0.6],
+    band_hz: (0.1, 100.0),
+    frequencies: 50,
+    noise: 0.01,
+    seed: 1,
+    format: Format::StorageLoss,
+};
+
+/// A rig record of 10 010 rows: 10 harmonic tests, 0.5–20 Hz, of 10 periods of 100 samples.
+const FIT_RIG_10000_ROWS: Recipe = Recipe {
+    name: "bench-rig.csv",
+    model: Model::Kelvin,
+    params: &[21000.0, 3500.0, 0.6],
+    band_hz: (0.5, 20.0),
+    frequencies: 10,
+    noise: 0.01,
+    seed: 1,
+    format: Format::RigRecords {
+        periods: 10,
+        samples_per_period: 100,
+        amplitude_m: 0.005,
+    },
+};
+
+/// The wall time of reading `text` and fitting the three models to it, ms.
+fn time_fit(name: &str, text: &str) -> Result<f64, CliError> {
+    let start = std::time::Instant::now();
+    let measurement =
+        parse_measurement(name, text).map_err(|error| CliError::runtime(error.to_string()))?;
+    let fits = fit_models(&measurement.points, &Model::ALL)
+        .map_err(|error| CliError::runtime(error.to_string()))?;
+    let elapsed = start.elapsed().as_secs_f64() * 1e3;
+    if fits
+        .iter()
+        .any(|fit| !fit.relative_rms_residual.is_finite())
+    {
+        return Err(CliError::runtime("a fit of the benchmark is not finite"));
+    }
+    Ok(elapsed)
 }
 
 /// The default map: `zc-amplitude` over speed 20–150 km/h × wavelength 0.5–20 m, 128×128.

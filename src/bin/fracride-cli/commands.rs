@@ -295,12 +295,12 @@ pub const COMMANDS: &[Command] = &[
         details: "A file is a table f_hz,storage_n_per_m,loss_n_per_m (or f_hz,magnitude_n_per_m,\n\
                   loss_angle_deg) or rig records t_s,x_m,f_n[,test] of harmonic tests (each\n\
                   test's frequency found from x_m, its first periods dropped). Keys: data, fits\n\
-                  [{model, params, std_errors, relative_rms_residual, aic, bic}], best (lowest\n\
-                  AIC); with --as also car (the fitted Kelvin element as model flags). The\n\
-                  car has one α for both suspensions and one β for both tires: suspensions and\n\
-                  tires take two files (front, rear), fitted with one order, and give sets.\n\
-                  Example: fracride-cli response $(fracride-cli fit --data F.csv --data R.csv\n\
-                  --as suspensions --flags).",
+                  [{model, params, std_errors, relative_rms_residual, aic, bic}], best (the\n\
+                  simplest model within 2 of the lowest AIC); with --as also car (the fitted\n\
+                  Kelvin element as model flags). The car has one α for both suspensions and\n\
+                  one β for both tires: suspensions and tires take two files (front, rear),\n\
+                  fitted with one order, and give sets. Example: fracride-cli response\n\
+                  $(fracride-cli fit --data F.csv --data R.csv --as suspensions --flags).",
         operand: None,
         model_flags: false,
         flags: &[
@@ -308,8 +308,9 @@ pub const COMMANDS: &[Command] = &[
             Flag::value("model", "kelvin|viscous|zener|all", "the models to fit, default all"),
             Flag::value(
                 "as",
-                "front-suspension|rear-suspension|suspensions|front-tire|rear-tire|tires",
-                "also the fitted Kelvin element for this place in the car",
+                "POSITION",
+                "also the fitted Kelvin element for front-suspension, rear-suspension, \
+                 suspensions, front-tire, rear-tire or tires",
             ),
             Flag::switch("flags", "with --as, print only the model flags (--k2 … --h2 … --alpha …)"),
         ],
@@ -323,7 +324,10 @@ pub const COMMANDS: &[Command] = &[
                   map_steady_128x128_median_ms: the default zc-amplitude map (speed × wavelength);\n\
                   map_random_32x32_median_ms: awz-rms over alpha × h2 on a class C road; one thread;\n\
                   map_random_light_32x32_median_ms: the same over alpha 0.05–1 × h2=h4 100–2000,\n\
-                  whose lightly damped corner the quadrature resolves.",
+                  whose lightly damped corner the quadrature resolves;\n\
+                  fit_three_models_50_median_ms: the three models fitted to a 50-frequency table\n\
+                  (read from CSV text); fit_rig_10000_rows_median_ms: a rig record of 10 010 rows\n\
+                  (10 tests) read, reduced and fitted with the three models.",
         operand: None,
         model_flags: true,
         flags: &[Flag::value(
