@@ -306,7 +306,7 @@ fn both_suspensions_share_one_fitted_order() {
     };
     let (front_table, rear_table) = (front.table(0.0, 1), rear.table(0.0, 2));
     let fit = fit_kelvin_shared_order(&[&front_table, &rear_table]).unwrap();
-    assert!(relative_error(fit.alpha, 0.6) < 1e-8);
+    assert!(relative_error(fit.order, 0.6) < 1e-8);
     for ((k, h), case) in fit.elements.iter().zip([&front, &rear]) {
         assert!(relative_error(*k, case.truth[0]) < 1e-8);
         assert!(relative_error(*h, case.truth[1]) < 1e-8);
@@ -315,12 +315,14 @@ fn both_suspensions_share_one_fitted_order() {
     let (front_noisy, rear_noisy) = (front.table(NOISE, 3), rear.table(NOISE, 4));
     let joint = fit_kelvin_shared_order(&[&front_noisy, &rear_noisy]).unwrap();
     let alone = fit_model(&front_noisy, Model::Kelvin).unwrap();
-    assert!(joint.alpha_std_error < alone.std_errors[2]);
+    assert!(joint.order_std_error < alone.std_errors[2]);
 }
 
 #[test]
 fn the_two_table_formats_give_the_same_points() {
-    let storage_loss = "f_hz,storage_n_per_m,loss_n_per_m\n1,3,4\n2,-1,1\n# a comment\n4,0,2\n";
+    // A spreadsheet's byte-order mark, a comment line and a blank line are no data.
+    let storage_loss =
+        "\u{feff}f_hz,storage_n_per_m,loss_n_per_m\n1,3,4\n2,-1,1\n# a comment\n4,0,2\n";
     let polar = format!(
         "f_hz,magnitude_n_per_m,loss_angle_deg\n1,5,{}\n2,{},135\n\n4,2,90\n",
         (4f64).atan2(3.0).to_degrees(),

@@ -145,9 +145,9 @@ pub fn fit_for_car(
         notes.push(format!(
             "the car has one order {symbol} for both elements: {symbol} = {} ± {} is fitted \
              to both data sets jointly",
-            fit.alpha, fit.alpha_std_error
+            fit.order, fit.order_std_error
         ));
-        (fit.elements, fit.alpha)
+        (fit.elements, fit.order)
     };
     let mut values = Vec::new();
     for (&(k_id, h_id), (k, h)) in elements.iter().zip(pairs) {
@@ -170,7 +170,7 @@ pub fn fit_for_car(
 pub enum CarFitError {
     /// The number of data sets does not match the position.
     #[error(
-        "{} takes {} data set(s) (front first), but {given} were given",
+        "{} takes {} data sets (front, then rear), {given} given",
         position.key(),
         position.elements().len()
     )]

@@ -95,7 +95,9 @@ const MAGNITUDE_ANGLE: [&str; 3] = ["f_hz", "magnitude_n_per_m", "loss_angle_deg
 /// Reads one file's text: detects its kind, checks every cell, and reduces rig records to
 /// one stiffness point per test.
 pub fn parse_measurement(source: &str, text: &str) -> Result<Measurement, DataError> {
+    // A byte-order mark, as some spreadsheets write, is not part of the first column's name.
     let mut lines = text
+        .trim_start_matches('\u{feff}')
         .lines()
         .enumerate()
         .map(|(index, line)| (index + 1, line.trim()))
@@ -246,7 +248,7 @@ fn table_measurement(
 }
 
 /// Refuses a data set of fewer than [`MIN_FREQUENCIES`] frequencies.
-pub fn check_frequency_count(source: &str, column: &str, count: usize) -> Result<(), DataError> {
+fn check_frequency_count(source: &str, column: &str, count: usize) -> Result<(), DataError> {
     if count < MIN_FREQUENCIES {
         let at = Location {
             source,

@@ -83,18 +83,6 @@ impl ModelFit {
             .zip(self.params.iter().zip(&self.std_errors))
             .map(|(name, (value, se))| (*name, *value, *se))
     }
-
-    /// The value of the parameter called `name`.
-    pub fn param(&self, name: &str) -> Option<f64> {
-        self.named_params()
-            .find(|(n, _, _)| *n == name)
-            .map(|(_, value, _)| value)
-    }
-
-    /// `K*(ω)` of the fitted element.
-    pub fn stiffness(&self, omega: f64) -> Complex64 {
-        self.model.stiffness(&self.params, omega)
-    }
 }
 
 /// Why a fit could not be made.
@@ -206,10 +194,10 @@ pub struct SharedOrderFit {
     pub elements: Vec<(f64, f64)>,
     /// `(se(k), se(h))` of each data set.
     pub element_std_errors: Vec<(f64, f64)>,
-    /// The shared order α.
-    pub alpha: f64,
+    /// The shared order (α of the suspensions, β of the tires).
+    pub order: f64,
     /// Its standard error.
-    pub alpha_std_error: f64,
+    pub order_std_error: f64,
     /// The relative RMS residual over every set.
     pub relative_rms_residual: f64,
     /// AICc of the joint fit.
@@ -249,8 +237,8 @@ pub fn fit_kelvin_shared_order(sets: &[&[StiffnessPoint]]) -> Result<SharedOrder
         element_std_errors: (0..sets.len())
             .map(|s| (solution.std_errors[at(s, 0)], solution.std_errors[at(s, 1)]))
             .collect(),
-        alpha: solution.values[at(0, 2)],
-        alpha_std_error: solution.std_errors[at(0, 2)],
+        order: solution.values[at(0, 2)],
+        order_std_error: solution.std_errors[at(0, 2)],
         relative_rms_residual: solution.relative_rms_residual,
         aic: solution.aic,
         bic: solution.bic,
