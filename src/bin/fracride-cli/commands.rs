@@ -4,8 +4,8 @@
 use crate::error::CliError;
 use crate::flags::Flags;
 use crate::{
-    bench, comfort, equivalent, explore, frequency, help, hysteresis, load, merge, response, road,
-    studies,
+    bench, comfort, equivalent, explore, fit, frequency, help, hysteresis, load, merge, response,
+    road, studies,
 };
 use std::io::Write;
 
@@ -346,6 +346,33 @@ pub const COMMANDS: &[Command] = &[
         run: load::sdof_csv,
     },
     Command {
+        name: "fit",
+        summary: "JSON: element models fitted to measured data, each with standard errors, AIC, BIC",
+        details: "A file is a table f_hz,storage_n_per_m,loss_n_per_m (or f_hz,magnitude_n_per_m,\n\
+                  loss_angle_deg) or rig records t_s,x_m,f_n[,test] of harmonic tests (each\n\
+                  test's frequency found from x_m, its first periods dropped). Keys: data, fits\n\
+                  [{model, params, std_errors, relative_rms_residual, aic, bic}], best (the\n\
+                  simplest model within 2 of the lowest AIC); with --as also car (the fitted\n\
+                  Kelvin element as model flags). The car has one α for both suspensions and\n\
+                  one β for both tires: suspensions and tires take two files (front, rear),\n\
+                  fitted with one order, and give sets. Example: fracride-cli response\n\
+                  $(fracride-cli fit --data F.csv --data R.csv --as suspensions --flags).",
+        operand: None,
+        model_flags: false,
+        flags: &[
+            Flag::repeated("data", "FILE", "a measurement (CSV); give it once per file"),
+            Flag::value("model", "kelvin|viscous|zener|all", "the models to fit, default all"),
+            Flag::value(
+                "as",
+                "POSITION",
+                "also the fitted Kelvin element for front-suspension, rear-suspension, \
+                 suspensions, front-tire, rear-tire or tires",
+            ),
+            Flag::switch("flags", "with --as, print only the model flags (--k2 … --h2 … --alpha …)"),
+        ],
+        run: fit::fit_json,
+    },
+    Command {
         name: "bench",
         summary: "JSON: median wall time of a full recompute and of its parts, and of three maps",
         details: "recompute_alpha_sweep_median_ms: recomputes through the app's alpha sweep\n\
@@ -355,7 +382,10 @@ pub const COMMANDS: &[Command] = &[
                   map_random_light_32x32_median_ms: the same over alpha 0.05–1 × h2=h4 100–2000,\n\
                   whose lightly damped corner the quadrature resolves;\n\
                   load_sweep_17_median_ms: the Payload view's sweep, 0–400 kg in 17 payloads for\n\
-                  the car, its viscous equivalent and the integer-order car.",
+                  the car, its viscous equivalent and the integer-order car;\n\
+                  fit_three_models_50_median_ms: the three models fitted to a 50-frequency table\n\
+                  (read from CSV text); fit_rig_10000_rows_median_ms: a rig record of 10 010 rows\n\
+                  (10 tests) read, reduced and fitted with the three models.",
         operand: None,
         model_flags: true,
         flags: &[Flag::value(
