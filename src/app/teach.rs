@@ -78,6 +78,9 @@ pub struct Teaching {
     moving_reported: bool,
     /// The experiment shown in the panel, and its answer once revealed.
     experiment: Option<(&'static Experiment, Option<String>)>,
+    /// Whether the panel scrolls to the experiment's question or answer in its next frame
+    /// (below the list of experiments, they would otherwise appear out of sight).
+    scroll_to_experiment: bool,
 }
 
 impl Teaching {
@@ -102,6 +105,7 @@ impl Teaching {
             screenshot: None,
             moving_reported: false,
             experiment: None,
+            scroll_to_experiment: false,
         }
     }
 
@@ -252,6 +256,7 @@ impl Teaching {
     pub fn open_experiment(&mut self, experiment: &'static Experiment) {
         self.experiment = Some((experiment, None));
         self.experiments_open = true;
+        self.scroll_to_experiment = true;
     }
 
     /// The experiments and equations windows; `current` is the run an answer is worked out
@@ -264,6 +269,7 @@ impl Teaching {
     ) -> Option<Request> {
         let mut request = None;
         let mut reveal = false;
+        let scroll = std::mem::take(&mut self.scroll_to_experiment);
         egui::Window::new("Guided experiments")
             .open(&mut self.experiments_open)
             // Over the right-hand long-term plots: the car and the transient plots stay in view.
@@ -284,16 +290,24 @@ impl Teaching {
                     ui.separator();
                     ui.label(RichText::new(experiment.title).strong());
                     ui.label(experiment.setup_text);
-                    ui.label(RichText::new(format!("Question: {}", experiment.question)).strong());
+                    let question = ui.label(
+                        RichText::new(format!("Question: {}", experiment.question)).strong(),
+                    );
                     match answer {
                         Some(answer) => {
-                            ui.label(format!("Answer: {answer}"));
+                            let shown = ui.label(format!("Answer: {answer}"));
+                            if scroll {
+                                shown.scroll_to_me(Some(egui::Align::Min));
+                            }
                         }
                         None => {
-                            reveal = ui
+                            let button = ui
                                 .button("Reveal the answer")
-                                .on_hover_text("Show the answer, worked out from this model")
-                                .clicked();
+                                .on_hover_text("Show the answer, worked out from this model");
+                            if scroll {
+                                question.scroll_to_me(Some(egui::Align::Min));
+                            }
+                            reveal = button.clicked();
                         }
                     }
                 }
@@ -301,6 +315,7 @@ impl Teaching {
         if reveal {
             if let Some((experiment, answer)) = &mut self.experiment {
                 *answer = Some(experiment.answer(current));
+                self.scroll_to_experiment = true;
             }
         }
         egui::Window::new("Equations")
