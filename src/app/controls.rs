@@ -115,8 +115,7 @@ fn param_slider(ui: &mut Ui, params: &mut Params, spec: &ParamSpec, refused: &mu
         if dragged != quantity.shown(stored) {
             let value = quantity.stored(dragged);
             if spec.valid.contains(value) {
-                params.set(spec.id, value);
-                *refused = None;
+                set_checked(params, spec, value, refused);
             } else {
                 *refused = Some(format!(
                     "{} = {} is outside its valid range {}",
@@ -127,11 +126,30 @@ fn param_slider(ui: &mut Ui, params: &mut Params, spec: &ParamSpec, refused: &mu
             }
         }
         if let Some(text) = field.committed {
-            commit(&quantity, &text, refused, |value| {
-                params.set(spec.id, value)
-            });
+            let mut accepted = None;
+            commit(&quantity, &text, refused, |value| accepted = Some(value));
+            if let Some(value) = accepted {
+                set_checked(params, spec, value, refused);
+            }
         }
     });
+}
+
+/// Sets a value already inside its own range, unless it puts the payload outside the
+/// wheelbase (the one check between parameters that the ranges cannot make): then it is
+/// refused with the valid positions.
+fn set_checked(params: &mut Params, spec: &ParamSpec, value: f64, refused: &mut Option<String>) {
+    let mut candidate = *params;
+    candidate.set(spec.id, value);
+    match candidate.check_ranges() {
+        Err(error @ crate::model::params::ParamError::PayloadOutsideWheelbase { .. }) => {
+            *refused = Some(error.to_string());
+        }
+        _ => {
+            *params = candidate;
+            *refused = None;
+        }
+    }
 }
 
 /// A field's tooltip: what the parameter is, how to type it and where it must lie.

@@ -720,3 +720,22 @@ fn at_phone_width_the_plots_and_the_car_stay_on_screen() {
         }
     }
 }
+
+#[test]
+fn a_payload_outside_the_wheelbase_is_refused_with_the_valid_positions() {
+    let mut harness = harness();
+    // Inside its own range [−20, 20] m, but ahead of the front axle (a = 1.3 m).
+    type_into(&mut harness, "Payload position x_p", "2.5");
+    let message = harness.state().refused_message().expect("refused").to_owned();
+    assert!(
+        message.contains("outside the wheelbase") && message.contains("[-1.705, 1.3]"),
+        "{message}"
+    );
+    assert_eq!(harness.state().params().payload_position_m, 0.0);
+    // Inside it, the same field is accepted and the body is loaded there.
+    type_into(&mut harness, "Payload m_p", "300");
+    type_into(&mut harness, "Payload position x_p", "1");
+    assert_eq!(harness.state().refused_message(), None);
+    assert_eq!(harness.state().params().payload_position_m, 1.0);
+    assert_eq!(harness.state().params().payload_kg, 300.0);
+}

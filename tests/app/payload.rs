@@ -62,3 +62,21 @@ fn the_modes_view_draws_a_locus_over_the_payload() {
         "the caption names the payload's range"
     );
 }
+
+#[test]
+fn a_link_with_the_payload_outside_the_wheelbase_says_so_and_keeps_a_valid_car() {
+    let mut harness = crate::laptop_app(40);
+    harness
+        .state_mut()
+        .apply_link("payload=200&payload-position=2.5");
+    settle(&mut harness);
+    let params = *harness.state().params();
+    assert!(params.check_ranges().is_ok(), "{params:?}");
+    assert!(
+        harness
+            .query_all_by_label_contains("outside the wheelbase")
+            .next()
+            .is_some(),
+        "the page says why"
+    );
+}

@@ -7,7 +7,8 @@
 // screenshot, opens a shared link with one bad entry and checks the restored state and the note,
 // takes screenshots in the dark theme and at tablet portrait size (768×1024), opens three of the
 // paper's studies by URL (#study=NAME) and saves a screenshot of each, opens the viscous-equivalent
-// comparison by link (#compare=viscous-equivalent&view=frf), then runs the #bench mode
+// comparison by link (#compare=viscous-equivalent&view=frf), opens the payload study
+// (#view=payload) and logs when its load sweep is complete, then runs the #bench mode
 // and saves its JSON line. It also prints the gzipped sizes of the two wasm files (the app and
 // its compute worker), compares the worker's first result with a native build's
 // (`fracride-cli digest`), makes the worker panic (`#dev&crash-worker`) to check that the
@@ -435,6 +436,21 @@ try {
       await view.close();
     }
   }
+  // The payload study, by link: its load sweep comes from the worker, logged when complete.
+  const loaded = await context.newPage();
+  const loadedLines = watch(loaded, 'payload');
+  await loaded.goto(`${url}#view=payload`);
+  await waitForApp(loaded);
+  const sweepDone = await waitForLine(loaded, loadedLines, 'load sweep of 17 points complete', 60_000);
+  if (!sweepDone) {
+    errors.push('payload: no "load sweep of 17 points complete" within 60 s');
+  } else {
+    console.log(`browser test: payload: ${sweepDone}`);
+    explorerTimes.payload = sweepDone;
+  }
+  await loaded.waitForTimeout(1000);
+  await loaded.screenshot({ path: join(outDir, 'screenshot-payload.png') });
+  await loaded.close();
   writeFileSync(join(outDir, 'explorer-times.json'), `${JSON.stringify(explorerTimes)}\n`);
 
   // Studies by URL: the speed study (sweep, caption with the claims), the validation benchmark
