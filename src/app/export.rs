@@ -179,7 +179,7 @@ fn run_columns(view: View, analysis: &Analysis) -> Vec<Column> {
             }
             columns
         }
-        View::Hysteresis | View::Validation | View::Map | View::Pareto => Vec::new(),
+        View::Hysteresis | View::Validation | View::Map | View::Pareto | View::Fit => Vec::new(),
     }
 }
 

@@ -443,6 +443,18 @@ impl FracrideApp {
             self.car_strip_ui(ui);
         }
         self.results.engine.grids.start_frame();
+        if self.view == View::Fit {
+            if let Some(values) = self.views.fit.ui(ui) {
+                for &(id, value) in &values {
+                    self.params.set(id, value);
+                }
+                let source = self.views.fit.source().unwrap_or_default().to_owned();
+                self.teaching.show_message(format!(
+                    "The Kelvin element fitted to {source} is in the car"
+                ));
+            }
+            return;
+        }
         if self.view.explores() {
             let current = self.results.current().cloned();
             let grids = &mut self.results.engine.grids;
@@ -551,7 +563,9 @@ impl FracrideApp {
             .iter()
             .map(|run| (run.name.as_str(), run.analysis))
             .collect();
-        let csv = if self.view.explores() {
+        let csv = if self.view == View::Fit {
+            self.views.fit.csv()
+        } else if self.view.explores() {
             let grids = &mut self.results.engine.grids;
             export::design_space_csv(self.view, &self.views, &self.params, grids)
         } else {

@@ -1,14 +1,16 @@
 //! The app's integration tests, headless (egui_kittest without a GPU), one test crate so that
 //! it compiles and links once: `kittest` drives the controls and views, `teaching` the URL
 //! state, the shared cursor, presets and guided experiments, `equivalent` the viscous
-//! comparison, `explore` the map and the trade-off, `fonts` the font subsets' coverage,
-//! `scrolling` the views' scrolling, `study_start` a study without what came before,
-//! `undamped` a car without damping in words, `worker` the recomputes off the UI thread.
+//! comparison, `explore` the map and the trade-off, `fit` the Fit panel, `fonts` the font
+//! subsets' coverage, `scrolling` the views' scrolling, `study_start` a study without what
+//! came before, `undamped` a car without damping in words, `worker` the recomputes off the UI
+//! thread.
 
 #![cfg(feature = "app")]
 
 mod equivalent;
 mod explore;
+mod fit;
 mod fonts;
 mod kittest;
 mod scrolling;

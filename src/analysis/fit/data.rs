@@ -233,7 +233,7 @@ fn table_measurement(
             },
         };
         if point.modulus() <= 0.0 {
-            return Err(at(columns[1]).error("K′ and K″ are both zero: |K*| must be positive"));
+            return Err(at(columns[1]).error("K' and K'' are both zero: |K*| must be positive"));
         }
         points.push(point);
     }

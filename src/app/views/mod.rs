@@ -11,6 +11,7 @@ mod central_view;
 mod channels;
 mod comfort;
 mod contour;
+mod fit;
 mod frf;
 mod heat_map;
 mod hysteresis;
@@ -30,6 +31,7 @@ mod validation;
 
 pub use central_view::CentralView;
 pub use comfort::{ComfortView, SweepPoint};
+pub use fit::FitView;
 pub use frf::{settle_time_s, FrfView};
 pub use hysteresis::{HysteresisSettings, HysteresisView};
 pub use iso::IsoView;
@@ -71,11 +73,13 @@ pub enum View {
     Hysteresis,
     /// The 3-DOF validation benchmark (Figure 8).
     Validation,
+    /// Element models fitted to measured data, and the fit put into the car.
+    Fit,
 }
 
 impl View {
     /// All views, in tab order.
-    pub const ALL: [Self; 12] = [
+    pub const ALL: [Self; 13] = [
         Self::Time,
         Self::Phase,
         Self::Spectra,
@@ -88,6 +92,7 @@ impl View {
         Self::Validation,
         Self::Map,
         Self::Pareto,
+        Self::Fit,
     ];
 
     /// The view's stable name in a link (`view=frf`); never changes with the tab's text.
@@ -105,6 +110,7 @@ impl View {
             Self::Pareto => "pareto",
             Self::Hysteresis => "hysteresis",
             Self::Validation => "validation",
+            Self::Fit => "fit",
         }
     }
 
@@ -113,12 +119,12 @@ impl View {
         Self::ALL.into_iter().find(|view| view.key() == key)
     }
 
-    /// Whether the view draws the half car's runs (the hysteresis and validation views stand
-    /// on their own; the map and the trade-off compute their own points).
+    /// Whether the view draws the half car's runs (the hysteresis, validation and fit views
+    /// stand on their own; the map and the trade-off compute their own points).
     pub fn draws_runs(self) -> bool {
         !matches!(
             self,
-            Self::Hysteresis | Self::Validation | Self::Map | Self::Pareto
+            Self::Hysteresis | Self::Validation | Self::Map | Self::Pareto | Self::Fit
         )
     }
 
@@ -142,6 +148,7 @@ impl View {
             Self::Pareto => "Trade-off",
             Self::Hysteresis => "Hysteresis",
             Self::Validation => "Validation",
+            Self::Fit => "Fit",
         }
     }
 
@@ -170,6 +177,7 @@ impl View {
             Self::Validation => {
                 "The 3-DOF benchmark (paper Figure 8) against its analytic solution"
             }
+            Self::Fit => "Your own damper: models fitted to measured data, and the fit in the car",
         }
     }
 }
@@ -201,6 +209,8 @@ pub struct Views {
     pub hysteresis: HysteresisView,
     /// Validation view.
     pub validation: ValidationView,
+    /// Fit panel.
+    pub fit: FitView,
 }
 
 impl Views {
@@ -234,7 +244,7 @@ impl Views {
             View::Modes => &mut self.modes,
             View::Hysteresis => &mut self.hysteresis,
             View::Validation => &mut self.validation,
-            View::Map | View::Pareto => return None,
+            View::Map | View::Pareto | View::Fit => return None,
         })
     }
 }
