@@ -13,8 +13,9 @@ use num_complex::Complex64;
 /// `ln τ`, which keeps τ positive and makes its decades equally easy to cross.
 const ZENER_TAU: usize = 2;
 /// The relative change of the sum of squares and of the unknowns at which the least squares
-/// stops: far below the statistical uncertainty of any measurement, and reached in a few
-/// steps more than the default of 30 ε, which a noise-free fit reaches anyway.
+/// stops: far below the statistical uncertainty of any measurement. The crate's default, 30 ε,
+/// kept fits walking along flat valleys; a noise-free fit, whose sum of squares falls
+/// quadratically near the optimum, still reaches the rounding (tested to 1e-8).
 const RELATIVE_TOLERANCE: f64 = 1e-12;
 /// Residual evaluations per unknown (plus one) before the least squares gives up.
 const PATIENCE: usize = 40;

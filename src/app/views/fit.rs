@@ -274,11 +274,18 @@ fn car_ui(ui: &mut Ui, position: &mut CarPosition, fitted: &Fitted) -> Option<Ve
             chosen = car.as_ref().ok().map(|car| car.values.clone());
         }
         let text = match (&car, &problems) {
-            (Ok(car), Ok(problems)) if problems.is_empty() => format!(
-                "sets {}: the car takes the fractional Kelvin element (the other fits are \
-                 shown for comparison)",
-                car.flags()
-            ),
+            (Ok(car), Ok(problems)) if problems.is_empty() => {
+                let values: Vec<String> = car
+                    .values
+                    .iter()
+                    .map(|(id, value)| format!("{} = {}", id.spec().symbol, format_value(*value)))
+                    .collect();
+                format!(
+                    "sets {}: the car takes the fractional Kelvin element (the other fits are \
+                     shown for comparison)",
+                    values.join(", ")
+                )
+            }
             (_, Ok(problems)) => problems.join("; "),
             (Err(error), _) => error.clone(),
             (_, Err(error)) => (*error).clone(),
@@ -290,20 +297,30 @@ fn car_ui(ui: &mut Ui, position: &mut CarPosition, fitted: &Fitted) -> Option<Ve
 
 /// Each model's parameters ± standard errors, its residual, AIC and BIC; the chosen one marked.
 fn table_ui(ui: &mut Ui, fitted: &Fitted) {
+    // The parameters last: the Zener element's are long, and what overflows on a narrow
+    // window is then only their end, not the residual and the criteria.
     egui::Grid::new("fit table").striped(true).show(ui, |ui| {
         for heading in [
             "model",
-            "parameters ± standard error",
+            "",
             "rel. RMS residual",
             "AIC",
             "BIC",
-            "",
+            "parameters ± standard error",
         ] {
             ui.label(RichText::new(heading).strong());
         }
         ui.end_row();
         for fit in &fitted.fits {
             ui.label(fit.model.key());
+            ui.label(if fitted.best == Some(fit.model) {
+                "chosen by AIC"
+            } else {
+                ""
+            });
+            ui.label(format!("{:.4}", fit.relative_rms_residual));
+            ui.label(format!("{:.1}", fit.aic));
+            ui.label(format!("{:.1}", fit.bic));
             let params: Vec<String> = fit
                 .named_params()
                 .map(|(name, value, se)| {
@@ -311,14 +328,6 @@ fn table_ui(ui: &mut Ui, fitted: &Fitted) {
                 })
                 .collect();
             ui.label(params.join(", "));
-            ui.label(format!("{:.4}", fit.relative_rms_residual));
-            ui.label(format!("{:.1}", fit.aic));
-            ui.label(format!("{:.1}", fit.bic));
-            ui.label(if fitted.best == Some(fit.model) {
-                "chosen by AIC"
-            } else {
-                ""
-            });
             ui.end_row();
         }
     });
