@@ -7,9 +7,10 @@
 //! with `#` are skipped. A file is read whole or not at all: the first bad cell stops it, and
 //! its error names the line and the column.
 
+pub use super::data_error::DataError;
+use super::data_error::Location;
 use super::rig::{reduce_test, RigTest};
 use super::{StiffnessPoint, MIN_FREQUENCIES};
-use std::fmt;
 
 /// Which of the understood headers a file has.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize)]
@@ -36,56 +37,6 @@ pub struct Measurement {
     pub tests: Vec<RigTest>,
     /// What was done to the data on the way (the periods dropped from each test).
     pub notes: Vec<String>,
-}
-
-/// A problem with the data, located by file, line and column.
-#[derive(Clone, Debug, PartialEq, Eq)]
-pub struct DataError {
-    /// The file's name.
-    pub source: String,
-    /// The line of the file (1 is the first), when one line is at fault.
-    pub line: Option<usize>,
-    /// The column at fault.
-    pub column: String,
-    /// What is wrong and what is valid.
-    pub message: String,
-}
-
-impl fmt::Display for DataError {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        match self.line {
-            Some(line) => write!(
-                f,
-                "{}: line {line}, column {}: {}",
-                self.source, self.column, self.message
-            ),
-            None => write!(
-                f,
-                "{}: column {}: {}",
-                self.source, self.column, self.message
-            ),
-        }
-    }
-}
-
-impl std::error::Error for DataError {}
-
-/// A cell's location, for the errors.
-pub(super) struct Location<'a> {
-    pub source: &'a str,
-    pub line: Option<usize>,
-    pub column: &'a str,
-}
-
-impl Location<'_> {
-    pub fn error(&self, message: impl Into<String>) -> DataError {
-        DataError {
-            source: self.source.to_owned(),
-            line: self.line,
-            column: self.column.to_owned(),
-            message: message.into(),
-        }
-    }
 }
 
 const RIG_COLUMNS: [&str; 3] = ["t_s", "x_m", "f_n"];

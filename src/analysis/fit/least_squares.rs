@@ -3,7 +3,7 @@
 //! standard errors from the Jacobian at the optimum and the information criteria.
 
 use super::models::Model;
-use super::{FitError, StiffnessPoint};
+use super::point::{StiffnessPoint, MIN_FREQUENCIES};
 use levenberg_marquardt::{LeastSquaresProblem, LevenbergMarquardt};
 use nalgebra::storage::Owned;
 use nalgebra::{DMatrix, DVector, Dyn};
@@ -281,4 +281,29 @@ fn information_criteria(sum_of_squares: f64, m: usize, n: usize) -> (f64, f64) {
         f64::INFINITY
     };
     (fit_term + 2.0 * k + correction, fit_term + k * m_f.ln())
+}
+
+/// Why a fit could not be made.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+pub enum FitError {
+    /// Too few points for the model's parameters.
+    #[error(
+        "{points} frequencies are too few to fit the {} model's {unknowns} parameters; \
+         at least {MIN_FREQUENCIES} are needed",
+        model.key()
+    )]
+    TooFewPoints {
+        /// The model.
+        model: Model,
+        /// Frequencies given.
+        points: usize,
+        /// Parameters fitted.
+        unknowns: usize,
+    },
+    /// The least squares found no finite optimum from any start.
+    #[error("the {} model's least squares did not converge", model.key())]
+    NoConvergence {
+        /// The model.
+        model: Model,
+    },
 }

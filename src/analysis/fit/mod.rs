@@ -10,52 +10,17 @@
 
 pub mod car;
 pub mod data;
+mod data_error;
 pub mod examples;
 mod least_squares;
 pub mod models;
+mod point;
 pub mod rig;
 
+pub use least_squares::FitError;
 use least_squares::{solve, Layout};
 pub use models::Model;
-use num_complex::Complex64;
-use std::f64::consts::TAU;
-
-/// The fewest frequencies a data set must hold: a model of three parameters needs more than
-/// three residual pairs' worth of freedom to give standard errors.
-pub const MIN_FREQUENCIES: usize = 3;
-
-/// One measured point of the complex stiffness `K* = K′ + i K″`.
-#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
-pub struct StiffnessPoint {
-    /// Frequency, Hz (positive).
-    pub f_hz: f64,
-    /// Storage stiffness K′, N/m.
-    pub storage_n_per_m: f64,
-    /// Loss stiffness K″, N/m.
-    pub loss_n_per_m: f64,
-}
-
-impl StiffnessPoint {
-    /// Angular frequency ω = 2πf, rad/s.
-    pub fn omega(&self) -> f64 {
-        TAU * self.f_hz
-    }
-
-    /// `K′ + i K″`.
-    pub fn complex(&self) -> Complex64 {
-        Complex64::new(self.storage_n_per_m, self.loss_n_per_m)
-    }
-
-    /// `|K*|`, N/m.
-    pub fn modulus(&self) -> f64 {
-        self.complex().norm()
-    }
-
-    /// The loss angle `atan2(K″, K′)`, rad.
-    pub fn loss_angle(&self) -> f64 {
-        self.loss_n_per_m.atan2(self.storage_n_per_m)
-    }
-}
+pub use point::{StiffnessPoint, MIN_FREQUENCIES};
 
 /// One model fitted to one data set.
 #[derive(Clone, Debug, PartialEq)]
@@ -83,31 +48,6 @@ impl ModelFit {
             .zip(self.params.iter().zip(&self.std_errors))
             .map(|(name, (value, se))| (*name, *value, *se))
     }
-}
-
-/// Why a fit could not be made.
-#[derive(Clone, Debug, PartialEq, thiserror::Error)]
-pub enum FitError {
-    /// Too few points for the model's parameters.
-    #[error(
-        "{points} frequencies are too few to fit the {} model's {unknowns} parameters; \
-         at least {MIN_FREQUENCIES} are needed",
-        model.key()
-    )]
-    TooFewPoints {
-        /// The model.
-        model: Model,
-        /// Frequencies given.
-        points: usize,
-        /// Parameters fitted.
-        unknowns: usize,
-    },
-    /// The least squares found no finite optimum from any start.
-    #[error("the {} model's least squares did not converge", model.key())]
-    NoConvergence {
-        /// The model.
-        model: Model,
-    },
 }
 
 fn check_count(points: &[StiffnessPoint], model: Model) -> Result<(), FitError> {

@@ -1,7 +1,7 @@
 //! The three element models as complex stiffnesses `K*(ω)`, their derivatives with respect to
 //! the fitted parameters, and starting values computed from the data.
 
-use super::StiffnessPoint;
+use super::point::StiffnessPoint;
 use num_complex::Complex64;
 use std::f64::consts::FRAC_PI_2;
 

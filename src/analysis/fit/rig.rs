@@ -2,8 +2,8 @@
 //! from the imposed displacement, the start-up periods dropped, and K* = F/X from the
 //! least-squares projections of force and displacement on the sine and cosine.
 
-use super::data::{DataError, Location};
-use super::StiffnessPoint;
+use super::data_error::{DataError, Location};
+use super::point::StiffnessPoint;
 use nalgebra::{Matrix3, Matrix4, Vector3, Vector4};
 use num_complex::Complex64;
 use std::f64::consts::TAU;
