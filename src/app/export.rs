@@ -179,9 +179,12 @@ fn run_columns(view: View, analysis: &Analysis) -> Vec<Column> {
             }
             columns
         }
-        View::Hysteresis | View::Validation | View::Map | View::Pareto | View::Payload => {
-            Vec::new()
-        }
+        View::Hysteresis
+        | View::Validation
+        | View::Map
+        | View::Pareto
+        | View::Payload
+        | View::Fit => Vec::new(),
     }
 }
 

@@ -430,10 +430,10 @@ impl FracrideApp {
                 }
             }
         });
-        // The payload study is a mode of the Modes tab: the row of tabs fits 1280 px.
-        if matches!(self.view, View::Modes | View::Payload) {
+        // The payload study and the fit are modes of a tab: the row of tabs fits 1280 px.
+        if let Some(modes) = self.view.modes() {
             ui.horizontal_wrapped(|ui| {
-                for view in [View::Modes, View::Payload] {
+                for view in modes {
                     ui.selectable_value(&mut self.view, view, view.mode_label())
                         .on_hover_text(view.description());
                 }
@@ -458,6 +458,18 @@ impl FracrideApp {
             self.car_strip_ui(ui);
         }
         self.results.engine.grids.start_frame();
+        if self.view == View::Fit {
+            if let Some(values) = self.views.fit.ui(ui) {
+                for &(id, value) in &values {
+                    self.params.set(id, value);
+                }
+                let source = self.views.fit.source().unwrap_or_default().to_owned();
+                self.teaching.show_message(format!(
+                    "The Kelvin element fitted to {source} is in the car"
+                ));
+            }
+            return;
+        }
         if self.view.explores() {
             let current = self.results.current().cloned();
             let grids = &mut self.results.engine.grids;
@@ -575,7 +587,9 @@ impl FracrideApp {
             .iter()
             .map(|run| (run.name.as_str(), run.analysis))
             .collect();
-        let csv = if self.view.explores() {
+        let csv = if self.view == View::Fit {
+            self.views.fit.csv()
+        } else if self.view.explores() {
             let grids = &mut self.results.engine.grids;
             export::design_space_csv(self.view, &self.views, &self.params, grids)
         } else {

@@ -726,7 +726,11 @@ fn a_payload_outside_the_wheelbase_is_refused_with_the_valid_positions() {
     let mut harness = harness();
     // Inside its own range [−20, 20] m, but ahead of the front axle (a = 1.3 m).
     type_into(&mut harness, "Payload position x_p", "2.5");
-    let message = harness.state().refused_message().expect("refused").to_owned();
+    let message = harness
+        .state()
+        .refused_message()
+        .expect("refused")
+        .to_owned();
     assert!(
         message.contains("outside the wheelbase") && message.contains("[-1.705, 1.3]"),
         "{message}"

@@ -348,6 +348,10 @@ const ONE_RUN_PER_COMMAND: &[&[&str]] = &[
     ],
     &["merge", "ONE_MAP"],
     &["fit", "--data", "assets/data/fractional-damper.csv"],
+    &["load", "--payload", "0:200:2"],
+    &[
+        "sdof", "--mass", "100", "--k", "0", "--h", "1000", "--order", "0.5", "--t-end", "1",
+    ],
     &["study", "--list"],
     &["reproduce"],
     &["help"],

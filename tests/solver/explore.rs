@@ -31,15 +31,26 @@ fn steady_reference(params: &Params, metric: Metric) -> f64 {
     let s4 = params.k4_n_per_m + params.h4 * s_alpha;
     let t1 = params.k1_n_per_m + params.h1 * s_beta;
     let t3 = params.k3_n_per_m + params.h3 * s_beta;
-    let (a, b) = (params.a_m, params.b_m);
+    // The payload m_p at x_p moves the centre of mass by x_c = m_p x_p / (m + m_p); the pitch
+    // inertia about it follows the parallel-axis theorem; the seat stays on the body.
+    let (body, payload, position) = (
+        params.body_mass_kg,
+        params.payload_kg,
+        params.payload_position_m,
+    );
+    let mass = body + payload;
+    let shift = payload * position / mass;
+    let inertia = params.inertia_kgm2 + body * shift * shift + payload * (position - shift).powi(2);
+    let (a, b) = (params.a_m - shift, params.b_m + shift);
+    let seat = params.seat_offset_m - shift;
     let ss = s * s;
     let m = Matrix4::new(
-        params.body_mass_kg * ss + s2 + s4,
+        mass * ss + s2 + s4,
         -a * s2 + b * s4,
         -s2,
         -s4,
         -a * s2 + b * s4,
-        params.inertia_kgm2 * ss + a * a * s2 + b * b * s4,
+        inertia * ss + a * a * s2 + b * b * s4,
         a * s2,
         -b * s4,
         -s2,
@@ -64,11 +75,11 @@ fn steady_reference(params: &Params, metric: Metric) -> f64 {
         .expect("M(iω) is regular");
     let (zc, theta, z1, z2) = (x[0], x[1], x[2], x[3]);
     let (zc_acc, theta_acc) = (zc * ss, theta * ss);
-    let wk = Weighting::Wk.at(s) * (zc_acc - params.seat_offset_m * theta_acc);
+    let wk = Weighting::Wk.at(s) * (zc_acc - seat * theta_acc);
     let wd = Weighting::Wd.at(s) * (params.comfort_length_m * theta_acc);
     let wheelbase = a + b;
-    let static_front = GRAVITY * (params.body_mass_kg * b / wheelbase + params.front_axle_mass_kg);
-    let static_rear = GRAVITY * (params.body_mass_kg * a / wheelbase + params.rear_axle_mass_kg);
+    let static_front = GRAVITY * (mass * b / wheelbase + params.front_axle_mass_kg);
+    let static_rear = GRAVITY * (mass * a / wheelbase + params.rear_axle_mass_kg);
     match metric {
         Metric::ZcAmplitude => zc.norm(),
         Metric::ThetaAmplitude => theta.norm(),

@@ -11,6 +11,7 @@ mod central_view;
 mod channels;
 mod comfort;
 mod contour;
+mod fit;
 mod frf;
 mod heat_map;
 mod hysteresis;
@@ -31,6 +32,7 @@ mod validation;
 
 pub use central_view::{CentralView, ViewContext};
 pub use comfort::{ComfortView, SweepPoint};
+pub use fit::FitView;
 pub use frf::{settle_time_s, FrfView};
 pub use hysteresis::{HysteresisSettings, HysteresisView};
 pub use iso::IsoView;
@@ -75,11 +77,13 @@ pub enum View {
     Hysteresis,
     /// The 3-DOF validation benchmark (Figure 8).
     Validation,
+    /// Element models fitted to measured data, and the fit put into the car.
+    Fit,
 }
 
 impl View {
     /// All views, in tab order.
-    pub const ALL: [Self; 13] = [
+    pub const ALL: [Self; 14] = [
         Self::Time,
         Self::Phase,
         Self::Spectra,
@@ -93,6 +97,7 @@ impl View {
         Self::Validation,
         Self::Map,
         Self::Pareto,
+        Self::Fit,
     ];
 
     /// The view's stable name in a link (`view=frf`); never changes with the tab's text.
@@ -111,6 +116,7 @@ impl View {
             Self::Pareto => "pareto",
             Self::Hysteresis => "hysteresis",
             Self::Validation => "validation",
+            Self::Fit => "fit",
         }
     }
 
@@ -119,12 +125,12 @@ impl View {
         Self::ALL.into_iter().find(|view| view.key() == key)
     }
 
-    /// Whether the view draws the half car's runs (the hysteresis and validation views stand
-    /// on their own; the map and the trade-off compute their own points).
+    /// Whether the view draws the half car's runs (the hysteresis, validation and fit views
+    /// stand on their own; the map and the trade-off compute their own points).
     pub fn draws_runs(self) -> bool {
         !matches!(
             self,
-            Self::Hysteresis | Self::Validation | Self::Map | Self::Pareto
+            Self::Hysteresis | Self::Validation | Self::Map | Self::Pareto | Self::Fit
         )
     }
 
@@ -133,25 +139,40 @@ impl View {
         matches!(self, Self::Map | Self::Pareto)
     }
 
-    /// Whether the view has a tab of its own: the payload study is a mode of the Modes tab
-    /// (see [`View::tab`]).
+    /// Whether the view has a tab of its own: the payload study is a mode of the Modes tab,
+    /// the fit of measured data one of the Hysteresis (element) tab (see [`View::tab`]), so
+    /// that the row of tabs fits 1280 px.
     pub fn has_tab(self) -> bool {
-        self != Self::Payload
+        self.tab() == self
     }
 
-    /// The tab that shows the view: its own, or Modes for the payload study.
+    /// The tab that shows the view: its own, Modes for the payload study, Hysteresis for the
+    /// fit.
     pub fn tab(self) -> Self {
         match self {
             Self::Payload => Self::Modes,
+            Self::Fit => Self::Hysteresis,
             view => view,
         }
     }
 
-    /// The text of the Modes tab's two modes.
+    /// The modes of the view's tab, when it has more than one: the tab's own view first.
+    pub fn modes(self) -> Option<[Self; 2]> {
+        match self.tab() {
+            Self::Modes => Some([Self::Modes, Self::Payload]),
+            Self::Hysteresis => Some([Self::Hysteresis, Self::Fit]),
+            _ => None,
+        }
+    }
+
+    /// The text of a mode in its tab's row of modes.
     pub fn mode_label(self) -> &'static str {
         match self {
+            Self::Modes => "Roots and locus",
             Self::Payload => "Under load: ζ against payload",
-            _ => "Roots and locus",
+            Self::Hysteresis => "The element's loop",
+            Self::Fit => "Fit to measured data",
+            view => view.label(),
         }
     }
 
@@ -171,6 +192,7 @@ impl View {
             Self::Pareto => "Trade-off",
             Self::Hysteresis => "Hysteresis",
             Self::Validation => "Validation",
+            Self::Fit => "Fit",
         }
     }
 
@@ -204,6 +226,7 @@ impl View {
             Self::Validation => {
                 "The 3-DOF benchmark (paper Figure 8) against its analytic solution"
             }
+            Self::Fit => "Your own damper: models fitted to measured data, and the fit in the car",
         }
     }
 }
@@ -237,6 +260,8 @@ pub struct Views {
     pub hysteresis: HysteresisView,
     /// Validation view.
     pub validation: ValidationView,
+    /// Fit panel.
+    pub fit: FitView,
 }
 
 impl Views {
@@ -271,7 +296,7 @@ impl Views {
             View::Payload => &mut self.payload,
             View::Hysteresis => &mut self.hysteresis,
             View::Validation => &mut self.validation,
-            View::Map | View::Pareto => return None,
+            View::Map | View::Pareto | View::Fit => return None,
         })
     }
 }
