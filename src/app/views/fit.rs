@@ -297,8 +297,8 @@ fn car_ui(ui: &mut Ui, position: &mut CarPosition, fitted: &Fitted) -> Option<Ve
 
 /// Each model's parameters ± standard errors, its residual, AIC and BIC; the chosen one marked.
 fn table_ui(ui: &mut Ui, fitted: &Fitted) {
-    // The parameters last: the Zener element's are long, and what overflows on a narrow
-    // window is then only their end, not the residual and the criteria.
+    // The parameters last, one per line: the Zener element's four on one line ran past the
+    // right edge at 1280 px.
     egui::Grid::new("fit table").striped(true).show(ui, |ui| {
         for heading in [
             "model",
@@ -327,7 +327,7 @@ fn table_ui(ui: &mut Ui, fitted: &Fitted) {
                     format!("{name} = {} ± {}", format_value(value), format_value(se))
                 })
                 .collect();
-            ui.label(params.join(", "));
+            ui.label(params.join("\n"));
             ui.end_row();
         }
     });
