@@ -10,7 +10,7 @@
 //! The same struct runs natively (`eframe::run_native`), in the browser (`eframe::WebRunner`)
 //! and headless in the `egui_kittest` tests, which call [`FracrideApp::ui`].
 //!
-//! This file is about 750 lines on purpose: it is the one `impl FracrideApp`, the only code
+//! This file is about 790 lines on purpose: it is the one `impl FracrideApp`, the only code
 //! that changes the app's state as a whole (a study, an experiment, a link, a pin, the viscous
 //! equivalent that pins itself, a click on a map that sets two parameters), so that a reader
 //! sees every field's writers in one place; the views, the teaching layer,

@@ -2,7 +2,7 @@
 //! reacts to its sliders and typed values, refuses out-of-range values without moving any
 //! control, renders every view and sweeps.
 //!
-//! About 700 lines of short tests over one harness; the other subjects have modules of their
+//! About 750 lines of short tests over one harness; the other subjects have modules of their
 //! own (see `main.rs`).
 
 use egui::accesskit::Role;
