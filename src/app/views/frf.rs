@@ -16,7 +16,7 @@ use crate::app::plot_util::{
 };
 use crate::app::road_marks::{draw_marks, mark_entries, runs_marks};
 use crate::model::half_car::Dof;
-use egui::{RichText, Ui};
+use egui::{Color32, RichText, Ui};
 use egui_plot::{Line, LineStyle, MarkerShape, PlotPoints, Points, VLine};
 
 /// The FRF view and its settings.
@@ -49,6 +49,33 @@ const ENTRY_STYLES: [LineStyle; 3] = [
     LineStyle::Dashed { length: 8.0 },
     LineStyle::Dotted { spacing: 5.0 },
 ];
+
+/// An FRF curve's colour and line style, so that no two curves of a plot share both. With
+/// one live run, the colour tells the entries apart and the style the runs (a pinned or
+/// compared run dashed in its entries' colours); with several (a sweep), the colour tells the
+/// runs apart (the pinned one included) and the style the entries.
+fn curve_look(live_runs: usize, run: &Run<'_>, entry: usize, order: usize) -> (Color32, LineStyle) {
+    look(live_runs, run.ghost, run.color, run.style(), entry, order)
+}
+
+/// [`curve_look`] from the run's properties.
+fn look(
+    live_runs: usize,
+    ghost: bool,
+    run_color: Color32,
+    run_style: LineStyle,
+    entry: usize,
+    order: usize,
+) -> (Color32, LineStyle) {
+    if live_runs <= 1 {
+        (
+            ENTRY_COLORS[entry],
+            if ghost { run_style } else { LineStyle::Solid },
+        )
+    } else {
+        (run_color, ENTRY_STYLES[order % ENTRY_STYLES.len()])
+    }
+}
 
 /// The unit of the linear |H| axis: `m/m` for the displacement entries, `rad/m` for pitch,
 /// both with the scale's prefix.
@@ -137,19 +164,12 @@ impl CentralView for FrfView {
         for (index, run) in runs.iter().enumerate() {
             for (order, &entry) in selected.iter().enumerate() {
                 let key = FrfEntry::ALL[entry].key();
-                let (name, color, style) = if live_runs <= 1 && !run.ghost {
-                    (key.clone(), ENTRY_COLORS[entry], LineStyle::Solid)
+                let name = if live_runs <= 1 && !run.ghost {
+                    key.clone()
                 } else {
-                    (
-                        format!("{} · {key}", run.name),
-                        run.color,
-                        if run.ghost {
-                            run.style()
-                        } else {
-                            ENTRY_STYLES[order % ENTRY_STYLES.len()]
-                        },
-                    )
+                    format!("{} · {key}", run.name)
                 };
+                let (color, style) = curve_look(live_runs, run, entry, order);
                 curves.push((index, entry, name, color, style));
             }
         }
@@ -416,4 +436,57 @@ fn peaks_table(ui: &mut Ui, analysis: &Analysis, selected: &[usize]) {
             }
         }
     });
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::app::plot_util::{EQUIVALENT_COLOR, PINNED_COLOR, RUN_COLORS};
+
+    /// The (colour, style) of every curve of a plot, each written out for comparison.
+    fn looks(live_runs: usize, runs: &[(bool, Color32)], entries: &[usize]) -> Vec<String> {
+        let ghost_style = LineStyle::Dashed { length: 9.0 };
+        runs.iter()
+            .flat_map(|&(ghost, color)| {
+                entries.iter().enumerate().map(move |(order, &entry)| {
+                    let style = if ghost { ghost_style } else { LineStyle::Solid };
+                    format!("{:?}", look(live_runs, ghost, color, style, entry, order))
+                })
+            })
+            .collect()
+    }
+
+    fn all_distinct(values: &[String]) -> bool {
+        values
+            .iter()
+            .enumerate()
+            .all(|(i, value)| !values[..i].contains(value))
+    }
+
+    #[test]
+    fn a_compared_run_keeps_its_entries_colours_and_is_dashed() {
+        // The current run and the viscous equivalent pinned beside it, zc/z01 and θ/z01 shown:
+        // four curves, no two alike (they had been two orange dashed ones).
+        let runs = [(false, RUN_COLORS[0]), (true, EQUIVALENT_COLOR)];
+        let curves = looks(1, &runs, &[0, 2]);
+        assert!(all_distinct(&curves), "{curves:?}");
+        // The same entry keeps its colour in both runs.
+        assert_eq!(
+            look(1, false, RUN_COLORS[0], LineStyle::Solid, 2, 1).0,
+            look(1, true, EQUIVALENT_COLOR, LineStyle::Solid, 2, 1).0
+        );
+    }
+
+    #[test]
+    fn a_sweep_with_a_pinned_run_tells_every_curve_apart() {
+        let runs = [
+            (false, RUN_COLORS[0]),
+            (false, RUN_COLORS[1]),
+            (false, RUN_COLORS[2]),
+            (false, RUN_COLORS[3]),
+            (true, PINNED_COLOR),
+        ];
+        let curves = looks(4, &runs, &[0, 2, 4]);
+        assert!(all_distinct(&curves), "{curves:?}");
+    }
 }
