@@ -1,5 +1,6 @@
 //! The status line: recompute time, the solver's error estimate, and warnings when a result is
-//! not to be trusted.
+//! not to be trusted. About 600 lines on purpose: every warning's wording and its kind sit
+//! beside the one function that collects them, so that a reader sees all the page can say.
 //!
 //! Warnings carry a kind, so that a sweep's runs share one compact line per kind (expandable
 //! to each run's full sentence) instead of one paragraph per run: four runs' paragraphs would

@@ -1,6 +1,7 @@
 //! The design space: map pixels and design objectives against independent computations, the
 //! Pareto flags against a brute-force check, the axes' edges, and `map`, `pareto` and `merge`
-//! as a script sees them (rows, headers, shards, bad input).
+//! as a script sees them (rows, headers, shards, bad input). About 600 lines: the steady-state
+//! reference written out by hand is long, and the tests it serves belong beside it.
 
 use crate::common::cli;
 use fracride::analysis::explore::{

@@ -165,6 +165,13 @@ impl Flags {
         }
     }
 
+    /// Takes a numeric flag the command cannot do without, naming it and its range when it is
+    /// missing or not a number.
+    pub fn take_required(&mut self, name: &str, range: &str) -> Result<f64, CliError> {
+        self.take_number(name, range)?
+            .ok_or_else(|| CliError::usage(format!("--{name} is required; valid range {range}")))
+    }
+
     /// Takes a whole-number flag, naming the flag and its range on a parse error.
     pub fn take_count(&mut self, name: &str, range: &str) -> Result<Option<usize>, CliError> {
         match self.take_text(name) {

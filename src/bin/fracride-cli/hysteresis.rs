@@ -7,11 +7,7 @@ use std::io::Write;
 
 /// `hysteresis`: the loop as CSV (or JSON), its energy against the closed form on stderr.
 pub fn hysteresis_csv(flags: &mut Flags, out: &mut dyn Write) -> Result<(), CliError> {
-    let mut required = |name: &str, range: &str| -> Result<f64, CliError> {
-        flags
-            .take_number(name, range)?
-            .ok_or_else(|| CliError::usage(format!("--{name} is required; valid range {range}")))
-    };
+    let mut required = |name: &str, range: &str| flags.take_required(name, range);
     let k = required("k", "[0, 1e9] N/m")?;
     let c = required("c", "[0, 1e9] N·s^α/m")?;
     let order = required("order", "(0, 1]")?;

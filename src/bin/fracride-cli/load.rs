@@ -94,11 +94,7 @@ pub fn load_csv(flags: &mut Flags, out: &mut dyn Write) -> Result<(), CliError> 
 
 /// `sdof`: the response of a mass on `k + h s^ν` to a unit step of its base, as CSV.
 pub fn sdof_csv(flags: &mut Flags, out: &mut dyn Write) -> Result<(), CliError> {
-    let mut required = |name: &str, range: &str| -> Result<f64, CliError> {
-        flags
-            .take_number(name, range)?
-            .ok_or_else(|| CliError::usage(format!("--{name} is required; valid range {range}")))
-    };
+    let mut required = |name: &str, range: &str| flags.take_required(name, range);
     let mass = required("mass", "(0, 1e6] kg")?;
     let k = required("k", "[0, 1e9] N/m")?;
     let h = required("h", "(0, 1e9] N·s^ν/m")?;
