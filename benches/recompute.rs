@@ -5,7 +5,7 @@
 //! `cargo bench --bench recompute`; `fracride-cli bench` prints the same median as JSON.
 
 use criterion::{criterion_group, criterion_main, Criterion};
-use fracride::analysis::frf;
+use fracride::analysis::frequency::frf;
 use fracride::analysis::recompute::{Analyzer, ALPHA_SWEEP_RUNS};
 use fracride::analysis::response::ResponseSolver;
 use fracride::{Params, RoadProfile};

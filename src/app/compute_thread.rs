@@ -1,9 +1,9 @@
 //! The native compute worker: a thread that works through the engine's queue of requests (see
-//! [`crate::analysis::wire`]), newest queue first, and wakes the UI when a reply is ready. A
+//! [`crate::analysis::io::wire`]), newest queue first, and wakes the UI when a reply is ready. A
 //! panic in a recompute is caught and reported as a crash.
 
+use crate::analysis::io::wire::{serve, Reply, Request, WorkerEvent};
 use crate::analysis::recompute::{Analyzer, SystemClock};
-use crate::analysis::wire::{serve, Reply, Request, WorkerEvent};
 use std::collections::VecDeque;
 use std::panic::{catch_unwind, AssertUnwindSafe};
 use std::sync::mpsc::{channel, Receiver, Sender};

@@ -20,8 +20,8 @@ use super::grid_store::GridStore;
 #[cfg(target_arch = "wasm32")]
 use super::web_worker::ComputeWorker;
 use crate::analysis::explore::GridJob;
+use crate::analysis::io::wire::{ReplyBody, Request, Task, WorkerEvent};
 use crate::analysis::recompute::{Analysis, Analyzer, Clock};
-use crate::analysis::wire::{ReplyBody, Request, Task, WorkerEvent};
 use crate::Params;
 use std::collections::VecDeque;
 use std::sync::Arc;

@@ -2,7 +2,7 @@
 //! at a matching frequency, pinned as the second run of every view while the controls move,
 //! with the springs and dashpots that make it.
 
-use crate::analysis::equivalent::{viscous_equivalent, Matching, ViscousEquivalent};
+use crate::analysis::damping::equivalent::{viscous_equivalent, Matching, ViscousEquivalent};
 use crate::app::plot_util::format_value;
 use crate::app::url_state::compare::MATCHINGS;
 use crate::Params;

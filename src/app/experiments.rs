@@ -4,13 +4,13 @@
 
 use super::plot_util::format_value;
 use super::View;
-use crate::analysis::equivalent::{viscous_equivalent, Matching, ViscousEquivalent};
-use crate::analysis::load::{load_sweep, verdict};
-use crate::analysis::random_road::random_statistics;
+use crate::analysis::comfort::random_road::random_statistics;
+use crate::analysis::damping::equivalent::{viscous_equivalent, Matching, ViscousEquivalent};
+use crate::analysis::damping::load::{load_sweep, verdict};
+use crate::analysis::frequency::steady::steady_state_amplitudes;
+use crate::analysis::paper::studies::run_metrics;
 use crate::analysis::recompute::Analysis;
 use crate::analysis::recompute::Analyzer;
-use crate::analysis::steady::steady_state_amplitudes;
-use crate::analysis::studies::run_metrics;
 use crate::{ParamId, Params};
 
 /// The state an experiment opens.

@@ -6,12 +6,12 @@ use super::grid_store::GridStore;
 use super::url_state;
 use super::views::{HysteresisSettings, Views};
 use super::View;
-use crate::analysis::benchmark;
-use crate::analysis::csv::{self, Column, Csv};
+use crate::analysis::crosscheck::benchmark;
+use crate::analysis::damping::hysteresis::hysteresis_loop;
 use crate::analysis::explore::batch_file::Body;
 use crate::analysis::explore::{non_dominated, GridJob, Manifest, Shard};
-use crate::analysis::frf::FrfEntry;
-use crate::analysis::hysteresis::hysteresis_loop;
+use crate::analysis::frequency::frf::FrfEntry;
+use crate::analysis::io::csv::{self, Column, Csv};
 use crate::analysis::recompute::Analysis;
 use crate::model::half_car::Dof;
 use crate::Params;
@@ -50,7 +50,7 @@ pub fn file_stem(view: View, params: &Params, held: &[String]) -> String {
     stem
 }
 
-/// The CSV of what `view` draws, in the columns of [`crate::analysis::csv`]: the runs'
+/// The CSV of what `view` draws, in the columns of [`crate::analysis::io::csv`]: the runs'
 /// columns (each suffixed `@run` when there are several, see [`run_tag`]), one row per
 /// sample, empty cells where a run has fewer samples. The hysteresis and validation views
 /// export their own data.
@@ -161,7 +161,7 @@ fn run_columns(view: View, analysis: &Analysis) -> Vec<Column> {
             // One row per mode: root, frequencies, damping and the shape's real and imaginary
             // parts per coordinate.
             let modes = &analysis.modes;
-            let column = |f: &dyn Fn(&crate::analysis::modes::Mode) -> f64| {
+            let column = |f: &dyn Fn(&crate::analysis::frequency::modes::Mode) -> f64| {
                 modes.iter().map(f).collect::<Vec<f64>>()
             };
             let mut columns = vec![

@@ -12,9 +12,9 @@
 
 use super::plot_util::format_value;
 use super::views::settle_time_s;
-use crate::analysis::modes::mode_name;
-use crate::analysis::outputs::{roughest_class_on_road, steady_road_scale_limit};
+use crate::analysis::frequency::modes::mode_name;
 use crate::analysis::recompute::{Analysis, NoteKind};
+use crate::analysis::response::lift_off::{roughest_class_on_road, steady_road_scale_limit};
 use crate::model::half_car::{HalfCar, Wheel};
 use crate::RoadProfile;
 

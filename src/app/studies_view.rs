@@ -6,9 +6,11 @@ use super::plot_util::format_value;
 use super::results::Results;
 use super::sweep::{SweepSettings, MAX_VALUES};
 use super::views::View;
+use crate::analysis::paper::reproduction::{check_claims, ClaimCheck, StudySet};
+use crate::analysis::paper::studies::{
+    run_metrics, RunMetrics, Study, StudyResult, StudyView, STUDIES,
+};
 use crate::analysis::recompute::Analysis;
-use crate::analysis::reproduction::{check_claims, ClaimCheck, StudySet};
-use crate::analysis::studies::{run_metrics, RunMetrics, Study, StudyResult, StudyView, STUDIES};
 use crate::Params;
 use egui::{Color32, RichText, Ui};
 use std::sync::Arc;
@@ -31,7 +33,7 @@ impl StudyRequest {
         match key {
             VALIDATION_KEY => Some(Self::Validation),
             HYSTERESIS_KEY => Some(Self::FractionalElement),
-            _ => crate::analysis::studies::study(key).map(Self::Study),
+            _ => crate::analysis::paper::studies::study(key).map(Self::Study),
         }
     }
 }

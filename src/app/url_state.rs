@@ -28,7 +28,7 @@
 use super::sweep::{self, SweepSettings, MAX_VALUES};
 use super::views::MapView;
 use super::View;
-use crate::analysis::equivalent::Matching;
+use crate::analysis::damping::equivalent::Matching;
 use crate::model::params::{ChoiceId, CHOICES, PARAMS};
 use crate::{ParamId, Params};
 

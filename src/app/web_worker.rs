@@ -1,6 +1,6 @@
 //! The browser's compute worker: a dedicated Web Worker running the `fracride-worker` binary
 //! (built by Trunk beside the app, started through `compute-worker.js`), which serves the
-//! engine's requests (see [`crate::analysis::wire`]). Messages are byte buffers, transferred
+//! engine's requests (see [`crate::analysis::io::wire`]). Messages are byte buffers, transferred
 //! rather than copied; no shared memory, so the page needs no cross-origin isolation and runs
 //! from any static host.
 //!
@@ -13,7 +13,7 @@
 //! arrives as a string before the worker dies; a failure to load as an `error` event. Either is
 //! a crash: the engine then restarts the worker.
 
-use crate::analysis::wire::{Reply, WorkerEvent};
+use crate::analysis::io::wire::{Reply, WorkerEvent};
 use std::cell::RefCell;
 use std::collections::VecDeque;
 use std::rc::Rc;

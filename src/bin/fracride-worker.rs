@@ -1,14 +1,14 @@
 //! The web app's compute worker: runs in a dedicated Web Worker (started by the page through
 //! `compute-worker.js`) and serves the page's requests for full recomputes, one byte buffer in,
-//! one out (see `fracride::analysis::wire`). Natively the app runs the same `serve` on a thread
+//! one out (see `fracride::analysis::io::wire`). Natively the app runs the same `serve` on a thread
 //! of its own; this binary is only for the web build.
 
 #![forbid(unsafe_code)]
 
 #[cfg(target_arch = "wasm32")]
 fn main() {
+    use fracride::analysis::io::wire::{serve, Reply, Request};
     use fracride::analysis::recompute::{Analyzer, Clock};
-    use fracride::analysis::wire::{serve, Reply, Request};
     use std::cell::RefCell;
     use wasm_bindgen::closure::Closure;
     use wasm_bindgen::{JsCast as _, JsValue};

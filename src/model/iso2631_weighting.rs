@@ -4,7 +4,7 @@
 //!
 //! They belong to the model because they are applied exactly, to the Laplace transforms of the
 //! accelerations before the inverse transform (sinusoid and bump roads) or to each harmonic of
-//! the random road; evaluating the weighted signals is `analysis::iso2631`'s job.
+//! the random road; evaluating the weighted signals is `analysis::comfort::iso2631`'s job.
 
 use crate::model::params::Params;
 use crate::numerics::series::reciprocal;

@@ -134,7 +134,7 @@ pub enum LaplaceRoad {
 
 impl LaplaceRoad {
     /// The input of `params`, or `None` for the random road (whose stationary response is
-    /// computed harmonic by harmonic instead, see `analysis::random_road`).
+    /// computed harmonic by harmonic instead, see `analysis::comfort::random_road`).
     pub fn new(params: &Params) -> Option<Self> {
         match params.road_profile {
             RoadProfile::Sine => Some(Self::Sine(Road::new(params))),

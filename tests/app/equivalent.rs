@@ -5,7 +5,7 @@
 use egui::accesskit::Role;
 use egui_kittest::kittest::Queryable as _;
 use egui_kittest::Harness;
-use fracride::analysis::equivalent::{viscous_equivalent, Matching};
+use fracride::analysis::damping::equivalent::{viscous_equivalent, Matching};
 use fracride::app::FracrideApp;
 use fracride::Params;
 

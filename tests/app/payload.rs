@@ -2,7 +2,7 @@
 //! place here), and what they show is the solver's numbers.
 
 use egui_kittest::kittest::Queryable as _;
-use fracride::analysis::load::{load_sweep, verdict};
+use fracride::analysis::damping::load::{load_sweep, verdict};
 use fracride::app::View;
 use fracride::Params;
 

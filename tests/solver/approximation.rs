@@ -3,9 +3,9 @@
 //! transform agrees with RK4 of the filters' own state equations.
 
 use crate::common::{channels, relative_max_error};
-use fracride::analysis::approximation::{RationalCar, DEFAULT_BAND_HZ};
-use fracride::analysis::frf::{frf_at, log_grid};
-use fracride::analysis::random_road::{approximated_statistics, random_statistics};
+use fracride::analysis::comfort::random_road::{approximated_statistics, random_statistics};
+use fracride::analysis::damping::approximation::{RationalCar, DEFAULT_BAND_HZ};
+use fracride::analysis::frequency::frf::{frf_at, log_grid};
 use fracride::analysis::response::{simulate, ResponseSolver};
 use fracride::model::half_car::HalfCar;
 use fracride::model::sine_road::Road;

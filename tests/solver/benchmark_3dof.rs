@@ -1,7 +1,7 @@
 //! Paper §3.5, Figure 8: the 3-DOF free vibration through the same inverse Laplace transform,
 //! against its analytic modal solution.
 
-use fracride::analysis::benchmark::{modal_solution, run};
+use fracride::analysis::crosscheck::benchmark::{modal_solution, run};
 
 #[test]
 fn inverse_laplace_matches_the_modal_solution_to_1e_8() {

@@ -5,11 +5,12 @@
 //! realization against its exact frequency-domain statistics; mode shapes as null vectors.
 
 use crate::common::{relative_max_error, viscous_reference};
-use fracride::analysis::modes::{natural_frequencies, root_locus};
-use fracride::analysis::outputs::{derived_series, HarmonicResponse};
-use fracride::analysis::random_road::{random_statistics, realization_response};
+use fracride::analysis::comfort::random_road::{random_statistics, realization_response};
+use fracride::analysis::crosscheck::time_domain::{simulate_stepped, Scheme};
+use fracride::analysis::frequency::harmonic::HarmonicResponse;
+use fracride::analysis::frequency::modes::{natural_frequencies, root_locus};
+use fracride::analysis::response::derived::derived_series;
 use fracride::analysis::response::simulate;
-use fracride::analysis::time_domain::{simulate_stepped, Scheme};
 use fracride::model::half_car::{Dof, HalfCar};
 use fracride::model::iso8608::RandomRoad;
 use fracride::{Derivative, ParamId, Params, RearInput, RoadProfile};
@@ -448,8 +449,8 @@ fn derived_frf_combines_into_the_harmonic_response() {
     let params = Params::default();
     let car = HalfCar::new(&params);
     for f in [0.3, 0.93, 3.9, 7.2, 20.0] {
-        let h = fracride::analysis::frf::frf_at(&car, f);
-        let per_wheel = fracride::analysis::outputs::derived_frf(&params, f, &h);
+        let h = fracride::analysis::frequency::frf::frf_at(&car, f);
+        let per_wheel = fracride::analysis::frequency::harmonic::derived_frf(&params, f, &h);
         let delay = Complex64::from_polar(1.0, -TAU * f * params.rear_delay_s());
         let harmonic = HarmonicResponse::at(&car, &params, f);
         for output in 0..4 {
@@ -487,9 +488,10 @@ fn the_largest_amplitude_on_the_road_is_where_lift_off_starts() {
     assert!(contact.lifts_off());
     let limit = contact.road_scale_limit();
     let amplitude_m = limit * paper.amplitude_m;
-    let steady_m =
-        fracride::analysis::outputs::steady_road_scale_limit(&HalfCar::new(&paper), &paper)
-            * paper.amplitude_m;
+    let steady_m = fracride::analysis::response::lift_off::steady_road_scale_limit(
+        &HalfCar::new(&paper),
+        &paper,
+    ) * paper.amplitude_m;
     eprintln!(
         "both tires on the road up to A = {amplitude_m:.5} m at {} km/h \
          (steady state: {steady_m:.5} m; {:?} tire closest)",
@@ -540,7 +542,10 @@ fn the_largest_amplitude_on_the_road_is_where_lift_off_starts() {
 #[test]
 fn the_steady_amplitude_limit_matches_the_settled_time_response() {
     let paper = Params::default();
-    let limit = fracride::analysis::outputs::steady_road_scale_limit(&HalfCar::new(&paper), &paper);
+    let limit = fracride::analysis::response::lift_off::steady_road_scale_limit(
+        &HalfCar::new(&paper),
+        &paper,
+    );
     let params = Params {
         amplitude_m: paper.amplitude_m * limit,
         ..paper

@@ -77,7 +77,7 @@ fn frf_modes_validate_comfort_hysteresis_run() {
         rows.windows(2).all(|w| w[0] < w[1]),
         "frequencies not increasing"
     );
-    use fracride::analysis::frf;
+    use fracride::analysis::frequency::frf;
     let grid = frf::log_grid(frf::DEFAULT_F_MIN_HZ, frf::DEFAULT_F_MAX_HZ, 5).unwrap();
     assert!(grid
         .iter()

@@ -161,7 +161,7 @@ pub fn argmax_error(a: &[f64], b: &[f64]) -> usize {
 ///
 /// Returns `[dof][derivative]` at each of `times` (all > τ for the delayed input).
 pub fn contour_reference(params: &Params, times: &[f64]) -> Vec<[[f64; 3]; 4]> {
-    use fracride::analysis::modes::natural_frequencies;
+    use fracride::analysis::frequency::modes::natural_frequencies;
     use num_complex::Complex64;
     let car = HalfCar::new(params);
     let road = Road::new(params);

@@ -3,8 +3,8 @@
 //! against the point match it tends to on a narrow band.
 
 use crate::common::{channels, integer_order_reference, relative_max_error};
-use fracride::analysis::equivalent::{matched_at, viscous_equivalent, Matching};
-use fracride::analysis::frf::frf_at;
+use fracride::analysis::damping::equivalent::{matched_at, viscous_equivalent, Matching};
+use fracride::analysis::frequency::frf::frf_at;
 use fracride::analysis::response::simulate;
 use fracride::model::half_car::HalfCar;
 use fracride::{Params, RearInput};

@@ -4,12 +4,12 @@
 //! reference written out by hand is long, and the tests it serves belong beside it.
 
 use crate::common::cli;
+use fracride::analysis::comfort::random_road::random_statistics;
 use fracride::analysis::explore::{
     non_dominated, Axis, DesignSpace, ExploreError, MapSpec, Metric,
 };
-use fracride::analysis::random_road::random_statistics;
+use fracride::analysis::frequency::steady::steady_state_gains;
 use fracride::analysis::response::simulate;
-use fracride::analysis::steady::steady_state_gains;
 use fracride::model::half_car::{Dof, HalfCar};
 use fracride::model::iso2631_weighting::Weighting;
 use fracride::{Derivative, ParamId, Params, RearInput, RoadClass, RoadProfile, PARAMS};
@@ -201,7 +201,7 @@ fn the_studies_steady_amplitude_is_exact() {
     let exact = steady_reference(&params, Metric::ZcAmplitude);
     let mut analyzer = fracride::analysis::recompute::Analyzer::new();
     let analysis = analyzer.analyze(&params).unwrap();
-    let metrics = fracride::analysis::studies::run_metrics(&analysis, 120.0);
+    let metrics = fracride::analysis::paper::studies::run_metrics(&analysis, 120.0);
     println!(
         "zc steady amplitude at 120 km/h: {:.6} mm",
         metrics.steady_amplitude[0] * 1e3

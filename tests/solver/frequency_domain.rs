@@ -1,10 +1,10 @@
 //! FRF, steady state and natural frequencies, each against an independent computation.
 
-use fracride::analysis::frf::{frf, log_grid};
-use fracride::analysis::modes::{car_modes, natural_frequencies};
+use fracride::analysis::frequency::frf::{frf, log_grid};
+use fracride::analysis::frequency::modes::{car_modes, natural_frequencies};
+use fracride::analysis::frequency::spectrum::steady_spectrum;
+use fracride::analysis::frequency::steady::steady_state_amplitudes;
 use fracride::analysis::response::simulate;
-use fracride::analysis::spectrum::steady_spectrum;
-use fracride::analysis::steady::steady_state_amplitudes;
 use fracride::model::half_car::{Dof, HalfCar};
 use fracride::{Derivative, Params, RearInput};
 use nalgebra::DMatrix;
@@ -136,7 +136,7 @@ fn roots_match_the_polynomial_in_the_square_root_of_s() {
         let relative = (mode.root() - root).norm() / root.norm();
         println!(
             "{}: s = {:.6} (companion {:.6}), f_d = {:.4} Hz, ζ = {:.4}, rel. diff {relative:.1e}",
-            fracride::analysis::modes::mode_name(mode.dominant),
+            fracride::analysis::frequency::modes::mode_name(mode.dominant),
             mode.root(),
             root,
             mode.f_d_hz,

@@ -1,7 +1,7 @@
 //! The fractional Kelvin element (paper §2.2, Figure 2): loop energy against the closed form
 //! `π c ω^α sin(απ/2) Y²` and the trends the paper reads off its Figure 2.
 
-use fracride::analysis::hysteresis::hysteresis_loop;
+use fracride::analysis::damping::hysteresis::hysteresis_loop;
 
 #[test]
 fn loop_energy_matches_the_closed_form_within_half_a_percent() {

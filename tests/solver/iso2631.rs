@@ -2,7 +2,7 @@
 //! which list the band-limited weighting factors ×1000 at the one-third-octave frequencies;
 //! and the running RMS of the paper's a_v on the random road, against its definition.
 
-use fracride::analysis::iso2631::Weighting;
+use fracride::analysis::comfort::iso2631::Weighting;
 use num_complex::Complex64;
 
 /// `(nominal frequency Hz, factor × 1000)` from ISO 2631-1:1997 Tables 3 and 4.

@@ -3,9 +3,9 @@
 //! function by its power series, and the root finder run payload by payload.
 
 use crate::common::cli;
-use fracride::analysis::load::{load_sweep, LoadModel};
-use fracride::analysis::modes::natural_frequencies;
-use fracride::analysis::sdof::Sdof;
+use fracride::analysis::damping::load::{load_sweep, LoadModel};
+use fracride::analysis::damping::sdof::Sdof;
+use fracride::analysis::frequency::modes::natural_frequencies;
 use fracride::model::half_car::{Dof, HalfCar};
 use fracride::Params;
 use num_complex::Complex64;
@@ -107,7 +107,7 @@ fn the_loaded_body_follows_the_parallel_axis_theorem() {
     assert!((static_part[(1, 3)].re + b * k4).abs() < 1e-6);
     // The static tire loads share the loaded weight by the lever rule.
     let g = 9.806_65;
-    let front = fracride::analysis::outputs::static_tire_load_n(
+    let front = fracride::analysis::response::derived::static_tire_load_n(
         &params,
         fracride::model::half_car::Wheel::Front,
     );

@@ -7,9 +7,11 @@
 //! tolerances a hundredfold apart, which must agree, so that its own convergence is shown.
 
 use crate::common::cli;
+use fracride::analysis::comfort::random_road::{
+    in_range_statistics, statistics_rows, RandomStatistics,
+};
 use fracride::analysis::explore::{Axis, GridJob, MapSpec, Metric, PixelError};
-use fracride::analysis::outputs::HarmonicResponse;
-use fracride::analysis::random_road::{in_range_statistics, statistics_rows, RandomStatistics};
+use fracride::analysis::frequency::harmonic::HarmonicResponse;
 use fracride::analysis::recompute::{Analyzer, NoteKind};
 use fracride::model::half_car::HalfCar;
 use fracride::model::iso8608::BAND_CYCLES_PER_M;

@@ -4,8 +4,8 @@
 //! result must lie within the stepper's own (Richardson) error estimate.
 
 use crate::common::{channels, relative_max_error};
+use fracride::analysis::crosscheck::time_domain::{simulate_stepped, Scheme};
 use fracride::analysis::response::simulate;
-use fracride::analysis::time_domain::{simulate_stepped, Scheme};
 use fracride::{Params, RearInput};
 
 /// The stepper's errors at h = dt/2, dt/4, dt/8 and the error of the Richardson extrapolation

@@ -3,9 +3,9 @@
 //! load sweep.
 
 use super::{evaluate_metrics, Axis, DesignSpace, MapSpec, Metric, PixelError};
-use crate::analysis::load::{load_sweep, LoadModel, LoadPoint};
-use crate::analysis::modes::{root_locus, Mode};
-use crate::analysis::sdof::Sdof;
+use crate::analysis::damping::load::{load_sweep, LoadModel, LoadPoint};
+use crate::analysis::damping::sdof::Sdof;
+use crate::analysis::frequency::modes::{root_locus, Mode};
 use crate::model::half_car::Dof;
 use crate::model::params::InRangeParams;
 

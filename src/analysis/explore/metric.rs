@@ -1,9 +1,9 @@
 //! What a map pixel or a design's objective measures: one number per parameter set, from the
 //! exact steady state on the sinusoid or the exact statistics on the random road.
 
-use crate::analysis::outputs::Derived;
-use crate::analysis::random_road::RandomStatistics;
-use crate::analysis::steady::SteadyState;
+use crate::analysis::comfort::random_road::RandomStatistics;
+use crate::analysis::frequency::steady::SteadyState;
+use crate::analysis::response::derived::Derived;
 use crate::model::half_car::{Derivative, Dof, Wheel};
 use crate::model::iso2631_weighting::WeightedChannel;
 use crate::model::params::{Params, RoadProfile};

@@ -2,8 +2,8 @@
 //! between objectives over a grid of designs.
 //!
 //! Every value is exact and needs no time grid: on the sinusoid the steady state from the FRF
-//! at the excitation frequency ([`crate::analysis::steady`]), on the random road the
-//! stationary statistics ([`crate::analysis::random_road`]). A pixel therefore costs one
+//! at the excitation frequency ([`crate::analysis::frequency::steady`]), on the random road the
+//! stationary statistics ([`crate::analysis::comfort::random_road`]). A pixel therefore costs one
 //! complex 4×4 solve (sinusoid) or one per quadrature node (random road), and a pixel whose
 //! parameters leave their valid range is an empty value, not a failed map.
 
@@ -21,8 +21,8 @@ pub use map::{MapSpec, MAX_PIXELS};
 pub use metric::{Metric, MetricSpec};
 pub use pareto::{non_dominated, DesignSpace};
 
-use crate::analysis::random_road::{in_range_statistics, Unbounded};
-use crate::analysis::steady::SteadyState;
+use crate::analysis::comfort::random_road::{in_range_statistics, Unbounded};
+use crate::analysis::frequency::steady::SteadyState;
 use crate::model::half_car::HalfCar;
 use crate::model::params::{InRangeParams, Params, RoadProfile};
 
@@ -97,7 +97,7 @@ pub enum PixelError {
     Params(#[from] crate::model::params::ParamError),
     /// A load sweep cannot be made.
     #[error(transparent)]
-    Load(crate::analysis::load::LoadError),
+    Load(crate::analysis::damping::load::LoadError),
 }
 
 /// Checks that every metric is defined on `params`' road.

@@ -1,7 +1,7 @@
 //! `compare=viscous-equivalent[:MATCHING]`: the viscous-equivalent comparison in a link, with
 //! the matchings the app offers, each under a short key.
 
-use crate::analysis::equivalent::Matching;
+use crate::analysis::damping::equivalent::Matching;
 
 /// The comparison's name in a link (the CLI's `--damper` value for the same car).
 const VISCOUS_EQUIVALENT: &str = "viscous-equivalent";

@@ -3,10 +3,10 @@
 //! with standard errors, residuals and the AIC choice; and *Use in the car*, which puts the
 //! fitted fractional Kelvin element into a suspension or a tire.
 
-use crate::analysis::csv::{Column, Csv};
 use crate::analysis::fit::car::{fit_for_car, CarElements, CarPosition};
 use crate::analysis::fit::data::{parse_measurement, pool, Measurement};
 use crate::analysis::fit::{best_by_aic, fit_models, Model, ModelFit, StiffnessPoint};
+use crate::analysis::io::csv::{Column, Csv};
 use crate::app::drawn_plots::record_plot;
 use crate::app::plot_axis::{log10_grid, log10_tick_label, max_abs, AxisKind, Scale};
 use crate::app::plot_util::{format_value, legend_row, plot, LegendEntry, Swatch, RUN_COLORS};

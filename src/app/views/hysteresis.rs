@@ -4,7 +4,7 @@
 
 use super::central_view::{CentralView, ViewContext};
 use super::layout::plot_columns;
-use crate::analysis::hysteresis::{
+use crate::analysis::damping::hysteresis::{
     hysteresis_loop, HysteresisError, HysteresisLoop, FIGURE_2_CASES,
 };
 use crate::app::drawn_plots::record_plot;

@@ -5,7 +5,7 @@ use super::central_view::{CentralView, ViewContext};
 use super::layout::in_columns;
 use super::run::{cursor_entry, exact_rms_cell, longest_window_s, Run};
 use super::time_plot::{time_curve, TimePlot};
-use crate::analysis::iso2631::{WeightedChannel, Weighting, COMFORT_SCALE};
+use crate::analysis::comfort::iso2631::{WeightedChannel, Weighting, COMFORT_SCALE};
 use crate::app::drawn_plots::record_plot;
 use crate::app::playback::Playback;
 use crate::app::plot_axis::{max_abs, AxisKind, Scale};

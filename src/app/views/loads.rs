@@ -5,7 +5,7 @@ use super::central_view::{CentralView, ViewContext};
 use super::layout::{in_columns, scale_y};
 use super::run::{cursor_entry, exact_rms_cell, longest_window_s, run_entries, Run};
 use super::time_plot::{time_curve, TimePlot};
-use crate::analysis::outputs::{static_tire_load_n, Derived};
+use crate::analysis::response::derived::{static_tire_load_n, Derived};
 use crate::app::drawn_plots::record_plot;
 use crate::app::playback::Playback;
 use crate::app::plot_axis::{max_abs, AxisKind, Scale};

@@ -317,7 +317,7 @@ impl MapView {
                 for mode in &analysis.modes {
                     let name = format!(
                         "v/l = f_n of {} ({:.2} Hz)",
-                        crate::analysis::modes::mode_name(mode.dominant),
+                        crate::analysis::frequency::modes::mode_name(mode.dominant),
                         mode.f_n_hz
                     );
                     let curve: Vec<[f64; 2]> = (0..=64)

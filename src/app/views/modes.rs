@@ -6,7 +6,7 @@ use super::central_view::{CentralView, ViewContext};
 use super::frf::zeta_text;
 use super::layout::in_columns;
 use crate::analysis::explore::{locus_roots, Axis, GridJob};
-use crate::analysis::modes::{mode_name, Mode};
+use crate::analysis::frequency::modes::{mode_name, Mode};
 use crate::app::drawn_plots::record_plot;
 use crate::app::plot_axis::{AxisKind, Scale};
 use crate::app::plot_util::{

@@ -5,9 +5,9 @@
 
 use super::central_view::{CentralView, ViewContext};
 use super::layout::{in_columns, labelled_count, labelled_drag};
+use crate::analysis::damping::load::{verdict, LoadCurve, LoadModel, LoadPoint};
+use crate::analysis::damping::sdof::Sdof;
 use crate::analysis::explore::{load_points, Axis, GridJob};
-use crate::analysis::load::{verdict, LoadCurve, LoadModel, LoadPoint};
-use crate::analysis::sdof::Sdof;
 use crate::app::drawn_plots::record_plot;
 use crate::app::plot_axis::AxisKind;
 use crate::app::plot_util::{format_value, legend_row, plot, LegendEntry, ENTRY_COLORS};

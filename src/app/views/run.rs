@@ -1,7 +1,7 @@
 //! The runs the views draw: an analysis with its legend name, colour and line style, in the
 //! order the plots draw them.
 
-use crate::analysis::random_road::{RandomStatistics, StatisticsResult};
+use crate::analysis::comfort::random_road::{RandomStatistics, StatisticsResult};
 use crate::analysis::recompute::Analysis;
 use crate::app::playback::{CURSOR_COLOR, CURSOR_NAME};
 use crate::app::plot_axis::format_value;

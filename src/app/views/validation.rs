@@ -2,7 +2,7 @@
 //! numerical inverse Laplace transform as the half car, against its analytic modal solution.
 
 use super::central_view::{CentralView, ViewContext};
-use crate::analysis::benchmark::{self, BenchmarkResult};
+use crate::analysis::crosscheck::benchmark::{self, BenchmarkResult};
 use crate::app::drawn_plots::record_plot;
 use crate::app::plot_axis::{max_abs, AxisKind, Scale};
 use crate::app::plot_util::{

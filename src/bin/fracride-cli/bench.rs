@@ -71,7 +71,7 @@ pub fn bench_json(flags: &mut Flags, out: &mut dyn Write) -> Result<(), CliError
     let in_range = params.in_range();
     for _ in 0..runs {
         let start = std::time::Instant::now();
-        fracride::analysis::load::load_sweep(&in_range, &payloads)?;
+        fracride::analysis::damping::load::load_sweep(&in_range, &payloads)?;
         load.push(start.elapsed().as_secs_f64() * 1e3);
     }
     let (mut fit_table, mut fit_rig) = (Vec::new(), Vec::new());

@@ -5,7 +5,7 @@ use crate::flags::Flags;
 use crate::output::write_json;
 use crate::response::{full_damped_response, FullResponse};
 use fracride::analysis::comfort;
-use fracride::analysis::iso2631::{IsoComfort, WeightedChannel, COMFORT_SCALE};
+use fracride::analysis::comfort::iso2631::{IsoComfort, WeightedChannel, COMFORT_SCALE};
 use fracride::numerics::signal::RecordStart;
 use std::io::Write;
 

@@ -4,11 +4,11 @@
 use crate::error::CliError;
 use crate::flags::Flags;
 use crate::output::write_json;
-use fracride::analysis::approximation::{RationalCar, DEFAULT_BAND_HZ};
-use fracride::analysis::equivalent::{viscous_equivalent, EquivalentError, Matching};
-use fracride::analysis::random_road::random_statistics;
+use fracride::analysis::comfort::random_road::random_statistics;
+use fracride::analysis::damping::approximation::{RationalCar, DEFAULT_BAND_HZ};
+use fracride::analysis::damping::equivalent::{viscous_equivalent, EquivalentError, Matching};
+use fracride::analysis::frequency::steady::steady_state_gains;
 use fracride::analysis::recompute::{Analysis, Analyzer};
-use fracride::analysis::steady::steady_state_gains;
 use fracride::model::half_car::HalfCar;
 use fracride::model::iso2631_weighting::WeightedChannel;
 use fracride::numerics::oustaloup::MAX_ORDER;

@@ -4,8 +4,8 @@
 //! run-time failure (status 1) means the same command line could succeed another time or on
 //! another machine (a full disk, a forbidden directory) or that the solver itself failed.
 
-use fracride::analysis::frf::FrfError;
-use fracride::analysis::hysteresis::HysteresisError;
+use fracride::analysis::damping::hysteresis::HysteresisError;
+use fracride::analysis::frequency::frf::FrfError;
 use fracride::analysis::recompute::AnalysisError;
 use fracride::analysis::response::SolveError;
 use fracride::ParamError;

@@ -4,10 +4,10 @@ use crate::equivalent::Damper;
 use crate::error::CliError;
 use crate::flags::Flags;
 use crate::output::write_json;
-use fracride::analysis::csv::{self, Column, Csv};
 use fracride::analysis::explore::Axis;
-use fracride::analysis::outputs::Derived;
-use fracride::analysis::{frf, modes};
+use fracride::analysis::frequency::{frf, modes};
+use fracride::analysis::io::csv::{self, Column, Csv};
+use fracride::analysis::response::derived::Derived;
 use fracride::model::half_car::{Dof, HalfCar};
 use fracride::ParamId;
 use std::io::Write;
@@ -61,7 +61,7 @@ pub fn frf_csv(flags: &mut Flags, out: &mut dyn Write) -> Result<(), CliError> {
             .f_hz
             .iter()
             .zip(&result.h)
-            .map(|(&f, row)| fracride::analysis::outputs::derived_frf(&params, f, row))
+            .map(|(&f, row)| fracride::analysis::frequency::harmonic::derived_frf(&params, f, row))
             .collect();
         // `derived_frf` gives each output per unit front road height, then per unit rear.
         for (index, output) in Derived::ALL.iter().enumerate() {

@@ -2,7 +2,7 @@
 
 use crate::error::CliError;
 use crate::flags::Flags;
-use fracride::analysis::hysteresis;
+use fracride::analysis::damping::hysteresis;
 use std::io::Write;
 
 /// `hysteresis`: the loop as CSV (or JSON), its energy against the closed form on stderr.

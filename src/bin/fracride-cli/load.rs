@@ -2,9 +2,9 @@
 
 use crate::error::CliError;
 use crate::flags::Flags;
+use fracride::analysis::damping::load::{load_sweep, verdict, LoadError, LoadModel};
+use fracride::analysis::damping::sdof::{Sdof, SdofError};
 use fracride::analysis::explore::Axis;
-use fracride::analysis::load::{load_sweep, verdict, LoadError, LoadModel};
-use fracride::analysis::sdof::{Sdof, SdofError};
 use fracride::model::params::ParamId;
 use std::io::Write;
 

@@ -1,7 +1,7 @@
 //! Writing results: pretty JSON to the output, CSV files into a directory.
 
 use crate::error::CliError;
-use fracride::analysis::csv::{Column, Csv};
+use fracride::analysis::io::csv::{Column, Csv};
 use std::io::Write;
 use std::path::Path;
 
@@ -11,7 +11,7 @@ pub fn write_json(out: &mut dyn Write, json: &serde_json::Value) -> Result<(), C
     Ok(())
 }
 
-/// Writes the table `columns` as the CSV file `name` into `dir` (see `fracride::analysis::csv`
+/// Writes the table `columns` as the CSV file `name` into `dir` (see `fracride::analysis::io::csv`
 /// for the column names) and names it on stderr.
 pub fn write_csv_file(dir: &Path, name: &str, columns: &[Column]) -> Result<(), CliError> {
     write_file(dir, name, &Csv(columns))

@@ -3,10 +3,11 @@
 use crate::equivalent::Damper;
 use crate::error::CliError;
 use crate::flags::Flags;
-use fracride::analysis::csv::{self, Column, Csv};
-use fracride::analysis::outputs::{derived_series, static_tire_load_n, Derived};
-use fracride::analysis::random_road::{approximated_realization, realization_response};
-use fracride::analysis::{response, time_domain};
+use fracride::analysis::comfort::random_road::{approximated_realization, realization_response};
+use fracride::analysis::crosscheck::time_domain;
+use fracride::analysis::io::csv::{self, Column, Csv};
+use fracride::analysis::response;
+use fracride::analysis::response::derived::{derived_series, static_tire_load_n, Derived};
 use fracride::model::half_car::{Channel, Dof};
 use fracride::model::iso8608::RandomRoad;
 use fracride::model::params::ValidParams;

@@ -5,11 +5,11 @@ use crate::error::CliError;
 use crate::flags::Flags;
 use crate::output::write_json;
 use crate::response::{full_damped_response, FullResponse};
-use fracride::analysis::comfort::{comfort, DEFAULT_WINDOW_S};
-use fracride::analysis::iso2631::IsoComfort;
-use fracride::analysis::random_road::{
+use fracride::analysis::comfort::iso2631::IsoComfort;
+use fracride::analysis::comfort::random_road::{
     approximated_statistics, random_statistics, realization_resolution_note, statistics_rows,
 };
+use fracride::analysis::comfort::{comfort, DEFAULT_WINDOW_S};
 use fracride::model::half_car::Dof;
 use fracride::model::iso8608::{self, RandomRoad};
 use fracride::{Derivative, RoadProfile};
@@ -82,7 +82,7 @@ pub fn road_json(flags: &mut Flags, out: &mut dyn Write) -> Result<(), CliError>
         "notes": notes,
         "seed": params.road_seed,
         "realization_window_s": params.t_end_s,
-        "iso_verdict": statistics.map(|stats| fracride::analysis::iso2631::verdict(stats.iso_total_mps2)),
+        "iso_verdict": statistics.map(|stats| fracride::analysis::comfort::iso2631::verdict(stats.iso_total_mps2)),
         "outputs": rows,
     });
     write_json(out, &json)?;

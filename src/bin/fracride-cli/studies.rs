@@ -3,9 +3,12 @@
 use crate::error::CliError;
 use crate::flags::Flags;
 use crate::output::{write_csv_file, write_text_csv_file};
-use fracride::analysis::csv::{self, Column, Csv};
+use fracride::analysis::crosscheck::benchmark;
+use fracride::analysis::damping::hysteresis;
+use fracride::analysis::frequency::frf;
+use fracride::analysis::io::csv::{self, Column, Csv};
+use fracride::analysis::paper::{reproduction, studies};
 use fracride::analysis::recompute::Analyzer;
-use fracride::analysis::{benchmark, frf, hysteresis, reproduction, studies};
 use fracride::model::half_car::Dof;
 use fracride::{Derivative, RearInput};
 use std::io::Write;

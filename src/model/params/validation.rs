@@ -143,7 +143,7 @@ impl Params {
         let (front_hop_hz, rear_hop_hz) = self.wheel_hop_estimate_hz();
         // The road's own fastest content: the sinusoid's frequency, or for the bump the
         // frequency of its cosine, v/L_b. (A random road's realization leaves out what dt
-        // cannot resolve and says so; see `analysis::random_road`.)
+        // cannot resolve and says so; see `analysis::comfort::random_road`.)
         let road = match self.road_profile {
             RoadProfile::Sine => Some((self.excitation_hz(), "road excitation")),
             RoadProfile::Bump => Some((1.0 / self.bump_duration_s(), "bump (v / bump length)")),

@@ -37,7 +37,7 @@ impl FrfEntry {
         all
     };
 
-    /// Short name, e.g. `zc/z01` (the CSV column is [`crate::analysis::csv::frf_name`]).
+    /// Short name, e.g. `zc/z01` (the CSV column is [`crate::analysis::io::csv::frf_name`]).
     pub fn key(self) -> String {
         let input = match self.wheel {
             Wheel::Front => "z01",

@@ -3,7 +3,7 @@
 //!
 //! The fractional (CRONE) suspension's claim is that a damper `h s^α` keeps the damping ratio
 //! when the mass changes: for a mass on such an element alone the roots' angle is
-//! `π/(2−α)` whatever the mass (see [`crate::analysis::sdof`]). A real car also has springs,
+//! `π/(2−α)` whatever the mass (see [`crate::analysis::damping::sdof`]). A real car also has springs,
 //! which dominate at its bounce frequency when `k ≫ h ω^α`; a load sweep says how much of the
 //! claim is left. Each payload loads the body as [`Params::loaded_body`] says, and each model
 //! is loaded the same way:
@@ -15,9 +15,9 @@
 //! - **integer order**: the current car with α = 1 and the same coefficients h2, h4 (now in
 //!   N·s/m): what the car would be if its orders were simply rounded up.
 
-use crate::analysis::equivalent::{viscous_equivalent, EquivalentError, Matching};
-use crate::analysis::frf::{frf_at, golden_max};
-use crate::analysis::modes::{car_modes, Mode};
+use crate::analysis::damping::equivalent::{viscous_equivalent, EquivalentError, Matching};
+use crate::analysis::frequency::frf::{frf_at, golden_max};
+use crate::analysis::frequency::modes::{car_modes, Mode};
 use crate::model::half_car::{Dof, HalfCar};
 use crate::model::params::{InRangeParams, ParamError, Params, RoadProfile, ValidParams};
 use crate::numerics::nilt::{Nilt, NiltGrid};

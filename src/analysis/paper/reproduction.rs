@@ -2,8 +2,8 @@
 //! the studies, with the figures, whether the model reproduces it, and why.
 //! `fracride-cli reproduce` prints the table that `REPRODUCTION.md` holds.
 
+use crate::analysis::paper::studies::{run_study, RunMetrics, StudyResult, STUDIES};
 use crate::analysis::recompute::{AnalysisError, Analyzer};
-use crate::analysis::studies::{run_study, RunMetrics, StudyResult, STUDIES};
 use crate::model::half_car::Dof;
 use crate::model::params::{Params, RearInput};
 use std::collections::BTreeMap;

@@ -2,8 +2,8 @@
 //! recompute with one parameter (or a front/rear pair) swept, and the figures of merit the
 //! paper reads off them.
 
+use crate::analysis::frequency::steady::steady_state_gains;
 use crate::analysis::recompute::{Analysis, AnalysisError, Analyzer};
-use crate::analysis::steady::steady_state_gains;
 use crate::model::half_car::{Derivative, Dof, HalfCar};
 use crate::model::params::{ParamId, Params, RearInput};
 use num_complex::Complex64;

@@ -4,13 +4,18 @@
 //! Accelerations decay slowly in `s` (as `s^{β−2}` at the axles, and as `s^{β−1}` at the rear
 //! axle under the paper's rear input, whose road height jumps to `A sin φ` at `t = 0`), so a
 //! plain FFT inversion converges slowly and is wrong near `t = 0`. Each channel's expansion at
-//! `s → ∞` is therefore fitted by terms `c (s+λ)^p` (see [`SingularPart`](crate::numerics::series::SingularPart) and `analysis::singular_plan`); they are subtracted
+//! `s → ∞` is therefore fitted by terms `c (s+λ)^p` (see [`SingularPart`](crate::numerics::series::SingularPart) and `analysis::response::singular_plan`); they are subtracted
 //! before the FFT and added back in closed form, `c t^{−p−1} e^{−λt}/Γ(−p)`. The remainder
 //! decays at least like `s^{floor}` and inverts to near machine precision.
 
-use crate::analysis::approximation::RationalCar;
-use crate::analysis::grid_tables::GridTables;
-use crate::analysis::singular_plan::{Assembled, SingularPlan};
+pub mod derived;
+mod grid_tables;
+pub mod lift_off;
+mod singular_plan;
+
+use crate::analysis::damping::approximation::RationalCar;
+use crate::analysis::response::grid_tables::GridTables;
+use crate::analysis::response::singular_plan::{Assembled, SingularPlan};
 use crate::model::half_car::{Channel, Derivative, Dof, FractionalPowers, HalfCar, Wheel};
 use crate::model::params::{ParamError, Params, ValidParams};
 use crate::model::road::LaplaceRoad;
@@ -52,7 +57,7 @@ pub enum SolveError {
     #[error(transparent)]
     InvalidParams(#[from] ParamError),
     /// The road has no closed-form Laplace transform (the random road: its response is a
-    /// harmonic superposition, `analysis::random_road`).
+    /// harmonic superposition, `analysis::comfort::random_road`).
     #[error(
         "the random road is solved by harmonic superposition, not by the inverse Laplace transform"
     )]
@@ -162,7 +167,7 @@ impl ResponseSolver {
     }
 
     /// The time response for checked `params` over a sinusoid or bump road; the random road's
-    /// stationary response comes from `analysis::random_road`.
+    /// stationary response comes from `analysis::comfort::random_road`.
     ///
     /// In four phases: plan the singular parts of every channel ([`SingularPlan::new`]),
     /// sample the remainders at the inversion nodes, sum the parts' closed-form originals,

@@ -7,9 +7,9 @@
 //! `|g|/√2`, exactly: no time grid, no sampling, no window. The maps, the studies'
 //! steady amplitudes and the experiments all read them from here.
 
-use crate::analysis::outputs::{
-    derived_receptances, sine_rear_factor, static_tire_load_n, Derived,
-};
+use crate::analysis::frequency::harmonic::{derived_receptances, sine_rear_factor};
+
+use crate::analysis::response::derived::{static_tire_load_n, Derived};
 use crate::model::half_car::{Derivative, Dof, FractionalPowers, HalfCar, Wheel};
 use crate::model::iso2631_weighting::{weighted_accelerations, WeightedChannel, Weighting};
 use crate::model::params::{ParamError, Params};

@@ -4,7 +4,7 @@
 //! back. Kept apart from the solver's public types and entry points so that each file reads in
 //! one sitting.
 
-use crate::analysis::grid_tables::NodeValues;
+use crate::analysis::response::grid_tables::NodeValues;
 use crate::model::half_car::{Channel, Derivative, Dof, HalfCar};
 use crate::model::iso2631_weighting::{weighted_accelerations, WeightedChannel};
 use crate::model::params::Params;

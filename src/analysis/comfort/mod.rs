@@ -11,6 +11,9 @@
 //! first sample), so the signal counts as zero before `t = 0` and the mean is over the whole
 //! window, as ISO 2631-1's running RMS does.
 
+pub mod iso2631;
+pub mod random_road;
+
 use crate::analysis::response::Response;
 use crate::model::half_car::{Derivative, Dof};
 use crate::model::params::{Params, RoadProfile};

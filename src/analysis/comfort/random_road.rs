@@ -7,9 +7,10 @@
 //! temporal PSD is `Gd(f/v)/v`). The realization superposes each harmonic's steady response:
 //! it is stationary from `t = 0` (no start-up transient) and its mean square tends to `σ²`.
 
-use crate::analysis::approximation::RationalCar;
-use crate::analysis::modes::{car_modes, mode_name, Mode};
-use crate::analysis::outputs::{Derived, HarmonicResponse};
+use crate::analysis::damping::approximation::RationalCar;
+use crate::analysis::frequency::harmonic::HarmonicResponse;
+use crate::analysis::frequency::modes::{car_modes, mode_name, Mode};
+use crate::analysis::response::derived::Derived;
 use crate::analysis::response::Response;
 use crate::model::half_car::{Derivative, Dof, FractionalPowers, HalfCar};
 use crate::model::iso2631_weighting::{WeightedChannel, Weighting};
@@ -25,7 +26,7 @@ pub const RELATIVE_TOLERANCE: f64 = 1e-10;
 
 /// A mode that is undamped ([`UNDAMPED_ZETA`]) with its frequency in the road's band makes the
 /// statistics unbounded.
-pub use crate::analysis::modes::UNDAMPED_ZETA;
+pub use crate::analysis::frequency::modes::UNDAMPED_ZETA;
 
 /// The most integrand evaluations of one set of statistics (the paper's car takes about a
 /// thousand, a mode of ζ = 1e−6 a few thousand).

@@ -6,18 +6,26 @@
 //! comfort; on the random road also its exact statistics. [`Analyzer`] keeps FFT plans and
 //! what depends only on the grids between calls.
 
-use crate::analysis::comfort::{comfort, Comfort, DEFAULT_WINDOW_S};
-use crate::analysis::frf::{self, Frf, FrfError, FrfPeak};
-use crate::analysis::iso2631::IsoComfort;
-use crate::analysis::modes::{mode_name, natural_frequencies, Mode};
-use crate::analysis::outputs::{derived_series, TireContact};
-use crate::analysis::random_road::{
+mod clock;
+mod memory;
+mod notes;
+
+pub use clock::{Clock, SystemClock};
+use notes::{result_notes, undamped_note};
+pub use notes::{Note, NoteKind};
+
+use crate::analysis::comfort::iso2631::IsoComfort;
+use crate::analysis::comfort::random_road::{
     random_statistics, realization_resolution_note, realization_response, StatisticsResult,
 };
+use crate::analysis::comfort::{comfort, Comfort, DEFAULT_WINDOW_S};
+use crate::analysis::frequency::frf::{self, Frf, FrfError, FrfPeak};
+use crate::analysis::frequency::modes::{natural_frequencies, Mode};
+use crate::analysis::frequency::spectrum::{amplitude_spectrum, steady_spectrum, Spectrum};
+use crate::analysis::response::derived::derived_series;
+use crate::analysis::response::lift_off::TireContact;
 use crate::analysis::response::{Response, ResponseSolver, SolveError};
-use crate::analysis::spectrum::{amplitude_spectrum, steady_spectrum, Spectrum};
 use crate::model::half_car::{Channel, Derivative, Dof};
-use crate::model::iso2631_weighting::WeightedChannel;
 use crate::model::iso8608::RandomRoad;
 use crate::model::params::{Params, RoadProfile};
 use crate::model::road::RoadSurface;
@@ -52,7 +60,7 @@ pub struct Analysis {
     pub spectra: [Spectrum; 2],
     /// `H(f)` on the default grid.
     pub frf: Frf,
-    /// The derived outputs' FRF on the same grid (see [`crate::analysis::outputs::derived_frf`]).
+    /// The derived outputs' FRF on the same grid (see [`crate::analysis::frequency::harmonic::derived_frf`]).
     pub derived_frf: Vec<[num_complex::Complex64; 8]>,
     /// Peaks of each of the eight FRF entries, strongest first.
     pub frf_peaks: Vec<Vec<FrfPeak>>,
@@ -102,45 +110,6 @@ impl Analysis {
     }
 }
 
-/// What a [`Note`] is about, so that a caller can group the notes of several results.
-#[derive(
-    Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord, serde::Serialize, serde::Deserialize,
-)]
-pub enum NoteKind {
-    /// The random road's realization leaves out the top of ISO 8608's band.
-    RoadTruncated,
-    /// A tire's dynamic load falls below −(static load): a real tire would leave the road
-    /// (details in [`Analysis::tire_contact`]).
-    TireLiftOff,
-    /// The body still moves at the end of the bump's window.
-    NotSettled,
-    /// The seat's vibration holds shocks that its RMS underrates.
-    Shocks,
-    /// The random road's statistics are infinite: a mode in its band is undamped.
-    Unbounded,
-    /// The random road's realization cannot resolve a resonance narrower than the spacing of
-    /// its harmonics.
-    CoarseRealization,
-    /// A mode is undamped: once excited it never decays.
-    Undamped,
-}
-
-/// A note on a result: its kind and a sentence (lower case, no final full stop, so that it
-/// can follow a prefix).
-#[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
-pub struct Note {
-    /// What it is about.
-    pub kind: NoteKind,
-    /// The sentence.
-    pub text: String,
-}
-
-impl std::fmt::Display for Note {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.write_str(&self.text)
-    }
-}
-
 /// Why an analysis failed.
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
 pub enum AnalysisError {
@@ -150,33 +119,6 @@ pub enum AnalysisError {
     /// The FRF failed.
     #[error(transparent)]
     Frf(#[from] FrfError),
-}
-
-/// A monotonic clock that also works on wasm32 (where `std::time::Instant` panics).
-pub trait Clock {
-    /// Milliseconds since an arbitrary origin.
-    fn now_ms(&self) -> f64;
-}
-
-/// `std::time::Instant` on native targets, no timing on wasm.
-#[derive(Clone, Copy, Debug, Default)]
-pub struct SystemClock;
-
-impl Clock for SystemClock {
-    #[cfg(not(target_arch = "wasm32"))]
-    fn now_ms(&self) -> f64 {
-        use std::sync::OnceLock;
-        static ORIGIN: OnceLock<std::time::Instant> = OnceLock::new();
-        ORIGIN
-            .get_or_init(std::time::Instant::now)
-            .elapsed()
-            .as_secs_f64()
-            * 1e3
-    }
-    #[cfg(target_arch = "wasm32")]
-    fn now_ms(&self) -> f64 {
-        0.0
-    }
 }
 
 /// Runs full recomputes, keeping FFT plans, the solver's tables and buffers, and the FRF grid
@@ -205,9 +147,9 @@ impl Default for Analyzer {
 }
 
 impl Analyzer {
-    /// A new analyzer (see [`keep_freed_memory`] for what it asks of the allocator).
+    /// A new analyzer (see [`memory::keep_freed_memory`] for what it asks of the allocator).
     pub fn new() -> Self {
-        keep_freed_memory();
+        memory::keep_freed_memory();
         Self {
             solver: ResponseSolver::new(),
             planner: Planner::default(),
@@ -298,7 +240,7 @@ impl Analyzer {
             .f_hz
             .iter()
             .zip(&frf.h)
-            .map(|(&f, h)| crate::analysis::outputs::derived_frf(params, f, h))
+            .map(|(&f, h)| crate::analysis::frequency::harmonic::derived_frf(params, f, h))
             .collect();
         let seeds: Vec<f64> = frf_peaks.iter().flatten().map(|peak| peak.f_hz).collect();
         let modes = natural_frequencies(params, &seeds);
@@ -332,107 +274,4 @@ impl Analyzer {
             },
         })
     }
-}
-
-/// Asks glibc's malloc to keep memory that results free, once per process.
-///
-/// A full recompute hands out about 1.5 MB of fresh vectors (the default record and FRF), and
-/// the result before it, dropped, frees as much. glibc returns free memory at the top of its
-/// heap to the system once more than its trim threshold lies there (128 KiB at first; once a
-/// freed mmapped block has raised its mmap threshold to that block's size, up to 32 MiB, twice
-/// that), so each recompute faulted its result's pages back in one by one: 14 % of its time
-/// natively (perf, `fracride-cli bench`). Freeing one untouched 16 MiB block raises the
-/// thresholds to 16 and 32 MiB. Elsewhere (other C libraries, wasm's allocator, which never
-/// returns memory) there is nothing to do.
-fn keep_freed_memory() {
-    #[cfg(all(target_os = "linux", target_env = "gnu"))]
-    {
-        static ONCE: std::sync::Once = std::sync::Once::new();
-        ONCE.call_once(|| drop(std::hint::black_box(Vec::<u8>::with_capacity(16 << 20))));
-    }
-}
-
-/// The notes on a result that its numbers alone do not say.
-fn result_notes(
-    params: &Params,
-    response: &Response,
-    contact: &TireContact,
-    iso: &IsoComfort,
-) -> Vec<Note> {
-    let mut notes = Vec::new();
-    for wheel in &contact.wheels {
-        if let Some(t_s) = wheel.lift_off_t_s {
-            notes.push(Note {
-                kind: NoteKind::TireLiftOff,
-                text: format!(
-                    "the {} tire would leave the road at t = {:.2} s: its dynamic load falls to \
-                     {:.0} N (at t = {:.2} s) against a static load of {:.0} N, which this \
-                     linear model does not capture",
-                    match wheel.wheel {
-                        crate::model::half_car::Wheel::Front => "front",
-                        crate::model::half_car::Wheel::Rear => "rear",
-                    },
-                    t_s,
-                    wheel.lowest_n,
-                    wheel.lowest_t_s,
-                    wheel.static_n
-                ),
-            });
-        }
-    }
-    if params.road_profile == RoadProfile::Bump {
-        let bounce = response.series(Dof::Bounce, Derivative::Displacement);
-        let peak = bounce.iter().fold(0.0_f64, |m, v| m.max(v.abs()));
-        let last_second = ((1.0 / params.dt_s).round() as usize).min(bounce.len());
-        let tail = bounce[bounce.len() - last_second..]
-            .iter()
-            .fold(0.0_f64, |m, v| m.max(v.abs()));
-        if peak > 0.0 && tail > 0.05 * peak {
-            notes.push(Note {
-                kind: NoteKind::NotSettled,
-                text: format!(
-                "the body has not settled by t-end = {} s (its last second still moves {:.0} % \
-                 of the peak bounce): lengthen the time window to see the whole transient",
-                params.t_end_s,
-                100.0 * tail / peak
-            ),
-            });
-        }
-    }
-    let vertical = iso.channels[WeightedChannel::SeatVertical as usize];
-    if vertical.shocks_matter(iso.interval_s.1 - iso.interval_s.0) {
-        notes.push(Note {
-            kind: NoteKind::Shocks,
-            text: format!(
-            "ISO 2631-1 §6.3.3: the seat's vertical vibration holds shocks (crest factor {:.1}, \
-             MTVV/a_w {:.2}); judge it by MTVV and VDV as well as the RMS",
-            vertical.crest_factor,
-            vertical.mtvv / vertical.rms
-        ),
-        });
-    }
-    notes
-}
-
-/// The note on the undamped modes, if there are any: what ζ = 0 means for the response.
-fn undamped_note(modes: &[Mode]) -> Option<Note> {
-    let undamped: Vec<String> = modes
-        .iter()
-        .filter(|mode| mode.is_undamped())
-        .map(|mode| format!("{} ({:.3} Hz)", mode_name(mode.dominant), mode.f_n_hz))
-        .collect();
-    let (last, rest) = undamped.split_last()?;
-    let (names, is, decays) = if rest.is_empty() {
-        (format!("the {last} mode"), "is", "it never decays")
-    } else {
-        let names = format!("the {} and {last} modes", rest.join(", "));
-        (names, "are", "they never decay")
-    };
-    Some(Note {
-        kind: NoteKind::Undamped,
-        text: format!(
-            "{names} {is} undamped (ζ = 0): once excited {decays}, and a road that drives \
-             one at its frequency makes the response grow without bound"
-        ),
-    })
 }

@@ -10,7 +10,7 @@
 //! "integer order" preset makes (α = β = 1 with the same h) changes the size of the damping
 //! as well as its law, since h is in N·s^α/m; this one changes the law alone.
 
-use crate::analysis::modes::natural_frequencies;
+use crate::analysis::frequency::modes::natural_frequencies;
 use crate::model::half_car::Dof;
 use crate::model::iso2631_weighting::Weighting;
 use crate::model::params::{ParamError, Params, ValidParams};

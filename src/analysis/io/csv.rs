@@ -7,9 +7,9 @@
 //! A table holding several runs suffixes each run's columns with `@run` (`zc_m@0.3`). Values
 //! are written in Rust's shortest round-trip form.
 
-use crate::analysis::benchmark::BenchmarkResult;
-use crate::analysis::frf::FrfEntry;
-use crate::analysis::outputs::Derived;
+use crate::analysis::crosscheck::benchmark::BenchmarkResult;
+use crate::analysis::frequency::frf::FrfEntry;
+use crate::analysis::response::derived::Derived;
 use crate::model::half_car::{Channel, Derivative, Dof};
 use crate::model::iso2631_weighting::WeightedChannel;
 use std::fmt;
