@@ -2,10 +2,6 @@
 //! the parameters. In the browser a file is downloaded (a Blob behind a temporary link);
 //! natively it is written to the current directory.
 
-use super::grid_store::GridStore;
-use super::url_state;
-use super::views::{HysteresisSettings, Views};
-use super::View;
 use crate::analysis::crosscheck::benchmark;
 use crate::analysis::damping::hysteresis::hysteresis_loop;
 use crate::analysis::explore::batch_file::Body;
@@ -13,6 +9,10 @@ use crate::analysis::explore::{non_dominated, GridJob, Manifest, Shard};
 use crate::analysis::frequency::frf::FrfEntry;
 use crate::analysis::io::csv::{self, Column, Csv};
 use crate::analysis::recompute::Analysis;
+use crate::app::compute::grid_store::GridStore;
+use crate::app::url_state;
+use crate::app::views::{HysteresisSettings, Views};
+use crate::app::View;
 use crate::model::half_car::Dof;
 use crate::Params;
 

@@ -1,10 +1,10 @@
-//! The opened link: its fragment parsed (see [`super::url_state`]), and the note about what
+//! The opened link: its fragment parsed (see [`crate::app::url_state`]), and the note about what
 //! of it was not used. The note is a small overlay at the bottom of the views, so that it moves
 //! no control (the toolbar, the tabs and the sliders stay where they are), with Dismiss always
 //! at its top and its lines in a scrolled area of bounded height.
 
-use super::studies_view::{self, StudyRequest};
-use super::url_state::{self, Ignored, IgnoredReason, Restored};
+use crate::app::panels::studies::{self, StudyRequest};
+use crate::app::url_state::{self, Ignored, IgnoredReason, Restored};
 use egui::{Align2, Context, Key, Rect, RichText};
 
 /// A link's fragment parsed (see [`url_state::parse_fragment`]), with a study name that is
@@ -16,7 +16,7 @@ pub fn parse_link(fragment: &str) -> Restored {
             restored.ignored.push(Ignored {
                 entry: format!("study={name}"),
                 reason: IgnoredReason::UnknownStudy {
-                    known: studies_view::study_keys(),
+                    known: studies::study_keys(),
                 },
             });
         }

@@ -2,7 +2,7 @@
 //!
 //! The app is one plain struct, [`FracrideApp`]. Each frame it
 //! 1. shows the side panel, where the sliders edit a [`Params`] value;
-//! 2. brings its results (`results::Results`) up to date: the results cache (`engine::Engine`)
+//! 2. brings its results (`compute::results::Results`) up to date: the results cache (`compute::engine::Engine`)
 //!    recomputes only what it has not cached, so a frame without an edit costs no solver
 //!    call;
 //! 3. draws the status line and the selected view from those results.
@@ -17,57 +17,36 @@
 //! the results and the engine each live in their own files and are handed what they draw.
 //!
 
-mod bench;
-mod car_scene;
-mod car_view;
-#[cfg(not(target_arch = "wasm32"))]
-mod compute_thread;
+mod car;
+mod compute;
 mod console;
-mod controls;
-mod drawer;
-mod drawn_plots;
-mod engine;
-mod equations;
-mod equivalent_panel;
-pub mod experiments;
 mod export;
 mod fonts;
-mod grid_store;
 mod link;
-mod number_field;
-mod playback;
-mod plot_axis;
-mod plot_util;
+pub mod panels;
+mod plot;
 pub mod presets;
-mod results;
-mod road_marks;
-mod status;
-mod studies_view;
-mod sweep;
-mod teach;
 pub mod url_state;
 mod views;
 #[cfg(target_arch = "wasm32")]
 mod web_canvas;
-#[cfg(target_arch = "wasm32")]
-mod web_worker;
 
-pub use drawn_plots::{drawn_plots, DrawnPlot};
-pub use sweep::SweepSettings;
+pub use panels::sweep::SweepSettings;
+pub use plot::drawn::{drawn_plots, DrawnPlot};
 pub use views::View;
 
 use crate::analysis::recompute::{Analysis, Clock as _};
 use crate::Params;
+use compute::engine::AppClock;
+pub use compute::engine::ComputeMode;
+use compute::results::Results;
 use console::log_line;
-use engine::AppClock;
-pub use engine::ComputeMode;
-use equivalent_panel::EquivalentCompare;
-use experiments::Experiment;
+use panels::equivalent::EquivalentCompare;
+use panels::experiments::Experiment;
+use panels::studies::{LoadedStudy, StudyRequest};
+use panels::teach::{Request, Teaching};
 use presets::Preset;
-use results::Results;
 use std::sync::Arc;
-use studies_view::{LoadedStudy, StudyRequest};
-use teach::{Request, Teaching};
 use url_state::LinkState;
 use views::{drawing_order, ViewContext, Views};
 
@@ -107,7 +86,7 @@ pub struct FracrideApp {
     results: Results,
     /// The message of the latest refused typed value.
     refused: Option<String>,
-    bench: Option<bench::Bench>,
+    bench: Option<compute::bench::Bench>,
     /// The study loaded from the Studies menu, while the sweep is still the study's.
     study: Option<LoadedStudy>,
     /// The car view, time cursor, link, export and guided experiments (see `teach`).
@@ -134,7 +113,7 @@ impl FracrideApp {
         let mut bench = None;
         if options.bench {
             sweep.enabled = true;
-            bench = Some(bench::Bench::default());
+            bench = Some(compute::bench::Bench::default());
         }
         let mut app = Self {
             params: Params::default(),
@@ -191,13 +170,13 @@ impl FracrideApp {
                 self.sweep.enabled = true;
                 self.sweep.param = study.swept[0];
                 self.sweep.values = study.values;
-                self.sweep.count = sweep::MAX_VALUES;
+                self.sweep.count = panels::sweep::MAX_VALUES;
                 self.sweep.both_axles =
-                    study.swept.len() > 1 || sweep::partner(study.swept[0]).is_none();
+                    study.swept.len() > 1 || panels::sweep::partner(study.swept[0]).is_none();
                 self.view = study
                     .views
                     .first()
-                    .map_or(View::Time, |&first| studies_view::view_of(first));
+                    .map_or(View::Time, |&first| panels::studies::view_of(first));
                 self.refused = None;
                 self.study = Some(LoadedStudy::new(study));
             }
@@ -274,7 +253,7 @@ impl FracrideApp {
         let request = egui::Panel::top("toolbar")
             .show(ui, |ui| {
                 self.teaching.toolbar_ui(ui, &self.params, |ui| {
-                    study_request = studies_view::menu_ui(ui);
+                    study_request = panels::studies::menu_ui(ui);
                 })
             })
             .inner;
@@ -286,11 +265,11 @@ impl FracrideApp {
             ui.ctx().request_repaint();
         }
         if self.teaching.controls_visible(ui.ctx()) {
-            if drawer::narrow(ui.ctx()) {
-                let open = drawer::show(ui.ctx(), |ui, phone| {
+            if panels::drawer::narrow(ui.ctx()) {
+                let open = panels::drawer::show(ui.ctx(), |ui, phone| {
                     if phone {
                         ui.spacing_mut().slider_width =
-                            drawer::phone_slider_width(ui, &self.params);
+                            panels::drawer::phone_slider_width(ui, &self.params);
                     }
                     self.side_panel_ui(ui);
                 });
@@ -324,7 +303,7 @@ impl FracrideApp {
             .chain(
                 self.study
                     .as_ref()
-                    .map(|_| studies_view::baseline(&self.params)),
+                    .map(|_| panels::studies::baseline(&self.params)),
             )
             .collect();
         self.results
@@ -388,12 +367,12 @@ impl FracrideApp {
     /// The parameter panel's contents: the compare controls and every parameter.
     fn side_panel_ui(&mut self, ui: &mut egui::Ui) {
         // Outside the scrolled part: seen wherever the panel is scrolled to.
-        controls::message_line(ui, &mut self.refused);
+        panels::controls::message_line(ui, &mut self.refused);
         egui::ScrollArea::vertical().show(ui, |ui| {
             ui.heading("fracride");
             ui.label("Half car with fractional damping in suspensions (α) and tires (β).");
             ui.separator();
-            let request = controls::compare_ui(
+            let request = panels::controls::compare_ui(
                 ui,
                 &mut self.sweep,
                 self.ghost.is_some(),
@@ -413,7 +392,7 @@ impl FracrideApp {
             }
             self.equivalent.details_ui(ui);
             ui.separator();
-            controls::params_ui(ui, &mut self.params, &mut self.refused);
+            panels::controls::params_ui(ui, &mut self.params, &mut self.refused);
         });
     }
 
@@ -450,7 +429,7 @@ impl FracrideApp {
         if self.sweep.enabled {
             ui.label(format!(
                 "Sweep: {} takes the values below; its slider is overridden.",
-                controls::slider_label(self.sweep.param.spec())
+                panels::controls::slider_label(self.sweep.param.spec())
             ));
         }
         ui.separator();
@@ -629,7 +608,7 @@ impl FracrideApp {
             Some((param, values)) => {
                 self.sweep.enabled = true;
                 self.sweep.param = param;
-                self.sweep.count = values.len().min(sweep::MAX_VALUES);
+                self.sweep.count = values.len().min(panels::sweep::MAX_VALUES);
                 for (slot, value) in self.sweep.values.iter_mut().zip(values) {
                     *slot = value;
                 }

@@ -25,10 +25,10 @@
 //!
 //! Plain Rust, no egui: tested natively (`tests/app/teaching.rs`).
 
-use super::sweep::{self, SweepSettings, MAX_VALUES};
-use super::views::MapView;
-use super::View;
 use crate::analysis::damping::equivalent::Matching;
+use crate::app::panels::sweep::{self, SweepSettings, MAX_VALUES};
+use crate::app::views::MapView;
+use crate::app::View;
 use crate::model::params::{ChoiceId, CHOICES, PARAMS};
 use crate::{ParamId, Params};
 

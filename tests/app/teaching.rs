@@ -299,7 +299,7 @@ fn every_experiment_and_the_equations_render() {
     assert!(harness
         .query_by_label_contains("F2 = 22741 (zc1 − z1) + 3800 D^0.5 (zc1 − z1)")
         .is_some());
-    for experiment in fracride::app::experiments::EXPERIMENTS {
+    for experiment in fracride::app::panels::experiments::EXPERIMENTS {
         assert!(harness.state_mut().start_experiment(experiment.key));
         for _ in 0..10 {
             harness.run();

@@ -2,7 +2,7 @@
 //! reason, with a count and the first few entries, so that a long or repetitive link gives a
 //! short note.
 
-use crate::app::sweep::MAX_VALUES;
+use crate::app::panels::sweep::MAX_VALUES;
 use crate::app::View;
 use crate::model::params::ValidRange;
 use std::fmt;

@@ -1,8 +1,8 @@
 //! The one contract of the central views, and what every view is handed.
 
 use super::run::Run;
-use crate::app::grid_store::GridStore;
-use crate::app::playback::Playback;
+use crate::app::car::playback::Playback;
+use crate::app::compute::grid_store::GridStore;
 use egui::Ui;
 
 /// What a view draws from: the runs, the shared time cursor, and the store of results that

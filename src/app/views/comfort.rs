@@ -5,10 +5,10 @@ use super::central_view::{CentralView, ViewContext};
 use super::layout::{in_columns, plot_columns, plot_height};
 use super::run::{cursor_entry, longest_window_s, run_entries, Run};
 use super::time_plot::{time_curve, TimePlot};
-use crate::app::drawn_plots::record_plot;
-use crate::app::playback::{sample_at, Playback, CURSOR_COLOR, CURSOR_NAME};
-use crate::app::plot_axis::{max_abs, AxisKind, Scale};
-use crate::app::plot_util::{
+use crate::app::car::playback::{sample_at, Playback, CURSOR_COLOR, CURSOR_NAME};
+use crate::app::plot::axis::{max_abs, AxisKind, Scale};
+use crate::app::plot::drawn::record_plot;
+use crate::app::plot::helpers::{
     format_value, hover_label, legend_row, plot, LegendEntry, Swatch, EXCITATION_COLOR,
 };
 use crate::RoadProfile;

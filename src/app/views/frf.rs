@@ -8,13 +8,13 @@ use super::run::{current_and_pinned, Run};
 use crate::analysis::frequency::frf::FrfEntry;
 use crate::analysis::frequency::modes::{mode_name, Mode};
 use crate::analysis::recompute::Analysis;
-use crate::app::drawn_plots::record_plot;
-use crate::app::plot_axis::{max_abs, AxisKind, Scale};
-use crate::app::plot_util::{
+use crate::app::plot::axis::{max_abs, AxisKind, Scale};
+use crate::app::plot::drawn::record_plot;
+use crate::app::plot::helpers::{
     format_value, hover_label, legend_row, log10_grid, log10_tick_label, plot, LegendEntry, Swatch,
     ENTRY_COLORS, GHOST_COLOR,
 };
-use crate::app::road_marks::{draw_marks, mark_entries, runs_marks};
+use crate::app::plot::road_marks::{draw_marks, mark_entries, runs_marks};
 use crate::model::half_car::Dof;
 use egui::{Color32, RichText, Ui};
 use egui_plot::{Line, LineStyle, MarkerShape, PlotPoints, Points, VLine};
@@ -441,7 +441,7 @@ fn peaks_table(ui: &mut Ui, analysis: &Analysis, selected: &[usize]) {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::app::plot_util::{EQUIVALENT_COLOR, PINNED_COLOR, RUN_COLORS};
+    use crate::app::plot::helpers::{EQUIVALENT_COLOR, PINNED_COLOR, RUN_COLORS};
 
     /// The (colour, style) of every curve of a plot, each written out for comparison.
     fn looks(live_runs: usize, runs: &[(bool, Color32)], entries: &[usize]) -> Vec<String> {

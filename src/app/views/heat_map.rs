@@ -3,8 +3,8 @@
 
 use super::contour::colour;
 use crate::analysis::explore::{Axis, MapSpec};
-use crate::app::grid_store::GridValues;
-use crate::app::plot_axis::format_value;
+use crate::app::compute::grid_store::GridValues;
+use crate::app::plot::axis::format_value;
 use egui::{Color32, Ui};
 use egui_plot::PlotPoint;
 use std::hash::{Hash, Hasher};

@@ -7,9 +7,11 @@ use super::layout::plot_columns;
 use crate::analysis::damping::hysteresis::{
     hysteresis_loop, HysteresisError, HysteresisLoop, FIGURE_2_CASES,
 };
-use crate::app::drawn_plots::record_plot;
-use crate::app::plot_axis::{max_abs, AxisKind, Scale};
-use crate::app::plot_util::{format_value, hover_label, legend_row, plot, LegendEntry, RUN_COLORS};
+use crate::app::plot::axis::{max_abs, AxisKind, Scale};
+use crate::app::plot::drawn::record_plot;
+use crate::app::plot::helpers::{
+    format_value, hover_label, legend_row, plot, LegendEntry, RUN_COLORS,
+};
 use egui::{RichText, Slider, Ui};
 use egui_plot::Line;
 

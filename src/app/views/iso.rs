@@ -6,10 +6,10 @@ use super::layout::in_columns;
 use super::run::{cursor_entry, exact_rms_cell, longest_window_s, Run};
 use super::time_plot::{time_curve, TimePlot};
 use crate::analysis::comfort::iso2631::{WeightedChannel, Weighting, COMFORT_SCALE};
-use crate::app::drawn_plots::record_plot;
-use crate::app::playback::Playback;
-use crate::app::plot_axis::{max_abs, AxisKind, Scale};
-use crate::app::plot_util::{
+use crate::app::car::playback::Playback;
+use crate::app::plot::axis::{max_abs, AxisKind, Scale};
+use crate::app::plot::drawn::record_plot;
+use crate::app::plot::helpers::{
     format_value, hover_label, legend_row, log10_grid, log10_tick_label, plot, LegendEntry,
 };
 use egui::{Color32, RichText, Ui};

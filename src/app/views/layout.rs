@@ -1,7 +1,7 @@
 //! The layout the views share: plots in one or two columns, the height of a plot, and the
 //! labelled number fields of their settings rows, and a curve scaled to its axis.
 
-use crate::app::plot_axis::Scale;
+use crate::app::plot::axis::Scale;
 use egui::Ui;
 
 /// Width of the central area below which the plots stack in one column, points (a phone held

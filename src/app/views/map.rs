@@ -9,10 +9,10 @@ use super::heat_map::{colour_bar_ui, image_placement, pixel, texture, value_rang
 use super::layout::{labelled_count, labelled_drag};
 use crate::analysis::explore::{Axis, GridJob, MapSpec, Metric};
 use crate::analysis::recompute::Analysis;
-use crate::app::drawn_plots::record_plot;
-use crate::app::grid_store::{GridStore, GridValues};
-use crate::app::plot_axis::{format_value, AxisKind};
-use crate::app::plot_util::{log10_grid, log10_tick_label, plot};
+use crate::app::compute::grid_store::{GridStore, GridValues};
+use crate::app::plot::axis::{format_value, AxisKind};
+use crate::app::plot::drawn::record_plot;
+use crate::app::plot::helpers::{log10_grid, log10_tick_label, plot};
 use crate::model::params::{ParamId, Params, RoadProfile, PARAMS};
 use egui::{Color32, Ui};
 use egui_plot::{Line, PlotImage, PlotPoints, Points};

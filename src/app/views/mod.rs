@@ -273,7 +273,7 @@ impl Views {
         ui: &mut egui::Ui,
         params: &crate::Params,
         current: Option<&crate::analysis::recompute::Analysis>,
-        grids: &mut crate::app::grid_store::GridStore,
+        grids: &mut crate::app::compute::grid_store::GridStore,
     ) -> Option<crate::Params> {
         match view {
             View::Map => self.map.ui(ui, params, current, grids),

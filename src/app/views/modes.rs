@@ -7,9 +7,9 @@ use super::frf::zeta_text;
 use super::layout::in_columns;
 use crate::analysis::explore::{locus_roots, Axis, GridJob};
 use crate::analysis::frequency::modes::{mode_name, Mode};
-use crate::app::drawn_plots::record_plot;
-use crate::app::plot_axis::{AxisKind, Scale};
-use crate::app::plot_util::{
+use crate::app::plot::axis::{AxisKind, Scale};
+use crate::app::plot::drawn::record_plot;
+use crate::app::plot::helpers::{
     format_value, hover_label, legend_row, plot, LegendEntry, ENTRY_COLORS,
 };
 use crate::model::half_car::Dof;

@@ -4,10 +4,10 @@
 use super::contour::colour;
 use super::layout::{labelled_count, labelled_drag};
 use crate::analysis::explore::{non_dominated, Axis, DesignSpace, GridJob, Metric};
-use crate::app::drawn_plots::record_plot;
-use crate::app::grid_store::GridStore;
-use crate::app::plot_axis::{format_value, AxisKind, Scale};
-use crate::app::plot_util::plot;
+use crate::app::compute::grid_store::GridStore;
+use crate::app::plot::axis::{format_value, AxisKind, Scale};
+use crate::app::plot::drawn::record_plot;
+use crate::app::plot::helpers::plot;
 use crate::model::params::{ParamId, Params, RoadProfile};
 use egui::{Color32, Ui};
 use egui_plot::{Line, MarkerShape, PlotPoints, Points};

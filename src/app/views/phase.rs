@@ -6,10 +6,10 @@ use super::channels::{channel_name, first_sample, symbol};
 use super::layout::{in_columns, labelled_drag, plot_height};
 use super::run::{run_entries, Run};
 use crate::analysis::recompute::Analysis;
-use crate::app::drawn_plots::record_plot;
-use crate::app::playback::{sample_at, CURSOR_COLOR, CURSOR_NAME};
-use crate::app::plot_axis::{max_abs, AxisKind, Scale};
-use crate::app::plot_util::{
+use crate::app::car::playback::{sample_at, CURSOR_COLOR, CURSOR_NAME};
+use crate::app::plot::axis::{max_abs, AxisKind, Scale};
+use crate::app::plot::drawn::record_plot;
+use crate::app::plot::helpers::{
     format_value, hover_label, legend_row, plot, thinned_pairs, LegendEntry, Swatch,
 };
 use crate::model::half_car::Dof;

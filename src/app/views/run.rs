@@ -3,9 +3,9 @@
 
 use crate::analysis::comfort::random_road::{RandomStatistics, StatisticsResult};
 use crate::analysis::recompute::Analysis;
-use crate::app::playback::{CURSOR_COLOR, CURSOR_NAME};
-use crate::app::plot_axis::format_value;
-use crate::app::plot_util::{LegendEntry, Swatch};
+use crate::app::car::playback::{CURSOR_COLOR, CURSOR_NAME};
+use crate::app::plot::axis::format_value;
+use crate::app::plot::helpers::{LegendEntry, Swatch};
 use egui::{Color32, Ui};
 use egui_plot::{Line, LineStyle, PlotPoints};
 

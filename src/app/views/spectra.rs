@@ -5,10 +5,10 @@ use super::central_view::{CentralView, ViewContext};
 use super::channels::symbol;
 use super::layout::{in_columns, labelled_drag, plot_columns, plot_height, scale_y};
 use super::run::run_entries;
-use crate::app::drawn_plots::record_plot;
-use crate::app::plot_axis::{max_abs, AxisKind, Scale};
-use crate::app::plot_util::{envelope, hover_label, legend_row, plot};
-use crate::app::road_marks::{draw_marks, mark_entries, runs_marks, spectrum_window_text};
+use crate::app::plot::axis::{max_abs, AxisKind, Scale};
+use crate::app::plot::drawn::record_plot;
+use crate::app::plot::helpers::{envelope, hover_label, legend_row, plot};
+use crate::app::plot::road_marks::{draw_marks, mark_entries, runs_marks, spectrum_window_text};
 use crate::model::half_car::Dof;
 use egui::Ui;
 

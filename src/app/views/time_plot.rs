@@ -3,10 +3,10 @@
 //! shows and which a click or a drag on it moves.
 
 use crate::analysis::response::Response;
-use crate::app::drawn_plots::record_plot;
-use crate::app::playback::Playback;
-use crate::app::plot_axis::{AxisKind, Scale};
-use crate::app::plot_util::{envelope, hover_label, plot};
+use crate::app::car::playback::Playback;
+use crate::app::plot::axis::{AxisKind, Scale};
+use crate::app::plot::drawn::record_plot;
+use crate::app::plot::helpers::{envelope, hover_label, plot};
 use egui::Ui;
 use egui_plot::PlotUi;
 

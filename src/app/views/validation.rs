@@ -3,9 +3,9 @@
 
 use super::central_view::{CentralView, ViewContext};
 use crate::analysis::crosscheck::benchmark::{self, BenchmarkResult};
-use crate::app::drawn_plots::record_plot;
-use crate::app::plot_axis::{max_abs, AxisKind, Scale};
-use crate::app::plot_util::{
+use crate::app::plot::axis::{max_abs, AxisKind, Scale};
+use crate::app::plot::drawn::record_plot;
+use crate::app::plot::helpers::{
     envelope, hover_label, legend_row, plot, LegendEntry, Swatch, RUN_COLORS,
 };
 use egui::{RichText, Ui};

@@ -69,7 +69,7 @@ impl SweepSettings {
         };
         format!(
             "{symbols} = {}{unit}",
-            super::plot_util::format_value(value)
+            crate::app::plot::helpers::format_value(value)
         )
     }
 }

@@ -2,8 +2,8 @@
 //! the sinusoid's v/l, the random road's ISO 8608 band with the wheelbase filter, the bump's
 //! passing frequency.
 
-use super::plot_util::{format_value, LegendEntry, Swatch, EXCITATION_COLOR};
-use super::views::Run;
+use crate::app::plot::helpers::{format_value, LegendEntry, Swatch, EXCITATION_COLOR};
+use crate::app::views::Run;
 use crate::model::iso8608::BAND_CYCLES_PER_M;
 use crate::{Params, RoadProfile};
 use egui::Color32;

@@ -1,7 +1,7 @@
 //! The equations panel: the model's equations of motion (paper eqs. 1–9 with the signs of
 //! `docs/model.md`) as written, and with the current numbers substituted.
 
-use super::plot_util::format_value;
+use crate::app::plot::helpers::format_value;
 use crate::Params;
 use egui::{RichText, Ui};
 

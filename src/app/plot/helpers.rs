@@ -1,8 +1,8 @@
 //! Helpers shared by the plots: colours, point reduction, number and axis formatting.
 
-use super::plot_axis::{grid_x, grid_y, tick_label, Scale};
+use crate::app::plot::axis::{grid_x, grid_y, tick_label, Scale};
 // Number formatting and the log10 axes belong to the axes; the plots find them here as well.
-pub use super::plot_axis::{format_value, log10_grid, log10_tick_label};
+pub use crate::app::plot::axis::{format_value, log10_grid, log10_tick_label};
 use egui::Color32;
 use egui_plot::{HoverPosition, Plot};
 

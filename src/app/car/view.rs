@@ -9,11 +9,13 @@
 //! fractional-viscoelasticity literature (Koeller 1984). The scene itself (the fitting and
 //! the drawing of a frame) is in `car_scene`.
 
-use super::car_scene::{damper, spring, CarState, MotionRange, Scene, LEGEND_WIDTH, VISCOUS_ORDER};
-use super::drawn_plots::record_drawing;
-use super::playback::{Playback, RATE_RANGE};
-use super::plot_util::format_value;
 use crate::analysis::recompute::Analysis;
+use crate::app::car::playback::{Playback, RATE_RANGE};
+use crate::app::car::scene::{
+    damper, spring, CarState, MotionRange, Scene, LEGEND_WIDTH, VISCOUS_ORDER,
+};
+use crate::app::plot::drawn::record_drawing;
+use crate::app::plot::helpers::format_value;
 use egui::{Color32, Painter, Pos2, Rect, Sense, Stroke, Ui, Vec2};
 
 /// Width of the view below which the playback rate and the exaggeration sliders take a row

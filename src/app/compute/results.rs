@@ -2,12 +2,12 @@
 //! date from the results cache (`engine::Engine`) within a frame's recompute budget, and the
 //! status line that reports on them.
 
-use super::engine::{ComputeMode, Engine, Outcome};
-use super::plot_util::{EQUIVALENT_COLOR, PINNED_COLOR, RUN_COLORS};
-use super::status;
-use super::sweep::SweepSettings;
-use super::views::{Run, SweepPoint};
 use crate::analysis::recompute::Analysis;
+use crate::app::compute::engine::{ComputeMode, Engine, Outcome};
+use crate::app::panels::status;
+use crate::app::panels::sweep::SweepSettings;
+use crate::app::plot::helpers::{EQUIVALENT_COLOR, PINNED_COLOR, RUN_COLORS};
+use crate::app::views::{Run, SweepPoint};
 use crate::{ParamId, Params};
 use std::collections::VecDeque;
 use std::sync::Arc;
@@ -101,10 +101,10 @@ impl Results {
         }
         if let Some(analysis) = &self.current {
             let digest = serde_json::json!({
-                "fragment": super::url_state::fragment(&analysis.params),
+                "fragment": crate::app::url_state::fragment(&analysis.params),
                 "digest": analysis.digest(),
             });
-            super::console::log_line(&format!("fracride_digest={digest}"));
+            crate::app::console::log_line(&format!("fracride_digest={digest}"));
             self.digest_logged = true;
         }
     }

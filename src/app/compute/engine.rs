@@ -13,15 +13,15 @@
 //! soon as a reply arrives, between frames). The headless tests compute in place instead,
 //! within the frame, so that every frame they draw is determined by their inputs alone.
 
-#[cfg(not(target_arch = "wasm32"))]
-use super::compute_thread::ComputeWorker;
-use super::console::log_line;
-use super::grid_store::GridStore;
-#[cfg(target_arch = "wasm32")]
-use super::web_worker::ComputeWorker;
 use crate::analysis::explore::GridJob;
 use crate::analysis::io::wire::{ReplyBody, Request, Task, WorkerEvent};
 use crate::analysis::recompute::{Analysis, Analyzer, Clock};
+use crate::app::compute::grid_store::GridStore;
+#[cfg(not(target_arch = "wasm32"))]
+use crate::app::compute::thread::ComputeWorker;
+#[cfg(target_arch = "wasm32")]
+use crate::app::compute::web_worker::ComputeWorker;
+use crate::app::console::log_line;
 use crate::Params;
 use std::collections::VecDeque;
 use std::sync::Arc;

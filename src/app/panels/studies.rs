@@ -2,15 +2,15 @@
 //! paper concludes from a study beside what this model gives (its claims checked on the four
 //! sweep runs, and their figures of merit).
 
-use super::plot_util::format_value;
-use super::results::Results;
-use super::sweep::{SweepSettings, MAX_VALUES};
-use super::views::View;
 use crate::analysis::paper::reproduction::{check_claims, ClaimCheck, StudySet};
 use crate::analysis::paper::studies::{
     run_metrics, RunMetrics, Study, StudyResult, StudyView, STUDIES,
 };
 use crate::analysis::recompute::Analysis;
+use crate::app::compute::results::Results;
+use crate::app::panels::sweep::{SweepSettings, MAX_VALUES};
+use crate::app::plot::helpers::format_value;
+use crate::app::views::View;
 use crate::Params;
 use egui::{Color32, RichText, Ui};
 use std::sync::Arc;

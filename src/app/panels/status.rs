@@ -10,11 +10,11 @@
 //! About 600 lines, kept together: the warnings' kinds, their sentences and their grouping
 //! over a sweep's runs are one list, read and extended in one place.
 
-use super::plot_util::format_value;
-use super::views::settle_time_s;
 use crate::analysis::frequency::modes::mode_name;
 use crate::analysis::recompute::{Analysis, NoteKind};
 use crate::analysis::response::lift_off::{roughest_class_on_road, steady_road_scale_limit};
+use crate::app::plot::helpers::format_value;
+use crate::app::views::settle_time_s;
 use crate::model::half_car::{HalfCar, Wheel};
 use crate::RoadProfile;
 

@@ -2,8 +2,6 @@
 //! from this model's numbers (steady-state amplitudes from the FRF at the excitation, FRF
 //! peaks), computed once when the answer is revealed, not every frame.
 
-use super::plot_util::format_value;
-use super::View;
 use crate::analysis::comfort::random_road::random_statistics;
 use crate::analysis::damping::equivalent::{viscous_equivalent, Matching, ViscousEquivalent};
 use crate::analysis::damping::load::{load_sweep, verdict};
@@ -11,6 +9,8 @@ use crate::analysis::frequency::steady::steady_state_amplitudes;
 use crate::analysis::paper::studies::run_metrics;
 use crate::analysis::recompute::Analysis;
 use crate::analysis::recompute::Analyzer;
+use crate::app::plot::helpers::format_value;
+use crate::app::View;
 use crate::{ParamId, Params};
 
 /// The state an experiment opens.

@@ -2,9 +2,9 @@
 //! (to scale, large enough that the motion over the whole record at the chosen exaggeration
 //! stays inside), and the drawing of one frame with its springs and dampers.
 
-use super::playback::sample_at;
-use super::plot_util::{format_value, RUN_COLORS};
 use crate::analysis::recompute::Analysis;
+use crate::app::car::playback::sample_at;
+use crate::app::plot::helpers::{format_value, RUN_COLORS};
 use crate::model::half_car::Dof;
 use crate::Derivative;
 use egui::{Painter, Pos2, Rect, Shape, Stroke, Vec2};

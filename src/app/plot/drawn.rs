@@ -2,7 +2,7 @@
 //! car view's rect), which the layout tests and an inspection of the app read through
 //! [`drawn_plots`], with the tick labels egui_plot drew.
 
-use crate::app::plot_axis::{axis_labels, AxisKind};
+use crate::app::plot::axis::{axis_labels, AxisKind};
 use egui_plot::PlotResponse;
 
 /// What one drawn plot showed this frame: where it is and the tick labels of its axes.

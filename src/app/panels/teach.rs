@@ -5,19 +5,19 @@
 //! [`Teaching`] holds this state and draws it from what the app passes in; what the user asks
 //! of the app (a preset, an export, an experiment) comes back as a request for it to carry out.
 
-use super::car_view::car_ui;
-use super::console::log_line;
-use super::drawer;
-use super::engine::AppClock;
-use super::equations::equations_ui;
-use super::experiments::{Experiment, EXPERIMENTS};
-use super::export;
-use super::link::LinkNote;
-use super::playback::Playback;
-use super::presets::PRESETS;
-use super::url_state::{self, Flags, LinkState};
-use super::View;
 use crate::analysis::recompute::{Analysis, Clock as _};
+use crate::app::car::playback::Playback;
+use crate::app::car::view::car_ui;
+use crate::app::compute::engine::AppClock;
+use crate::app::console::log_line;
+use crate::app::export;
+use crate::app::link::LinkNote;
+use crate::app::panels::drawer;
+use crate::app::panels::equations::equations_ui;
+use crate::app::panels::experiments::{Experiment, EXPERIMENTS};
+use crate::app::presets::PRESETS;
+use crate::app::url_state::{self, Flags, LinkState};
+use crate::app::View;
 use crate::Params;
 use egui::{Context, RichText, Ui};
 use std::sync::{Arc, Mutex};

@@ -3,7 +3,7 @@
 //! with the springs and dashpots that make it.
 
 use crate::analysis::damping::equivalent::{viscous_equivalent, Matching, ViscousEquivalent};
-use crate::app::plot_util::format_value;
+use crate::app::plot::helpers::format_value;
 use crate::app::url_state::compare::MATCHINGS;
 use crate::Params;
 use egui::Ui;

@@ -1,8 +1,8 @@
 //! The values of maps and design grids as they arrive, chunk by chunk, from wherever the
 //! engine computes them; and which of them the views want this frame.
 
-use super::console::log_line;
 use crate::analysis::explore::{GridChunk, GridJob};
+use crate::app::console::log_line;
 use std::collections::{BTreeMap, VecDeque};
 
 /// How many maps and grids are kept: the map and its coarse preview, the trade-off and its

@@ -7,9 +7,9 @@
 //! message goes to a line of fixed height at the top of the panel ([`message_line`]), so that
 //! no control moves when it appears.
 
-pub use super::number_field::slider_label;
-use super::number_field::{number_field, Quantity};
-use super::sweep::{self, SweepSettings, MAX_VALUES};
+pub use crate::app::panels::number_field::slider_label;
+use crate::app::panels::number_field::{number_field, Quantity};
+use crate::app::panels::sweep::{self, SweepSettings, MAX_VALUES};
 use crate::model::params::{ChoiceSpec, ParamGroup, ParamSpec, CHOICES, PARAMS};
 use crate::{ParamId, Params};
 use egui::{Id, RichText, Slider, SliderClamping, Ui};
@@ -120,7 +120,7 @@ fn param_slider(ui: &mut Ui, params: &mut Params, spec: &ParamSpec, refused: &mu
                 *refused = Some(format!(
                     "{} = {} is outside its valid range {}",
                     quantity.name(),
-                    super::url_state::short_number(dragged),
+                    crate::app::url_state::short_number(dragged),
                     quantity.range_text()
                 ));
             }

@@ -10,7 +10,7 @@
 //! world writes numbers; the one form it cannot tell from a thousands separator, a single comma
 //! followed by exactly three digits (`1,500`), is refused with a message rather than guessed.
 
-use super::url_state::short_number;
+use crate::app::url_state::short_number;
 use crate::model::params::ParamSpec;
 use crate::ParamId;
 use egui::text::CCursorRange;

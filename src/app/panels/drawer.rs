@@ -1,8 +1,8 @@
 //! The parameter panel on a narrow window: a drawer over the views instead of a side panel,
 //! full width on a phone, with sliders narrowed so that every label and value fits.
 
-use super::controls::slider_label;
-use super::plot_util::format_value;
+use crate::app::panels::controls::slider_label;
+use crate::app::plot::helpers::format_value;
 use crate::model::params::PARAMS;
 use crate::{ParamId, Params};
 use egui::{Context, Ui};
