@@ -2,21 +2,22 @@
 //!
 //! The app is one plain struct, [`FracrideApp`]. Each frame it
 //! 1. shows the side panel, where the sliders edit a [`Params`] value;
-//! 2. brings its results (`compute::results::Results`) up to date: the results cache (`compute::engine::Engine`)
-//!    recomputes only what it has not cached, so a frame without an edit costs no solver
-//!    call;
+//! 2. brings its results (`compute::results::Results`) up to date: the results cache
+//!    (`compute::engine::Engine`) recomputes only what it has not cached, so a frame without
+//!    an edit costs no solver call;
 //! 3. draws the status line and the selected view from those results.
 //!
 //! The same struct runs natively (`eframe::run_native`), in the browser (`eframe::WebRunner`)
 //! and headless in the `egui_kittest` tests, which call [`FracrideApp::ui`].
 //!
-//! This file is about 790 lines on purpose: it is the one `impl FracrideApp`, the only code
-//! that changes the app's state as a whole (a study, an experiment, a link, a pin, the viscous
-//! equivalent that pins itself, a click on a map that sets two parameters), so that a reader
-//! sees every field's writers in one place; the views, the teaching layer,
-//! the results and the engine each live in their own files and are handed what they draw.
+//! This file and `actions` are the one `impl FracrideApp`: the frame here, what changes the
+//! app's state as a whole there (a study, an experiment, a link, a pin, the viscous equivalent
+//! that pins itself, the parameters a view chose), so that a reader sees every field's writers
+//! in two files; the views, the panels, the results and the engine each live in their own
+//! files and are handed what they draw.
 //!
 
+mod actions;
 mod car;
 mod compute;
 mod console;
@@ -24,6 +25,7 @@ mod export;
 mod fonts;
 mod link;
 pub mod panels;
+mod pin;
 mod plot;
 pub mod presets;
 pub mod url_state;
@@ -40,14 +42,11 @@ use crate::Params;
 use compute::engine::AppClock;
 pub use compute::engine::ComputeMode;
 use compute::results::Results;
-use console::log_line;
 use panels::equivalent::EquivalentCompare;
-use panels::experiments::Experiment;
 use panels::studies::{LoadedStudy, StudyRequest};
-use panels::teach::{Request, Teaching};
-use presets::Preset;
+use panels::teach::Teaching;
+use pin::{Pin, Pinned};
 use std::sync::Arc;
-use url_state::LinkState;
 use views::{drawing_order, ViewContext, Views};
 
 /// How the app was started.
@@ -76,12 +75,10 @@ pub struct FracrideApp {
     view: View,
     views: Views,
     sweep: SweepSettings,
-    /// The pinned run's parameters.
-    pinned: Option<Params>,
+    /// The run drawn behind the others: pinned, or the viscous equivalent.
+    pinned: Pinned,
     /// The viscous-equivalent comparison (it pins the equivalent car while it is on).
     equivalent: EquivalentCompare,
-    /// The pinned run's result once computed, drawn grey behind the others.
-    ghost: Option<Arc<Analysis>>,
     /// The current run and the sweep runs, and the cache they come from.
     results: Results,
     /// The message of the latest refused typed value.
@@ -96,9 +93,6 @@ pub struct FracrideApp {
     /// Whether the app's fonts ([`fonts`]) are in the context yet.
     fonts_installed: bool,
 }
-
-/// The ghost's name while it is the viscous equivalent.
-const EQUIVALENT_NAME: &str = "viscous equivalent";
 
 impl Default for FracrideApp {
     fn default() -> Self {
@@ -120,9 +114,8 @@ impl FracrideApp {
             view: View::default(),
             views: Views::default(),
             sweep,
-            pinned: None,
+            pinned: Pinned::default(),
             equivalent: EquivalentCompare::default(),
-            ghost: None,
             results: Results::new(options.compute),
             refused: None,
             // The bench measures the sliders' frames, not the animation's.
@@ -164,8 +157,7 @@ impl FracrideApp {
                 // A study draws its own four runs: a pinned run or a compared equivalent left
                 // from before would be drawn among them as if it were part of it.
                 self.equivalent.enabled = false;
-                self.results.ghost_name = "";
-                self.pin(None);
+                self.pin(Pin::None);
                 self.params = study.params(0, self.params.rear_input);
                 self.sweep.enabled = true;
                 self.sweep.param = study.swept[0];
@@ -284,21 +276,17 @@ impl FracrideApp {
             }
         }
         // The viscous equivalent follows the controls; switched off, it is unpinned.
-        let was_equivalent = self.results.ghost_name == EQUIVALENT_NAME;
         match self.equivalent.params_for(&self.params) {
-            Some(equivalent) => {
-                self.pinned = Some(equivalent);
-                self.results.ghost_name = EQUIVALENT_NAME;
-            }
-            None if was_equivalent => {
-                self.pin(None);
-                self.results.ghost_name = "";
-            }
+            Some(equivalent) => self.pinned.set(Pin::Equivalent(equivalent)),
+            None if self.pinned.is_equivalent() => self.pinned.set(Pin::None),
             None => {}
         }
         // After the controls, so that this frame already draws what they changed.
         let extra: Vec<Params> = self
             .pinned
+            .pin()
+            .params()
+            .copied()
             .into_iter()
             .chain(
                 self.study
@@ -308,7 +296,7 @@ impl FracrideApp {
             .collect();
         self.results
             .refresh(ui.ctx(), &self.params, &self.sweep, &extra, start_ms);
-        self.update_ghost();
+        self.update_pinned();
         self.results.log_first_digest();
         if let Some(loaded) = &mut self.study {
             if !loaded.keep_in_step(&self.sweep, &self.params, &mut self.results) {
@@ -316,8 +304,7 @@ impl FracrideApp {
             }
         }
         egui::Panel::bottom("status").show(ui, |ui| {
-            self.results
-                .status_ui(ui, self.ghost.as_deref(), &self.sweep);
+            self.results.status_ui(ui, self.pinned.drawn(), &self.sweep);
         });
         let t_end_s = self
             .results
@@ -375,20 +362,18 @@ impl FracrideApp {
             let request = panels::controls::compare_ui(
                 ui,
                 &mut self.sweep,
-                self.ghost.is_some(),
+                self.pinned.drawn().is_some(),
                 &mut self.refused,
                 |ui| self.equivalent.switch_ui(ui),
             );
             if request.pin {
                 self.equivalent.enabled = false;
-                self.results.ghost_name = "";
-                self.ghost = self.results.current().cloned();
-                self.pinned = self.ghost.as_ref().map(|ghost| ghost.params);
+                let current = self.results.current().map(|analysis| analysis.params);
+                self.pin(current.map_or(Pin::None, Pin::Run));
             }
             if request.unpin {
-                self.pinned = None;
-                self.ghost = None;
                 self.equivalent.enabled = false;
+                self.pin(Pin::None);
             }
             self.equivalent.details_ui(ui);
             ui.separator();
@@ -437,248 +422,26 @@ impl FracrideApp {
             self.car_strip_ui(ui);
         }
         self.results.engine.grids.start_frame();
-        if self.view == View::Fit {
-            if let Some(values) = self.views.fit.ui(ui) {
-                for &(id, value) in &values {
-                    self.params.set(id, value);
-                }
-                let source = self.views.fit.source().unwrap_or_default().to_owned();
-                self.teaching.show_message(format!(
-                    "The Kelvin element fitted to {source} is in the car"
-                ));
+        let view = self.view;
+        let chosen = self.with_view_context(|views, context| {
+            if context.runs.is_empty() && view.draws_runs() {
+                ui.label("No valid result yet: see the status line.");
+            } else {
+                views.ui(view, ui, context);
             }
-            return;
-        }
-        if self.view.explores() {
-            let current = self.results.current().cloned();
-            let grids = &mut self.results.engine.grids;
-            let chosen =
-                self.views
-                    .explore_ui(self.view, ui, &self.params, current.as_deref(), grids);
-            if let Some(params) = chosen {
-                // A point of a random-road map or trade-off stands for the car on that road.
-                if params.road_profile != self.params.road_profile {
-                    self.teaching.show_message(format!(
-                        "Road profile set to {} (was {}): the values you clicked are computed on it",
-                        params.road_profile.label(),
-                        self.params.road_profile.label()
-                    ));
-                }
-                self.params = params;
+            context.chosen.take()
+        });
+        if let Some(chosen) = chosen {
+            self.params = chosen.params;
+            if let Some(message) = chosen.message {
+                self.teaching.show_message(message);
             }
-            return;
-        }
-        let sweep_points = self.results.sweep_points(&self.sweep);
-        // Split the borrow: the runs borrow the results while the view settings are edited.
-        let Self {
-            view,
-            views,
-            ghost,
-            sweep,
-            results,
-            teaching,
-            ..
-        } = self;
-        let cursor = &mut teaching.playback;
-        // The store is taken out while the runs borrow the results, and put back after.
-        let mut grids = std::mem::take(&mut results.engine.grids);
-        let runs = drawing_order(results.runs(ghost.as_deref(), sweep));
-        if runs.is_empty() && view.draws_runs() {
-            ui.label("No valid result yet: see the status line.");
-        } else {
-            views.comfort.sweep = sweep_points;
-            if let Some(central) = views.get_mut(*view) {
-                let mut context = ViewContext {
-                    runs: &runs,
-                    cursor,
-                    grids: &mut grids,
-                };
-                central.ui(ui, &mut context);
-            }
-        }
-        drop(runs);
-        results.engine.grids = grids;
-    }
-}
-
-impl FracrideApp {
-    /// The car strip above the views. In sweep mode the views draw the sweep values, not the
-    /// current run: the car drives the first of them.
-    fn car_strip_ui(&mut self, ui: &mut egui::Ui) {
-        let first_sweep = self
-            .results
-            .sweep_runs()
-            .next()
-            .filter(|_| self.sweep.enabled)
-            .and_then(|(value, shown)| Some((shown?.clone(), self.sweep.label(value))));
-        let (analysis, run_name) = match first_sweep {
-            Some((analysis, name)) => (analysis, Some(name)),
-            None => match self.results.current().cloned() {
-                Some(analysis) => (analysis, None),
-                None => return,
-            },
-        };
-        self.teaching
-            .car_strip_ui(ui, &analysis, run_name.as_deref());
-    }
-
-    /// Carries out what the user asked for in the toolbar or a teaching window.
-    fn carry_out(&mut self, request: Request, ctx: &egui::Context) {
-        match request {
-            Request::Preset(key) => {
-                self.apply_preset(key);
-            }
-            Request::Experiment(key) => {
-                self.start_experiment(key);
-            }
-            Request::CopyLink => {
-                let link = self.teaching.share_link(&self.link_state());
-                ctx.copy_text(link.clone());
-                self.teaching.show_message(format!("Copied {link}"));
-            }
-            Request::ExportCsv => self.export_csv(),
-            Request::SavePng => {
-                let name = format!("{}.png", self.file_stem());
-                self.teaching.request_screenshot(ctx, name);
-            }
-        }
-    }
-
-    /// The name of an export of what the view shows: the view and the parameters, then the
-    /// sweep and the compared or pinned run if they are drawn (`…_sweep-alpha_pinned`).
-    fn file_stem(&self) -> String {
-        let mut held = Vec::new();
-        if !self.view.explores() {
-            if self.sweep.enabled {
-                held.push(format!("sweep-{}", self.sweep.param.spec().key));
-            }
-            let runs = self.results.runs(self.ghost.as_deref(), &self.sweep);
-            if let Some(ghost) = runs.iter().find(|run| run.ghost) {
-                held.push(ghost.name.clone());
-            }
-        }
-        export::file_stem(self.view, &self.params, &held)
-    }
-
-    fn export_csv(&mut self) {
-        let runs = self.results.runs(self.ghost.as_deref(), &self.sweep);
-        let named: Vec<(&str, &Analysis)> = runs
-            .iter()
-            .map(|run| (run.name.as_str(), run.analysis))
-            .collect();
-        let csv = if self.view == View::Fit {
-            self.views.fit.csv()
-        } else if self.view.explores() {
-            let grids = &mut self.results.engine.grids;
-            export::design_space_csv(self.view, &self.views, &self.params, grids)
-        } else {
-            export::view_csv(self.view, &named, &self.views.hysteresis.settings)
-        };
-        let name = format!("{}.csv", self.file_stem());
-        let outcome = export::save(&name, csv.as_bytes(), "text/csv");
-        self.teaching
-            .show_message(outcome.unwrap_or_else(|error| error));
-    }
-
-    /// Applies a preset by its key; returns whether the key is known.
-    pub fn apply_preset(&mut self, key: &str) -> bool {
-        match Preset::from_key(key) {
-            Some(preset) => {
-                self.params = preset.applied_to(&self.params);
-                self.refused = None;
-                true
-            }
-            None => false,
-        }
-    }
-
-    /// Opens a guided experiment by its key: sets its state and shows its question; returns
-    /// whether the key is known.
-    pub fn start_experiment(&mut self, key: &str) -> bool {
-        let Some(experiment) = Experiment::from_key(key) else {
-            return false;
-        };
-        let setup = experiment.setup();
-        self.params = setup.params;
-        self.view = setup.view;
-        self.study = None;
-        self.refused = None;
-        self.pin(setup.ghost);
-        match setup.sweep {
-            Some((param, values)) => {
-                self.sweep.enabled = true;
-                self.sweep.param = param;
-                self.sweep.count = values.len().min(panels::sweep::MAX_VALUES);
-                for (slot, value) in self.sweep.values.iter_mut().zip(values) {
-                    *slot = value;
-                }
-                self.sweep.both_axles = false;
-            }
-            None => self.sweep.enabled = false,
-        }
-        self.teaching.open_experiment(experiment);
-        true
-    }
-
-    /// Restores the state of a link's fragment (`alpha=0.7&view=frf&sweep=…&pin=…`, with or
-    /// without `#`, see [`url_state`]): the usable entries over the defaults, the view, the
-    /// sweep and the pinned run (computed here, drawn as the ghost); what was ignored goes to
-    /// the note ([`FracrideApp::link_note`]).
-    pub fn apply_link(&mut self, fragment: &str) {
-        let mut restored = link::parse_link(fragment);
-        if restored.has_entries {
-            self.params = restored.params;
-        }
-        if let Some(view) = restored.view {
-            self.view = view;
-        }
-        if let Some(map) = restored.map.take() {
-            self.views.map = map;
-        }
-        let restored_sweep = restored.sweep.is_some();
-        if let Some(sweep) = restored.sweep.take() {
-            self.sweep = sweep;
-        }
-        if let Some(matching) = restored.compare {
-            self.equivalent.enabled = true;
-            self.equivalent.matching = matching;
-        } else if restored.pin.is_some() {
-            self.pin(restored.pin);
-        }
-        self.crash_worker = restored.flags.dev && restored.flags.crash_worker;
-        self.teaching
-            .set_link(restored.note_lines(), restored.flags.clone());
-        if restored.has_entries
-            || restored.view.is_some()
-            || restored_sweep
-            || restored.pin.is_some()
-            || restored.compare.is_some()
-        {
-            log_line(&format!(
-                "fracride: link restored #{}",
-                self.state_fragment()
-            ));
-        }
-        if let Some(note) = self.teaching.link_note() {
-            log_line(&format!("fracride: {note}"));
         }
     }
 
     /// The note about the entries of the opened link that were ignored, if any, on one line.
     pub fn link_note(&self) -> Option<String> {
         self.teaching.link_note()
-    }
-
-    /// What a link to the current state holds.
-    fn link_state(&self) -> LinkState {
-        LinkState {
-            params: self.params,
-            view: self.view,
-            sweep: self.sweep.enabled.then(|| self.sweep.clone()),
-            pin: self.pinned,
-            map: (self.views.map != views::MapView::default()).then(|| self.views.map.clone()),
-            compare: self.equivalent.enabled.then_some(self.equivalent.matching),
-        }
     }
 
     /// The fragment that describes the current state (what "Copy link" shares, without `#`).
@@ -688,39 +451,7 @@ impl FracrideApp {
 
     /// The parameters of the pinned run (the grey ghost), if a run is pinned.
     pub fn pinned_params(&self) -> Option<&Params> {
-        self.pinned.as_ref()
-    }
-
-    /// Pins the run of `params` (or unpins): it is drawn once computed.
-    fn pin(&mut self, params: Option<Params>) {
-        self.pinned = params;
-        self.ghost = None;
-        self.update_ghost();
-    }
-
-    /// Takes the pinned run's result from the cache once it is there; a pinned run that
-    /// cannot be computed is unpinned, with a message that says why.
-    fn update_ghost(&mut self) {
-        let Some(pinned) = self.pinned else {
-            return;
-        };
-        if self
-            .ghost
-            .as_ref()
-            .is_some_and(|ghost| ghost.params == pinned)
-        {
-            return;
-        }
-        match self.results.engine.cached(&pinned) {
-            Some(Ok(analysis)) => self.ghost = Some(analysis),
-            Some(Err(error)) => {
-                self.pinned = None;
-                self.ghost = None;
-                self.teaching
-                    .show_message(format!("No pinned run: it cannot be computed ({error})"));
-            }
-            None => {}
-        }
+        self.pinned.pin().params()
     }
 
     /// The shown view (what Export CSV and Save PNG are named after).
@@ -746,10 +477,67 @@ impl FracrideApp {
 
     /// The names of the runs the plots draw, in drawing order (the last on top).
     pub fn drawn_run_names(&self) -> Vec<String> {
-        drawing_order(self.results.runs(self.ghost.as_deref(), &self.sweep))
+        drawing_order(self.results.runs(self.pinned.drawn(), &self.sweep))
             .into_iter()
             .map(|run| run.name)
             .collect()
+    }
+
+    /// The car strip above the views. In sweep mode the views draw the sweep values, not the
+    /// current run: the car drives the first of them.
+    fn car_strip_ui(&mut self, ui: &mut egui::Ui) {
+        let first_sweep = self
+            .results
+            .sweep_runs()
+            .next()
+            .filter(|_| self.sweep.enabled)
+            .and_then(|(value, shown)| Some((shown?.clone(), self.sweep.label(value))));
+        let (analysis, run_name) = match first_sweep {
+            Some((analysis, name)) => (analysis, Some(name)),
+            None => match self.results.current().cloned() {
+                Some(analysis) => (analysis, None),
+                None => return,
+            },
+        };
+        self.teaching
+            .car_strip_ui(ui, &analysis, run_name.as_deref());
+    }
+
+    /// Runs `f` with the views and the context they draw from: the runs in drawing order, the
+    /// time cursor, the worker's grid results, the current parameters and result, and the
+    /// sweep's summary.
+    fn with_view_context<R>(
+        &mut self,
+        f: impl FnOnce(&mut Views, &mut ViewContext<'_, '_>) -> R,
+    ) -> R {
+        let sweep_points = self.results.sweep_points(&self.sweep);
+        // Split the borrow: the runs borrow the results while the views are edited.
+        let Self {
+            params,
+            views,
+            pinned,
+            sweep,
+            results,
+            teaching,
+            ..
+        } = self;
+        // The store is taken out while the runs borrow the results, and put back after.
+        let mut grids = std::mem::take(&mut results.engine.grids);
+        let current = results.current().cloned();
+        let runs = drawing_order(results.runs(pinned.drawn(), sweep));
+        let mut context = ViewContext {
+            runs: &runs,
+            cursor: &mut teaching.playback,
+            grids: &mut grids,
+            params,
+            current: current.as_deref(),
+            sweep: sweep_points.as_ref(),
+            chosen: None,
+        };
+        let outcome = f(views, &mut context);
+        drop(runs);
+        results.engine.grids = grids;
+        outcome
     }
 }
 

@@ -10,6 +10,9 @@ const CYCLES: usize = 10;
 /// Steps per cycle.
 const STEPS_PER_CYCLE: usize = 400;
 
+/// Samples of one steady loop: one cycle, both ends included.
+pub const LOOP_SAMPLES: usize = STEPS_PER_CYCLE + 1;
+
 /// The loops exported for the paper's Figure 2 (whose values the paper does not print):
 /// `(varied, k N/m, c N·s^α/m, α)` around `k = 1000, c = 100, α = 0.5`, at 1 Hz and 0.01 m.
 pub const FIGURE_2_CASES: [(&str, f64, f64, f64); 12] = [

@@ -325,3 +325,30 @@ fn percent(ratio: f64) -> String {
         format!("{value:.0} %")
     }
 }
+
+/// The header of a load sweep's table ([`load_table`]).
+pub const LOAD_TABLE_HEADER: &str =
+    "payload_kg,bounce_zeta,bounce_fn_hz,pitch_zeta,pitch_fn_hz,bounce_peak,bump_overshoot,model";
+
+/// The curves as a CSV table: [`LOAD_TABLE_HEADER`], then a row per payload and model (the
+/// models in the order given), an empty cell where a quantity has no value.
+pub fn load_table<'a>(curves: impl IntoIterator<Item = &'a LoadCurve>) -> String {
+    let cell = |value: Option<f64>| value.map_or_else(String::new, |v| v.to_string());
+    let mut text = format!("{LOAD_TABLE_HEADER}\n");
+    for curve in curves {
+        for p in &curve.points {
+            text.push_str(&format!(
+                "{},{},{},{},{},{},{},{}\n",
+                p.payload_kg,
+                cell(p.bounce_zeta),
+                cell(p.bounce_fn_hz),
+                cell(p.pitch_zeta),
+                cell(p.pitch_fn_hz),
+                cell(p.bounce_peak),
+                cell(p.bump_overshoot),
+                curve.model.key(),
+            ));
+        }
+    }
+    text
+}

@@ -1,8 +1,11 @@
 //! A batch of points to evaluate, cut into chunks that a compute worker answers one at a time:
-//! a map's pixels, a design grid's designs, one parameter set's objectives, a root locus or a
-//! load sweep.
+//! a map's pixels, a design grid's designs, one parameter set's objectives, a root locus, a
+//! load sweep, single masses' step responses, the 3-DOF benchmark or fractional elements'
+//! loops.
 
 use super::{evaluate_metrics, Axis, DesignSpace, MapSpec, Metric, PixelError};
+use crate::analysis::crosscheck::benchmark;
+use crate::analysis::damping::hysteresis::{hysteresis_loop, HysteresisLoop, LOOP_SAMPLES};
 use crate::analysis::damping::load::{load_sweep, LoadModel, LoadPoint};
 use crate::analysis::damping::sdof::Sdof;
 use crate::analysis::frequency::modes::{root_locus, Mode};
@@ -50,6 +53,59 @@ pub enum GridJob {
         /// Samples of each response, at least 2.
         count: usize,
     },
+    /// The 3-DOF validation benchmark (`crosscheck::benchmark`): point `i` is the sample at
+    /// `i · dt`, [`BENCHMARK_VALUES`] per point; one chunk.
+    Benchmark {
+        /// The end of the window, s.
+        t_end_s: f64,
+        /// The sampling interval, s.
+        dt_s: f64,
+    },
+    /// Steady force–displacement loops of fractional Kelvin elements under one excitation
+    /// (`damping::hysteresis`): point `i` is element `i`'s loop, [`LOOP_VALUES`] per point
+    /// (see [`loop_of`]); one chunk.
+    Loops {
+        /// Each element's stiffness k (N/m), coefficient c (N·s^α/m) and order α.
+        elements: Vec<[f64; 3]>,
+        /// The excitation's frequency, Hz.
+        freq_hz: f64,
+        /// The excitation's amplitude, m.
+        amplitude_m: f64,
+    },
+}
+
+/// Values per point of the benchmark: the time (s), then the three coordinates by the
+/// inverse Laplace transform and the three of the modal sum (m).
+pub const BENCHMARK_VALUES: usize = 7;
+
+/// Values per point of a loop job: [`LOOP_SAMPLES`] displacements (m), as many forces (N),
+/// then the loop's energy and its closed form (J).
+pub const LOOP_VALUES: usize = 2 * LOOP_SAMPLES + 2;
+
+/// A loop's values (see [`LOOP_VALUES`]).
+fn loop_values(found: &HysteresisLoop) -> Vec<f64> {
+    let mut values = Vec::with_capacity(LOOP_VALUES);
+    values.extend(&found.displacement);
+    values.extend(&found.force);
+    values.push(found.energy_j);
+    values.push(found.energy_closed_form_j);
+    values
+}
+
+/// The loop of a point of a loop job, if its values are all there.
+pub fn loop_of(values: &[Option<f64>]) -> Option<HysteresisLoop> {
+    let values: Vec<f64> = values.iter().copied().collect::<Option<_>>()?;
+    if values.len() != LOOP_VALUES {
+        return None;
+    }
+    let (displacement, rest) = values.split_at(LOOP_SAMPLES);
+    let (force, energies) = rest.split_at(LOOP_SAMPLES);
+    Some(HysteresisLoop {
+        displacement: displacement.to_vec(),
+        force: force.to_vec(),
+        energy_j: energies[0],
+        energy_closed_form_j: energies[1],
+    })
 }
 
 /// The most roots a locus point holds (the half car has four modes).
@@ -177,6 +233,8 @@ impl GridJob {
             Self::Locus { axis, .. } => axis.count,
             Self::Load { payloads, .. } => payloads.count,
             Self::Steps { count, .. } => *count,
+            Self::Benchmark { t_end_s, dt_s } => (t_end_s / dt_s).round() as usize + 1,
+            Self::Loops { elements, .. } => elements.len(),
         }
     }
 
@@ -189,6 +247,8 @@ impl GridJob {
             Self::Locus { .. } => LOCUS_VALUES,
             Self::Load { .. } => LOAD_VALUES,
             Self::Steps { elements, .. } => elements.len(),
+            Self::Benchmark { .. } => BENCHMARK_VALUES,
+            Self::Loops { .. } => LOOP_VALUES,
         }
     }
 
@@ -200,9 +260,11 @@ impl GridJob {
     /// computing); a recompute asked for meanwhile waits behind one chunk at most.
     pub fn chunk_points(&self) -> usize {
         let random = match self {
-            Self::Locus { .. } | Self::Load { .. } | Self::Steps { .. } => {
-                return self.count().max(1)
-            }
+            Self::Locus { .. }
+            | Self::Load { .. }
+            | Self::Steps { .. }
+            | Self::Benchmark { .. }
+            | Self::Loops { .. } => return self.count().max(1),
             Self::Map(map) => map.metric.is_random(),
             Self::Designs(space) => space.objectives.iter().any(|m| m.is_random()),
             Self::Point { metrics, .. } => metrics.iter().any(|m| m.is_random()),
@@ -298,6 +360,29 @@ impl GridJob {
                 for index in start..end {
                     let values = responses.iter().map(|r| r.get(index).copied()).collect();
                     chunk.push_partial(index, Ok(values), per_point);
+                }
+            }
+            Self::Benchmark { t_end_s, dt_s } => {
+                let result = benchmark::run(*t_end_s, *dt_s);
+                for index in start..end.min(result.t_s.len()) {
+                    let mut values = vec![result.t_s[index]];
+                    values.extend(result.numerical.iter().map(|x| x[index]));
+                    values.extend(result.exact.iter().map(|x| x[index]));
+                    chunk.push(index, Ok(values), per_point);
+                }
+            }
+            Self::Loops {
+                elements,
+                freq_hz,
+                amplitude_m,
+            } => {
+                for (index, &[k, c, order]) in elements.iter().enumerate().take(end).skip(start) {
+                    let found = hysteresis_loop(k, c, order, *freq_hz, *amplitude_m);
+                    chunk.push(
+                        index,
+                        found.map(|found| loop_values(&found)).map_err(Into::into),
+                        per_point,
+                    );
                 }
             }
         }

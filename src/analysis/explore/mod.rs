@@ -16,7 +16,10 @@ mod pareto;
 
 pub use axis::{Axis, MAX_POINTS};
 pub use batch_file::{Manifest, Shard};
-pub use job::{load_points, locus_roots, GridChunk, GridJob, LOAD_VALUES, LOCUS_VALUES};
+pub use job::{
+    load_points, locus_roots, loop_of, GridChunk, GridJob, BENCHMARK_VALUES, LOAD_VALUES,
+    LOCUS_VALUES, LOOP_VALUES,
+};
 pub use map::{MapSpec, MAX_PIXELS};
 pub use metric::{Metric, MetricSpec};
 pub use pareto::{non_dominated, DesignSpace};
@@ -98,6 +101,9 @@ pub enum PixelError {
     /// A load sweep cannot be made.
     #[error(transparent)]
     Load(crate::analysis::damping::load::LoadError),
+    /// A fractional element's loop cannot be made.
+    #[error(transparent)]
+    Element(#[from] crate::analysis::damping::hysteresis::HysteresisError),
 }
 
 /// Checks that every metric is defined on `params`' road.

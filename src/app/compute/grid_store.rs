@@ -203,6 +203,8 @@ impl GridStore {
                     GridJob::Locus { .. } => "root locus",
                     GridJob::Load { .. } => "load sweep",
                     GridJob::Steps { .. } => "step responses",
+                    GridJob::Benchmark { .. } => "benchmark",
+                    GridJob::Loops { .. } => "hysteresis loops",
                 };
                 log_line(&format!(
                     "fracride: {kind} of {} points complete in {:.0} ms over {} frames \

@@ -6,7 +6,8 @@ use crate::analysis::recompute::Analysis;
 use crate::app::compute::engine::{ComputeMode, Engine, Outcome};
 use crate::app::panels::status;
 use crate::app::panels::sweep::SweepSettings;
-use crate::app::plot::helpers::{EQUIVALENT_COLOR, PINNED_COLOR, RUN_COLORS};
+use crate::app::pin::PinnedRun;
+use crate::app::plot::helpers::RUN_COLORS;
 use crate::app::views::{Run, SweepPoint};
 use crate::{ParamId, Params};
 use std::collections::VecDeque;
@@ -67,9 +68,6 @@ pub struct Results {
     recent: Vec<VecDeque<Params>>,
     /// Whether the first result's digest has been logged.
     digest_logged: bool,
-    /// What the ghost run is called in legends and exports ("pinned", grey, when empty; a
-    /// name of its own, the viscous equivalent's, gives it the equivalent's colour).
-    pub ghost_name: &'static str,
 }
 
 impl Results {
@@ -219,9 +217,14 @@ impl Results {
     }
 
     /// The status line: the current run's summary, then one line per kind of warning of the
-    /// runs drawn (`ghost` is the pinned run), the sweep values not computed, and whether some
+    /// runs drawn (`pinned` first, if drawn), the sweep values not computed, and whether some
     /// curves still show older parameters.
-    pub fn status_ui(&self, ui: &mut egui::Ui, ghost: Option<&Analysis>, sweep: &SweepSettings) {
+    pub fn status_ui(
+        &self,
+        ui: &mut egui::Ui,
+        pinned: Option<PinnedRun<'_>>,
+        sweep: &SweepSettings,
+    ) {
         let error_color = ui.visuals().error_fg_color;
         let warn_color = ui.visuals().warn_fg_color;
         if let Some(analysis) = &self.current {
@@ -237,7 +240,7 @@ impl Results {
         }
         // The warnings of what the views draw: the sweep values, or the current run.
         let runs: Vec<(String, Vec<status::Warning>)> = self
-            .runs(ghost, sweep)
+            .runs(pinned, sweep)
             .iter()
             .filter(|run| !run.ghost)
             .map(|run| (run.name.clone(), status::warnings(run.analysis)))
@@ -363,24 +366,20 @@ impl Results {
         Some((axis, points))
     }
 
-    /// The runs of the view (`ghost` is the pinned run): the pinned run first, then the sweep values or, without a sweep, the
+    /// The runs of the view: the pinned run first, then the sweep values or, without a sweep, the
     /// current run (the order of the exported columns and of the status line's warnings; the
     /// plots draw them in [`drawing_order`]).
-    pub fn runs<'a>(&'a self, ghost: Option<&'a Analysis>, sweep: &SweepSettings) -> Vec<Run<'a>> {
+    pub fn runs<'a>(
+        &'a self,
+        pinned: Option<PinnedRun<'a>>,
+        sweep: &SweepSettings,
+    ) -> Vec<Run<'a>> {
         let mut runs = Vec::new();
-        if let Some(analysis) = ghost {
+        if let Some(pinned) = pinned {
             runs.push(Run {
-                name: if self.ghost_name.is_empty() {
-                    "pinned".to_owned()
-                } else {
-                    self.ghost_name.to_owned()
-                },
-                analysis,
-                color: if self.ghost_name.is_empty() {
-                    PINNED_COLOR
-                } else {
-                    EQUIVALENT_COLOR
-                },
+                name: pinned.name.to_owned(),
+                analysis: pinned.analysis,
+                color: pinned.color,
                 ghost: true,
             });
         }

@@ -235,10 +235,10 @@ impl Teaching {
         }
     }
 
-    /// Whether the car strip goes above `view`: a view of the half car's runs, but not the
-    /// modal view, which animates its own half car.
+    /// Whether the car strip goes above `view`: when it is on and the view asks for it (see
+    /// `ViewInfo::car_strip`; the modal view, for one, animates its own half car).
     pub fn car_strip_shown(&self, view: View) -> bool {
-        self.car_shown && view.draws_runs() && !matches!(view, View::Modes | View::Payload)
+        self.car_shown && view.info().car_strip
     }
 
     /// The car on the road driven by `analysis` (named `run_name` when it is one of several).

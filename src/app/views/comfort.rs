@@ -1,9 +1,11 @@
 //! The paper's ride comfort: the running a_v without frequency weighting, its maximum, and with
 //! a sweep the maximum against the swept value.
 
-use super::central_view::{CentralView, ViewContext};
+use super::central_view::{CentralView, ViewContext, ViewInfo};
+use super::run::runs_csv;
+use crate::analysis::io::csv::{self, Column};
 use super::layout::{in_columns, plot_columns, plot_height};
-use super::run::{cursor_entry, longest_window_s, run_entries, Run};
+use super::run::{cursor_entry, longest_window_s, run_entries, Run, SweepPoint};
 use super::time_plot::{time_curve, TimePlot};
 use crate::app::car::playback::{sample_at, Playback, CURSOR_COLOR, CURSOR_NAME};
 use crate::app::plot::axis::{max_abs, AxisKind, Scale};
@@ -15,30 +17,33 @@ use crate::RoadProfile;
 use egui::{RichText, Ui};
 use egui_plot::{Line, MarkerShape, Points};
 
-/// One point of the sweep's summary: the swept value and the run's maximum a_v.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct SweepPoint {
-    /// The swept parameter's value.
-    pub value: f64,
-    /// Maximum running a_v, m/s².
-    pub max_av_mps2: f64,
-}
-
 /// The paper's comfort view.
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct ComfortView {
-    /// The sweep's summary, set before each frame's drawing: the swept parameter's axis title
-    /// and a point per sweep value; `None` without a sweep.
-    pub sweep: Option<(String, Vec<SweepPoint>)>,
 }
 
 impl CentralView for ComfortView {
+    const INFO: ViewInfo = ViewInfo::runs(
+        "comfort",
+        "Paper a_v",
+        "The paper's ride comfort: running a_v without frequency weighting",
+    );
+
+    fn csv(&self, context: &mut ViewContext<'_, '_>) -> String {
+        runs_csv(context.runs, |analysis| {
+            vec![
+                csv::time_column(&analysis.response.t_s),
+                Column::new("a_v", "m/s²", analysis.comfort.running_av_mps2.clone()),
+            ]
+        })
+    }
+
     /// Running a_v over time with its maximum and the shared time cursor marked; with a sweep,
     /// maximum a_v against the swept value.
     fn ui(&mut self, ui: &mut Ui, context: &mut ViewContext<'_, '_>) {
         let runs = context.runs;
         let cursor = &mut *context.cursor;
-        comfort_ui(ui, runs, self.sweep.as_ref(), cursor);
+        comfort_ui(ui, runs, context.sweep, cursor);
     }
 }
 

@@ -3,6 +3,7 @@
 //! with standard errors, residuals and the AIC choice; and *Use in the car*, which puts the
 //! fitted fractional Kelvin element into a suspension or a tire.
 
+use super::central_view::{CentralView, Chosen, ViewContext, ViewInfo};
 use crate::analysis::fit::car::{fit_for_car, CarElements, CarPosition};
 use crate::analysis::fit::data::{parse_measurement, pool, Measurement};
 use crate::analysis::fit::{best_by_aic, fit_models, Model, ModelFit, StiffnessPoint};
@@ -113,7 +114,7 @@ impl FitView {
     }
 
     /// Draws the panel; gives the car's parameters to set when *Use in the car* is clicked.
-    pub fn ui(&mut self, ui: &mut Ui) -> Option<Vec<(ParamId, f64)>> {
+    fn panel_ui(&mut self, ui: &mut Ui) -> Option<Vec<(ParamId, f64)>> {
         self.take_dropped_files(ui);
         ui.horizontal_wrapped(|ui| {
             egui::ComboBox::from_label("Example")
@@ -208,7 +209,7 @@ impl FitView {
     /// frequencies, then, as comment lines, one row per model and parameter with its standard
     /// error, residual, AIC and BIC, and whether it is the chosen model. The file reads back
     /// as a stiffness table.
-    pub fn csv(&self) -> String {
+    fn table_csv(&self) -> String {
         let Some(fitted) = &self.fitted else {
             return String::new();
         };
@@ -395,13 +396,43 @@ fn stiffness_plots(ui: &mut Ui, fitted: &Fitted) {
     }
 }
 
+impl CentralView for FitView {
+    const INFO: ViewInfo = ViewInfo {
+        tab: Some("hysteresis"),
+        mode_label: "Fit to measured data",
+        ..ViewInfo::standalone(
+            "fit",
+            "Fit",
+            "Your own damper: models fitted to measured data, and the fit in the car",
+        )
+    };
+
+    fn ui(&mut self, ui: &mut Ui, context: &mut ViewContext<'_, '_>) {
+        if let Some(values) = self.panel_ui(ui) {
+            let mut params = *context.params;
+            for &(id, value) in &values {
+                params.set(id, value);
+            }
+            let source = self.source().unwrap_or_default();
+            context.chosen = Some(Chosen {
+                params,
+                message: Some(format!("The Kelvin element fitted to {source} is in the car")),
+            });
+        }
+    }
+
+    fn csv(&self, _context: &mut ViewContext<'_, '_>) -> String {
+        self.table_csv()
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
 
     #[test]
     fn the_csv_holds_the_points_the_curves_and_every_parameter() {
-        let csv = FitView::default().csv();
+        let csv = FitView::default().table_csv();
         let mut lines = csv.lines();
         assert_eq!(
             lines.next(),

@@ -1,7 +1,9 @@
 //! The FRF view: the frequency response functions with their peaks, the natural frequencies
 //! and the road's frequencies marked, and the modes and peaks listed.
 
-use super::central_view::{CentralView, ViewContext};
+use super::central_view::{CentralView, ViewContext, ViewInfo};
+use super::run::runs_csv;
+use crate::analysis::io::csv::{self, Column};
 use super::channels::symbol;
 use super::layout::in_columns;
 use super::run::{current_and_pinned, Run};
@@ -92,6 +94,25 @@ fn frf_unit(scale: &Scale, selected: &[usize]) -> String {
 }
 
 impl CentralView for FrfView {
+    const INFO: ViewInfo = ViewInfo::runs(
+        "frf",
+        "FRF",
+        "Frequency response functions with their peaks and the natural frequencies",
+    );
+
+    fn csv(&self, context: &mut ViewContext<'_, '_>) -> String {
+        runs_csv(context.runs, |analysis| {
+            let mut columns = vec![Column::new("f", "Hz", analysis.frf.f_hz.clone())];
+            for (index, &entry) in FrfEntry::ALL.iter().enumerate() {
+                columns.push(Column {
+                    name: csv::frf_name(entry),
+                    values: analysis.frf.amplitude(index),
+                });
+            }
+            columns
+        })
+    }
+
     /// |H| of the selected FRF entries on a logarithmic frequency axis, with the peaks, the
     /// natural frequencies and the road's frequencies marked, and the modes and peaks listed.
     fn ui(&mut self, ui: &mut Ui, context: &mut ViewContext<'_, '_>) {

@@ -2,11 +2,13 @@
 //! displacement loop of `F = k y + c D^α y` under `y = Y sin ωt`, with its own k, c, α; and
 //! the paper's Figure 2: the loops for varied k, c and α with their energies.
 
-use super::central_view::{CentralView, ViewContext};
+use super::central_view::{CentralView, ViewContext, ViewInfo};
 use super::layout::plot_columns;
-use crate::analysis::damping::hysteresis::{
-    hysteresis_loop, HysteresisError, HysteresisLoop, FIGURE_2_CASES,
-};
+use super::run::run_tag;
+use crate::analysis::damping::hysteresis::{HysteresisLoop, FIGURE_2_CASES};
+use crate::analysis::explore::{loop_of, GridJob};
+use crate::analysis::io::csv::{Column, Csv};
+use crate::app::compute::grid_store::GridStore;
 use crate::app::plot::axis::{max_abs, AxisKind, Scale};
 use crate::app::plot::drawn::record_plot;
 use crate::app::plot::helpers::{
@@ -53,20 +55,47 @@ const COMPARED_ORDERS: [f64; 4] = [0.25, 0.5, 0.75, 1.0];
 #[derive(Clone, Debug, PartialEq)]
 struct NamedLoop {
     name: String,
-    result: Result<HysteresisLoop, HysteresisError>,
+    /// The loop, or why there is none (yet).
+    result: Result<HysteresisLoop, String>,
 }
 
-/// The view's settings and the loops computed for them (recomputed only when they change:
-/// each loop is a Grünwald–Letnikov sum over ten cycles).
+/// The view's settings. Its loops (each a Grünwald–Letnikov sum over ten cycles) come from
+/// the compute worker.
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct HysteresisView {
     /// What the user set.
     pub settings: HysteresisSettings,
-    computed: Option<(HysteresisSettings, Vec<NamedLoop>)>,
     /// Show the paper's Figure 2 (varied k, c and α) instead of the element set by hand.
     pub figure_2: bool,
-    /// The twelve loops of Figure 2, computed the first time they are shown.
-    figure_2_loops: Option<Vec<Figure2Loop>>,
+}
+
+/// The loops of `elements` (k, c, α each) under one excitation from the compute worker: each
+/// `Ok` once it has arrived, else why there is none yet.
+fn worker_loops(
+    grids: &mut GridStore,
+    elements: Vec<[f64; 3]>,
+    freq_hz: f64,
+    amplitude_m: f64,
+) -> Vec<Result<HysteresisLoop, String>> {
+    let job = GridJob::Loops {
+        elements,
+        freq_hz,
+        amplitude_m,
+    };
+    grids.want(&job);
+    let values = grids.get(&job);
+    (0..job.count())
+        .map(|index| {
+            let values = values.ok_or_else(|| "being computed…".to_owned())?;
+            if let Some(why) = values.gap(index) {
+                return Err(why.to_owned());
+            }
+            values
+                .point(index)
+                .and_then(loop_of)
+                .ok_or_else(|| "being computed…".to_owned())
+        })
+        .collect()
 }
 
 /// One loop of Figure 2: which quantity it varies, the element, and the loop.
@@ -77,7 +106,7 @@ struct Figure2Loop {
     k: f64,
     c: f64,
     order: f64,
-    result: Result<HysteresisLoop, HysteresisError>,
+    result: Result<HysteresisLoop, String>,
 }
 
 impl Figure2Loop {
@@ -103,64 +132,109 @@ const FIGURE_2_PANELS: [(&str, &str); 3] = [
 ];
 
 impl CentralView for HysteresisView {
+    const INFO: ViewInfo = ViewInfo {
+        mode_label: "The element's loop",
+        ..ViewInfo::standalone(
+            "hysteresis",
+            "Hysteresis",
+            "The fractional Kelvin element's force–displacement loop",
+        )
+    };
+
+    /// The loops the view draws: `y` and `force` for each (suffixed `@name` when there are
+    /// several).
+    fn csv(&self, context: &mut ViewContext<'_, '_>) -> String {
+        let named: Vec<(String, HysteresisLoop)> = if self.figure_2 {
+            figure_2_loops(context.grids)
+                .into_iter()
+                .filter_map(|case| Some((case.name(), case.result.ok()?)))
+                .collect()
+        } else {
+            self.loops(context.grids)
+                .into_iter()
+                .filter_map(|named| Some((named.name, named.result.ok()?)))
+                .collect()
+        };
+        let several = named.len() > 1;
+        let mut columns = Vec::new();
+        for (name, found) in named {
+            for column in [
+                Column::new("y", "m", found.displacement),
+                Column::new("force", "N", found.force),
+            ] {
+                columns.push(if several {
+                    column.of_run(&run_tag(&name))
+                } else {
+                    column
+                });
+            }
+        }
+        Csv(&columns).to_string()
+    }
+
     /// The Figure 2 switch, then Figure 2 or the element set by hand (the element stands on
     /// its own: no run is drawn).
-    fn ui(&mut self, ui: &mut Ui, _context: &mut ViewContext<'_, '_>) {
+    fn ui(&mut self, ui: &mut Ui, context: &mut ViewContext<'_, '_>) {
         ui.checkbox(
             &mut self.figure_2,
             "The paper's Figure 2: loops for varied k, c and α",
         );
         if self.figure_2 {
-            self.figure_2_ui(ui);
+            figure_2_ui(ui, context.grids);
         } else {
-            self.single_ui(ui);
+            self.single_ui(ui, context.grids);
         }
     }
 }
 
 impl HysteresisView {
-    fn loops(&mut self) -> &[NamedLoop] {
+    /// The loops of the element set by hand (one per compared order).
+    fn loops(&self, grids: &mut GridStore) -> Vec<NamedLoop> {
         let settings = self.settings;
-        if self.computed.as_ref().map(|(key, _)| key) != Some(&settings) {
-            let orders: Vec<f64> = if settings.compare_orders {
-                COMPARED_ORDERS.to_vec()
-            } else {
-                vec![settings.order]
-            };
-            let loops = orders
-                .into_iter()
-                .map(|order| NamedLoop {
-                    name: format!("α = {}", format_value(order)),
-                    result: hysteresis_loop(
-                        settings.k_n_per_m,
-                        settings.c,
-                        order,
-                        settings.freq_hz,
-                        settings.amplitude_m,
-                    ),
-                })
-                .collect();
-            self.computed = Some((settings, loops));
-        }
-        self.computed
-            .as_ref()
-            .map_or(&[], |(_, loops)| loops.as_slice())
+        let orders: Vec<f64> = if settings.compare_orders {
+            COMPARED_ORDERS.to_vec()
+        } else {
+            vec![settings.order]
+        };
+        let elements = orders
+            .iter()
+            .map(|&order| [settings.k_n_per_m, settings.c, order])
+            .collect();
+        let results = worker_loops(grids, elements, settings.freq_hz, settings.amplitude_m);
+        orders
+            .iter()
+            .zip(results)
+            .map(|(&order, result)| NamedLoop {
+                name: format!("α = {}", format_value(order)),
+                result,
+            })
+            .collect()
     }
+}
 
-    /// The three panels of Figure 2 and the table of loop energies against the closed form.
-    fn figure_2_ui(&mut self, ui: &mut Ui) {
-        let loops = self.figure_2_loops.get_or_insert_with(|| {
-            FIGURE_2_CASES
-                .iter()
-                .map(|&(varied, k, c, order)| Figure2Loop {
-                    varied,
-                    k,
-                    c,
-                    order,
-                    result: hysteresis_loop(k, c, order, FIGURE_2_FREQ_HZ, FIGURE_2_AMPLITUDE_M),
-                })
-                .collect()
-        });
+/// The twelve loops of Figure 2.
+fn figure_2_loops(grids: &mut GridStore) -> Vec<Figure2Loop> {
+    let elements = FIGURE_2_CASES
+        .iter()
+        .map(|&(_, k, c, order)| [k, c, order])
+        .collect();
+    let results = worker_loops(grids, elements, FIGURE_2_FREQ_HZ, FIGURE_2_AMPLITUDE_M);
+    FIGURE_2_CASES
+        .iter()
+        .zip(results)
+        .map(|(&(varied, k, c, order), result)| Figure2Loop {
+        varied,
+        k,
+        c,
+        order,
+        result,
+    })
+    .collect()
+}
+
+/// The three panels of Figure 2 and the table of loop energies against the closed form.
+fn figure_2_ui(ui: &mut Ui, grids: &mut GridStore) {
+        let loops = figure_2_loops(grids);
         ui.label(format!(
             "F = k y + c D^α y under y = Y sin(2πf t), f = {} Hz, Y = {} m; k = 1000 N/m, c = 100 N·s^α/m and α = 0.5 unless varied (the paper prints no values for its Figure 2).",
             format_value(FIGURE_2_FREQ_HZ),
@@ -225,8 +299,8 @@ impl HysteresisView {
                                             / found.energy_closed_form_j.abs()
                                     ));
                                 }
-                                Err(error) => {
-                                    ui.label(error.to_string());
+                                Err(why) => {
+                                    ui.label(why);
                                 }
                             }
                             ui.end_row();
@@ -235,8 +309,9 @@ impl HysteresisView {
             });
     }
 
+impl HysteresisView {
     /// Controls, the loop plot and the loop energies of the element set by hand.
-    fn single_ui(&mut self, ui: &mut Ui) {
+    fn single_ui(&mut self, ui: &mut Ui, grids: &mut GridStore) {
         ui.label(
             "F = k y + c D^α y under y = Y sin(2πf t), computed from rest with the Grünwald–Letnikov \
              derivative (as the paper does); the last of ten cycles is drawn.",
@@ -282,7 +357,7 @@ impl HysteresisView {
                 "Compare α = 0.25, 0.5, 0.75, 1",
             );
         });
-        let loops = self.loops();
+        let loops = self.loops(grids);
         for (named, color) in loops.iter().zip(RUN_COLORS.iter().cycle()) {
             let text = match &named.result {
                 Ok(found) => format!(

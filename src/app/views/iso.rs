@@ -1,7 +1,9 @@
 //! The ISO 2631-1 comfort view: the weighted accelerations, their evaluation values, the
 //! overall total with the comfort scale's verdict, and the weighting curves themselves.
 
-use super::central_view::{CentralView, ViewContext};
+use super::central_view::{CentralView, ViewContext, ViewInfo};
+use super::run::runs_csv;
+use crate::analysis::io::csv::{self, Column};
 use super::layout::in_columns;
 use super::run::{cursor_entry, exact_rms_cell, longest_window_s, Run};
 use super::time_plot::{time_curve, TimePlot};
@@ -27,6 +29,26 @@ const WEIGHTING_COLORS: [Color32; 3] = [
 pub struct IsoView;
 
 impl CentralView for IsoView {
+    const INFO: ViewInfo = ViewInfo::runs(
+        "iso",
+        "ISO 2631",
+        "ISO 2631-1 comfort: Wk/Wd/We-weighted accelerations, MTVV, VDV, verdict",
+    );
+
+    fn csv(&self, context: &mut ViewContext<'_, '_>) -> String {
+        runs_csv(context.runs, |analysis| {
+            let response = &analysis.response;
+            let mut columns = vec![csv::time_column(&response.t_s)];
+            columns.extend(csv::weighted_columns(&response.weighted));
+            columns.push(Column::new(
+                "iso_running_total",
+                "m/s²",
+                analysis.iso_comfort.running_total_mps2.clone(),
+            ));
+            columns
+        })
+    }
+
     fn ui(&mut self, ui: &mut Ui, context: &mut ViewContext<'_, '_>) {
         let runs = context.runs;
         let cursor = &mut *context.cursor;

@@ -1,7 +1,9 @@
 //! Suspension travel and dynamic tire load against time: what packaging (bump stops) and
 //! safety (road holding) limit.
 
-use super::central_view::{CentralView, ViewContext};
+use super::central_view::{CentralView, ViewContext, ViewInfo};
+use super::run::runs_csv;
+use crate::analysis::io::csv;
 use super::layout::{in_columns, scale_y};
 use super::run::{cursor_entry, exact_rms_cell, longest_window_s, run_entries, Run};
 use super::time_plot::{time_curve, TimePlot};
@@ -29,6 +31,20 @@ fn scale(output: Derived) -> (f64, &'static str) {
 pub struct LoadsView;
 
 impl CentralView for LoadsView {
+    const INFO: ViewInfo = ViewInfo::runs(
+        "loads",
+        "Loads",
+        "Suspension travel and dynamic tire load, in time and per unit road input",
+    );
+
+    fn csv(&self, context: &mut ViewContext<'_, '_>) -> String {
+        runs_csv(context.runs, |analysis| {
+            let mut columns = vec![csv::time_column(&analysis.response.t_s)];
+            columns.extend(csv::derived_columns(&analysis.derived));
+            columns
+        })
+    }
+
     fn ui(&mut self, ui: &mut Ui, context: &mut ViewContext<'_, '_>) {
         let runs = context.runs;
         let cursor = &mut *context.cursor;

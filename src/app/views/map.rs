@@ -4,7 +4,9 @@
 //! road) and computed off the UI thread, chunk by chunk: a coarse map first, then the full one
 //! over it. A click or a drag sets both parameters, and every other view follows.
 
+use super::central_view::{CentralView, ViewContext, ViewInfo};
 use super::contour::contour_segments;
+use super::design_files::map_file;
 use super::heat_map::{colour_bar_ui, image_placement, pixel, texture, value_range, ColourScale};
 use super::layout::{labelled_count, labelled_drag};
 use crate::analysis::explore::{Axis, GridJob, MapSpec, Metric};
@@ -138,7 +140,7 @@ impl MapView {
 
     /// Draws the settings, the map and its colour bar; a click or a drag sets both
     /// parameters (the new set is returned).
-    pub fn ui(
+    fn map_ui(
         &mut self,
         ui: &mut Ui,
         params: &Params,
@@ -547,4 +549,25 @@ fn caption(map: &MapSpec, values: &GridValues) -> String {
         map.x.count,
         map.y.count
     )
+}
+
+impl CentralView for MapView {
+    const INFO: ViewInfo = ViewInfo::standalone(
+        "map",
+        "Map",
+        "One metric over two parameters: where the car resonates, and how that moves",
+    );
+
+    fn ui(&mut self, ui: &mut Ui, context: &mut ViewContext<'_, '_>) {
+        if let Some(params) = self.map_ui(ui, context.params, context.current, context.grids) {
+            context.choose(params);
+        }
+    }
+
+    /// The batch file the CLI's `map` writes (see [`map_file`]).
+    fn csv(&self, context: &mut ViewContext<'_, '_>) -> String {
+        self.spec(context.params, None)
+            .map(|map| map_file(&map, context.grids))
+            .unwrap_or_default()
+    }
 }

@@ -2,7 +2,9 @@
 //! parameter changes (a root locus, computed by the compute worker), and the selected mode's
 //! shape drawn on the half car.
 
-use super::central_view::{CentralView, ViewContext};
+use super::central_view::{CentralView, ViewContext, ViewInfo};
+use super::run::runs_csv;
+use crate::analysis::io::csv::Column;
 use super::frf::zeta_text;
 use super::layout::in_columns;
 use crate::analysis::explore::{locus_roots, Axis, GridJob};
@@ -123,6 +125,39 @@ fn mode_color(dof: Dof) -> Color32 {
 type LocusPoint = (f64, Vec<([f64; 2], Dof)>);
 
 impl CentralView for ModesView {
+    const INFO: ViewInfo = ViewInfo {
+        car_strip: false,
+        mode_label: "Roots and locus",
+        ..ViewInfo::runs(
+            "modes",
+            "Modes",
+            "Complex natural frequencies, their root locus over any parameter, mode shapes",
+        )
+    };
+
+    fn csv(&self, context: &mut ViewContext<'_, '_>) -> String {
+        // One row per mode: root, frequencies, damping and the shape's real and imaginary
+        // parts per coordinate.
+        runs_csv(context.runs, |analysis| {
+            let modes = &analysis.modes;
+            let column = |f: &dyn Fn(&Mode) -> f64| modes.iter().map(f).collect::<Vec<f64>>();
+            let mut columns = vec![
+                Column::new("re_s", "rad/s", column(&|m| m.s[0])),
+                Column::new("im_s", "rad/s", column(&|m| m.s[1])),
+                Column::new("f_n", "Hz", column(&|m| m.f_n_hz)),
+                Column::new("f_d", "Hz", column(&|m| m.f_d_hz)),
+                Column::new("zeta", "", column(&|m| m.zeta)),
+            ];
+            for dof in Dof::ALL {
+                let key = dof.key();
+                let part = |index: usize| column(&|m| m.shape[dof as usize][index]);
+                columns.push(Column::new(&format!("shape_{key}_re"), "", part(0)));
+                columns.push(Column::new(&format!("shape_{key}_im"), "", part(1)));
+            }
+            columns
+        })
+    }
+
     /// The view for the current run; the locus is asked of the compute worker and drawn as
     /// it arrives.
     fn ui(&mut self, ui: &mut Ui, context: &mut ViewContext<'_, '_>) {

@@ -1,6 +1,8 @@
 //! The trade-off: every design of a grid in the plane of two objectives, the non-dominated
 //! front joined, the integer-order designs marked apart, the current design among them.
 
+use super::central_view::{CentralView, ViewContext, ViewInfo};
+use super::design_files::designs_file;
 use super::contour::colour;
 use super::layout::{labelled_count, labelled_drag};
 use crate::analysis::explore::{non_dominated, Axis, DesignSpace, GridJob, Metric};
@@ -109,8 +111,9 @@ impl ParetoView {
         .map_err(|e| e.to_string())
     }
 
-    /// Draws the settings and the trade-off; a click on a design loads it.
-    pub fn ui(&mut self, ui: &mut Ui, params: &Params, grids: &mut GridStore) -> Option<Params> {
+    /// Draws the settings and the trade-off; a click on a design loads it (the new set is
+    /// returned).
+    fn trade_off_ui(&mut self, ui: &mut Ui, params: &Params, grids: &mut GridStore) -> Option<Params> {
         self.settings_ui(ui);
         let roads = [self.x, self.y, self.colour].map(|metric| metric.spec().road);
         if roads.iter().any(|&road| road != roads[0]) {
@@ -407,4 +410,29 @@ fn metric_combo(ui: &mut Ui, name: &str, metric: &mut Metric) {
         .response
         .labelled_by(label.id)
         .on_hover_text(format!("The {name}: {}", metric.title()));
+}
+
+impl CentralView for ParetoView {
+    const INFO: ViewInfo = ViewInfo {
+        label: "Trade-off",
+        mode_label: "Trade-off",
+        ..ViewInfo::standalone(
+            "pareto",
+            "Trade-off",
+            "The comfort / road-holding trade-off over a grid of designs, and its front",
+        )
+    };
+
+    fn ui(&mut self, ui: &mut Ui, context: &mut ViewContext<'_, '_>) {
+        if let Some(params) = self.trade_off_ui(ui, context.params, context.grids) {
+            context.choose(params);
+        }
+    }
+
+    /// The batch file the CLI's `pareto` writes (see [`designs_file`]).
+    fn csv(&self, context: &mut ViewContext<'_, '_>) -> String {
+        self.space(context.params)
+            .map(|space| designs_file(&space, context.grids))
+            .unwrap_or_default()
+    }
 }

@@ -3,9 +3,9 @@
 //! viscous equivalent and the integer-order car (computed by the compute worker), and the
 //! single mass on one element that the CRONE argument starts from.
 
-use super::central_view::{CentralView, ViewContext};
+use super::central_view::{CentralView, ViewContext, ViewInfo};
 use super::layout::{in_columns, labelled_count, labelled_drag};
-use crate::analysis::damping::load::{verdict, LoadCurve, LoadModel, LoadPoint};
+use crate::analysis::damping::load::{load_table, verdict, LoadCurve, LoadModel, LoadPoint};
 use crate::analysis::damping::sdof::Sdof;
 use crate::analysis::explore::{load_points, Axis, GridJob};
 use crate::app::plot::axis::AxisKind;
@@ -94,7 +94,59 @@ impl PayloadView {
     }
 }
 
+impl PayloadView {
+    /// The three models' curves from the points of `job` that have arrived, or why there are
+    /// none.
+    fn curves(&self, job: &GridJob, params: &Params, context: &ViewContext<'_, '_>) -> Result<Vec<LoadCurve>, String> {
+        let GridJob::Load { payloads, .. } = job else {
+            return Err("not a load sweep".to_owned());
+        };
+        let mut curves: Vec<LoadCurve> = LoadModel::ALL
+            .iter()
+            .map(|&model| LoadCurve {
+                model,
+                car: *params,
+                points: Vec::new(),
+            })
+            .collect();
+        if let Some(values) = context.grids.get(job) {
+            for index in 0..payloads.count {
+                if let Some(point) = values.point(index) {
+                    for (model, p) in load_points(payloads.value(index), point) {
+                        curves[model as usize].points.push(p);
+                    }
+                }
+            }
+            if let Some((_, why)) = values.gaps() {
+                return Err(format!("No load sweep: {why}"));
+            }
+        }
+        Ok(curves)
+    }
+}
+
 impl CentralView for PayloadView {
+    const INFO: ViewInfo = ViewInfo {
+        car_strip: false,
+        tab: Some("modes"),
+        mode_label: "Under load: ζ against payload",
+        ..ViewInfo::runs(
+            "payload",
+            "Payload",
+            "Does fractional damping keep the ride when the car is loaded? ζ, f_n, peaks against payload",
+        )
+    };
+
+    /// The load sweep as the CLI's `load` command writes it: a row per payload and model.
+    fn csv(&self, context: &mut ViewContext<'_, '_>) -> String {
+        let params = *context.params;
+        let Ok(job) = self.job(&params) else {
+            return String::new();
+        };
+        context.grids.want(&job);
+        load_table(&self.curves(&job, &params, context).unwrap_or_default())
+    }
+
     fn ui(&mut self, ui: &mut Ui, context: &mut ViewContext<'_, '_>) {
         let Some(current) = context.runs.iter().find(|run| !run.ghost) else {
             return;
@@ -112,29 +164,13 @@ impl CentralView for PayloadView {
         let GridJob::Load { payloads, .. } = &job else {
             return;
         };
-        let mut curves: Vec<LoadCurve> = LoadModel::ALL
-            .iter()
-            .map(|&model| LoadCurve {
-                model,
-                car: params,
-                points: Vec::new(),
-            })
-            .collect();
-        let mut reason = None;
-        if let Some(values) = context.grids.get(&job) {
-            for index in 0..payloads.count {
-                if let Some(point) = values.point(index) {
-                    for (model, p) in load_points(payloads.value(index), point) {
-                        curves[model as usize].points.push(p);
-                    }
-                }
+        let curves = match self.curves(&job, &params, context) {
+            Ok(curves) => curves,
+            Err(message) => {
+                ui.colored_label(ui.visuals().error_fg_color, message);
+                return;
             }
-            reason = values.gaps().map(|(_, why)| why.to_owned());
-        }
-        if let Some(why) = reason {
-            ui.colored_label(ui.visuals().error_fg_color, format!("No load sweep: {why}"));
-            return;
-        }
+        };
         let complete = curves[0].points.len() == payloads.count;
         ui.label(if complete {
             verdict(&curves)

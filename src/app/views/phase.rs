@@ -1,7 +1,9 @@
 //! The phase view: each degree of freedom's velocity against its displacement, with the
 //! state at the shared time cursor marked.
 
-use super::central_view::{CentralView, ViewContext};
+use super::central_view::{CentralView, ViewContext, ViewInfo};
+use super::run::runs_csv;
+use super::time::time_columns;
 use super::channels::{channel_name, first_sample, symbol};
 use super::layout::{in_columns, labelled_drag, plot_height};
 use super::run::{run_entries, Run};
@@ -35,6 +37,16 @@ fn phase_start(run: &Run<'_>, dof: Dof, from_s: f64) -> usize {
 }
 
 impl CentralView for PhaseView {
+    const INFO: ViewInfo = ViewInfo::runs(
+        "phase",
+        "Phase",
+        "Phase portraits: each coordinate's velocity against its displacement",
+    );
+
+    fn csv(&self, context: &mut ViewContext<'_, '_>) -> String {
+        runs_csv(context.runs, time_columns)
+    }
+
     /// Displacement against velocity for each degree of freedom, with a marker at the state of
     /// the shared time cursor.
     fn ui(&mut self, ui: &mut Ui, context: &mut ViewContext<'_, '_>) {

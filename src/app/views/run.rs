@@ -2,12 +2,22 @@
 //! order the plots draw them.
 
 use crate::analysis::comfort::random_road::{RandomStatistics, StatisticsResult};
+use crate::analysis::io::csv::{Column, Csv};
 use crate::analysis::recompute::Analysis;
 use crate::app::car::playback::{CURSOR_COLOR, CURSOR_NAME};
 use crate::app::plot::axis::format_value;
 use crate::app::plot::helpers::{LegendEntry, Swatch};
 use egui::{Color32, Ui};
 use egui_plot::{Line, LineStyle, PlotPoints};
+
+/// One point of the sweep's summary: the swept value and the run's maximum a_v.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SweepPoint {
+    /// The swept parameter's value.
+    pub value: f64,
+    /// Maximum running a_v, m/s².
+    pub max_av_mps2: f64,
+}
 
 /// One curve family to draw: an analysis with its legend name and colour.
 #[derive(Clone, Debug)]
@@ -136,5 +146,73 @@ pub fn exact_rms_cell(
         None => {
             ui.label("–");
         }
+    }
+}
+
+/// The CSV of the runs: each run's `columns` (each suffixed `@run` when there are several,
+/// see [`run_tag`]), one row per sample, empty cells where a run has fewer samples.
+pub fn runs_csv(runs: &[Run<'_>], columns: impl Fn(&Analysis) -> Vec<Column>) -> String {
+    let several = runs.len() > 1;
+    let mut all: Vec<Column> = Vec::new();
+    for run in runs {
+        let tag = run_tag(&run.name);
+        all.extend(columns(run.analysis).into_iter().map(|column| {
+            if several {
+                column.of_run(&tag)
+            } else {
+                column
+            }
+        }));
+    }
+    Csv(&all).to_string()
+}
+
+/// A run's legend name as a column suffix: a swept value alone (`α = 0.3` → `0.3`,
+/// `k2 = k4 = 15000 N/m` → `15000`), other names in lower case with hyphens for spaces
+/// (`viscous equivalent` → `viscous-equivalent`); never a comma.
+pub fn run_tag(name: &str) -> String {
+    let tag = match name.rsplit_once(" = ") {
+        Some((_, value)) => value.split_whitespace().next().unwrap_or(value).to_owned(),
+        None => name
+            .to_lowercase()
+            .split_whitespace()
+            .collect::<Vec<_>>()
+            .join("-"),
+    };
+    tag.replace(',', ";")
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn several_runs_suffix_their_columns_with_a_short_tag() {
+        assert_eq!(run_tag("α = 0.3"), "0.3");
+        assert_eq!(run_tag("k2 = k4 = 15000 N/m"), "15000");
+        assert_eq!(run_tag("pinned"), "pinned");
+        assert_eq!(run_tag("viscous equivalent"), "viscous-equivalent");
+        let analysis = crate::analysis::recompute::Analyzer::new()
+            .analyze(&crate::Params {
+                t_end_s: 1.0,
+                ..crate::Params::default()
+            })
+            .unwrap();
+        let run = |name: &str| Run {
+            name: name.to_owned(),
+            analysis: &analysis,
+            color: Color32::GRAY,
+            ghost: false,
+        };
+        let csv = runs_csv(&[run("pinned"), run("α = 0.3")], |analysis| {
+            vec![
+                crate::analysis::io::csv::time_column(&analysis.response.t_s),
+                Column::new("zc", "m", analysis.response.t_s.clone()),
+                Column::new("theta", "rad", analysis.response.t_s.clone()),
+            ]
+        });
+        let header = csv.lines().next().unwrap();
+        assert!(header.contains(",zc_m@pinned,"), "{header}");
+        assert!(header.contains(",zc_m@0.3,"), "{header}");
     }
 }

@@ -1,7 +1,9 @@
 //! The spectra view: the amplitude spectra of bounce and pitch over the analysed part of the
 //! record, with the road's frequencies marked.
 
-use super::central_view::{CentralView, ViewContext};
+use super::central_view::{CentralView, ViewContext, ViewInfo};
+use super::run::runs_csv;
+use crate::analysis::io::csv::Column;
 use super::channels::symbol;
 use super::layout::{in_columns, labelled_drag, plot_columns, plot_height, scale_y};
 use super::run::run_entries;
@@ -26,6 +28,19 @@ impl Default for SpectraView {
 }
 
 impl CentralView for SpectraView {
+    const INFO: ViewInfo = ViewInfo::runs("spectra", "Spectra", "FFT amplitude spectra of bounce and pitch");
+
+    fn csv(&self, context: &mut ViewContext<'_, '_>) -> String {
+        runs_csv(context.runs, |analysis| {
+            let [bounce, pitch] = &analysis.spectra;
+            vec![
+                Column::new("f", "Hz", bounce.f_hz.clone()),
+                Column::new("zc_amplitude", "m", bounce.amplitude.clone()),
+                Column::new("theta_amplitude", "rad", pitch.amplitude.clone()),
+            ]
+        })
+    }
+
     /// Amplitude spectra of bounce and pitch over the analysed part of the record, with the
     /// road's frequencies marked.
     fn ui(&mut self, ui: &mut Ui, context: &mut ViewContext<'_, '_>) {

@@ -1,7 +1,9 @@
 //! The time view: the four degrees of freedom against time, in a transient and a long-term
 //! window, with the road overlaid on request.
 
-use super::central_view::{CentralView, ViewContext};
+use super::central_view::{CentralView, ViewContext, ViewInfo};
+use super::run::runs_csv;
+use crate::analysis::io::csv::{self, Column};
 use super::channels::{channel_name, derivative_label, first_sample, symbol};
 use super::layout::{in_columns, labelled_drag, plot_height, row_if_visible};
 use super::run::{current_and_pinned, cursor_entry, longest_window_s, run_entries, Run};
@@ -66,6 +68,16 @@ fn time_scale(runs: &[Run<'_>], dof: Dof, derivative: Derivative, with_road: boo
 }
 
 impl CentralView for TimeView {
+    const INFO: ViewInfo = ViewInfo::runs(
+        "time",
+        "Time",
+        "Bounce, pitch and both axles against time, transient and long-term",
+    );
+
+    fn csv(&self, context: &mut ViewContext<'_, '_>) -> String {
+        runs_csv(context.runs, time_columns)
+    }
+
     /// The four degrees of freedom against time, in a transient and a long-term window, with
     /// the shared time cursor (a click or a drag on a plot sets it).
     fn ui(&mut self, ui: &mut Ui, context: &mut ViewContext<'_, '_>) {
@@ -299,4 +311,18 @@ fn difference_ui(
             });
         }
     });
+}
+
+/// The columns of one run against time: the four coordinates with their derivatives, the
+/// road under each wheel and the derived outputs (the phase portrait exports the same).
+pub(super) fn time_columns(analysis: &Analysis) -> Vec<Column> {
+    let response = &analysis.response;
+    let mut columns = vec![csv::time_column(&response.t_s)];
+    columns.extend(csv::channel_columns(|dof, derivative| {
+        response.series(dof, derivative)
+    }));
+    columns.push(Column::new("road_z01", "m", response.road_front_m.clone()));
+    columns.push(Column::new("road_z02", "m", response.road_rear_m.clone()));
+    columns.extend(csv::derived_columns(&analysis.derived));
+    columns
 }

@@ -1,8 +1,11 @@
 //! The paper's validation benchmark (§3.5, Figure 8): the 3-DOF free vibration through the same
 //! numerical inverse Laplace transform as the half car, against its analytic modal solution.
 
-use super::central_view::{CentralView, ViewContext};
-use crate::analysis::crosscheck::benchmark::{self, BenchmarkResult};
+use super::central_view::{CentralView, ViewContext, ViewInfo};
+use crate::analysis::crosscheck::benchmark::BenchmarkResult;
+use crate::analysis::explore::GridJob;
+use crate::analysis::io::csv::{self, Csv};
+use crate::app::compute::grid_store::GridStore;
 use crate::app::plot::axis::{max_abs, AxisKind, Scale};
 use crate::app::plot::drawn::record_plot;
 use crate::app::plot::helpers::{
@@ -18,19 +21,63 @@ const DT_S: f64 = 0.01;
 /// Every how many samples the exact solution gets a marker (0.25 s apart).
 const MARKER_STRIDE: usize = 25;
 
-/// The benchmark, computed the first time the view is shown (about 5 ms).
+/// The benchmark's view; the benchmark itself (about 5 ms) is computed by the compute
+/// worker the first time the view is shown.
 #[derive(Clone, Debug, Default, PartialEq)]
-pub struct ValidationView {
-    result: Option<BenchmarkResult>,
+pub struct ValidationView;
+
+/// The benchmark's job.
+const JOB: GridJob = GridJob::Benchmark {
+    t_end_s: T_END_S,
+    dt_s: DT_S,
+};
+
+/// The benchmark from the worker's values, once they have all arrived.
+fn benchmark_result(grids: &mut GridStore) -> Option<BenchmarkResult> {
+    grids.want(&JOB);
+    let values = grids.get(&JOB)?;
+    let count = JOB.count();
+    let mut result = BenchmarkResult {
+        t_s: Vec::with_capacity(count),
+        numerical: Default::default(),
+        exact: Default::default(),
+        max_error: 0.0,
+    };
+    for index in 0..count {
+        let point: Vec<f64> = values.point(index)?.iter().copied().collect::<Option<_>>()?;
+        result.t_s.push(point[0]);
+        for coordinate in 0..3 {
+            let (numerical, exact) = (point[1 + coordinate], point[4 + coordinate]);
+            result.numerical[coordinate].push(numerical);
+            result.exact[coordinate].push(exact);
+            result.max_error = result.max_error.max((numerical - exact).abs());
+        }
+    }
+    Some(result)
 }
 
 impl CentralView for ValidationView {
+    const INFO: ViewInfo = ViewInfo::standalone(
+        "validation",
+        "Validation",
+        "The 3-DOF benchmark (paper Figure 8) against its analytic solution",
+    );
+
+    /// The samples of both solutions, as the view draws them.
+    fn csv(&self, context: &mut ViewContext<'_, '_>) -> String {
+        benchmark_result(context.grids)
+            .map(|result| Csv(&csv::benchmark_columns(&result)).to_string())
+            .unwrap_or_default()
+    }
+
     /// The three coordinates, numerical (lines) against exact (markers), and the maximum error
     /// (the benchmark stands on its own: no run is drawn).
-    fn ui(&mut self, ui: &mut Ui, _context: &mut ViewContext<'_, '_>) {
-        let result = self
-            .result
-            .get_or_insert_with(|| benchmark::run(T_END_S, DT_S));
+    fn ui(&mut self, ui: &mut Ui, context: &mut ViewContext<'_, '_>) {
+        let Some(result) = benchmark_result(context.grids) else {
+            ui.label("The benchmark is being computed…");
+            return;
+        };
+        let result = &result;
         ui.label(
             "Free vibration of M x'' + K x = 0 with M = diag(1, 1, 2), K = [[2, −1, 0], [−1, 2, −1], \
              [0, −1, 1]], x(0) = (1, 0, 0) m, x'(0) = 0: the numerical inverse Laplace transform the \

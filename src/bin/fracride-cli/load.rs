@@ -2,7 +2,7 @@
 
 use crate::error::CliError;
 use crate::flags::Flags;
-use fracride::analysis::damping::load::{load_sweep, verdict, LoadError, LoadModel};
+use fracride::analysis::damping::load::{load_sweep, load_table, verdict, LoadError, LoadModel};
 use fracride::analysis::damping::sdof::{Sdof, SdofError};
 use fracride::analysis::explore::Axis;
 use fracride::model::params::ParamId;
@@ -67,27 +67,8 @@ pub fn load_csv(flags: &mut Flags, out: &mut dyn Write) -> Result<(), CliError> 
     let params = flags.take_unvalidated_params()?.check_ranges()?;
     let values: Vec<f64> = (0..payloads.count).map(|i| payloads.value(i)).collect();
     let curves = load_sweep(&params, &values)?;
-    writeln!(
-        out,
-        "payload_kg,bounce_zeta,bounce_fn_hz,pitch_zeta,pitch_fn_hz,bounce_peak,bump_overshoot,model"
-    )?;
-    let cell = |value: Option<f64>| value.map_or_else(String::new, |v| v.to_string());
-    for curve in curves.iter().filter(|curve| models.contains(&curve.model)) {
-        for p in &curve.points {
-            writeln!(
-                out,
-                "{},{},{},{},{},{},{},{}",
-                p.payload_kg,
-                cell(p.bounce_zeta),
-                cell(p.bounce_fn_hz),
-                cell(p.pitch_zeta),
-                cell(p.pitch_fn_hz),
-                cell(p.bounce_peak),
-                cell(p.bump_overshoot),
-                curve.model.key(),
-            )?;
-        }
-    }
+    let shown = curves.iter().filter(|curve| models.contains(&curve.model));
+    write!(out, "{}", load_table(shown))?;
     eprintln!("{}", verdict(&curves));
     Ok(())
 }
