@@ -1,92 +1,59 @@
 //! Adaptive quadrature of vector-valued integrands over an interval split at given break
 //! points, with an error estimate for every component.
 //!
-//! Each panel `[a, b]` is integrated by the `n`-point Gauss–Legendre rule on the whole panel
-//! (`W`) and on its two halves (`L + R`); `L + R` is the panel's value and `|W − (L + R)|`
-//! its error estimate. For a smooth integrand the error of `L + R` is about `2^{1−2n}` times
-//! that of `W`, so the estimate bounds the true error with a wide margin; where the
-//! integrand is not yet resolved, `W` and `L + R` differ by the size of what is missed. The
-//! panels whose estimates weigh most against the tolerance are bisected (their halves' rules
-//! become the children's whole-panel rules) until every component's summed estimate is
-//! within `relative × |value|`.
+//! Each panel `[a, b]` is integrated by the 15-point Gauss–Kronrod rule (`K`), whose nodes
+//! hold those of the 7-point Gauss–Legendre rule (`G`): `K` is the panel's value and
+//! `|K − G|` its error estimate. For a smooth integrand `K` (exact to degree 22) is far more
+//! accurate than `G` (degree 13), so the estimate bounds the true error with a wide margin;
+//! where the integrand is not yet resolved, `K` and `G` differ by the size of what is missed.
+//! The panels whose estimates weigh most against the tolerance are bisected until every
+//! component's summed estimate is within `relative × |value|`. Fifteen evaluations a panel
+//! give both the value and the estimate (the rule on a panel and on its two halves, which
+//! this replaced, took 24).
 //!
 //! What the estimate cannot see is a feature narrower than the nodes that lies inside one
 //! panel, missed by both rules alike: the caller places break points at such features (the
 //! resonances of a lightly damped car) so that no panel holds one unseen.
 
-use std::f64::consts::PI;
-use std::sync::OnceLock;
+/// The positive nodes of the 15-point Kronrod rule on `[−1, 1]`, descending, then the centre;
+/// those at odd indices and the centre are the 7-point Gauss–Legendre rule's (QUADPACK's
+/// `qk15`).
+#[allow(clippy::excessive_precision)] // as published, to 33 digits
+const KRONROD_NODES: [f64; 8] = [
+    0.991_455_371_120_812_639_206_854_697_526_329,
+    0.949_107_912_342_758_524_526_189_684_047_851,
+    0.864_864_423_359_769_072_789_712_788_640_926,
+    0.741_531_185_599_394_439_863_864_773_280_788,
+    0.586_087_235_467_691_130_294_144_845_693_013,
+    0.405_845_151_377_397_166_906_606_412_076_961,
+    0.207_784_955_007_898_467_600_689_403_773_245,
+    0.0,
+];
 
-/// The `n`-point Gauss–Legendre rule on `[−1, 1]`: nodes ascending, and their weights.
-#[derive(Clone, Debug, PartialEq)]
-pub struct GaussLegendre {
-    /// The roots of the Legendre polynomial `P_n`, ascending.
-    pub nodes: Vec<f64>,
-    /// The weights `2 / ((1 − x²) P_n′(x)²)`.
-    pub weights: Vec<f64>,
-}
+/// The Kronrod weights of [`KRONROD_NODES`].
+#[allow(clippy::excessive_precision)] // as published, to 33 digits
+const KRONROD_WEIGHTS: [f64; 8] = [
+    0.022_935_322_010_529_224_963_732_008_058_970,
+    0.063_092_092_629_978_553_290_700_663_189_204,
+    0.104_790_010_322_250_183_839_876_322_541_518,
+    0.140_653_259_715_525_918_745_189_590_510_238,
+    0.169_004_726_639_267_902_826_583_426_598_550,
+    0.190_350_578_064_785_409_913_256_402_421_014,
+    0.204_432_940_075_298_892_414_161_999_234_649,
+    0.209_482_141_084_727_828_012_999_174_891_714,
+];
 
-impl GaussLegendre {
-    /// The rule with `n ≥ 1` nodes, by Newton's method on `P_n` from the asymptotic guesses
-    /// `cos(π (k + 3/4) / (n + 1/2))` (Abramowitz & Stegun 22.16.6), to the last bit. The
-    /// rule integrates polynomials of degree `2n − 1` exactly.
-    pub fn new(n: usize) -> Self {
-        let n = n.max(1);
-        let order = n as f64;
-        let mut nodes = vec![0.0; n];
-        let mut weights = vec![0.0; n];
-        for k in 0..n.div_ceil(2) {
-            let mut x = (PI * (k as f64 + 0.75) / (order + 0.5)).cos();
-            let mut derivative = 1.0;
-            for _ in 0..100 {
-                let (value, slope) = legendre(n, x);
-                derivative = slope;
-                let step = value / slope;
-                x -= step;
-                if step.abs() <= 1e-16 {
-                    break;
-                }
-            }
-            let (_, slope) = legendre(n, x);
-            if slope.is_finite() {
-                derivative = slope;
-            }
-            let weight = 2.0 / ((1.0 - x * x) * derivative * derivative);
-            // The guesses run from the largest root down; the rule is symmetric about 0.
-            nodes[n - 1 - k] = x;
-            nodes[k] = -x;
-            weights[n - 1 - k] = weight;
-            weights[k] = weight;
-        }
-        if n % 2 == 1 {
-            nodes[n / 2] = 0.0;
-        }
-        Self { nodes, weights }
-    }
-}
+/// The Gauss–Legendre weights of the nodes `KRONROD_NODES[1]`, `[3]`, `[5]` and the centre.
+#[allow(clippy::excessive_precision)] // as published, to 33 digits
+const GAUSS_WEIGHTS: [f64; 4] = [
+    0.129_484_966_168_869_693_270_611_432_679_082,
+    0.279_705_391_489_276_667_901_467_771_423_780,
+    0.381_830_050_505_118_944_950_369_775_488_975,
+    0.417_959_183_673_469_387_755_102_040_816_327,
+];
 
-/// `(P_n(x), P_n′(x))` by the three-term recurrence, for `|x| < 1`.
-fn legendre(n: usize, x: f64) -> (f64, f64) {
-    let (mut previous, mut current) = (1.0, x);
-    for k in 2..=n {
-        let k = k as f64;
-        let next = ((2.0 * k - 1.0) * x * current - (k - 1.0) * previous) / k;
-        previous = current;
-        current = next;
-    }
-    let slope = n as f64 * (x * current - previous) / (x * x - 1.0);
-    (current, slope)
-}
-
-/// The number of Gauss–Legendre nodes per panel half of [`integrate`]: degree 15 per half, so
-/// that a panel as wide as a resonance's half-power band converges in one or two bisections.
-pub const RULE_NODES: usize = 8;
-
-/// The rule of [`RULE_NODES`] nodes, formed once.
-fn rule() -> &'static GaussLegendre {
-    static RULE: OnceLock<GaussLegendre> = OnceLock::new();
-    RULE.get_or_init(|| GaussLegendre::new(RULE_NODES))
-}
+/// Evaluations of the integrand per panel.
+pub const PANEL_EVALUATIONS: usize = 15;
 
 /// What [`integrate`] is asked for.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -112,15 +79,14 @@ pub struct VectorIntegral {
     pub converged: bool,
 }
 
-/// One panel: its bounds, where its halves' rule values and error estimates are kept in
+/// One panel: its bounds, where its values and error estimates are kept in
 /// [`Refinement`]'s flat stores, and whether it can still be bisected.
 struct Panel {
     a: f64,
     b: f64,
-    /// Start of its `2 × dims` halves' values (left half first) in [`Refinement::halves`].
-    halves_at: usize,
-    /// Start of its `dims` error estimates in [`Refinement::errors`].
-    errors_at: usize,
+    /// Start of its `dims` values and of its `dims` error estimates in [`Refinement::values`]
+    /// and [`Refinement::errors`].
+    at: usize,
     /// Too narrow to bisect further in floating point.
     final_width: bool,
 }
@@ -129,79 +95,76 @@ struct Panel {
 struct Refinement<F> {
     f: F,
     dims: usize,
-    rule: &'static GaussLegendre,
     sample: Vec<f64>,
+    /// The 7-point Gauss rule's sums of the panel being formed.
+    gauss: Vec<f64>,
     panels: Vec<Panel>,
-    halves: Vec<f64>,
+    values: Vec<f64>,
     errors: Vec<f64>,
     evaluations: usize,
 }
 
 impl<F: FnMut(f64, &mut [f64])> Refinement<F> {
-    /// The rule on `[a, b]`, added into `out`.
-    fn apply(&mut self, a: f64, b: f64, out: &mut [f64]) {
-        let (middle, half) = (0.5 * (a + b), 0.5 * (b - a));
-        for (&node, &weight) in self.rule.nodes.iter().zip(&self.rule.weights) {
-            (self.f)(middle + half * node, &mut self.sample);
-            for (total, value) in out.iter_mut().zip(&self.sample) {
-                *total += half * weight * value;
+    /// Adds the panel `[a, b]`: its Kronrod values and its estimates `|K − G|`. Returns its
+    /// index.
+    fn add_panel(&mut self, a: f64, b: f64) -> usize {
+        let dims = self.dims;
+        let (centre, half) = (0.5 * (a + b), 0.5 * (b - a));
+        let at = self.values.len();
+        self.values.resize(at + dims, 0.0);
+        self.gauss.iter_mut().for_each(|g| *g = 0.0);
+        let add = |refinement: &mut Self, x: f64, kronrod: f64, gauss: Option<f64>| {
+            (refinement.f)(x, &mut refinement.sample);
+            for j in 0..dims {
+                let value = refinement.sample[j];
+                refinement.values[at + j] += kronrod * value;
+                if let Some(weight) = gauss {
+                    refinement.gauss[j] += weight * value;
+                }
+            }
+        };
+        for (k, (&node, &weight)) in KRONROD_NODES.iter().zip(&KRONROD_WEIGHTS).enumerate() {
+            let gauss = (k % 2 == 1 || k == 7).then(|| GAUSS_WEIGHTS[k / 2]);
+            if node == 0.0 {
+                add(self, centre, weight, gauss);
+            } else {
+                add(self, centre - half * node, weight, gauss);
+                add(self, centre + half * node, weight, gauss);
             }
         }
-        self.evaluations += self.rule.nodes.len();
-    }
-
-    /// Adds the panel `[a, b]` whose whole-panel rule values are `whole`: its halves are
-    /// formed and its error estimates set. Returns its index.
-    fn add_panel(&mut self, a: f64, b: f64, whole: &[f64]) -> usize {
-        let dims = self.dims;
-        let middle = 0.5 * (a + b);
-        let mut left = vec![0.0; dims];
-        let mut right = vec![0.0; dims];
-        self.apply(a, middle, &mut left);
-        self.apply(middle, b, &mut right);
-        let errors_at = self.errors.len();
-        self.errors.extend(
-            whole
-                .iter()
-                .zip(left.iter().zip(&right))
-                .map(|(w, (l, r))| (w - (l + r)).abs()),
-        );
-        let halves_at = self.halves.len();
-        self.halves.extend_from_slice(&left);
-        self.halves.extend_from_slice(&right);
-        let final_width = middle <= a || middle >= b || (b - a) <= 1e-13 * a.abs().max(b.abs());
+        self.evaluations += PANEL_EVALUATIONS;
+        for j in 0..dims {
+            self.values[at + j] *= half;
+            let gauss = half * self.gauss[j];
+            self.errors.push((self.values[at + j] - gauss).abs());
+        }
+        let final_width = centre <= a || centre >= b || (b - a) <= 1e-13 * a.abs().max(b.abs());
         self.panels.push(Panel {
             a,
             b,
-            halves_at,
-            errors_at,
+            at,
             final_width,
         });
         self.panels.len() - 1
     }
 
-    /// The halves' values of panel `index`: left, right.
-    fn halves_of(&self, index: usize) -> (&[f64], &[f64]) {
-        let at = self.panels[index].halves_at;
-        self.halves[at..at + 2 * self.dims].split_at(self.dims)
+    /// The values of panel `index`.
+    fn values_of(&self, index: usize) -> &[f64] {
+        let at = self.panels[index].at;
+        &self.values[at..at + self.dims]
     }
 
     /// The error estimates of panel `index`.
     fn errors_of(&self, index: usize) -> &[f64] {
-        let at = self.panels[index].errors_at;
+        let at = self.panels[index].at;
         &self.errors[at..at + self.dims]
     }
 
-    /// Bisects panel `index`: its halves' rules are the children's whole-panel rules.
+    /// Bisects panel `index`.
     fn split(&mut self, index: usize) -> [usize; 2] {
         let (a, b) = (self.panels[index].a, self.panels[index].b);
         let middle = 0.5 * (a + b);
-        let (left, right) = self.halves_of(index);
-        let (left, right) = (left.to_vec(), right.to_vec());
-        [
-            self.add_panel(a, middle, &left),
-            self.add_panel(middle, b, &right),
-        ]
+        [self.add_panel(a, middle), self.add_panel(middle, b)]
     }
 }
 
@@ -248,28 +211,25 @@ pub fn integrate(
     let mut refinement = Refinement {
         f,
         dims,
-        rule: rule(),
         sample: vec![0.0; dims],
+        gauss: vec![0.0; dims],
         panels: Vec::new(),
-        halves: Vec::new(),
+        values: Vec::new(),
         errors: Vec::new(),
         evaluations: 0,
     };
     let mut active = Vec::with_capacity(bounds.len() - 1);
     for pair in bounds.windows(2) {
-        let mut whole = vec![0.0; dims];
-        refinement.apply(pair[0], pair[1], &mut whole);
-        active.push(refinement.add_panel(pair[0], pair[1], &whole));
+        active.push(refinement.add_panel(pair[0], pair[1]));
     }
     let mut scores: Vec<(f64, usize)> = Vec::new();
     loop {
         integral.value.iter_mut().for_each(|x| *x = 0.0);
         integral.error.iter_mut().for_each(|x| *x = 0.0);
         for &index in &active {
-            let (left, right) = refinement.halves_of(index);
-            let errors = refinement.errors_of(index);
+            let (values, errors) = (refinement.values_of(index), refinement.errors_of(index));
             for j in 0..dims {
-                integral.value[j] += left[j] + right[j];
+                integral.value[j] += values[j];
                 integral.error[j] += errors[j];
             }
         }
@@ -333,24 +293,49 @@ mod tests {
     use super::*;
 
     #[test]
-    fn gauss_legendre_integrates_its_degree_exactly() {
-        for n in 1..=12 {
-            let rule = GaussLegendre::new(n);
-            for degree in 0..2 * n {
-                let exact = if degree % 2 == 1 {
-                    0.0
+    fn the_kronrod_and_gauss_rules_integrate_their_degrees_exactly() {
+        // On [−1, 1]: ∫ x^d = 2/(d+1) for even d, 0 for odd d (which the symmetric rules give
+        // at any degree); K15 is exact to degree 22, G7 to degree 13, and neither beyond.
+        let rule = |x_power: &dyn Fn(f64) -> f64| {
+            let mut kronrod = 0.0;
+            let mut gauss = 0.0;
+            for (k, (&node, &weight)) in KRONROD_NODES.iter().zip(&KRONROD_WEIGHTS).enumerate() {
+                let sum = if node == 0.0 {
+                    x_power(0.0)
                 } else {
-                    2.0 / (degree as f64 + 1.0)
+                    x_power(-node) + x_power(node)
                 };
-                let sum: f64 = rule
-                    .nodes
-                    .iter()
-                    .zip(&rule.weights)
-                    .map(|(x, w)| w * x.powi(degree as i32))
-                    .sum();
-                assert!((sum - exact).abs() < 1e-14, "n {n}, degree {degree}: {sum}");
+                kronrod += weight * sum;
+                if k % 2 == 1 || k == 7 {
+                    gauss += GAUSS_WEIGHTS[k / 2] * sum;
+                }
             }
-            assert!(rule.nodes.windows(2).all(|pair| pair[0] < pair[1]));
+            (kronrod, gauss)
+        };
+        let exact = |degree: i32| {
+            if degree % 2 == 1 {
+                0.0
+            } else {
+                2.0 / (f64::from(degree) + 1.0)
+            }
+        };
+        for degree in 0..=24 {
+            let (kronrod, gauss) = rule(&|x: f64| x.powi(degree));
+            let (kronrod_error, gauss_error) = (
+                (kronrod - exact(degree)).abs(),
+                (gauss - exact(degree)).abs(),
+            );
+            let odd = degree % 2 == 1;
+            assert_eq!(
+                kronrod_error < 1e-15,
+                odd || degree <= 22,
+                "K15, degree {degree}: {kronrod_error}"
+            );
+            assert_eq!(
+                gauss_error < 1e-15,
+                odd || degree <= 13,
+                "G7, degree {degree}: {gauss_error}"
+            );
         }
     }
 
