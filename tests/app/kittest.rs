@@ -1,8 +1,8 @@
 //! The app, headless (egui_kittest without a GPU): it starts on the paper's default case,
 //! reacts to its sliders and typed values, refuses out-of-range values without moving any
-//! control, renders every view and sweeps.
+//! control, and sweeps (`every_view` renders each view).
 //!
-//! About 750 lines of short tests over one harness; the other subjects have modules of their
+//! About 700 lines of short tests over one harness; the other subjects have modules of their
 //! own (see `main.rs`).
 
 use egui::accesskit::Role;
@@ -89,32 +89,6 @@ fn an_out_of_range_typed_value_is_refused_with_a_message() {
         "{message}"
     );
     assert!(harness.query_by_label_contains("Refused: ").is_some());
-}
-
-#[test]
-fn every_view_renders_with_a_ghost_and_the_road() {
-    let mut harness = harness();
-    harness.get_by_label("Pin current run").click();
-    harness.run();
-    harness.get_by_label("Road input overlay").click();
-    harness.run();
-    // A text that only the view itself shows.
-    let marks = [
-        (View::Time, "body bounce zc · transient"),
-        (View::Phase, "zc' against zc"),
-        (View::Spectra, "amplitude spectrum"),
-        (View::Frf, "Complex natural frequencies"),
-        (View::Comfort, "current: max a_v"),
-        (View::Hysteresis, "energy per cycle"),
-    ];
-    for (view, mark) in marks {
-        harness.state_mut().set_view(view);
-        harness.run();
-        assert!(
-            harness.query_all_by_label_contains(mark).next().is_some(),
-            "{view:?} shows no {mark:?}"
-        );
-    }
 }
 
 #[test]
@@ -631,29 +605,6 @@ fn the_default_time_plots_label_three_ticks_in_millimetres_and_milliradians() {
             "{name}: {:?}",
             plot.y_ticks
         );
-    }
-}
-
-#[test]
-fn every_plot_of_every_view_labels_three_ticks_on_both_axes() {
-    let mut harness = harness();
-    for view in View::ALL {
-        harness.state_mut().set_view(view);
-        if view == View::Modes {
-            harness.run_steps(4);
-        } else {
-            harness.run();
-        }
-        let plots = fracride::app::drawn_plots(&harness.ctx);
-        for plot in plots.iter().filter(|plot| plot.name != "car view") {
-            for (axis, ticks) in [("x", &plot.x_ticks), ("y", &plot.y_ticks)] {
-                assert!(
-                    distinct_labels(ticks).len() >= 3,
-                    "{view:?} {}: {axis} ticks {ticks:?}",
-                    plot.name
-                );
-            }
-        }
     }
 }
 

@@ -4,11 +4,12 @@
 //! comparison, `explore` the map and the trade-off, `fit` the Fit panel, `fonts` the font
 //! subsets' coverage, `scrolling` the views' scrolling, `study_start` a study without what
 //! came before, `undamped` a car without damping in words, `worker` the recomputes off the UI
-//! thread.
+//! thread, `every_view` each view's plots and captions.
 
 #![cfg(feature = "app")]
 
 mod equivalent;
+mod every_view;
 mod explore;
 mod fit;
 mod fonts;
