@@ -226,6 +226,17 @@ pub fn parse_fragment(fragment: &str) -> Restored {
         params = Params::default();
     }
     let pin = pin.and_then(|(entry, changes)| {
+        // The comparison pins its own run (the viscous equivalent), and the app shows that
+        // one: a pin beside it is not used, and the note says so.
+        if compare.is_some() {
+            ignored.push(Ignored {
+                entry: entry.to_owned(),
+                reason: IgnoredReason::MalformedPin {
+                    why: "the viscous-equivalent comparison pins its own run".to_owned(),
+                },
+            });
+            return None;
+        }
         let mut pinned = params;
         for (key, value) in changes {
             // Each change was checked on its own by `parse_pin`.
@@ -569,6 +580,23 @@ mod tests {
         // An `&` exactly at the cap keeps every byte before it.
         let exact = format!("{}&alpha=0.7", "x".repeat(MAX_FRAGMENT_BYTES));
         assert_eq!(capped(&exact).0.len(), MAX_FRAGMENT_BYTES);
+    }
+
+    #[test]
+    fn a_pin_beside_the_comparison_is_named_as_not_used() {
+        let restored = parse_fragment("compare=viscous-equivalent:bounce&pin=alpha:1");
+        assert_eq!(
+            (restored.compare, restored.pin),
+            (Some(Matching::Bounce), None)
+        );
+        let [Ignored { entry, reason }] = &restored.ignored[..] else {
+            panic!("{:?}", restored.ignored);
+        };
+        assert_eq!(entry, "pin=alpha:1");
+        assert!(
+            reason.text().contains("comparison pins its own run"),
+            "{reason:?}"
+        );
     }
 
     #[test]
