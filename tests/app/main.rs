@@ -4,7 +4,8 @@
 //! comparison, `explore` the map and the trade-off, `fit` the Fit panel, `fonts` the font
 //! subsets' coverage, `scrolling` the views' scrolling, `study_start` a study without what
 //! came before, `undamped` a car without damping in words, `worker` the recomputes off the UI
-//! thread, `every_view` each view's plots and captions.
+//! thread, `every_view` each view's plots and captions, `link_fuzz` and `link_round_trip`
+//! the URL state as untrusted input and its round trip.
 
 #![cfg(feature = "app")]
 
@@ -14,6 +15,8 @@ mod explore;
 mod fit;
 mod fonts;
 mod kittest;
+mod link_fuzz;
+mod link_round_trip;
 mod payload;
 mod scrolling;
 mod study_start;
