@@ -147,6 +147,10 @@ pub fn parse_fragment(fragment: &str) -> Restored {
                 seen.push("pin");
                 pin = Some((entry, Vec::new()));
             }
+            // Like every other key, the first study counts and a second is reported.
+            Some(("study", _)) if flags.study.is_some() => {
+                ignored.push(ignore(IgnoredReason::Duplicate));
+            }
             Some(("study", name)) => flags.study = Some(name.to_owned()),
             None => {
                 let known = ParamId::from_key(entry).is_some()
@@ -226,6 +230,17 @@ pub fn parse_fragment(fragment: &str) -> Restored {
         params = Params::default();
     }
     let pin = pin.and_then(|(entry, changes)| {
+        // The comparison pins its own run (the viscous equivalent), and the app shows that
+        // one: a pin beside it is not used, and the note says so.
+        if compare.is_some() {
+            ignored.push(Ignored {
+                entry: entry.to_owned(),
+                reason: IgnoredReason::MalformedPin {
+                    why: "the viscous-equivalent comparison pins its own run".to_owned(),
+                },
+            });
+            return None;
+        }
         let mut pinned = params;
         for (key, value) in changes {
             // Each change was checked on its own by `parse_pin`.
@@ -569,6 +584,38 @@ mod tests {
         // An `&` exactly at the cap keeps every byte before it.
         let exact = format!("{}&alpha=0.7", "x".repeat(MAX_FRAGMENT_BYTES));
         assert_eq!(capped(&exact).0.len(), MAX_FRAGMENT_BYTES);
+    }
+
+    #[test]
+    fn a_pin_beside_the_comparison_is_named_as_not_used() {
+        let restored = parse_fragment("compare=viscous-equivalent:bounce&pin=alpha:1");
+        assert_eq!(
+            (restored.compare, restored.pin),
+            (Some(Matching::Bounce), None)
+        );
+        let [Ignored { entry, reason }] = &restored.ignored[..] else {
+            panic!("{:?}", restored.ignored);
+        };
+        assert_eq!(entry, "pin=alpha:1");
+        assert!(
+            reason.text().contains("comparison pins its own run"),
+            "{reason:?}"
+        );
+    }
+
+    #[test]
+    fn a_second_study_is_reported_and_a_long_reason_is_cut() {
+        let restored = parse_fragment("study=speed&study=alpha");
+        assert_eq!(restored.flags.study.as_deref(), Some("speed"));
+        assert_eq!(restored.ignored[0].reason, IgnoredReason::Duplicate);
+        let metric = "x".repeat(4000);
+        let restored = parse_fragment(&format!("map=alpha:0.1:1:8,h2:100:2000:8,{metric}"));
+        let lines = restored.note_lines();
+        assert!(!lines.is_empty());
+        assert!(
+            lines.iter().all(|line| line.chars().count() < 400),
+            "{lines:?}"
+        );
     }
 
     #[test]

@@ -1,18 +1,23 @@
 //! The app's integration tests, headless (egui_kittest without a GPU), one test crate so that
-//! it compiles and links once: `kittest` drives the controls and views, `teaching` the URL
-//! state, the shared cursor, presets and guided experiments, `equivalent` the viscous
+//! it compiles and links once: `kittest` drives the controls and views, `teaching` the shared
+//! cursor, presets and guided experiments, `links` the URL state, `equivalent` the viscous
 //! comparison, `explore` the map and the trade-off, `fit` the Fit panel, `fonts` the font
 //! subsets' coverage, `scrolling` the views' scrolling, `study_start` a study without what
 //! came before, `undamped` a car without damping in words, `worker` the recomputes off the UI
-//! thread.
+//! thread, `every_view` each view's plots and captions, `link_fuzz` and `link_round_trip`
+//! the URL state as untrusted input and its round trip.
 
 #![cfg(feature = "app")]
 
 mod equivalent;
+mod every_view;
 mod explore;
 mod fit;
 mod fonts;
 mod kittest;
+mod link_fuzz;
+mod link_round_trip;
+mod links;
 mod payload;
 mod scrolling;
 mod study_start;

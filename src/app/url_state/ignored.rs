@@ -13,6 +13,10 @@ const NAMED_PER_LINE: usize = 3;
 /// The longest entry a note quotes, characters; a longer one is cut with "…".
 const QUOTED_CHARS: usize = 40;
 
+/// The longest reason a note gives for a `pin=`, `map=` or `compare=` entry, characters: room
+/// for what is wrong and the valid choices, but not for a quoted entry thousands long.
+const REASON_CHARS: usize = 160;
+
 /// Why an entry of a link was not used.
 #[derive(Clone, Debug, PartialEq)]
 pub enum IgnoredReason {
@@ -114,9 +118,11 @@ impl IgnoredReason {
             Self::TooManySweepValues { count } => {
                 format!("{count} sweep values, the first {MAX_VALUES} are used")
             }
-            Self::MalformedPin { why } => format!("no pinned run: {why}"),
-            Self::BadMap { why } => format!("the map keeps its settings: {why}"),
-            Self::BadCompare { why } => format!("no comparison: {why}"),
+            Self::MalformedPin { why } => format!("no pinned run: {}", cut(why, REASON_CHARS)),
+            Self::BadMap { why } => {
+                format!("the map keeps its settings: {}", cut(why, REASON_CHARS))
+            }
+            Self::BadCompare { why } => format!("no comparison: {}", cut(why, REASON_CHARS)),
             Self::UnknownStudy { known } => {
                 format!("unknown study, one of {}", known.join(", "))
             }
@@ -218,7 +224,12 @@ fn spaced(unit: &str) -> String {
 
 /// `text`, cut to [`QUOTED_CHARS`] characters with "…" (an entry may be thousands long).
 pub(super) fn quote(text: &str) -> String {
-    match text.char_indices().nth(QUOTED_CHARS) {
+    cut(text, QUOTED_CHARS)
+}
+
+/// `text`, cut to `limit` characters with "…".
+fn cut(text: &str, limit: usize) -> String {
+    match text.char_indices().nth(limit) {
         Some((at, _)) => format!("{}…", &text[..at]),
         None => text.to_owned(),
     }

@@ -62,14 +62,20 @@ pub(super) fn designs_file(space: &DesignSpace, grids: &mut GridStore) -> String
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::app::views::MapView;
-    use crate::Params;
+    use crate::analysis::explore::{Axis, Metric};
+    use crate::{ParamId, Params};
 
     #[test]
     fn the_map_export_is_the_batch_file_the_cli_writes() {
-        let map = MapView::default()
-            .spec(&Params::default(), None)
-            .expect("the default map");
+        // A small speed × wavelength map of the steady amplitude.
+        let axis = |key, from, to, log| Axis::new(vec![key], from, to, 12, log).expect("an axis");
+        let map = MapSpec::new(
+            axis(ParamId::SpeedKmh, 20.0, 150.0, false),
+            axis(ParamId::Wavelength, 0.5, 20.0, true),
+            Metric::ZcAmplitude,
+            Params::default().check_ranges().expect("the paper's car"),
+        )
+        .expect("the map");
         let mut grids = GridStore::default();
         grids.want(&GridJob::Map(map.clone()));
         loop {
