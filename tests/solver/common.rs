@@ -4,7 +4,6 @@ use fracride::model::half_car::{Dof, HalfCar};
 use fracride::model::sine_road::Road;
 use fracride::{Derivative, Params, RearInput};
 use nalgebra::{Matrix4, Vector4};
-use std::process::Command;
 
 /// `max_k |a_k − b_k| / max_k |b_k|` over `k ≥ first`.
 pub fn relative_max_error(a: &[f64], b: &[f64], first: usize) -> f64 {
@@ -260,17 +259,4 @@ pub fn contour_reference(params: &Params, times: &[f64]) -> Vec<[[f64; 3]; 4]> {
             })
         })
         .collect()
-}
-
-/// Runs the CLI with `args`: its exit status, standard output and standard error.
-pub fn cli(args: &[&str]) -> (i32, String, String) {
-    let output = Command::new(env!("CARGO_BIN_EXE_fracride-cli"))
-        .args(args)
-        .output()
-        .expect("the CLI runs");
-    (
-        output.status.code().unwrap_or(-1),
-        String::from_utf8_lossy(&output.stdout).into_owned(),
-        String::from_utf8_lossy(&output.stderr).into_owned(),
-    )
 }

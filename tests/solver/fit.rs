@@ -1,13 +1,16 @@
 //! Fitting element models to measured data, against things the fit does not compute: the
 //! models' closed forms written out here, data with a known truth and seeded noise from a
-//! generator of this file, and the statistics of many seeds.
+//! generator of this file, and the statistics of many seeds; and the shipped example data,
+//! which the library's seeded generator must make unchanged.
 
 use fracride::analysis::fit::data::parse_measurement;
+use fracride::analysis::fit::examples::example_files;
 use fracride::analysis::fit::{
     best_by_aic, fit_kelvin_shared_order, fit_model, Model, StiffnessPoint,
 };
 use num_complex::Complex64;
 use std::f64::consts::{FRAC_PI_2, TAU};
+use std::path::{Path, PathBuf};
 
 /// The seeds of the statistical checks.
 const SEEDS: u64 = 200;
@@ -333,5 +336,29 @@ fn the_two_table_formats_give_the_same_points() {
     for (p, q) in a.points.iter().zip(&b.points) {
         assert_eq!(p.f_hz, q.f_hz);
         assert!((p.complex() - q.complex()).norm() < 1e-12);
+    }
+}
+
+/// The example data's folder in the repository.
+fn examples_dir() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("assets/data")
+}
+
+/// Regenerates the examples; with `FRACRIDE_WRITE_EXAMPLES=1` it writes them instead of
+/// comparing (after a deliberate change of a recipe).
+#[test]
+fn the_shipped_examples_are_what_their_recipes_make() {
+    let write = std::env::var_os("FRACRIDE_WRITE_EXAMPLES").is_some();
+    for file in example_files() {
+        let path = examples_dir().join(file.name);
+        if write {
+            std::fs::write(&path, &file.text).unwrap();
+        }
+        let shipped = std::fs::read_to_string(&path).unwrap_or_default();
+        assert!(
+            shipped == file.text,
+            "{} differs from its recipe (see assets/data/README.md)",
+            path.display()
+        );
     }
 }

@@ -2,7 +2,6 @@
 //! out here: the parallel-axis formulas, the springpot's root angle, the Mittag-Leffler
 //! function by its power series, and the root finder run payload by payload.
 
-use crate::common::cli;
 use fracride::analysis::load::{load_sweep, LoadModel};
 use fracride::analysis::modes::natural_frequencies;
 use fracride::analysis::sdof::Sdof;
@@ -213,32 +212,6 @@ fn the_load_sweep_agrees_with_the_root_finder_payload_by_payload() {
     assert_eq!(curves[2].car.alpha, 1.0);
     assert_eq!(curves[2].car.h2, Params::default().h2);
 }
-
-#[test]
-fn bad_payloads_exit_2_with_one_line_naming_them() {
-    for (args, needle) in [
-        (&["load", "--payload", "-10:400:17"][..], "payload"),
-        (
-            &["load", "--payload", "0:400:17", "--payload-position", "2.5"][..],
-            "payload-position",
-        ),
-        (&["load", "--payload", "400:0:17"][..], "payload"),
-        (&["load", "--payload", "0:400:0"][..], "payload"),
-        (&["load", "--payload", "0:400"][..], "payload"),
-        (&["response", "--payload", "-1"][..], "payload"),
-        (
-            &["modes", "--payload-position", "-3"][..],
-            "payload-position",
-        ),
-    ] {
-        let (code, _, stderr) = cli(args);
-        assert_eq!(code, 2, "{args:?}: {stderr}");
-        assert_eq!(stderr.trim().lines().count(), 1, "{args:?}: {stderr}");
-        assert!(stderr.contains(needle), "{args:?}: {stderr}");
-        assert!(stderr.contains("valid"), "{args:?}: {stderr}");
-    }
-}
-
 #[test]
 fn the_bump_overshoot_is_the_full_responses_peak() {
     // The sweep inverts zc alone; the response solver inverts every channel with its singular

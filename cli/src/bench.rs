@@ -1,8 +1,8 @@
 //! `bench`: how long a full recompute, the maps and the fits take; `digest`: a fingerprint of
 //! a recompute's result.
 
+use crate::commands::{BenchArgs, ModelOnlyArgs};
 use crate::error::CliError;
-use crate::flags::Flags;
 use crate::output::write_json;
 use fracride::analysis::explore::{Axis, MapSpec, Metric};
 use fracride::analysis::fit::data::parse_measurement;
@@ -14,14 +14,14 @@ use std::io::Write;
 
 /// `bench`: the median wall time of `--runs` full recomputes and of their parts, of as many
 /// through the runs of an α sweep, and of three maps.
-pub fn bench_json(flags: &mut Flags, out: &mut dyn Write) -> Result<(), CliError> {
-    let runs = flags.take_count("runs", "[1, 10000]")?.unwrap_or(50);
+pub fn bench_json(args: &BenchArgs, out: &mut dyn Write) -> Result<(), CliError> {
+    let runs = args.runs.unwrap_or(50);
     if !(1..=10_000).contains(&runs) {
         return Err(CliError::usage(format!(
             "--runs = {runs} is outside its valid range [1, 10000]"
         )));
     }
-    let params = flags.take_params()?;
+    let params = args.model.validated()?;
     let mut analyzer = Analyzer::new();
     let mut total = Vec::with_capacity(runs);
     let mut parts: [Vec<f64>; 4] = Default::default();
@@ -202,8 +202,8 @@ fn time_map(map: &MapSpec) -> Result<f64, CliError> {
 }
 
 /// `digest`: the fingerprint of a full recompute (see `Analysis::digest`), as JSON.
-pub fn digest_json(flags: &mut Flags, out: &mut dyn Write) -> Result<(), CliError> {
-    let params = flags.take_params()?;
+pub fn digest_json(args: &ModelOnlyArgs, out: &mut dyn Write) -> Result<(), CliError> {
+    let params = args.model.validated()?;
     let analysis = Analyzer::new().analyze(&params)?;
     write_json(out, &serde_json::json!(analysis.digest()))
 }

@@ -1,8 +1,9 @@
 //! `equivalent`, and `--damper` of the commands that solve: the viscous car that matches the
 //! fractional one at a frequency or over a band, and the comparison of the two.
 
+use crate::commands::{DamperFlags, EquivalentArgs, MatchingFlags};
 use crate::error::CliError;
-use crate::flags::Flags;
+use crate::model_flags::ModelFlags;
 use crate::output::write_json;
 use fracride::analysis::approximation::{RationalCar, DEFAULT_BAND_HZ};
 use fracride::analysis::equivalent::{viscous_equivalent, EquivalentError, Matching};
@@ -23,11 +24,13 @@ impl From<EquivalentError> for CliError {
 
 /// The matching the flags ask for: `--match-hz F`, `--match excitation|bounce` or
 /// `--fit-band F1:F2` (`--weight wk|none`); the excitation frequency v/l by default.
-pub fn take_matching(flags: &mut Flags) -> Result<Matching, CliError> {
-    let at_hz = flags.take_number("match-hz", "(0, 1e4] Hz")?;
-    let named = flags.take_text("match");
-    let band = flags.take_text("fit-band");
-    let weight = flags.take_text("weight");
+pub fn matching(flags: &MatchingFlags) -> Result<Matching, CliError> {
+    let MatchingFlags {
+        match_hz: at_hz,
+        at: ref named,
+        fit_band: ref band,
+        ref weight,
+    } = *flags;
     let given = [at_hz.is_some(), named.is_some(), band.is_some()];
     if given.iter().filter(|&&g| g).count() > 1 {
         return Err(CliError::usage(
@@ -95,17 +98,16 @@ impl Damper {
 }
 
 /// The model flags as `--damper` asks: the fractional car itself (the default), its viscous
-/// equivalent (matched as [`take_matching`] reads), or `oustaloup:N`; `adjust` is applied to
-/// the model flags before they are checked (`road` fixes the random road).
-pub fn take_damper(
-    flags: &mut Flags,
+/// equivalent (matched as [`matching`] reads), or `oustaloup:N`; `adjust` is applied to the
+/// model flags before they are checked (`road` fixes the random road).
+pub fn damper(
+    flags: &DamperFlags,
+    model: &ModelFlags,
     adjust: impl FnOnce(&mut Params),
 ) -> Result<Damper, CliError> {
-    let damper = flags
-        .take_text("damper")
-        .unwrap_or_else(|| "fractional".to_owned());
-    let matching = take_matching(flags)?;
-    let mut params = flags.take_unvalidated_params()?;
+    let damper = flags.damper.as_deref().unwrap_or("fractional");
+    let matching = matching(&flags.matching)?;
+    let mut params = model.unvalidated()?;
     adjust(&mut params);
     let params = params.validate()?;
     if let Some(order) = damper.strip_prefix("oustaloup:") {
@@ -123,7 +125,7 @@ pub fn take_damper(
             .map_err(|error| CliError::usage(error.to_string()))?;
         return Ok(Damper::Oustaloup(car));
     }
-    match damper.as_str() {
+    match damper {
         "fractional" => Ok(Damper::Car(params)),
         "viscous-equivalent" => Ok(Damper::Car(
             viscous_equivalent(&params, matching)?.params.validate()?,
@@ -171,9 +173,9 @@ fn figures(params: &ValidParams, analysis: &Analysis) -> serde_json::Value {
 }
 
 /// `equivalent`: the viscous equivalent's springs and dashpots, and the two cars compared.
-pub fn equivalent_json(flags: &mut Flags, out: &mut dyn Write) -> Result<(), CliError> {
-    let matching = take_matching(flags)?;
-    let params = flags.take_params()?;
+pub fn equivalent_json(args: &EquivalentArgs, out: &mut dyn Write) -> Result<(), CliError> {
+    let matching = matching(&args.matching)?;
+    let params = args.model.validated()?;
     let equivalent = viscous_equivalent(&params, matching)?;
     let viscous = equivalent.params.validate()?;
     let mut analyzer = Analyzer::new();

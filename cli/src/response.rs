@@ -1,8 +1,8 @@
 //! `response` and `bump`: the time response CSV and its derived outputs.
 
+use crate::commands::{ModelOnlyArgs, ResponseArgs};
 use crate::equivalent::Damper;
 use crate::error::CliError;
-use crate::flags::Flags;
 use fracride::analysis::csv::{self, Column, Csv};
 use fracride::analysis::outputs::{derived_series, static_tire_load_n, Derived};
 use fracride::analysis::random_road::{approximated_realization, realization_response};
@@ -55,19 +55,16 @@ pub fn full_damped_response(damper: &Damper) -> Result<FullResponse, CliError> {
 }
 
 /// `response`: the CSV by the chosen method.
-pub fn response_csv(flags: &mut Flags, out: &mut dyn Write) -> Result<(), CliError> {
-    let method = flags
-        .take_text("method")
-        .unwrap_or_else(|| "laplace".to_owned());
-    let substeps = flags.take_count("substeps", "[1, 64]")?;
-    let damper = crate::equivalent::take_damper(flags, |_| {})?;
+pub fn response_csv(args: &ResponseArgs, out: &mut dyn Write) -> Result<(), CliError> {
+    let method = args.method.as_deref().unwrap_or("laplace");
+    let damper = crate::equivalent::damper(&args.damper, &args.model, |_| {})?;
     if method == "stepper" && matches!(damper, Damper::Oustaloup(_)) {
         return Err(CliError::usage(
             "--method stepper solves the exact fractional powers; the Oustaloup car is solved \
              by --method laplace",
         ));
     }
-    write_response(&damper, &method, substeps, out)
+    write_response(&damper, method, args.substeps, out)
 }
 
 /// The columns of a response CSV, and the channels unbounded at `t = 0` for the note on
@@ -141,8 +138,8 @@ fn write_response(
 }
 
 /// `bump`: the response over one bump, with its peaks on stderr.
-pub fn bump_csv(flags: &mut Flags, out: &mut dyn Write) -> Result<(), CliError> {
-    let mut params = flags.take_unvalidated_params()?;
+pub fn bump_csv(args: &ModelOnlyArgs, out: &mut dyn Write) -> Result<(), CliError> {
+    let mut params = args.model.unvalidated()?;
     params.road_profile = RoadProfile::Bump;
     let params = params.validate()?;
     let FullResponse { response, derived } = full_response(&params)?;

@@ -1,19 +1,20 @@
 //! `hysteresis`: one steady loop of the fractional Kelvin element.
 
+use crate::commands::HysteresisArgs;
 use crate::error::CliError;
-use crate::flags::Flags;
 use fracride::analysis::hysteresis;
 use std::io::Write;
 
 /// `hysteresis`: the loop as CSV (or JSON), its energy against the closed form on stderr.
-pub fn hysteresis_csv(flags: &mut Flags, out: &mut dyn Write) -> Result<(), CliError> {
-    let mut required = |name: &str, range: &str| flags.take_required(name, range);
-    let k = required("k", "[0, 1e9] N/m")?;
-    let c = required("c", "[0, 1e9] N·s^α/m")?;
-    let order = required("order", "(0, 1]")?;
-    let freq_hz = required("freq-hz", "(0, 1e4] Hz")?;
-    let amplitude = required("amplitude", "(0, 1e3] m")?;
-    let json = flags.switch("json");
+pub fn hysteresis_csv(args: &HysteresisArgs, out: &mut dyn Write) -> Result<(), CliError> {
+    let HysteresisArgs {
+        k,
+        c,
+        order,
+        freq_hz,
+        amplitude,
+        json,
+    } = *args;
     let result = hysteresis::hysteresis_loop(k, c, order, freq_hz, amplitude)?;
     if json {
         writeln!(out, "{}", serde_json::to_string_pretty(&result)?)?;

@@ -2,17 +2,17 @@
 //! FILE`, written under a temporary name and renamed when complete. The file format is
 //! `fracride::analysis::explore::batch_file`'s.
 
+use crate::commands::BatchFlags;
 use crate::error::CliError;
-use crate::flags::Flags;
 use fracride::analysis::explore::Shard;
 use std::io::Write;
 use std::path::{Path, PathBuf};
 
 /// `--shard I/N`, the whole table without it.
-pub fn take_shard(flags: &mut Flags) -> Result<Shard, CliError> {
-    match flags.take_text("shard") {
+pub fn shard(flags: &BatchFlags) -> Result<Shard, CliError> {
+    match flags.shard.as_deref() {
         None => Ok(Shard::WHOLE),
-        Some(text) => Shard::parse(&text).ok_or_else(|| {
+        Some(text) => Shard::parse(text).ok_or_else(|| {
             CliError::usage(format!(
                 "--shard = '{text}': expected I/N with 0 ≤ I < N, N ≥ 1 (e.g. 3/16)"
             ))
@@ -32,10 +32,10 @@ pub enum Output<'a> {
 
 impl<'a> Output<'a> {
     /// `--out FILE` if it is given (its folder must exist), else `stdout`.
-    pub fn take(flags: &mut Flags, stdout: &'a mut dyn Write) -> Result<Self, CliError> {
-        match flags.take_text("out") {
+    pub fn new(out: Option<&str>, stdout: &'a mut dyn Write) -> Result<Self, CliError> {
+        match out {
             None => Ok(Self::Stream(stdout)),
-            Some(path) => Ok(Self::File(AtomicFile::create(Path::new(&path))?)),
+            Some(path) => Ok(Self::File(AtomicFile::create(Path::new(path))?)),
         }
     }
 

@@ -1,8 +1,8 @@
 //! `fit`: element models fitted to measured data, and the fitted Kelvin element as the car's
 //! model flags.
 
+use crate::commands::FitArgs;
 use crate::error::CliError;
-use crate::flags::Flags;
 use crate::output::write_json;
 use fracride::analysis::fit::car::{fit_for_car, CarElements, CarPosition};
 use fracride::analysis::fit::data::{parse_measurement, pool, Measurement};
@@ -12,14 +12,9 @@ use std::io::Write;
 
 /// `fit`: JSON of the data, each model's fit and the best by AIC; with `--as`, the car's
 /// values too, and with `--flags` only those as model flags.
-pub fn fit_json(flags: &mut Flags, out: &mut dyn Write) -> Result<(), CliError> {
-    let files = flags.take_all("data");
-    if files.is_empty() {
-        return Err(CliError::usage(
-            "--data FILE is required (once per file; see fracride-cli fit --help)",
-        ));
-    }
-    let models = match flags.take_text("model").as_deref() {
+pub fn fit_json(args: &FitArgs, out: &mut dyn Write) -> Result<(), CliError> {
+    let files = &args.data;
+    let models = match args.model.as_deref() {
         None | Some("all") => Model::ALL.to_vec(),
         Some(key) => vec![Model::from_key(key).ok_or_else(|| {
             CliError::usage(format!(
@@ -27,9 +22,9 @@ pub fn fit_json(flags: &mut Flags, out: &mut dyn Write) -> Result<(), CliError> 
             ))
         })?],
     };
-    let position = match flags.take_text("as") {
+    let position = match args.position.as_deref() {
         None => None,
-        Some(key) => Some(CarPosition::from_key(&key).ok_or_else(|| {
+        Some(key) => Some(CarPosition::from_key(key).ok_or_else(|| {
             let valid: Vec<&str> = CarPosition::ALL.iter().map(|p| p.key()).collect();
             CliError::usage(format!(
                 "--as = '{key}' is not a position (valid: {})",
@@ -37,14 +32,14 @@ pub fn fit_json(flags: &mut Flags, out: &mut dyn Write) -> Result<(), CliError> 
             ))
         })?),
     };
-    let flags_only = flags.switch("flags");
+    let flags_only = args.flags;
     if flags_only && position.is_none() {
         return Err(CliError::usage(
             "--flags needs --as POSITION: it prints the flags that put the fit into the car",
         ));
     }
     let mut measurements = Vec::with_capacity(files.len());
-    for file in &files {
+    for file in files {
         let text = std::fs::read_to_string(file)
             .map_err(|error| CliError::runtime(format!("cannot read {file}: {error}")))?;
         measurements

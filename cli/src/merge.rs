@@ -9,10 +9,9 @@
 //! A pareto merge holds the objectives of every design, to recompute the front.
 
 use crate::batch::Output;
-use crate::commands;
+use crate::commands::{self, MapArgs, MergeArgs, ParetoArgs};
 use crate::error::CliError;
 use crate::explore::{design_space, map_spec};
-use crate::flags::Flags;
 use fracride::analysis::explore::batch_file::{end_line, Body, Checksum, Kind};
 use fracride::analysis::explore::{non_dominated, DesignSpace, Manifest, MapSpec, Shard};
 use std::collections::{BTreeMap, BTreeSet};
@@ -35,12 +34,18 @@ enum Table {
 }
 
 impl Table {
+    /// The table the manifest's command line describes, read as that command reads it.
     fn of(kind: Kind, manifest: &Manifest) -> Result<Self, CliError> {
-        let command = commands::find(kind.command()).expect("map and pareto are commands");
-        let mut flags = Flags::parse(command, &manifest.arguments())?;
+        let arguments = manifest.arguments();
         Ok(match kind {
-            Kind::Map => Self::Map(map_spec(&mut flags)?),
-            Kind::Pareto => Self::Pareto(design_space(&mut flags)?),
+            Kind::Map => Self::Map(map_spec(&commands::parse_flags::<MapArgs>(
+                kind.command(),
+                &arguments,
+            )?)?),
+            Kind::Pareto => Self::Pareto(design_space(&commands::parse_flags::<ParetoArgs>(
+                kind.command(),
+                &arguments,
+            )?)?),
         })
     }
 
@@ -405,15 +410,8 @@ fn check(names: &[String], allow_partial: bool) -> Result<Checked, Vec<String>> 
 }
 
 /// `merge`: the shards of one `map` or `pareto` run as the unsharded run writes it.
-pub fn merge_csv(flags: &mut Flags, out: &mut dyn Write) -> Result<(), CliError> {
-    let names = flags.operands().to_vec();
-    if names.is_empty() {
-        return Err(CliError::usage(
-            "merge needs the shards' files: fracride-cli merge FILE…",
-        ));
-    }
-    let allow_partial = flags.switch("allow-partial");
-    let checked = match check(&names, allow_partial) {
+pub fn merge_csv(args: &MergeArgs, out: &mut dyn Write) -> Result<(), CliError> {
+    let checked = match check(&args.files, args.allow_partial) {
         Ok(checked) => checked,
         Err(mut problems) => {
             let last = problems.pop().unwrap_or_default();
@@ -423,7 +421,7 @@ pub fn merge_csv(flags: &mut Flags, out: &mut dyn Write) -> Result<(), CliError>
             return Err(CliError::usage(last));
         }
     };
-    let mut output = Output::take(flags, out)?;
+    let mut output = Output::new(args.out.as_deref(), out)?;
     checked.whole.write(output.writer())?;
     let total = checked.whole.total;
     let empty = if checked.missing.is_empty() {

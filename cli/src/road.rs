@@ -1,8 +1,8 @@
 //! `road`: the ISO 8608 random road's exact statistics and the seeded realization's.
 
+use crate::commands::RoadArgs;
 use crate::equivalent::Damper;
 use crate::error::CliError;
-use crate::flags::Flags;
 use crate::output::write_json;
 use crate::response::{full_damped_response, FullResponse};
 use fracride::analysis::comfort::{comfort, DEFAULT_WINDOW_S};
@@ -16,9 +16,8 @@ use fracride::{Derivative, RoadProfile};
 use std::io::Write;
 
 /// `road`: the random road's exact statistics and the realization's.
-pub fn road_json(flags: &mut Flags, out: &mut dyn Write) -> Result<(), CliError> {
-    flags.alias("class", "road-class")?;
-    let damper = crate::equivalent::take_damper(flags, |params| {
+pub fn road_json(args: &RoadArgs, out: &mut dyn Write) -> Result<(), CliError> {
+    let damper = crate::equivalent::damper(&args.damper, &args.model, |params| {
         params.road_profile = RoadProfile::Random;
     })?;
     let params = *damper.params();

@@ -1,8 +1,8 @@
 //! `frf` and `modes`: the frequency response and the complex natural frequencies.
 
+use crate::commands::{FrfArgs, ModesArgs};
 use crate::equivalent::Damper;
 use crate::error::CliError;
-use crate::flags::Flags;
 use crate::output::write_json;
 use fracride::analysis::csv::{self, Column, Csv};
 use fracride::analysis::explore::Axis;
@@ -13,19 +13,12 @@ use fracride::ParamId;
 use std::io::Write;
 
 /// `frf`: |H| of the eight FRF entries (and the derived outputs) on a log grid.
-pub fn frf_csv(flags: &mut Flags, out: &mut dyn Write) -> Result<(), CliError> {
-    let f_min = flags
-        .take_number("f-min", "(0, f-max)")?
-        .unwrap_or(frf::DEFAULT_F_MIN_HZ);
-    let f_max = flags
-        .take_number("f-max", "(f-min, ∞)")?
-        .unwrap_or(frf::DEFAULT_F_MAX_HZ);
-    let points = flags
-        .take_count("points", "[2, 1000000]")?
-        .unwrap_or(frf::DEFAULT_POINTS);
-    let with_outputs = flags.switch("outputs");
-    let with_element_errors = flags.switch("element-errors");
-    let damper = crate::equivalent::take_damper(flags, |_| {})?;
+pub fn frf_csv(args: &FrfArgs, out: &mut dyn Write) -> Result<(), CliError> {
+    let f_min = args.f_min.unwrap_or(frf::DEFAULT_F_MIN_HZ);
+    let f_max = args.f_max.unwrap_or(frf::DEFAULT_F_MAX_HZ);
+    let points = args.points.unwrap_or(frf::DEFAULT_POINTS);
+    let (with_outputs, with_element_errors) = (args.outputs, args.element_errors);
+    let damper = crate::equivalent::damper(&args.damper, &args.model, |_| {})?;
     let grid = frf::log_grid(f_min, f_max, points)?;
     let mut element_errors = Vec::new();
     let (params, result) = match damper {
@@ -98,13 +91,16 @@ pub fn frf_csv(flags: &mut Flags, out: &mut dyn Write) -> Result<(), CliError> {
 }
 
 /// `modes`: FRF peaks and the complex natural frequencies, or their locus over one order.
-pub fn modes_json(flags: &mut Flags, out: &mut dyn Write) -> Result<(), CliError> {
-    let shapes = flags.switch("shapes");
-    let locus = flags.take_text("locus");
-    let from = flags.take_number("from", "the parameter's valid range")?;
-    let to = flags.take_number("to", "the parameter's valid range")?;
-    let steps = flags.take_count("steps", "[2, 1000]")?;
-    let params = flags.take_params()?;
+pub fn modes_json(args: &ModesArgs, out: &mut dyn Write) -> Result<(), CliError> {
+    let ModesArgs {
+        shapes,
+        ref locus,
+        from,
+        to,
+        steps,
+        ref model,
+    } = *args;
+    let params = model.validated()?;
     let mode_json = |mode: &modes::Mode| {
         let mut value = serde_json::json!({
             "mode": modes::mode_name(mode.dominant),

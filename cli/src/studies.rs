@@ -1,7 +1,7 @@
 //! `validate`, `study` and `reproduce`: the paper's benchmark, studies and claims.
 
+use crate::commands::{StudyArgs, ValidateArgs};
 use crate::error::CliError;
-use crate::flags::Flags;
 use crate::output::{write_csv_file, write_text_csv_file};
 use fracride::analysis::csv::{self, Column, Csv};
 use fracride::analysis::recompute::Analyzer;
@@ -12,9 +12,9 @@ use std::io::Write;
 use std::path::{Path, PathBuf};
 
 /// `validate`: the 3-DOF benchmark as CSV, its largest error on stderr.
-pub fn validate_csv(flags: &mut Flags, out: &mut dyn Write) -> Result<(), CliError> {
-    let t_end = flags.take_number("t-end", "(0, 600] s")?.unwrap_or(50.0);
-    let dt = flags.take_number("dt", "(0, 0.5] s")?.unwrap_or(0.01);
+pub fn validate_csv(args: &ValidateArgs, out: &mut dyn Write) -> Result<(), CliError> {
+    let t_end = args.t_end.unwrap_or(50.0);
+    let dt = args.dt.unwrap_or(0.01);
     if !(t_end > 0.0 && t_end <= 600.0) {
         return Err(CliError::usage(format!(
             "--t-end = {t_end} is outside its valid range (0, 600] s"
@@ -43,18 +43,17 @@ enum Export {
 }
 
 /// `study NAME --out DIR`, or `study --list`.
-pub fn study_csv(flags: &mut Flags, out: &mut dyn Write) -> Result<(), CliError> {
-    if flags.switch("list") {
-        return list_studies(out);
-    }
+pub fn study_csv(args: &StudyArgs, out: &mut dyn Write) -> Result<(), CliError> {
+    let name = match args.name.as_deref() {
+        Some(name) if !args.list => name,
+        // clap refuses `study` with neither a name nor `--list`.
+        _ => return list_studies(out),
+    };
     let names: Vec<&str> = studies::STUDIES
         .iter()
         .map(|s| s.key)
         .chain(["validation", "hysteresis"])
         .collect();
-    let name = flags.operand().ok_or_else(|| {
-        CliError::usage(format!("study needs a name; one of: {}", names.join(", ")))
-    })?;
     let export = match name {
         "validation" => Export::Validation,
         "hysteresis" => Export::Hysteresis,
@@ -65,10 +64,10 @@ pub fn study_csv(flags: &mut Flags, out: &mut dyn Write) -> Result<(), CliError>
             ))
         })?),
     };
-    let dir = PathBuf::from(flags.take_text("out").unwrap_or_else(|| ".".to_owned()));
-    let rear_input = match flags.take_text("rear-input") {
+    let dir = PathBuf::from(&args.out);
+    let rear_input = match args.rear_input.as_deref() {
         None => RearInput::PaperPhaseLead,
-        Some(key) => RearInput::from_key(&key).ok_or_else(|| {
+        Some(key) => RearInput::from_key(key).ok_or_else(|| {
             CliError::usage(format!(
                 "--rear-input = '{key}' is not a rear-input model; valid: paper, delayed"
             ))
@@ -266,7 +265,7 @@ fn export_study(dir: &Path, result: &studies::StudyResult) -> Result<(), CliErro
 }
 
 /// `reproduce`: the claims table of REPRODUCTION.md.
-pub fn reproduce_markdown(_flags: &mut Flags, out: &mut dyn Write) -> Result<(), CliError> {
+pub fn reproduce_markdown(out: &mut dyn Write) -> Result<(), CliError> {
     let paper = reproduction::StudySet::compute(RearInput::PaperPhaseLead)?;
     let delayed = reproduction::StudySet::compute(RearInput::Delayed)?;
     let (paper_checks, delayed_checks) = (

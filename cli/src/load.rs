@@ -1,7 +1,7 @@
 //! `load` and `sdof`: the ride under payload, and one mass on one fractional element.
 
+use crate::commands::{LoadArgs, SdofArgs};
 use crate::error::CliError;
-use crate::flags::Flags;
 use fracride::analysis::explore::Axis;
 use fracride::analysis::load::{load_sweep, verdict, LoadError, LoadModel};
 use fracride::analysis::sdof::{Sdof, SdofError};
@@ -46,17 +46,18 @@ fn payload_axis(text: &str) -> Result<Axis, CliError> {
 
 /// `load`: the three models' bounce and pitch modes, bounce peak and bump overshoot at each
 /// payload, as CSV; the verdict on stderr.
-pub fn load_csv(flags: &mut Flags, out: &mut dyn Write) -> Result<(), CliError> {
+pub fn load_csv(args: &LoadArgs, out: &mut dyn Write) -> Result<(), CliError> {
+    let mut model_flags = args.model.clone();
     let payloads = payload_axis(
-        &flags
-            .take_text("payload")
+        &model_flags
+            .take(ParamId::Payload)
             .unwrap_or_else(|| "0:400:17".to_owned()),
     )?;
-    let models: Vec<LoadModel> = match flags.take_text("damper") {
+    let models: Vec<LoadModel> = match args.damper.as_deref() {
         None => LoadModel::ALL.to_vec(),
         Some(key) => vec![LoadModel::ALL
             .into_iter()
-            .find(|model| model.key() == key)
+            .find(|candidate| candidate.key() == key)
             .ok_or_else(|| {
                 CliError::usage(format!(
                     "--damper = '{key}' is not a model; valid: fractional, viscous-equivalent, \
@@ -64,7 +65,7 @@ pub fn load_csv(flags: &mut Flags, out: &mut dyn Write) -> Result<(), CliError> 
                 ))
             })?],
     };
-    let params = flags.take_unvalidated_params()?.check_ranges()?;
+    let params = model_flags.unvalidated()?.check_ranges()?;
     let values: Vec<f64> = (0..payloads.count).map(|i| payloads.value(i)).collect();
     let curves = load_sweep(&params, &values)?;
     writeln!(
@@ -93,16 +94,16 @@ pub fn load_csv(flags: &mut Flags, out: &mut dyn Write) -> Result<(), CliError> 
 }
 
 /// `sdof`: the response of a mass on `k + h s^ν` to a unit step of its base, as CSV.
-pub fn sdof_csv(flags: &mut Flags, out: &mut dyn Write) -> Result<(), CliError> {
-    let mut required = |name: &str, range: &str| flags.take_required(name, range);
-    let mass = required("mass", "(0, 1e6] kg")?;
-    let k = required("k", "[0, 1e9] N/m")?;
-    let h = required("h", "(0, 1e9] N·s^ν/m")?;
-    let order = required("order", "(0, 1]")?;
-    let t_end = required("t-end", "(0, 1e6] s")?;
-    let dt = flags
-        .take_number("dt", "(0, t-end] s")?
-        .unwrap_or(t_end / 1000.0);
+pub fn sdof_csv(args: &SdofArgs, out: &mut dyn Write) -> Result<(), CliError> {
+    let SdofArgs {
+        mass,
+        k,
+        h,
+        order,
+        t_end,
+        dt,
+    } = *args;
+    let dt = dt.unwrap_or(t_end / 1000.0);
     let element = Sdof::new(mass, k, h, order)?;
     let response = element.step_response(t_end, dt)?;
     writeln!(out, "t_s,x_m")?;

@@ -1,7 +1,7 @@
 //! `comfort`: ride comfort, unweighted (the paper's eq. 31) or by ISO 2631-1.
 
+use crate::commands::ComfortArgs;
 use crate::error::CliError;
-use crate::flags::Flags;
 use crate::output::write_json;
 use crate::response::{full_damped_response, FullResponse};
 use fracride::analysis::comfort;
@@ -10,10 +10,9 @@ use fracride::numerics::signal::RecordStart;
 use std::io::Write;
 
 /// `comfort`: the running a_v and overall RMS over an interval, or the ISO evaluation.
-pub fn comfort_json(flags: &mut Flags, out: &mut dyn Write) -> Result<(), CliError> {
-    let from = flags.take_number("from", "[0, t-end) s")?;
-    let to = flags.take_number("to", "(from, t-end] s")?;
-    let damper = crate::equivalent::take_damper(flags, |_| {})?;
+pub fn comfort_json(args: &ComfortArgs, out: &mut dyn Write) -> Result<(), CliError> {
+    let (from, to) = (args.from, args.to);
+    let damper = crate::equivalent::damper(&args.damper, &args.model, |_| {})?;
     let params = *damper.params();
     let from = from.unwrap_or(0.0);
     let to = to.unwrap_or(params.t_end_s);
@@ -26,7 +25,7 @@ pub fn comfort_json(flags: &mut Flags, out: &mut dyn Write) -> Result<(), CliErr
     let FullResponse {
         response: result, ..
     } = full_damped_response(&damper)?;
-    if flags.switch("iso") {
+    if args.iso {
         let iso = IsoComfort::of(&result, &params, (from, to));
         let channels: serde_json::Map<String, serde_json::Value> = WeightedChannel::ALL
             .iter()

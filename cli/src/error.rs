@@ -89,6 +89,16 @@ impl From<AnalysisError> for CliError {
     }
 }
 
+/// A command line clap refuses, read back from a file (a batch file's manifest): the first
+/// line of clap's message.
+impl From<clap::Error> for CliError {
+    fn from(error: clap::Error) -> Self {
+        let message = error.to_string();
+        let first_line = message.lines().next().unwrap_or_default();
+        Self::usage(first_line.trim_start_matches("error: "))
+    }
+}
+
 impl From<std::io::Error> for CliError {
     fn from(error: std::io::Error) -> Self {
         if error.kind() == std::io::ErrorKind::BrokenPipe {

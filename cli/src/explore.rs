@@ -6,9 +6,11 @@
 //! are batch files (`batch`): a manifest before the rows, an end line with a checksum after.
 //! Shard `I/N` computes every N-th row from row I, and `merge` joins the shards.
 
-use crate::batch::{take_shard, Output};
+use crate::batch::{shard, Output};
+use crate::commands::{BatchFlags, MapArgs, ParetoArgs};
 use crate::error::CliError;
-use crate::flags::{closest, Flags};
+use crate::model_flags::ModelFlags;
+use crate::suggest::closest;
 use fracride::analysis::explore::batch_file::Body;
 use fracride::analysis::explore::{
     non_dominated, Axis, DesignSpace, ExploreError, Manifest, MapSpec, Metric, PixelError, Shard,
@@ -40,9 +42,9 @@ const NOTES_SHOWN: usize = 10;
 /// The most threads `--threads` accepts.
 const MAX_THREADS: usize = 256;
 
-fn threads(flags: &mut Flags) -> Result<usize, CliError> {
+fn threads(flags: &BatchFlags) -> Result<usize, CliError> {
     let range = format!("[1, {MAX_THREADS}]");
-    match flags.take_count("threads", &range)? {
+    match flags.threads {
         None => Ok(std::thread::available_parallelism().map_or(1, |n| n.get())),
         Some(n) if (1..=MAX_THREADS).contains(&n) => Ok(n),
         Some(n) => Err(CliError::usage(format!(
@@ -53,8 +55,8 @@ fn threads(flags: &mut Flags) -> Result<usize, CliError> {
 
 /// The model flags, range-checked only: the maps need no time grid, so `dt` and `t-end` are
 /// not checked against the excitation.
-fn base_params(flags: &mut Flags) -> Result<InRangeParams, CliError> {
-    Ok(flags.take_unvalidated_params()?.check_ranges()?)
+fn base_params(model: &ModelFlags) -> Result<InRangeParams, CliError> {
+    Ok(model.unvalidated()?.check_ranges()?)
 }
 
 fn metric(key: &str) -> Result<Metric, CliError> {
@@ -146,32 +148,22 @@ fn list_metrics(out: &mut dyn Write) -> Result<(), CliError> {
 }
 
 /// The map that `map`'s flags describe (also read back from a batch file's manifest).
-pub fn map_spec(flags: &mut Flags) -> Result<MapSpec, CliError> {
-    let x = flags
-        .take_text("x")
-        .unwrap_or_else(|| "speed-kmh:20:150:128".into());
-    let y = flags
-        .take_text("y")
-        .unwrap_or_else(|| "wavelength:0.5:20:128".into());
-    let x = Axis::parse(&x, flags.switch("log-x"))?;
-    let y = Axis::parse(&y, flags.switch("log-y"))?;
-    let metric = metric(
-        &flags
-            .take_text("metric")
-            .unwrap_or_else(|| "zc-amplitude".into()),
-    )?;
-    Ok(MapSpec::new(x, y, metric, base_params(flags)?)?)
+pub fn map_spec(args: &MapArgs) -> Result<MapSpec, CliError> {
+    let x = Axis::parse(&args.x, args.log_x)?;
+    let y = Axis::parse(&args.y, args.log_y)?;
+    let metric = metric(&args.metric)?;
+    Ok(MapSpec::new(x, y, metric, base_params(&args.model)?)?)
 }
 
 /// `map`: CSV `KEYX,KEYY,METRIC`, one row per pixel, x outer, endpoints included.
-pub fn map_csv(flags: &mut Flags, out: &mut dyn Write) -> Result<(), CliError> {
-    if flags.switch("list-metrics") {
+pub fn map_csv(args: &MapArgs, out: &mut dyn Write) -> Result<(), CliError> {
+    if args.list_metrics {
         return list_metrics(out);
     }
-    let map = map_spec(flags)?;
-    let shard = take_shard(flags)?;
-    let threads = threads(flags)?;
-    let mut output = Output::take(flags, out)?;
+    let map = map_spec(args)?;
+    let shard = shard(&args.batch)?;
+    let threads = threads(&args.batch)?;
+    let mut output = Output::new(args.batch.out.as_deref(), out)?;
     Manifest::of_map(&map, shard).write(output.writer())?;
     let mut body = Body::new(output.writer(), &map.csv_header())?;
     let mut notes = Notes::default();
@@ -205,37 +197,30 @@ pub fn map_csv(flags: &mut Flags, out: &mut dyn Write) -> Result<(), CliError> {
 }
 
 /// The design grid that `pareto`'s flags describe (also read back from a manifest).
-pub fn design_space(flags: &mut Flags) -> Result<DesignSpace, CliError> {
-    let designs = flags.take_all("design");
-    let designs = if designs.is_empty() {
-        vec![
-            "alpha:0.1:1:10".to_owned(),
-            "h2=h4:500:20000:10".to_owned(),
-            "k2=k4:10000:60000:10".to_owned(),
-        ]
-    } else {
-        designs
-    };
-    let axes = designs
+pub fn design_space(args: &ParetoArgs) -> Result<DesignSpace, CliError> {
+    let axes = args
+        .design
         .iter()
         .map(|design| Axis::parse(design, false))
         .collect::<Result<Vec<_>, _>>()?;
-    let objectives = flags
-        .take_text("objectives")
-        .unwrap_or_else(|| "awz-rms,tire-load1-rms".into());
-    let objectives = objectives
+    let objectives = args
+        .objectives
         .split(',')
         .map(metric)
         .collect::<Result<Vec<_>, _>>()?;
-    Ok(DesignSpace::new(axes, objectives, base_params(flags)?)?)
+    Ok(DesignSpace::new(
+        axes,
+        objectives,
+        base_params(&args.model)?,
+    )?)
 }
 
 /// `pareto`: one row per design, its parameters, its objectives and `pareto`.
-pub fn pareto_csv(flags: &mut Flags, out: &mut dyn Write) -> Result<(), CliError> {
-    let space = design_space(flags)?;
-    let shard = take_shard(flags)?;
-    let threads = threads(flags)?;
-    let mut output = Output::take(flags, out)?;
+pub fn pareto_csv(args: &ParetoArgs, out: &mut dyn Write) -> Result<(), CliError> {
+    let space = design_space(args)?;
+    let shard = shard(&args.batch)?;
+    let threads = threads(&args.batch)?;
+    let mut output = Output::new(args.batch.out.as_deref(), out)?;
     let mut rows: Vec<(usize, Result<Vec<f64>, PixelError>)> = Vec::new();
     in_parallel(
         space.count(),
