@@ -5,21 +5,33 @@
 
 #![forbid(unsafe_code)]
 
+/// The native app's command line; clap refuses an unknown flag (exit status 2).
+#[cfg(not(target_arch = "wasm32"))]
+#[derive(clap::Parser)]
+#[command(
+    name = "fracride",
+    version,
+    about = "The fractional half car in a window"
+)]
+struct Flags {
+    /// drag the front suspension stiffness for 120 frames and log the frame times as JSON
+    #[arg(long)]
+    bench: bool,
+    /// open one of the paper's studies (`fracride-cli study --list` names them)
+    #[arg(long, value_name = "NAME")]
+    study: Option<String>,
+    /// restore a shared state, as after `#` in the web app's URL (e.g. 'alpha=0.7&view=frf')
+    #[arg(long, value_name = "STATE")]
+    link: Option<String>,
+}
+
 #[cfg(not(target_arch = "wasm32"))]
 fn main() -> eframe::Result {
-    let args: Vec<String> = std::env::args().collect();
+    let Flags { bench, study, link } = clap::Parser::parse();
     let options = fracride::app::StartOptions {
-        bench: args.iter().any(|arg| arg == "--bench"),
-        study: args
-            .iter()
-            .position(|arg| arg == "--study")
-            .and_then(|index| args.get(index + 1))
-            .cloned(),
-        link: args
-            .iter()
-            .position(|arg| arg == "--link")
-            .and_then(|index| args.get(index + 1))
-            .cloned(),
+        bench,
+        study,
+        link,
         animate: true,
         compute: fracride::app::ComputeMode::Worker,
     };
