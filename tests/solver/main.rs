@@ -14,6 +14,7 @@ mod explore;
 mod fit;
 mod frequency_domain;
 mod hysteresis;
+mod import_graph;
 mod integer_order;
 mod iso2631;
 mod layering;
