@@ -1,13 +1,14 @@
 //! A batch of points to evaluate, cut into chunks that a compute worker answers one at a time:
 //! a map's pixels, a design grid's designs, one parameter set's objectives, a root locus, a
-//! load sweep, single masses' step responses, the 3-DOF benchmark or fractional elements'
-//! loops.
+//! load sweep, single masses' step responses, the 3-DOF benchmark, fractional elements' loops
+//! or the element models fitted to a measurement.
 
 use super::{evaluate_metrics, Axis, DesignSpace, MapSpec, Metric, PixelError};
 use crate::analysis::crosscheck::benchmark;
 use crate::analysis::damping::hysteresis::{hysteresis_loop, HysteresisLoop, LOOP_SAMPLES};
 use crate::analysis::damping::load::{load_sweep, LoadModel, LoadPoint};
 use crate::analysis::damping::sdof::Sdof;
+use crate::analysis::fit::{fit_model, Model, ModelFit, StiffnessPoint};
 use crate::analysis::frequency::modes::{root_locus, Mode};
 use crate::model::half_car::Dof;
 use crate::model::params::InRangeParams;
@@ -72,6 +73,54 @@ pub enum GridJob {
         /// The excitation's amplitude, m.
         amplitude_m: f64,
     },
+    /// Each model of [`Model::ALL`] fitted to a measurement's complex stiffness: point `i` is
+    /// model `i`'s fit, [`FIT_VALUES`] per point (see [`model_fit_of`]); one chunk.
+    Fit {
+        /// The measured points.
+        points: Vec<StiffnessPoint>,
+    },
+}
+
+/// The most parameters of a fitted model (the Zener element's four).
+const FIT_PARAMS: usize = 4;
+
+/// Values per point of a fit job: [`FIT_PARAMS`] parameters and as many standard errors
+/// (`None` past the model's own), then the relative RMS residual, AICc and BIC.
+pub const FIT_VALUES: usize = 2 * FIT_PARAMS + 3;
+
+/// A model fit's values (see [`FIT_VALUES`]).
+fn fit_values(fit: &ModelFit) -> Vec<Option<f64>> {
+    let padded = |values: &[f64]| {
+        (0..FIT_PARAMS)
+            .map(|i| values.get(i).copied())
+            .collect::<Vec<_>>()
+    };
+    let mut values = padded(&fit.params);
+    values.extend(padded(&fit.std_errors));
+    values.extend([
+        Some(fit.relative_rms_residual),
+        Some(fit.aic),
+        Some(fit.bic),
+    ]);
+    values
+}
+
+/// The fit of `model` from its point of a fit job, if its values are all there.
+pub fn model_fit_of(model: Model, values: &[Option<f64>]) -> Option<ModelFit> {
+    let count = model.param_names().len();
+    if values.len() != FIT_VALUES {
+        return None;
+    }
+    let take =
+        |from: usize| -> Option<Vec<f64>> { values[from..from + count].iter().copied().collect() };
+    Some(ModelFit {
+        model,
+        params: take(0)?,
+        std_errors: take(FIT_PARAMS)?,
+        relative_rms_residual: values[2 * FIT_PARAMS]?,
+        aic: values[2 * FIT_PARAMS + 1]?,
+        bic: values[2 * FIT_PARAMS + 2]?,
+    })
 }
 
 /// Values per point of the benchmark: the time (s), then the three coordinates by the
@@ -235,6 +284,7 @@ impl GridJob {
             Self::Steps { count, .. } => *count,
             Self::Benchmark { t_end_s, dt_s } => (t_end_s / dt_s).round() as usize + 1,
             Self::Loops { elements, .. } => elements.len(),
+            Self::Fit { .. } => Model::ALL.len(),
         }
     }
 
@@ -249,6 +299,7 @@ impl GridJob {
             Self::Steps { elements, .. } => elements.len(),
             Self::Benchmark { .. } => BENCHMARK_VALUES,
             Self::Loops { .. } => LOOP_VALUES,
+            Self::Fit { .. } => FIT_VALUES,
         }
     }
 
@@ -264,7 +315,8 @@ impl GridJob {
             | Self::Load { .. }
             | Self::Steps { .. }
             | Self::Benchmark { .. }
-            | Self::Loops { .. } => return self.count().max(1),
+            | Self::Loops { .. }
+            | Self::Fit { .. } => return self.count().max(1),
             Self::Map(map) => map.metric.is_random(),
             Self::Designs(space) => space.objectives.iter().any(|m| m.is_random()),
             Self::Point { metrics, .. } => metrics.iter().any(|m| m.is_random()),
@@ -385,7 +437,58 @@ impl GridJob {
                     );
                 }
             }
+            Self::Fit { points } => {
+                for (index, &model) in Model::ALL.iter().enumerate().take(end).skip(start) {
+                    let fitted = fit_model(points, model).map(|fit| fit_values(&fit));
+                    chunk.push_partial(index, fitted.map_err(Into::into), per_point);
+                }
+            }
         }
         chunk
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::analysis::fit::fit_models;
+
+    /// A fractional Kelvin element's complex stiffness at eight frequencies, 0.5–20 Hz.
+    fn kelvin_points() -> Vec<StiffnessPoint> {
+        (0..8)
+            .map(|i| {
+                let f_hz = 0.5 * 40f64.powf(f64::from(i) / 7.0);
+                let k = Model::Kelvin
+                    .stiffness(&[20_000.0, 3_000.0, 0.6], std::f64::consts::TAU * f_hz);
+                StiffnessPoint {
+                    f_hz,
+                    storage_n_per_m: k.re,
+                    loss_n_per_m: k.im,
+                }
+            })
+            .collect()
+    }
+
+    #[test]
+    fn a_fit_job_gives_each_model_fit_as_fitted_in_place() {
+        let points = kelvin_points();
+        let job = GridJob::Fit {
+            points: points.clone(),
+        };
+        let chunk = job.evaluate(0, job.count());
+        assert!(chunk.gaps.is_empty(), "{:?}", chunk.gaps);
+        let in_place = fit_models(&points, &Model::ALL).expect("every model fits");
+        for (index, expected) in in_place.iter().enumerate() {
+            assert!(expected.params.len() <= FIT_PARAMS);
+            let values = &chunk.values[index * FIT_VALUES..(index + 1) * FIT_VALUES];
+            assert_eq!(
+                model_fit_of(expected.model, values).as_ref(),
+                Some(expected)
+            );
+        }
+        // A point with a value missing has no fit.
+        let mut values = chunk.values[..FIT_VALUES].to_vec();
+        values[0] = None;
+        assert_eq!(model_fit_of(Model::Kelvin, &values), None);
     }
 }

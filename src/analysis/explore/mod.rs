@@ -17,8 +17,8 @@ mod pareto;
 pub use axis::{Axis, MAX_POINTS};
 pub use batch_file::{Manifest, Shard};
 pub use job::{
-    load_points, locus_roots, loop_of, GridChunk, GridJob, BENCHMARK_VALUES, LOAD_VALUES,
-    LOCUS_VALUES, LOOP_VALUES,
+    load_points, locus_roots, loop_of, model_fit_of, GridChunk, GridJob, BENCHMARK_VALUES,
+    FIT_VALUES, LOAD_VALUES, LOCUS_VALUES, LOOP_VALUES,
 };
 pub use map::{MapSpec, MAX_PIXELS};
 pub use metric::{Metric, MetricSpec};
@@ -104,6 +104,9 @@ pub enum PixelError {
     /// A fractional element's loop cannot be made.
     #[error(transparent)]
     Element(#[from] crate::analysis::damping::hysteresis::HysteresisError),
+    /// A model cannot be fitted.
+    #[error(transparent)]
+    Fit(#[from] crate::analysis::fit::FitError),
 }
 
 /// Checks that every metric is defined on `params`' road.

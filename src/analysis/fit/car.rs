@@ -4,7 +4,7 @@
 //! The car has one order α for both suspensions and one β for both tires, so a fit to both
 //! suspensions (or both tires) from two data sets fits the order jointly.
 
-use super::{fit_kelvin_shared_order, fit_model, FitError, Model, StiffnessPoint};
+use super::{fit_kelvin_shared_order, fit_model, FitError, Model, ModelFit, StiffnessPoint};
 use crate::model::params::ParamId;
 
 /// Where in the car a fitted element goes.
@@ -135,22 +135,40 @@ pub fn fit_for_car(
             given: sets.len(),
         });
     }
-    let mut notes = Vec::new();
-    let (pairs, order) = if sets.len() == 1 {
-        let fit = fit_model(sets[0], Model::Kelvin)?;
-        (vec![(fit.params[0], fit.params[1])], fit.params[2])
-    } else {
-        let fit = fit_kelvin_shared_order(sets)?;
-        let symbol = position.order().spec().symbol;
-        notes.push(format!(
-            "the car has one order {symbol} for both elements: {symbol} = {} ± {} is fitted \
-             to both data sets jointly",
-            fit.order, fit.order_std_error
-        ));
-        (fit.elements, fit.order)
-    };
+    if sets.len() == 1 {
+        return Ok(kelvin_in_car(position, &fit_model(sets[0], Model::Kelvin)?));
+    }
+    let fit = fit_kelvin_shared_order(sets)?;
+    let symbol = position.order().spec().symbol;
+    let note = format!(
+        "the car has one order {symbol} for both elements: {symbol} = {} ± {} is fitted to both \
+         data sets jointly",
+        fit.order, fit.order_std_error
+    );
+    Ok(car_elements(position, &fit.elements, fit.order, vec![note]))
+}
+
+/// The car's parameters for one Kelvin element already fitted (`fit.model` is
+/// [`Model::Kelvin`]) at a single-element `position`.
+pub fn kelvin_in_car(position: CarPosition, fit: &ModelFit) -> CarElements {
+    car_elements(
+        position,
+        &[(fit.params[0], fit.params[1])],
+        fit.params[2],
+        Vec::new(),
+    )
+}
+
+/// The elements `(k, h)` and the order as the car's parameters at `position`, with the notes
+/// and a note for each value outside its valid range.
+fn car_elements(
+    position: CarPosition,
+    pairs: &[(f64, f64)],
+    order: f64,
+    notes: Vec<String>,
+) -> CarElements {
     let mut values = Vec::new();
-    for (&(k_id, h_id), (k, h)) in elements.iter().zip(pairs) {
+    for (&(k_id, h_id), &(k, h)) in position.elements().iter().zip(pairs) {
         values.push((k_id, k));
         values.push((h_id, h));
     }
@@ -162,7 +180,7 @@ pub fn fit_for_car(
     };
     let problems = car.out_of_range();
     car.notes.extend(problems);
-    Ok(car)
+    car
 }
 
 /// Why a fit for the car could not be made.

@@ -205,6 +205,7 @@ impl GridStore {
                     GridJob::Steps { .. } => "step responses",
                     GridJob::Benchmark { .. } => "benchmark",
                     GridJob::Loops { .. } => "hysteresis loops",
+                    GridJob::Fit { .. } => "fits",
                 };
                 log_line(&format!(
                     "fracride: {kind} of {} points complete in {:.0} ms over {} frames \

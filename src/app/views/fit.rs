@@ -4,9 +4,11 @@
 //! fitted fractional Kelvin element into a suspension or a tire.
 
 use super::central_view::{CentralView, Chosen, ViewContext, ViewInfo};
-use crate::analysis::fit::car::{fit_for_car, CarElements, CarPosition};
+use crate::analysis::explore::{model_fit_of, GridJob};
+use crate::analysis::fit::car::{kelvin_in_car, CarElements, CarPosition};
 use crate::analysis::fit::data::{parse_measurement, pool, Measurement};
-use crate::analysis::fit::{best_by_aic, fit_models, Model, ModelFit, StiffnessPoint};
+use crate::analysis::fit::{best_by_aic, Model, ModelFit, StiffnessPoint};
+use crate::app::compute::grid_store::GridStore;
 use crate::analysis::io::csv::{Column, Csv};
 use crate::app::plot::axis::{log10_grid, log10_tick_label, max_abs, AxisKind, Scale};
 use crate::app::plot::drawn::record_plot;
@@ -45,16 +47,24 @@ const CURVE_POINTS: usize = 120;
 
 /// A measurement with its fits.
 #[derive(Clone, Debug, PartialEq)]
-struct Fitted {
-    measurement: Measurement,
+struct Fitted<'a> {
+    measurement: &'a Measurement,
     fits: Vec<ModelFit>,
     best: Option<Model>,
 }
 
-/// The panel's state: the loaded measurement and its fits, the last refusal, the position.
+/// A loaded measurement and the job that fits the models to it in the compute worker.
+#[derive(Clone, Debug, PartialEq)]
+struct Loaded {
+    measurement: Measurement,
+    job: GridJob,
+}
+
+/// The panel's state: the loaded measurement, the last refusal, the position. The fits come
+/// from the compute worker.
 #[derive(Clone, Debug, PartialEq)]
 pub struct FitView {
-    fitted: Option<Fitted>,
+    loaded: Option<Loaded>,
     /// Why the last file was refused (the loaded measurement stays as it was).
     message: Option<String>,
     /// Where *Use in the car* puts the element.
@@ -69,10 +79,10 @@ pub struct FitView {
 type ArrivedFile = std::rc::Rc<std::cell::RefCell<Option<(String, Result<Vec<u8>, String>)>>>;
 
 impl Default for FitView {
-    /// The fractional damper example, fitted.
+    /// The fractional damper example, read (the worker fits it when the panel is shown).
     fn default() -> Self {
         let mut view = Self {
-            fitted: None,
+            loaded: None,
             message: None,
             position: CarPosition::FrontSuspension,
             #[cfg(target_arch = "wasm32")]
@@ -84,24 +94,22 @@ impl Default for FitView {
 }
 
 impl FitView {
-    /// Reads and fits `text`; on bad data keeps what was loaded and says why.
+    /// Reads `text` (a rig record is reduced to its complex stiffness here) for the models to
+    /// be fitted to; on bad data keeps what was loaded and says why.
     pub fn load(&mut self, name: &str, text: &str) {
-        let fitted = parse_measurement(name, text)
+        let loaded = parse_measurement(name, text)
             .map_err(|error| error.to_string())
             .and_then(|measurement| {
                 let points =
                     pool(std::slice::from_ref(&measurement)).map_err(|error| error.to_string())?;
-                let fits = fit_models(&points, &Model::ALL).map_err(|error| error.to_string())?;
-                let best = best_by_aic(&fits);
-                Ok(Fitted {
+                Ok(Loaded {
                     measurement,
-                    fits,
-                    best,
+                    job: GridJob::Fit { points },
                 })
             });
-        match fitted {
-            Ok(fitted) => {
-                self.fitted = Some(fitted);
+        match loaded {
+            Ok(loaded) => {
+                self.loaded = Some(loaded);
                 self.message = None;
             }
             Err(error) => self.message = Some(format!("{error} (nothing was loaded)")),
@@ -110,11 +118,38 @@ impl FitView {
 
     /// The name of the loaded measurement.
     pub fn source(&self) -> Option<&str> {
-        self.fitted.as_ref().map(|f| f.measurement.source.as_str())
+        self.loaded
+            .as_ref()
+            .map(|loaded| loaded.measurement.source.as_str())
+    }
+
+    /// The loaded measurement with its fits once the worker has them all (`Ok(None)` while
+    /// it fits), or why a model could not be fitted.
+    fn fitted(&self, grids: &mut GridStore) -> Result<Option<Fitted<'_>>, String> {
+        let Some(loaded) = &self.loaded else {
+            return Ok(None);
+        };
+        grids.want(&loaded.job);
+        let Some(values) = grids.get(&loaded.job) else {
+            return Ok(None);
+        };
+        if let Some((_, why)) = values.gaps() {
+            return Err(format!("cannot fit {}: {why}", loaded.measurement.source));
+        }
+        let fits: Option<Vec<ModelFit>> = Model::ALL
+            .iter()
+            .enumerate()
+            .map(|(index, &model)| model_fit_of(model, values.point(index)?))
+            .collect();
+        Ok(fits.map(|fits| Fitted {
+            measurement: &loaded.measurement,
+            best: best_by_aic(&fits),
+            fits,
+        }))
     }
 
     /// Draws the panel; gives the car's parameters to set when *Use in the car* is clicked.
-    fn panel_ui(&mut self, ui: &mut Ui) -> Option<Vec<(ParamId, f64)>> {
+    fn panel_ui(&mut self, ui: &mut Ui, grids: &mut GridStore) -> Option<Vec<(ParamId, f64)>> {
         self.take_dropped_files(ui);
         ui.horizontal_wrapped(|ui| {
             egui::ComboBox::from_label("Example")
@@ -137,8 +172,20 @@ impl FitView {
         if let Some(message) = &self.message {
             ui.label(RichText::new(message).color(Color32::from_rgb(200, 60, 40)));
         }
-        let fitted = self.fitted.as_ref()?;
-        let measurement = &fitted.measurement;
+        let fitted = match self.fitted(grids) {
+            Ok(Some(fitted)) => fitted,
+            Ok(None) => {
+                if self.loaded.is_some() {
+                    ui.label("Fitting the models…");
+                }
+                return None;
+            }
+            Err(why) => {
+                ui.colored_label(ui.visuals().error_fg_color, why);
+                return None;
+            }
+        };
+        let measurement = fitted.measurement;
         ui.label(format!(
             "Loaded: {} ({} points, {:.3}–{:.3} Hz)",
             measurement.source,
@@ -157,9 +204,11 @@ impl FitView {
         for note in &measurement.notes {
             ui.label(RichText::new(note).small());
         }
-        let car = car_ui(ui, &mut self.position, fitted);
-        table_ui(ui, fitted);
-        stiffness_plots(ui, fitted);
+        let mut position = self.position;
+        let car = car_ui(ui, &mut position, &fitted);
+        table_ui(ui, &fitted);
+        stiffness_plots(ui, &fitted);
+        self.position = position;
         car
     }
 
@@ -205,60 +254,62 @@ impl FitView {
         }
     }
 
-    /// The panel's data as CSV: the measured points and each model's K′ and K″ at their
-    /// frequencies, then, as comment lines, one row per model and parameter with its standard
-    /// error, residual, AIC and BIC, and whether it is the chosen model. The file reads back
-    /// as a stiffness table.
-    fn table_csv(&self) -> String {
-        let Some(fitted) = &self.fitted else {
-            return String::new();
-        };
-        let points = &fitted.measurement.points;
-        // The measured columns under the names the fit reads, so that the file reads back.
-        let column = |name: &str, values: Vec<f64>| Column::new(name, "", values);
-        let mut columns = vec![
-            column("f_hz", points.iter().map(|p| p.f_hz).collect()),
-            column(
-                "storage_n_per_m",
-                points.iter().map(|p| p.storage_n_per_m).collect(),
-            ),
-            column(
-                "loss_n_per_m",
-                points.iter().map(|p| p.loss_n_per_m).collect(),
-            ),
-        ];
-        for fit in &fitted.fits {
-            let at = |p: &StiffnessPoint| fit.model.stiffness(&fit.params, p.omega());
-            let tag = fit.model.key();
-            let storage = points.iter().map(|p| at(p).re).collect();
-            let loss = points.iter().map(|p| at(p).im).collect();
-            columns.push(column("storage_n_per_m", storage).of_run(tag));
-            columns.push(column("loss_n_per_m", loss).of_run(tag));
-        }
-        let mut text = Csv(&columns).to_string();
-        // The parameter table as comment lines (read with pandas' comment='#').
-        text.push_str("# model,parameter,value,std_error,relative_rms_residual,aic,bic,chosen\n");
-        for fit in &fitted.fits {
-            let chosen = u8::from(fitted.best == Some(fit.model));
-            for (name, value, se) in fit.named_params() {
-                text.push_str(&format!(
-                    "# {},{name},{value},{se},{},{},{},{chosen}\n",
-                    fit.model.key(),
-                    fit.relative_rms_residual,
-                    fit.aic,
-                    fit.bic
-                ));
-            }
-        }
-        text
+}
+
+/// The panel's data as CSV: the measured points and each model's K′ and K″ at their
+/// frequencies, then, as comment lines, one row per model and parameter with its standard
+/// error, residual, AIC and BIC, and whether it is the chosen model. The file reads back as a
+/// stiffness table.
+fn table_csv(fitted: &Fitted<'_>) -> String {
+    let points = &fitted.measurement.points;
+    // The measured columns under the names the fit reads, so that the file reads back.
+    let column = |name: &str, values: Vec<f64>| Column::new(name, "", values);
+    let mut columns = vec![
+        column("f_hz", points.iter().map(|p| p.f_hz).collect()),
+        column(
+            "storage_n_per_m",
+            points.iter().map(|p| p.storage_n_per_m).collect(),
+        ),
+        column(
+            "loss_n_per_m",
+            points.iter().map(|p| p.loss_n_per_m).collect(),
+        ),
+    ];
+    for fit in &fitted.fits {
+        let at = |p: &StiffnessPoint| fit.model.stiffness(&fit.params, p.omega());
+        let tag = fit.model.key();
+        let storage = points.iter().map(|p| at(p).re).collect();
+        let loss = points.iter().map(|p| at(p).im).collect();
+        columns.push(column("storage_n_per_m", storage).of_run(tag));
+        columns.push(column("loss_n_per_m", loss).of_run(tag));
     }
+    let mut text = Csv(&columns).to_string();
+    // The parameter table as comment lines (read with pandas' comment='#').
+    text.push_str("# model,parameter,value,std_error,relative_rms_residual,aic,bic,chosen\n");
+    for fit in &fitted.fits {
+        let chosen = u8::from(fitted.best == Some(fit.model));
+        for (name, value, se) in fit.named_params() {
+            text.push_str(&format!(
+                "# {},{name},{value},{se},{},{},{},{chosen}\n",
+                fit.model.key(),
+                fit.relative_rms_residual,
+                fit.aic,
+                fit.bic
+            ));
+        }
+    }
+    text
 }
 
 /// The position and *Use in the car*, with what the car takes and why a value is refused.
 fn car_ui(ui: &mut Ui, position: &mut CarPosition, fitted: &Fitted) -> Option<Vec<(ParamId, f64)>> {
-    let points = fitted.measurement.points.as_slice();
-    let car: Result<CarElements, String> =
-        fit_for_car(*position, &[points]).map_err(|error| error.to_string());
+    // The Kelvin fit the table shows, not a second fit.
+    let car: Result<CarElements, String> = fitted
+        .fits
+        .iter()
+        .find(|fit| fit.model == Model::Kelvin)
+        .map(|fit| kelvin_in_car(*position, fit))
+        .ok_or_else(|| "no Kelvin fit".to_owned());
     let mut chosen = None;
     ui.horizontal_wrapped(|ui| {
         egui::ComboBox::from_label("Position")
@@ -408,7 +459,7 @@ impl CentralView for FitView {
     };
 
     fn ui(&mut self, ui: &mut Ui, context: &mut ViewContext<'_, '_>) {
-        if let Some(values) = self.panel_ui(ui) {
+        if let Some(values) = self.panel_ui(ui, context.grids) {
             let mut params = *context.params;
             for &(id, value) in &values {
                 params.set(id, value);
@@ -421,8 +472,11 @@ impl CentralView for FitView {
         }
     }
 
-    fn csv(&self, _context: &mut ViewContext<'_, '_>) -> String {
-        self.table_csv()
+    fn csv(&self, context: &mut ViewContext<'_, '_>) -> String {
+        match self.fitted(context.grids) {
+            Ok(Some(fitted)) => table_csv(&fitted),
+            _ => String::new(),
+        }
     }
 }
 
@@ -432,7 +486,14 @@ mod tests {
 
     #[test]
     fn the_csv_holds_the_points_the_curves_and_every_parameter() {
-        let csv = FitView::default().table_csv();
+        let view = FitView::default();
+        let mut grids = GridStore::default();
+        let loaded = view.loaded.as_ref().expect("the example");
+        grids.want(&loaded.job);
+        for (job, start, end) in grids.missing() {
+            grids.insert(&job, start, &job.evaluate(start, end), 0.0);
+        }
+        let csv = table_csv(&view.fitted(&mut grids).unwrap().expect("fitted"));
         let mut lines = csv.lines();
         assert_eq!(
             lines.next(),
@@ -453,7 +514,7 @@ mod tests {
         let back = parse_measurement("export.csv", &csv).unwrap();
         assert_eq!(
             back.points,
-            FitView::default().fitted.unwrap().measurement.points
+            loaded.measurement.points
         );
     }
 }
