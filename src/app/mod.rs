@@ -37,6 +37,7 @@ pub use panels::sweep::SweepSettings;
 pub use plot::drawn::{drawn_plots, DrawnPlot};
 pub use views::View;
 
+use crate::analysis::explore::GridJob;
 use crate::analysis::recompute::{Analysis, Clock as _};
 use crate::Params;
 use compute::engine::AppClock;
@@ -231,9 +232,16 @@ impl FracrideApp {
         let start_ms = clock.now_ms();
         #[cfg(target_arch = "wasm32")]
         web_canvas::fit_to_device_pixels(ui.ctx());
-        if let Some(bench) = self.bench.as_mut().filter(|bench| !bench.finished()) {
+        if let Some(bench) = self.bench.as_mut().filter(|bench| bench.dragging()) {
             bench.drive(&mut self.params, start_ms);
             self.view = View::Time;
+        }
+        if self
+            .bench
+            .as_mut()
+            .is_some_and(compute::bench::Bench::open_map)
+        {
+            self.apply_link(compute::bench::MAP_LINK);
         }
         self.results.engine.begin_frame(ui.ctx());
         if std::mem::take(&mut self.crash_worker) {
@@ -348,6 +356,13 @@ impl FracrideApp {
                 recomputes,
                 &shown,
             );
+            let map = self.views.map.spec(&self.params, None).ok();
+            let filled = map
+                .and_then(|spec| self.results.engine.grids.get(&GridJob::Map(spec)))
+                .and_then(|values| Some((values.fill_ms()?, values.compute_ms())));
+            if let (false, Some((fill_ms, compute_ms))) = (bench.dragging(), filled) {
+                bench.map_filled(ui.ctx(), fill_ms, compute_ms);
+            }
         }
     }
 

@@ -9,7 +9,8 @@
 // paper's studies by URL (#study=NAME) and saves a screenshot of each, opens the viscous-equivalent
 // comparison by link (#compare=viscous-equivalent&view=frf), opens the payload study
 // (#view=payload) and logs when its load sweep is complete, then runs the #bench mode
-// and saves its JSON line. It also prints the gzipped sizes of the two wasm files (the app and
+// and saves its JSON line, requiring its 128 × 128 random-road map to fill within 1.5 times its
+// computing time. It also prints the gzipped sizes of the two wasm files (the app and
 // its compute worker), compares the worker's first result with a native build's
 // (`fracride-cli digest`), makes the worker panic (`#dev&crash-worker`) to check that the
 // app reports it and goes on, and opens the map and the trade-off by link (desktop and phone),
@@ -70,6 +71,10 @@ const DIGEST_MARK = 'fracride_digest=';
 // The worker's wasm and a native build round differently in the last bits of libm's functions;
 // their digests (sums of squares over thousands of samples) agree far closer than this.
 const DIGEST_TOLERANCE = 1e-9;
+// The #bench line's marker, and how much longer than its computing the bench's map may take
+// to fill.
+const BENCH_MARK = 'fracride_bench';
+const MAX_FILL_OVER_COMPUTE = 1.5;
 const ROOT = join(dirname(fileURLToPath(import.meta.url)), '..', '..');
 
 const CHROMIUM_ARGS = [
@@ -502,12 +507,22 @@ try {
   const started = Date.now();
   let line;
   while (!line && Date.now() - started < 120_000) {
-    line = benchLines.find((text) => text.includes('fracride_bench'));
+    line = benchLines.find((text) => text.includes(BENCH_MARK));
     await bench.waitForTimeout(250);
   }
   if (line) {
     writeFileSync(join(outDir, 'bench.json'), `${line}\n`);
     console.log(`browser test: ${line}`);
+    // The bench ends with a 128 × 128 random-road map: its fill may take at most half as
+    // long again as its computing (the worker is not to wait on the page's frames).
+    const figures = JSON.parse(line.slice(line.indexOf('{')))[BENCH_MARK];
+    const fillMs = figures.map_random_128_fill_ms;
+    const computeMs = figures.map_random_128_compute_ms;
+    if (!(fillMs > 0 && computeMs > 0 && fillMs <= MAX_FILL_OVER_COMPUTE * computeMs)) {
+      errors.push(`the 128 × 128 random-road map filled in ${fillMs} ms for ${computeMs} ms of computing (limit ${MAX_FILL_OVER_COMPUTE} ×)`);
+    } else {
+      console.log(`browser test: the 128 × 128 random-road map filled in ${fillMs.toFixed(0)} ms for ${computeMs.toFixed(0)} ms of computing (${(fillMs / computeMs).toFixed(2)} ×)`);
+    }
   } else {
     errors.push('the #bench run logged no result within 120 s');
   }

@@ -257,7 +257,8 @@ impl GridJob {
     /// steady-state one (a point solves once). Each chunk's reply is taken in by the page
     /// between its frames, so fewer, larger chunks keep the fill from waiting on frames (a
     /// 32 × 32 random-road map in 128-point chunks took 2.0 s to fill for 0.54 s of
-    /// computing); a recompute asked for meanwhile waits behind one chunk at most.
+    /// computing), and the page keeps a few chunks in the worker at once; a recompute asked
+    /// for meanwhile waits behind those.
     pub fn chunk_points(&self) -> usize {
         let random = match self {
             Self::Locus { .. }

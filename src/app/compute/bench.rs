@@ -5,7 +5,10 @@
 //! latency: from the frame that set a slider value to the first frame that shows a result for
 //! it (one latency per sweep curve that shows a new result; values superseded before their
 //! result came are never shown and count nowhere), in ms and in frames (which carries over to
-//! a display of another refresh rate).
+//! a display of another refresh rate). Then it opens a 128 × 128 map on the random road
+//! ([`MAP_LINK`]) and adds to the line the time the map took to fill and the computing time
+//! in it (`map_random_128_fill_ms`, `map_random_128_compute_ms`): what waiting between the
+//! worker's chunks adds.
 
 use crate::Params;
 use std::collections::VecDeque;
@@ -18,6 +21,10 @@ const WARMUP: usize = 10;
 
 /// Frames per back-and-forth cycle of the driven slider.
 const CYCLE_FRAMES: f64 = 40.0;
+
+/// The map the bench fills after the drag: the seat's ISO 2631 a_wz RMS on the random road
+/// over 128 × 128 values of α and h2.
+pub const MAP_LINK: &str = "view=map&map=alpha:0.1:1:128,h2:500:20000:128,awz-rms";
 
 /// The marker the browser test looks for in the console.
 pub const MARKER: &str = "fracride_bench";
@@ -43,13 +50,41 @@ pub struct Bench {
     /// The k2 of each run shown in the last frame.
     shown_k2: Vec<f64>,
     last_start_ms: Option<f64>,
+    /// The drag's line once its frames are in; the map's figures are added to it.
+    dragged: Option<String>,
+    /// Whether the map of [`MAP_LINK`] has been asked for.
+    map_opened: bool,
     finished: bool,
 }
 
 impl Bench {
-    /// Whether the JSON line has been logged.
-    pub fn finished(&self) -> bool {
-        self.finished
+    /// Whether the slider is being dragged (the first part of the bench).
+    pub fn dragging(&self) -> bool {
+        self.dragged.is_none()
+    }
+
+    /// Whether the map is to be opened now: once, in the frame after the drag's last.
+    pub fn open_map(&mut self) -> bool {
+        let open = !self.dragging() && !self.map_opened;
+        self.map_opened |= open;
+        open
+    }
+
+    /// Notes that the map has filled in `fill_ms` with `compute_ms` of computing: logs the
+    /// line with the drag's figures and these, and ends the bench.
+    pub fn map_filled(&mut self, ctx: &egui::Context, fill_ms: f64, compute_ms: f64) {
+        let Some(line) = self.dragged.as_deref().filter(|_| !self.finished) else {
+            return;
+        };
+        let line = with_map_figures(line, fill_ms, compute_ms);
+        self.finished = true;
+        emit(&line);
+        // Natively the bench is a command (`fracride --bench`): it ends once it has
+        // reported. In the browser the page stays, for a look at the final state.
+        #[cfg(not(target_arch = "wasm32"))]
+        ctx.send_viewport_cmd(egui::ViewportCommand::Close);
+        #[cfg(target_arch = "wasm32")]
+        let _ = ctx;
     }
 
     /// Moves the driven slider to this frame's value (set at `now_ms`): k2 swings between 0.6
@@ -84,7 +119,7 @@ impl Bench {
         recomputes_ms: &[f64],
         shown: &[Params],
     ) -> Option<String> {
-        if self.finished {
+        if !self.dragging() {
             return None;
         }
         self.shown_k2.resize(shown.len(), f64::NAN);
@@ -119,7 +154,6 @@ impl Bench {
         if self.frame < WARMUP + FRAMES {
             return None;
         }
-        self.finished = true;
         let stats = |values: &[f64]| {
             serde_json::json!({
                 "median": percentile(values, 0.5),
@@ -139,13 +173,15 @@ impl Bench {
                 "latency_frames": stats(&self.latency_frames),
             }
         });
-        Some(line.to_string())
+        let line = line.to_string();
+        self.dragged = Some(line.clone());
+        Some(line)
     }
 }
 
 impl Bench {
-    /// Records the frame (see [`Bench::record`], `frame` its start and its `ui` time, ms), logs
-    /// the result once it is in, and asks for the next frame while the bench runs.
+    /// Records the frame (see [`Bench::record`], `frame` its start and its `ui` time, ms) and
+    /// asks for the next frame while the bench runs.
     pub fn end_frame(
         &mut self,
         ctx: &egui::Context,
@@ -154,17 +190,22 @@ impl Bench {
         recomputes_ms: &[f64],
         shown: &[Params],
     ) {
-        if let Some(line) = self.record(frame_cpu_ms, frame.0, frame.1, recomputes_ms, shown) {
-            emit(&line);
-            // Natively the bench is a command (`fracride --bench`): it ends once it has
-            // reported. In the browser the page stays, for a look at the final state.
-            #[cfg(not(target_arch = "wasm32"))]
-            ctx.send_viewport_cmd(egui::ViewportCommand::Close);
-        }
+        self.record(frame_cpu_ms, frame.0, frame.1, recomputes_ms, shown);
         if !self.finished {
             ctx.request_repaint();
         }
     }
+}
+
+/// The drag's `line` with the map's fill and computing times added under its marker.
+fn with_map_figures(line: &str, fill_ms: f64, compute_ms: f64) -> String {
+    let mut json: serde_json::Value = serde_json::from_str(line).unwrap_or_default();
+    if let Some(figures) = json.get_mut(MARKER).and_then(|value| value.as_object_mut()) {
+        figures.insert("map".to_owned(), MAP_LINK.into());
+        figures.insert("map_random_128_fill_ms".to_owned(), fill_ms.into());
+        figures.insert("map_random_128_compute_ms".to_owned(), compute_ms.into());
+    }
+    json.to_string()
 }
 
 /// The `q` quantile of `values` by the nearest-rank method (`null` in the JSON when empty).
@@ -221,5 +262,15 @@ mod tests {
         assert_eq!(bench["latency_frames"]["p95"], 1.0);
         // Set at a frame's start, shown at the end (5 ms) of the next one, 20 ms later.
         assert_eq!(bench["latency_ms"]["median"], 25.0);
+    }
+
+    #[test]
+    fn the_map_figures_join_the_drags_line() {
+        let line = with_map_figures(r#"{"fracride_bench":{"frames":120}}"#, 3100.0, 2400.0);
+        let json: serde_json::Value = serde_json::from_str(&line).expect("JSON");
+        let bench = &json[MARKER];
+        assert_eq!(bench["frames"], 120);
+        assert_eq!(bench["map_random_128_fill_ms"], 3100.0);
+        assert_eq!(bench["map_random_128_compute_ms"], 2400.0);
     }
 }

@@ -17,6 +17,7 @@ use crate::analysis::explore::GridJob;
 use crate::analysis::io::wire::{ReplyBody, Request, Task, WorkerEvent};
 use crate::analysis::recompute::{Analysis, Analyzer, Clock};
 use crate::app::compute::grid_store::GridStore;
+use crate::app::compute::queued::Queued;
 #[cfg(not(target_arch = "wasm32"))]
 use crate::app::compute::thread::ComputeWorker;
 #[cfg(target_arch = "wasm32")]
@@ -277,12 +278,16 @@ impl Engine {
                 }
             }
             Backend::Worker(Some(worker)) => {
-                let in_flight = worker.in_flight().and_then(|busy| {
-                    self.sent
-                        .iter()
-                        .find(|(id, _)| *id == busy)
-                        .map(|(_, sent)| sent.clone())
-                });
+                let in_flight: Vec<Sent> = worker
+                    .in_flight()
+                    .into_iter()
+                    .filter_map(|busy| {
+                        self.sent
+                            .iter()
+                            .find(|(id, _)| *id == busy)
+                            .map(|(_, sent)| sent.clone())
+                    })
+                    .collect();
                 let mut tasks: Vec<(Task, Sent)> = Vec::new();
                 if self.crash_requested {
                     tasks.push((Task::Panic, Sent::Panic));
@@ -296,7 +301,7 @@ impl Engine {
                     let sent = Sent::Grid(job.clone(), start);
                     (Task::Grid { job, start, end }, sent)
                 }));
-                tasks.retain(|(_, sent)| Some(sent) != in_flight.as_ref());
+                tasks.retain(|(_, sent)| !in_flight.contains(sent));
                 let mut queue = Vec::with_capacity(tasks.len());
                 for (task, sent) in tasks {
                     self.next_id += 1;
@@ -306,7 +311,11 @@ impl Engine {
                     };
                     match request.encode() {
                         Ok(bytes) => {
-                            queue.push((request.id, bytes));
+                            queue.push(Queued {
+                                id: request.id,
+                                bytes,
+                                overlaps: matches!(sent, Sent::Grid(..)),
+                            });
                             self.sent.push_back((request.id, sent));
                         }
                         Err(error) => match sent {

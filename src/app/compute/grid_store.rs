@@ -24,8 +24,9 @@ pub struct GridValues {
     started_ms: Option<f64>,
     /// The longest frame while it was being computed, ms.
     longest_frame_ms: f64,
-    /// Whether its completion has been logged.
-    reported: bool,
+    /// From first wanted to complete, ms, once complete (the app's clock, at the end of the
+    /// frame that took its last chunk in).
+    fill_ms: Option<f64>,
     /// The computation time of its chunks where they ran (the worker), ms.
     compute_ms: f64,
     /// Frames drawn while it was being computed.
@@ -44,7 +45,7 @@ impl GridValues {
             job,
             started_ms: None,
             longest_frame_ms: 0.0,
-            reported: false,
+            fill_ms: None,
             compute_ms: 0.0,
             frames: 0,
             revision: 0,
@@ -87,6 +88,16 @@ impl GridValues {
     /// The share of points computed, 0 to 1.
     pub fn fraction_done(&self) -> f64 {
         self.done.iter().filter(|&&done| done).count() as f64 / self.done.len().max(1) as f64
+    }
+
+    /// The time from first wanted to complete, ms, once complete: what a user waits for it.
+    pub fn fill_ms(&self) -> Option<f64> {
+        self.fill_ms
+    }
+
+    /// The computing time of its chunks where they ran (the worker, or the frame), ms.
+    pub fn compute_ms(&self) -> f64 {
+        self.compute_ms
     }
 
     /// Whether every point has been computed.
@@ -194,8 +205,8 @@ impl GridStore {
             if !grid.is_complete() {
                 grid.longest_frame_ms = grid.longest_frame_ms.max(frame_ms);
                 grid.frames += 1;
-            } else if !grid.reported {
-                grid.reported = true;
+            } else if grid.fill_ms.is_none() {
+                grid.fill_ms = Some(now_ms - started_ms);
                 let kind = match grid.job {
                     GridJob::Map(_) => "map",
                     GridJob::Designs(_) => "design grid",

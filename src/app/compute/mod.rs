@@ -5,6 +5,7 @@
 pub(crate) mod bench;
 pub(crate) mod engine;
 pub(crate) mod grid_store;
+pub(crate) mod queued;
 pub(crate) mod results;
 #[cfg(not(target_arch = "wasm32"))]
 pub(crate) mod thread;

@@ -4,6 +4,7 @@
 
 use crate::analysis::io::wire::{serve, Reply, Request, WorkerEvent};
 use crate::analysis::recompute::{Analyzer, SystemClock};
+use crate::app::compute::queued::Queued;
 use std::collections::VecDeque;
 use std::panic::{catch_unwind, AssertUnwindSafe};
 use std::sync::mpsc::{channel, Receiver, Sender};
@@ -12,8 +13,8 @@ use std::sync::{Arc, Condvar, Mutex, PoisonError};
 /// What the UI and the thread share.
 #[derive(Default)]
 struct Shared {
-    /// Encoded requests waiting, by id, first to be served first.
-    queue: VecDeque<(u64, Vec<u8>)>,
+    /// Requests waiting, first to be served first.
+    queue: VecDeque<Queued>,
     /// The request being served.
     in_flight: Option<u64>,
     /// Set when the UI lets the thread go.
@@ -52,15 +53,16 @@ impl ComputeWorker {
         self.shared.0.lock().unwrap_or_else(PoisonError::into_inner)
     }
 
-    /// Replaces the waiting requests (the one in flight runs on).
-    pub fn set_queue(&mut self, requests: Vec<(u64, Vec<u8>)>) {
+    /// Replaces the waiting requests (the one in flight runs on). The thread takes the next as
+    /// soon as it is done with one, so it never overlaps requests.
+    pub fn set_queue(&mut self, requests: Vec<Queued>) {
         self.lock().queue = requests.into();
         self.shared.1.notify_one();
     }
 
     /// The `id` of the request being served, if any.
-    pub fn in_flight(&self) -> Option<u64> {
-        self.lock().in_flight
+    pub fn in_flight(&self) -> Vec<u64> {
+        self.lock().in_flight.into_iter().collect()
     }
 
     /// Whether a request is being served or waits.
@@ -94,7 +96,7 @@ fn serve_queue(shared: &SharedQueue, outbox: &Sender<WorkerEvent>, wake: &egui::
     let (lock, ready) = &**shared;
     let mut analyzer = Analyzer::new();
     loop {
-        let (id, bytes) = {
+        let Queued { id, bytes, .. } = {
             let mut state = lock.lock().unwrap_or_else(PoisonError::into_inner);
             state.in_flight = None;
             loop {
@@ -102,7 +104,7 @@ fn serve_queue(shared: &SharedQueue, outbox: &Sender<WorkerEvent>, wake: &egui::
                     return;
                 }
                 if let Some(next) = state.queue.pop_front() {
-                    state.in_flight = Some(next.0);
+                    state.in_flight = Some(next.id);
                     break next;
                 }
                 state = ready.wait(state).unwrap_or_else(PoisonError::into_inner);

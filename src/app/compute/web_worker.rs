@@ -9,11 +9,13 @@
 //! `index.html` starts the first worker while the app's own wasm loads; the app adopts it, with
 //! what it said meanwhile, so that its first result does not wait for a worker started in the
 //! first frame. The page keeps one
-//! request in flight: the queue behind it is the engine's newest wish list. A panic in the worker
+//! request in flight, or up to [`OVERLAPPING_CHUNKS`] chunks of maps and grids: the queue behind
+//! them is the engine's newest wish list. A panic in the worker
 //! arrives as a string before the worker dies; a failure to load as an `error` event. Either is
 //! a crash: the engine then restarts the worker.
 
 use crate::analysis::io::wire::{Reply, WorkerEvent};
+use crate::app::compute::queued::Queued;
 use std::cell::RefCell;
 use std::collections::VecDeque;
 use std::rc::Rc;
@@ -23,16 +25,24 @@ use wasm_bindgen::{JsCast as _, JsValue};
 /// The loader script of the worker (web/compute-worker.js), relative to the page.
 const WORKER_SCRIPT: &str = "compute-worker.js";
 
+/// How many chunks of maps and grids may be in the worker at once. A reply reaches the page
+/// only when its frame has ended, so with one request at a time the worker idled for most of
+/// every frame (a 128 × 128 random-road map took 7.8–8.5 s to fill for 2.4 s of computing);
+/// with the next chunks already in its inbox it goes on at once. A recompute waits behind the
+/// chunks in flight.
+const OVERLAPPING_CHUNKS: usize = 3;
+
 /// What the page's handlers and the engine share: the handlers send the next request as soon
 /// as a reply arrives, between frames, so that the worker never idles while work waits.
 #[derive(Default)]
 struct Shared {
     /// Whether the worker's wasm has loaded.
     ready: bool,
-    /// Encoded requests waiting, by id, first to be sent first.
-    queue: VecDeque<(u64, Vec<u8>)>,
-    /// The request the worker is serving.
-    in_flight: Option<u64>,
+    /// Requests waiting, first to be sent first.
+    queue: VecDeque<Queued>,
+    /// The requests sent and not answered yet, in the order the worker serves them (the first
+    /// is the one it is computing), each with whether it overlaps others.
+    in_flight: VecDeque<(u64, bool)>,
     events: Vec<WorkerEvent>,
 }
 
@@ -61,22 +71,23 @@ impl ComputeWorker {
         })
     }
 
-    /// Replaces the waiting requests (the one in flight runs on), and sends the first if the
-    /// worker is idle.
-    pub fn set_queue(&mut self, requests: Vec<(u64, Vec<u8>)>) {
+    /// Replaces the waiting requests (those in flight run on), and sends what the worker may
+    /// take now.
+    pub fn set_queue(&mut self, requests: Vec<Queued>) {
         self.running.shared.borrow_mut().queue = requests.into();
         pump(&self.running.worker, &self.running.shared);
     }
 
-    /// The `id` of the request being served, if any.
-    pub fn in_flight(&self) -> Option<u64> {
-        self.running.shared.borrow().in_flight
+    /// The `id`s of the requests sent and not answered yet.
+    pub fn in_flight(&self) -> Vec<u64> {
+        let shared = self.running.shared.borrow();
+        shared.in_flight.iter().map(|&(id, _)| id).collect()
     }
 
     /// Whether a request is being served or waits.
     pub fn busy(&self) -> bool {
         let shared = self.running.shared.borrow();
-        shared.in_flight.is_some() || !shared.queue.is_empty()
+        !shared.in_flight.is_empty() || !shared.queue.is_empty()
     }
 
     /// What has arrived since the last call.
@@ -95,26 +106,41 @@ impl ComputeWorker {
     }
 }
 
-/// Sends the first waiting request if the worker is ready and idle.
+/// Sends the waiting requests the worker may take now: the first when it is idle, and more
+/// chunks behind chunks up to [`OVERLAPPING_CHUNKS`].
 fn pump(worker: &web_sys::Worker, shared: &RefCell<Shared>) {
     let mut state = shared.borrow_mut();
-    if !state.ready || state.in_flight.is_some() {
-        return;
-    }
-    let Some((id, bytes)) = state.queue.pop_front() else {
-        return;
-    };
-    let array = js_sys::Uint8Array::from(bytes.as_slice());
-    let transfer = js_sys::Array::of1(&array.buffer());
-    match worker.post_message_with_transfer(&array, &transfer) {
-        Ok(()) => state.in_flight = Some(id),
-        Err(error) => state.events.push(WorkerEvent::Crashed {
-            reason: format!(
-                "a request could not be sent to the worker: {}",
-                describe(&error)
-            ),
-            request_id: Some(id),
-        }),
+    while state.ready {
+        let Some(next) = state.queue.front() else {
+            return;
+        };
+        let may_send = state.in_flight.is_empty()
+            || (next.overlaps
+                && state.in_flight.len() < OVERLAPPING_CHUNKS
+                && state.in_flight.iter().all(|&(_, overlaps)| overlaps));
+        if !may_send {
+            return;
+        }
+        let Queued {
+            id,
+            bytes,
+            overlaps,
+        } = state.queue.pop_front().expect("looked at above");
+        let array = js_sys::Uint8Array::from(bytes.as_slice());
+        let transfer = js_sys::Array::of1(&array.buffer());
+        match worker.post_message_with_transfer(&array, &transfer) {
+            Ok(()) => state.in_flight.push_back((id, overlaps)),
+            Err(error) => {
+                state.events.push(WorkerEvent::Crashed {
+                    reason: format!(
+                        "a request could not be sent to the worker: {}",
+                        describe(&error)
+                    ),
+                    request_id: Some(id),
+                });
+                return;
+            }
+        }
     }
 }
 
@@ -168,14 +194,16 @@ impl Running {
                         if data.is_null() {
                             state.ready = true;
                         } else if let Some(reason) = data.as_string() {
-                            let request_id = state.in_flight.take();
+                            // The worker serves in order: the first in flight stopped it.
+                            let request_id = state.in_flight.front().map(|&(id, _)| id);
+                            state.in_flight.clear();
                             state
                                 .events
                                 .push(WorkerEvent::Crashed { reason, request_id });
                             // The engine restarts the worker: send it nothing more.
                             state.queue.clear();
                         } else {
-                            state.in_flight = None;
+                            state.in_flight.pop_front();
                             // The reply arrives as a Uint8Array over the transferred buffer:
                             // taken as it is, since `Uint8Array::new` of a typed array copies
                             // it (that copy was a tenth of the page's main-thread time).
@@ -209,7 +237,8 @@ impl Running {
                     message
                 };
                 let mut state = shared.borrow_mut();
-                let request_id = state.in_flight.take();
+                let request_id = state.in_flight.front().map(|&(id, _)| id);
+                state.in_flight.clear();
                 state
                     .events
                     .push(WorkerEvent::Crashed { reason, request_id });
