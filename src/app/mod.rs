@@ -34,7 +34,7 @@ mod views;
 mod web_canvas;
 
 pub use panels::sweep::SweepSettings;
-pub use plot::drawn::{drawn_plots, DrawnPlot};
+pub use plot::drawn::{drawn_plots, DrawnPlot, TABLE_PREFIX};
 pub use views::View;
 
 use crate::analysis::explore::GridJob;
@@ -226,6 +226,9 @@ impl FracrideApp {
         if !self.fonts_installed {
             // Before any text of the first pass, so that they apply at once.
             ui.ctx().set_fonts(fonts::definitions());
+            // A swipe over a caption on a touch screen scrolls; it must not select the text.
+            ui.ctx()
+                .all_styles_mut(|style| style.interaction.selectable_labels = false);
             self.fonts_installed = true;
         }
         let clock = AppClock;

@@ -645,7 +645,10 @@ fn every_plot_of_every_view_labels_three_ticks_on_both_axes() {
             harness.run();
         }
         let plots = fracride::app::drawn_plots(&harness.ctx);
-        for plot in plots.iter().filter(|plot| plot.name != "car view") {
+        let with_axes = plots.iter().filter(|plot| {
+            plot.name != "car view" && !plot.name.starts_with(fracride::app::TABLE_PREFIX)
+        });
+        for plot in with_axes {
             for (axis, ticks) in [("x", &plot.x_ticks), ("y", &plot.y_ticks)] {
                 assert!(
                     distinct_labels(ticks).len() >= 3,
@@ -710,7 +713,11 @@ fn at_phone_width_the_plots_and_the_car_stay_on_screen() {
                 "{view:?}: no car view"
             );
         }
-        for plot in &plots {
+        // A table wider than the phone scrolls sideways.
+        let drawn = plots
+            .iter()
+            .filter(|plot| !plot.name.starts_with(fracride::app::TABLE_PREFIX));
+        for plot in drawn {
             assert!(
                 plot.rect.left() >= 0.0 && plot.rect.right() <= 390.0,
                 "{view:?} {}: {:?} is not within the 390 points of the screen",

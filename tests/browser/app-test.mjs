@@ -5,7 +5,8 @@
 // navigation to the first frame of the moving car with a warm cache (must be under 2 s), drags
 // the α slider and checks that the plots changed and that the URL fragment followed, saves a
 // screenshot, opens a shared link with one bad entry and checks the restored state and the note,
-// takes screenshots in the dark theme and at tablet portrait size (768×1024), opens three of the
+// takes screenshots in the dark theme and at tablet portrait size (768×1024), swipes over a plot
+// on a touch screen (the view scrolls, the time cursor stays), opens three of the
 // paper's studies by URL (#study=NAME) and saves a screenshot of each, opens the viscous-equivalent
 // comparison by link (#compare=viscous-equivalent&view=frf), opens the payload study
 // (#view=payload) and logs when its load sweep is complete, then runs the #bench mode
@@ -47,6 +48,11 @@ const PARAMETERS_TOGGLE = { x: 48, y: 12 };
 const EXPORT_CSV = { x: 817, y: 12 };
 const SAVE_PNG = { x: 901, y: 12 };
 const PLOTS = { x: 440, y: 90, width: 820, height: 640 };
+// At tablet size on the Loads view: the views below the car strip, a point inside the first
+// time plot, and how far a swipe goes.
+const TOUCH_VIEW = { x: 0, y: 300, width: 768, height: 600 };
+const TOUCH_PLOT = { x: 200, y: 700 };
+const TOUCH_SWIPE = 250;
 const SIDE_PANEL = { x: 0, y: 60, width: 420, height: 720 };
 const TABS = {
   time: { x: 461, y: 43 },
@@ -362,6 +368,52 @@ try {
   await tablet.waitForTimeout(800);
   await tablet.screenshot({ path: join(outDir, 'screenshot-tablet-parameters.png') });
   await tablet.close();
+
+  // A tablet's touch screen, on the Loads view (taller than the screen): a vertical swipe over
+  // a time plot scrolls the view and leaves the time cursor (and the paused car) alone, so the
+  // swipe back restores the very same picture, with no text selected; a tap on the plot then
+  // moves the cursor.
+  const touchBrowser = await chromium.launch({ executablePath: '/usr/bin/chromium', headless: true, args: CHROMIUM_ARGS });
+  const touchContext = await touchBrowser.newContext({ viewport: TABLET, hasTouch: true });
+  const touch = await touchContext.newPage();
+  const touchLines = watch(touch, 'touch');
+  await touch.goto(`${url}#view=loads`);
+  await waitForApp(touch);
+  await waitForLine(touch, touchLines, MOVING_MARK);
+  await touch.keyboard.press('Space');
+  await touch.waitForTimeout(800);
+  const cdp = await touchContext.newCDPSession(touch);
+  const swipe = async (x, fromY, toY) => {
+    await cdp.send('Input.dispatchTouchEvent', { type: 'touchStart', touchPoints: [{ x, y: fromY }] });
+    for (let step = 1; step <= 12; step += 1) {
+      const y = fromY + ((toY - fromY) * step) / 12;
+      await cdp.send('Input.dispatchTouchEvent', { type: 'touchMove', touchPoints: [{ x, y }] });
+      await touch.waitForTimeout(16);
+    }
+    await cdp.send('Input.dispatchTouchEvent', { type: 'touchEnd', touchPoints: [] });
+    await touch.waitForTimeout(800);
+  };
+  const touchBefore = await touch.screenshot({ clip: TOUCH_VIEW });
+  await swipe(TOUCH_PLOT.x, TOUCH_PLOT.y, TOUCH_PLOT.y - TOUCH_SWIPE);
+  const touchSwiped = await touch.screenshot({ clip: TOUCH_VIEW });
+  await touch.screenshot({ path: join(outDir, 'screenshot-touch-swiped.png') });
+  await swipe(TOUCH_PLOT.x, TOUCH_PLOT.y - TOUCH_SWIPE, TOUCH_PLOT.y);
+  const touchBack = await touch.screenshot({ clip: TOUCH_VIEW });
+  if (touchSwiped.equals(touchBefore)) {
+    errors.push('touch: a vertical swipe over a plot did not scroll the view');
+  } else if (!touchBack.equals(touchBefore)) {
+    await touch.screenshot({ path: join(outDir, 'screenshot-touch-back.png') });
+    errors.push('touch: a swipe over a plot and back changed the view (the cursor moved, the car ran or text was selected)');
+  } else {
+    console.log('browser test: touch: a vertical swipe over a plot scrolled the view and the swipe back restored it');
+  }
+  await touch.touchscreen.tap(TOUCH_PLOT.x + 120, TOUCH_PLOT.y);
+  await touch.waitForTimeout(800);
+  const touchTapped = await touch.screenshot({ clip: TOUCH_VIEW });
+  if (touchTapped.equals(touchBefore)) {
+    errors.push('touch: a tap on a time plot did not move the time cursor');
+  }
+  await touchBrowser.close();
 
   // A phone: one column of plots, the car fitted to the width, the drawer over the views.
   const phone = await context.newPage();

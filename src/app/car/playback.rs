@@ -6,6 +6,7 @@
 //! cache; see `engine`).
 
 use crate::analysis::response::Response;
+use crate::app::plot::helpers::is_vertical_swipe;
 use egui_plot::{LineStyle, PlotResponse, PlotUi, VLine};
 
 /// Colour of the time cursor on every plot.
@@ -77,10 +78,11 @@ impl Playback {
     }
 
     /// A click on a time plot, or a drag along it, sets the cursor to the pointer's time (the
-    /// plot's own drag-to-pan is off for that; scrolling still zooms).
+    /// plot's own drag-to-pan is off for that; scrolling still zooms). A finger swiping up or
+    /// down scrolls the view instead and leaves the cursor alone.
     pub fn follow<R>(&mut self, plot: &PlotResponse<R>, t_end_s: f64) {
         let response = &plot.response;
-        if response.clicked() || response.dragged() {
+        if response.clicked() || (response.dragged() && !is_vertical_swipe(response)) {
             if let Some(position) = response.interact_pointer_pos() {
                 let t = plot.transform.value_from_position(position).x;
                 if t.is_finite() {

@@ -63,7 +63,8 @@ pub fn car_ui(
             egui::Slider::new(&mut playback.rate, RATE_RANGE.0..=RATE_RANGE.1)
                 .logarithmic(true)
                 .text("Playback rate")
-                .suffix(" × real time"),
+                .suffix(" × real time")
+                .fixed_decimals(2),
         )
         .on_hover_text("Simulated seconds per second of animation (slow motion below 1)");
     };
@@ -72,7 +73,10 @@ pub fn car_ui(
             egui::Slider::new(&mut playback.exaggeration, 1.0..=20.0)
                 .logarithmic(true)
                 .text("Exaggeration")
-                .suffix(" ×"),
+                .suffix(" ×")
+                // egui's automatic decimals follow the pixel ratio ("2.0 ×" at ratio 2 for
+                // "2.00 ×" at 1), which moved the row by a pixel or two: fixed ones do not.
+                .fixed_decimals(2),
         )
         .on_hover_text(
             "Factor on every drawn displacement (road, axles, bounce, pitch); the geometry at \
@@ -99,7 +103,7 @@ pub fn car_ui(
         Vec2::new(ui.available_width(), height.max(80.0)),
         Sense::hover(),
     );
-    record_drawing(ui.ctx(), "car view", rect);
+    record_drawing(ui, "car view", rect);
     let painter = ui.painter_at(rect);
     painter.rect_filled(rect, 4.0, ui.visuals().extreme_bg_color);
     let Some(state) = CarState::at(analysis, time_s) else {

@@ -242,11 +242,6 @@ impl Scale {
     pub fn apply(self, value_si: f64) -> f64 {
         value_si * self.factor
     }
-
-    /// A drawn value back in SI units (for the hover readout).
-    pub fn to_si(self, drawn: f64) -> f64 {
-        drawn / self.factor
-    }
 }
 
 /// The largest finite magnitude among `values` (0 without any).
@@ -496,6 +491,6 @@ mod tests {
         assert_eq!(Scale::pick("m", f64::NAN).unit(), "m");
         assert_eq!(Scale::pick("m", 0.0).factor, 1.0);
         let scale = Scale::pick("m", 0.005);
-        assert!((scale.to_si(scale.apply(0.0042)) - 0.0042).abs() < 1e-15);
+        assert!((scale.apply(0.0042) - 4.2).abs() < 1e-12);
     }
 }

@@ -3,6 +3,7 @@
 //! [`drawn_plots`], with the tick labels egui_plot drew.
 
 use crate::app::plot::axis::{axis_labels, AxisKind};
+use crate::app::plot::helpers::swipe_scrolls;
 use egui_plot::PlotResponse;
 
 /// What one drawn plot showed this frame: where it is and the tick labels of its axes.
@@ -12,6 +13,13 @@ pub struct DrawnPlot {
     pub name: String,
     /// The plot's data area on screen, points.
     pub rect: egui::Rect,
+    /// The bottom of what belongs to it below its data area (the x axis' tick labels and
+    /// title), points; the data area's bottom for a drawing without axes.
+    pub bottom: f32,
+    /// The part of the screen it could be seen in: the clip rect of the area it was drawn in
+    /// (a scroll area's viewport, the central panel), points. What lies outside it is cut off
+    /// until scrolled to.
+    pub clip: egui::Rect,
     /// The tick labels along x.
     pub x_ticks: Vec<String>,
     /// The tick labels along y.
@@ -39,6 +47,8 @@ impl RecordedAxis {
 struct RecordedPlot {
     name: String,
     rect: egui::Rect,
+    bottom: f32,
+    clip: egui::Rect,
     axes: Option<[RecordedAxis; 2]>,
 }
 
@@ -54,7 +64,8 @@ fn registry_id() -> egui::Id {
 }
 
 /// Notes a drawn plot (its rect and its axes, whose tick labels egui_plot drew) for
-/// [`drawn_plots`].
+/// [`drawn_plots`]; a vertical swipe over it scrolls the view (every plot is recorded, so
+/// this is the one place that says so).
 pub fn record_plot<R>(
     ui: &egui::Ui,
     name: impl Into<String>,
@@ -62,6 +73,7 @@ pub fn record_plot<R>(
     x: AxisKind,
     y: AxisKind,
 ) {
+    swipe_scrolls(ui, &shown.response);
     let transform = &shown.transform;
     let bounds = transform.bounds();
     let [x_per_pt, y_per_pt] = transform.dvalue_dpos().map(f64::abs);
@@ -75,21 +87,36 @@ pub fn record_plot<R>(
         RecordedPlot {
             name: name.into(),
             rect: shown.response.rect,
+            // egui_plot allocates the axes below the data area last, so the ui's extent ends
+            // with the x axis' title.
+            bottom: ui.min_rect().bottom().max(shown.response.rect.bottom()),
+            clip: ui.clip_rect(),
             axes: Some([axis(x, 0, x_per_pt), axis(y, 1, y_per_pt)]),
         },
     );
 }
 
-/// Notes a drawing without axes (the car view) for [`drawn_plots`].
-pub fn record_drawing(ctx: &egui::Context, name: impl Into<String>, rect: egui::Rect) {
+/// Notes a drawing without axes (the car view) drawn in `ui` for [`drawn_plots`].
+pub fn record_drawing(ui: &egui::Ui, name: impl Into<String>, rect: egui::Rect) {
     record(
-        ctx,
+        ui.ctx(),
         RecordedPlot {
             name: name.into(),
             rect,
+            bottom: rect.bottom(),
+            clip: ui.clip_rect(),
             axes: None,
         },
     );
+}
+
+/// The prefix of a table's name in [`drawn_plots`]: `table modes shapes`.
+pub const TABLE_PREFIX: &str = "table ";
+
+/// Notes a table (an `egui::Grid`) for [`drawn_plots`] as `table NAME`: its rect ends with
+/// its last row.
+pub fn record_table(ui: &egui::Ui, name: &str, rect: egui::Rect) {
+    record_drawing(ui, format!("{TABLE_PREFIX}{name}"), rect);
 }
 
 fn record(ctx: &egui::Context, plot: RecordedPlot) {
@@ -120,6 +147,8 @@ pub fn drawn_plots(ctx: &egui::Context) -> Vec<DrawnPlot> {
             DrawnPlot {
                 name: plot.name,
                 rect: plot.rect,
+                bottom: plot.bottom,
+                clip: plot.clip,
                 x_ticks,
                 y_ticks,
             }

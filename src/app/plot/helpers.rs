@@ -97,8 +97,9 @@ pub fn thinned_pairs(a: &[f64], b: &[f64], range: std::ops::Range<usize>) -> Vec
     (start..end).step_by(stride).map(|k| [a[k], b[k]]).collect()
 }
 
-/// A hover readout naming the curve and both coordinates in SI units, whatever the axes'
-/// display scales; `x_log10` undoes the `log10 f` of the FRF plots.
+/// A hover readout naming the curve and both coordinates in the units of the axes they are
+/// read against (mm and mm/s where the axes show mm and mm/s); `x_log10` undoes the `log10 f`
+/// of the FRF plots.
 pub fn hover_label(
     x_name: &'static str,
     x_scale: Scale,
@@ -118,7 +119,7 @@ pub fn hover_label(
         let x = if x_log10 {
             10f64.powf(point.x)
         } else {
-            x_scale.to_si(point.x)
+            point.x
         };
         let heading = if curve.is_empty() {
             String::new()
@@ -126,12 +127,19 @@ pub fn hover_label(
             format!("{curve}\n")
         };
         Some(format!(
-            "{heading}{x_name} = {} {}\n{y_name} = {} {}",
-            format_value(x),
-            x_scale.si_unit,
-            format_value(y_scale.to_si(point.y)),
-            y_scale.si_unit
+            "{heading}{x_name} = {}\n{y_name} = {}",
+            with_unit(x, &x_scale.unit()),
+            with_unit(point.y, &y_scale.unit())
         ))
+    }
+}
+
+/// A value as drawn with its unit (none for a ratio).
+pub fn with_unit(value: f64, unit: &str) -> String {
+    if unit.is_empty() {
+        format_value(value)
+    } else {
+        format!("{} {unit}", format_value(value))
     }
 }
 
@@ -145,10 +153,46 @@ pub fn hover_label(
 pub fn plot<'a>(id_salt: impl egui::AsIdSalt) -> Plot<'a> {
     Plot::new(id_salt)
         .allow_scroll(false)
+        // A vertical swipe scrolls the view (see `swipe_scrolls`): the plot pans only along x.
+        .allow_drag([true, false])
         .x_grid_spacer(grid_x)
         .y_grid_spacer(grid_y)
         .x_axis_formatter(tick_label)
         .y_axis_formatter(tick_label)
+}
+
+/// Whether `response` is being dragged by a finger mostly up or down: a swipe that scrolls the
+/// view rather than moving the time cursor or panning the plot. A tap or a drag along the
+/// plot is not one, nor anything done with a mouse; a finger that has not moved yet is (the
+/// plot's drag starts at the touch, before its direction is known).
+pub fn is_vertical_swipe(response: &egui::Response) -> bool {
+    // The frame that lifts the finger still reports the drag, with the touch already gone.
+    let by_finger = response.ctx.input(|input| {
+        input.any_touches()
+            || input.events.iter().any(|event| {
+                matches!(
+                    event,
+                    egui::Event::Touch {
+                        phase: egui::TouchPhase::End | egui::TouchPhase::Cancel,
+                        ..
+                    }
+                )
+            })
+    });
+    response.dragged()
+        && by_finger
+        && response
+            .total_drag_delta()
+            .is_some_and(|moved| moved.y.abs() >= moved.x.abs())
+}
+
+/// Scrolls the view `ui` is in by a vertical swipe over the plot of `response` (see
+/// [`is_vertical_swipe`]), as a swipe between the plots does.
+pub fn swipe_scrolls(ui: &egui::Ui, response: &egui::Response) {
+    if is_vertical_swipe(response) {
+        let moved = ui.input(|input| input.pointer.delta());
+        ui.scroll_with_delta(egui::vec2(0.0, moved.y));
+    }
 }
 
 /// How a legend entry's sample is drawn.
@@ -204,6 +248,19 @@ impl LegendEntry {
     }
 }
 
+/// The colour of a swatch.
+fn swatch_colour(swatch: Swatch) -> Color32 {
+    match swatch {
+        Swatch::Line { color, .. } | Swatch::Marker(color) | Swatch::Band(color) => color,
+    }
+}
+
+/// Whether a colour is too light to be seen on the light theme's background.
+fn is_pale(colour: Color32) -> bool {
+    let [r, g, b, _] = colour.to_srgba_unmultiplied();
+    u32::from(r) + u32::from(g) + u32::from(b) > 600
+}
+
 /// The legend as a wrapped row of samples and names above a plot: it never hides data, however
 /// many curves a sweep draws (egui_plot's legend sits inside the plot frame).
 pub fn legend_row(ui: &mut egui::Ui, entries: &[LegendEntry]) {
@@ -213,6 +270,11 @@ pub fn legend_row(ui: &mut egui::Ui, entries: &[LegendEntry]) {
             let (rect, _) = ui.allocate_exact_size(egui::vec2(22.0, 12.0), egui::Sense::hover());
             let painter = ui.painter();
             let (left, right) = (rect.left_center(), rect.right_center());
+            // A pale sample (the map's white lines) is drawn on dark, as over the map, so
+            // that the light theme does not hide it.
+            if is_pale(swatch_colour(entry.swatch)) && !ui.visuals().dark_mode {
+                painter.rect_filled(rect, 2.0, Color32::from_gray(70));
+            }
             match entry.swatch {
                 Swatch::Line {
                     color,

@@ -4,7 +4,7 @@
 use super::central_view::{CentralView, ViewContext, ViewInfo};
 use super::run::runs_csv;
 use crate::analysis::io::csv::{self, Column};
-use super::layout::{in_columns, plot_columns, plot_height};
+use super::layout::{in_columns, plot_columns, plot_height, scrolled_view};
 use super::run::{cursor_entry, longest_window_s, run_entries, Run, SweepPoint};
 use super::time_plot::{time_curve, TimePlot};
 use crate::app::car::playback::{sample_at, Playback, CURSOR_COLOR, CURSOR_NAME};
@@ -41,9 +41,11 @@ impl CentralView for ComfortView {
     /// Running a_v over time with its maximum and the shared time cursor marked; with a sweep,
     /// maximum a_v against the swept value.
     fn ui(&mut self, ui: &mut Ui, context: &mut ViewContext<'_, '_>) {
-        let runs = context.runs;
-        let cursor = &mut *context.cursor;
-        comfort_ui(ui, runs, context.sweep, cursor);
+        scrolled_view(ui, Self::INFO.key, |ui| {
+            let runs = context.runs;
+            let cursor = &mut *context.cursor;
+            comfort_ui(ui, runs, context.sweep, cursor);
+        });
     }
 }
 
@@ -89,8 +91,11 @@ fn comfort_ui(
     });
     entries.push(cursor_entry());
     legend_row(ui, &entries);
-    let count = if sweep.is_some() { 2 } else { 1 };
-    let height = plot_height(ui, count as f32 / plot_columns(ui) as f32);
+    let count: usize = if sweep.is_some() { 2 } else { 1 };
+    // Rows, not plots per column: one plot beside an empty cell still fills one row (the a_v
+    // plot alone had been given two rows' height, its time axis below the screen).
+    let rows = count.div_ceil(plot_columns(ui));
+    let height = plot_height(ui, rows as f32);
     let t_end = longest_window_s(runs).unwrap_or(0.0);
     let scale = Scale::pick(
         "m/s²",

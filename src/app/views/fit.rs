@@ -3,6 +3,7 @@
 //! with standard errors, residuals and the AIC choice; and *Use in the car*, which puts the
 //! fitted fractional Kelvin element into a suspension or a tire.
 
+use super::layout::{show_table, scrolled_view};
 use super::central_view::{CentralView, Chosen, ViewContext, ViewInfo};
 use crate::analysis::fit::car::{fit_for_car, CarElements, CarPosition};
 use crate::analysis::fit::data::{parse_measurement, pool, Measurement};
@@ -300,7 +301,7 @@ fn car_ui(ui: &mut Ui, position: &mut CarPosition, fitted: &Fitted) -> Option<Ve
 fn table_ui(ui: &mut Ui, fitted: &Fitted) {
     // The parameters last, one per line: the Zener element's four on one line ran past the
     // right edge at 1280 px.
-    egui::Grid::new("fit table").striped(true).show(ui, |ui| {
+    show_table(ui, "fit table", egui::Grid::new("fit table").striped(true), |ui| {
         for heading in [
             "model",
             "",
@@ -408,17 +409,19 @@ impl CentralView for FitView {
     };
 
     fn ui(&mut self, ui: &mut Ui, context: &mut ViewContext<'_, '_>) {
-        if let Some(values) = self.panel_ui(ui) {
-            let mut params = *context.params;
-            for &(id, value) in &values {
-                params.set(id, value);
+        scrolled_view(ui, Self::INFO.key, |ui| {
+            if let Some(values) = self.panel_ui(ui) {
+                let mut params = *context.params;
+                for &(id, value) in &values {
+                    params.set(id, value);
+                }
+                let source = self.source().unwrap_or_default();
+                context.chosen = Some(Chosen {
+                    params,
+                    message: Some(format!("The Kelvin element fitted to {source} is in the car")),
+                });
             }
-            let source = self.source().unwrap_or_default();
-            context.chosen = Some(Chosen {
-                params,
-                message: Some(format!("The Kelvin element fitted to {source} is in the car")),
-            });
-        }
+        });
     }
 
     fn csv(&self, _context: &mut ViewContext<'_, '_>) -> String {

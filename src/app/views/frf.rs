@@ -5,7 +5,7 @@ use super::central_view::{CentralView, ViewContext, ViewInfo};
 use super::run::runs_csv;
 use crate::analysis::io::csv::{self, Column};
 use super::channels::symbol;
-use super::layout::in_columns;
+use super::layout::{in_columns, show_table, scrolled_view};
 use super::run::{current_and_pinned, Run};
 use crate::analysis::frequency::frf::FrfEntry;
 use crate::analysis::frequency::modes::{mode_name, Mode};
@@ -116,199 +116,197 @@ impl CentralView for FrfView {
     /// |H| of the selected FRF entries on a logarithmic frequency axis, with the peaks, the
     /// natural frequencies and the road's frequencies marked, and the modes and peaks listed.
     fn ui(&mut self, ui: &mut Ui, context: &mut ViewContext<'_, '_>) {
-        let runs = context.runs;
-        ui.horizontal_wrapped(|ui| {
-            for (entry, shown) in FrfEntry::ALL.iter().zip(self.entries.iter_mut()) {
-                ui.checkbox(shown, entry.key()).on_hover_text(format!(
-                    "|H| of {} per unit {} road input ({})",
-                    symbol(entry.dof),
-                    ["front", "rear"][entry.wheel as usize],
-                    entry.unit()
-                ));
-            }
-            ui.separator();
-            ui.checkbox(&mut self.log_amplitude, "log |H|");
-            ui.separator();
-            ui.add_enabled(
-                difference_of(runs).is_some(),
-                egui::Checkbox::new(&mut self.difference, "Difference to the pinned run"),
-            )
-            .on_hover_text(
-                "|H − H_pinned| / |H| of the selected entries, in %, on a log scale (pin a run, \
-                 or switch on the viscous equivalent): where the two cars differ, in frequency. \
-                 The viscous equivalent's dips to zero at its matching frequency. Needs one \
-                 current run and the same frequency grid for both.",
-            );
-        });
-        let selected: Vec<usize> = (0..8).filter(|&i| self.entries[i]).collect();
-        if self.difference {
-            if let Some((current, pinned)) = difference_of(runs) {
-                difference_ui(ui, current, pinned, &selected);
-                return;
-            }
-        }
-        let live_runs = runs.iter().filter(|run| !run.ghost).count();
-        let primary = runs.iter().find(|run| !run.ghost);
-        let f_range = runs
-            .iter()
-            .filter_map(|run| {
-                let f = &run.analysis.frf.f_hz;
-                Some((*f.first()?, *f.last()?))
-            })
-            .reduce(|a, b| (a.0.min(b.0), a.1.max(b.1)))
-            .unwrap_or((0.1, 30.0));
-        let marks = runs_marks(runs, f_range.0, f_range.1);
-        let marker_color = ui.visuals().strong_text_color();
-        let log_y = self.log_amplitude;
-        let scale = if log_y {
-            Scale::si("")
-        } else {
-            Scale::pick(
-                "",
-                runs.iter()
-                    .flat_map(|run| {
-                        selected
-                            .iter()
-                            .map(|&entry| max_abs(&run.analysis.frf.amplitude(entry)))
-                    })
-                    .fold(0.0, f64::max),
-            )
-        };
-        let unit = frf_unit(&scale, &selected);
-        let y_title = if log_y {
-            format!("|H| ({}), log scale", frf_unit(&Scale::si(""), &selected))
-        } else {
-            format!("|H| ({unit})")
-        };
-        // Curves' names, colours and styles, once for the legend row and the plot.
-        let mut curves: Vec<(usize, usize, String, egui::Color32, LineStyle)> = Vec::new();
-        for (index, run) in runs.iter().enumerate() {
-            for (order, &entry) in selected.iter().enumerate() {
-                let key = FrfEntry::ALL[entry].key();
-                let name = if live_runs <= 1 && !run.ghost {
-                    key.clone()
-                } else {
-                    format!("{} · {key}", run.name)
-                };
-                let (color, style) = curve_look(live_runs, run, entry, order);
-                curves.push((index, entry, name, color, style));
-            }
-        }
-        let mut entries: Vec<LegendEntry> = curves
-            .iter()
-            .map(|(index, _, name, color, style)| LegendEntry {
-                name: name.clone(),
-                swatch: Swatch::Line {
-                    color: *color,
-                    width: runs[*index].width(),
-                    dashed: *style != LineStyle::Solid,
-                },
-            })
-            .collect();
-        if primary.is_some() {
-            entries.push(LegendEntry {
-                name: "FRF peaks".to_owned(),
-                swatch: Swatch::Marker(marker_color),
+        scrolled_view(ui, Self::INFO.key, |ui| {
+            let runs = context.runs;
+            ui.horizontal_wrapped(|ui| {
+                for (entry, shown) in FrfEntry::ALL.iter().zip(self.entries.iter_mut()) {
+                    ui.checkbox(shown, entry.key()).on_hover_text(format!(
+                        "|H| of {} per unit {} road input ({})",
+                        symbol(entry.dof),
+                        ["front", "rear"][entry.wheel as usize],
+                        entry.unit()
+                    ));
+                }
+                ui.separator();
+                ui.checkbox(&mut self.log_amplitude, "log |H|");
+                ui.separator();
+                ui.add_enabled(
+                    difference_of(runs).is_some(),
+                    egui::Checkbox::new(&mut self.difference, "Difference to the pinned run"),
+                )
+                .on_hover_text(
+                    "|H − H_pinned| / |H| of the selected entries, in %, on a log scale (pin a run, \
+                     or switch on the viscous equivalent): where the two cars differ, in frequency. \
+                     The viscous equivalent's dips to zero at its matching frequency. Needs one \
+                     current run and the same frequency grid for both.",
+                );
             });
-            entries.push(LegendEntry::dashed("natural frequencies f_n", GHOST_COLOR));
-        }
-        entries.extend(mark_entries(&marks));
-        legend_row(ui, &entries);
-        let to_y = move |amplitude: f64| {
-            if log_y {
-                amplitude.max(1e-300).log10()
-            } else {
-                scale.apply(amplitude)
-            }
-        };
-        let height = (ui.available_height() * 0.62).max(200.0);
-        let mut frf_plot = plot("frf")
-            .height(height)
-            .x_axis_label("f (Hz), logarithmic")
-            .y_axis_label(y_title)
-            .x_grid_spacer(log10_grid)
-            .x_axis_formatter(log10_tick_label)
-            .label_formatter(hover_label(
-                "f",
-                Scale::si("Hz"),
-                if log_y {
-                    "log10 |H|".to_owned()
-                } else {
-                    "|H|".to_owned()
-                },
-                scale,
-                true,
-            ));
-        if log_y {
-            frf_plot = frf_plot
-                .y_grid_spacer(log10_grid)
-                .y_axis_formatter(log10_tick_label);
-        }
-        let shown = frf_plot.show(ui, |plot_ui| {
-            draw_marks(plot_ui, &marks, true);
-            if let Some(run) = primary {
-                for mode in &run.analysis.modes {
-                    plot_ui.vline(
-                        VLine::new("natural frequencies f_n", mode.f_n_hz.log10())
-                            .color(GHOST_COLOR)
-                            .style(LineStyle::Dotted { spacing: 4.0 })
-                            .width(1.0),
-                    );
+            let selected: Vec<usize> = (0..8).filter(|&i| self.entries[i]).collect();
+            if self.difference {
+                if let Some((current, pinned)) = difference_of(runs) {
+                    difference_ui(ui, current, pinned, &selected);
+                    return;
                 }
             }
-            for (index, entry, name, color, style) in &curves {
-                let run = &runs[*index];
-                let amplitude = run.analysis.frf.amplitude(*entry);
-                let points: PlotPoints<'_> = run
-                    .analysis
-                    .frf
-                    .f_hz
-                    .iter()
-                    .zip(&amplitude)
-                    .map(|(&f, &h)| [f.log10(), to_y(h)])
-                    .collect();
-                plot_ui.line(
-                    Line::new(name.clone(), points)
-                        .color(*color)
-                        .style(*style)
-                        .width(run.width()),
-                );
+            let live_runs = runs.iter().filter(|run| !run.ghost).count();
+            let primary = runs.iter().find(|run| !run.ghost);
+            let f_range = runs
+                .iter()
+                .filter_map(|run| {
+                    let f = &run.analysis.frf.f_hz;
+                    Some((*f.first()?, *f.last()?))
+                })
+                .reduce(|a, b| (a.0.min(b.0), a.1.max(b.1)))
+                .unwrap_or((0.1, 30.0));
+            let marks = runs_marks(runs, f_range.0, f_range.1);
+            let marker_color = ui.visuals().strong_text_color();
+            let log_y = self.log_amplitude;
+            let scale = if log_y {
+                Scale::si("")
+            } else {
+                Scale::pick(
+                    "",
+                    runs.iter()
+                        .flat_map(|run| {
+                            selected
+                                .iter()
+                                .map(|&entry| max_abs(&run.analysis.frf.amplitude(entry)))
+                        })
+                        .fold(0.0, f64::max),
+                )
+            };
+            let unit = frf_unit(&scale, &selected);
+            let y_title = if log_y {
+                format!("|H| ({}), log scale", frf_unit(&Scale::si(""), &selected))
+            } else {
+                format!("|H| ({unit})")
+            };
+            // Curves' names, colours and styles, once for the legend row and the plot.
+            let mut curves: Vec<(usize, usize, String, egui::Color32, LineStyle)> = Vec::new();
+            for (index, run) in runs.iter().enumerate() {
+                for (order, &entry) in selected.iter().enumerate() {
+                    let key = FrfEntry::ALL[entry].key();
+                    let name = if live_runs <= 1 && !run.ghost {
+                        key.clone()
+                    } else {
+                        format!("{} · {key}", run.name)
+                    };
+                    let (color, style) = curve_look(live_runs, run, entry, order);
+                    curves.push((index, entry, name, color, style));
+                }
             }
+            let mut entries: Vec<LegendEntry> = curves
+                .iter()
+                .map(|(index, _, name, color, style)| LegendEntry {
+                    name: name.clone(),
+                    swatch: Swatch::Line {
+                        color: *color,
+                        width: runs[*index].width(),
+                        dashed: *style != LineStyle::Solid,
+                    },
+                })
+                .collect();
+            if primary.is_some() {
+                entries.push(LegendEntry {
+                    name: "FRF peaks".to_owned(),
+                    swatch: Swatch::Marker(marker_color),
+                });
+                entries.push(LegendEntry::dashed("natural frequencies f_n", GHOST_COLOR));
+            }
+            entries.extend(mark_entries(&marks));
+            legend_row(ui, &entries);
+            let to_y = move |amplitude: f64| {
+                if log_y {
+                    amplitude.max(1e-300).log10()
+                } else {
+                    scale.apply(amplitude)
+                }
+            };
+            let height = (ui.available_height() * 0.62).max(200.0);
+            let mut frf_plot = plot("frf")
+                .height(height)
+                .x_axis_label("f (Hz), logarithmic")
+                .y_axis_label(y_title)
+                .x_grid_spacer(log10_grid)
+                .x_axis_formatter(log10_tick_label)
+                .label_formatter(hover_label(
+                    "f",
+                    Scale::si("Hz"),
+                    if log_y {
+                        "log10 |H|".to_owned()
+                    } else {
+                        "|H|".to_owned()
+                    },
+                    scale,
+                    true,
+                ));
+            if log_y {
+                frf_plot = frf_plot
+                    .y_grid_spacer(log10_grid)
+                    .y_axis_formatter(log10_tick_label);
+            }
+            let shown = frf_plot.show(ui, |plot_ui| {
+                draw_marks(plot_ui, &marks, true);
+                if let Some(run) = primary {
+                    for mode in &run.analysis.modes {
+                        plot_ui.vline(
+                            VLine::new("natural frequencies f_n", mode.f_n_hz.log10())
+                                .color(GHOST_COLOR)
+                                .style(LineStyle::Dotted { spacing: 4.0 })
+                                .width(1.0),
+                        );
+                    }
+                }
+                for (index, entry, name, color, style) in &curves {
+                    let run = &runs[*index];
+                    let amplitude = run.analysis.frf.amplitude(*entry);
+                    let points: PlotPoints<'_> = run
+                        .analysis
+                        .frf
+                        .f_hz
+                        .iter()
+                        .zip(&amplitude)
+                        .map(|(&f, &h)| [f.log10(), to_y(h)])
+                        .collect();
+                    plot_ui.line(
+                        Line::new(name.clone(), points)
+                            .color(*color)
+                            .style(*style)
+                            .width(run.width()),
+                    );
+                }
+                if let Some(run) = primary {
+                    let peaks: PlotPoints<'_> = selected
+                        .iter()
+                        .filter_map(|&entry| run.analysis.frf_peaks.get(entry))
+                        .flatten()
+                        .map(|peak| [peak.f_hz.log10(), to_y(peak.amplitude)])
+                        .collect();
+                    plot_ui.points(
+                        Points::new("FRF peaks", peaks)
+                            .shape(MarkerShape::Circle)
+                            .radius(4.0)
+                            .color(marker_color)
+                            .filled(false),
+                    );
+                }
+            });
+            let y_kind = if log_y {
+                AxisKind::Log10
+            } else {
+                AxisKind::Decimal
+            };
+            record_plot(ui, "frf", &shown, AxisKind::Log10, y_kind);
             if let Some(run) = primary {
-                let peaks: PlotPoints<'_> = selected
-                    .iter()
-                    .filter_map(|&entry| run.analysis.frf_peaks.get(entry))
-                    .flatten()
-                    .map(|peak| [peak.f_hz.log10(), to_y(peak.amplitude)])
-                    .collect();
-                plot_ui.points(
-                    Points::new("FRF peaks", peaks)
-                        .shape(MarkerShape::Circle)
-                        .radius(4.0)
-                        .color(marker_color)
-                        .filled(false),
-                );
+                in_columns(ui, 2, |column, index| {
+                    if index == 0 {
+                        modes_table(column, run.analysis, &run.name);
+                    } else {
+                        peaks_table(column, run.analysis, &selected);
+                    }
+                });
             }
         });
-        let y_kind = if log_y {
-            AxisKind::Log10
-        } else {
-            AxisKind::Decimal
-        };
-        record_plot(ui, "frf", &shown, AxisKind::Log10, y_kind);
-        if let Some(run) = primary {
-            egui::ScrollArea::vertical()
-                .id_salt("frf tables")
-                .show(ui, |ui| {
-                    in_columns(ui, 2, |column, index| {
-                        if index == 0 {
-                            modes_table(column, run.analysis, &run.name);
-                        } else {
-                            peaks_table(column, run.analysis, &selected);
-                        }
-                    });
-                });
-        }
     }
 }
 
@@ -420,7 +418,7 @@ pub fn settle_time_text(mode: &Mode) -> String {
 
 fn modes_table(ui: &mut Ui, analysis: &Analysis, run_name: &str) {
     ui.label(RichText::new(format!("Complex natural frequencies ({run_name})")).strong());
-    egui::Grid::new("modes").striped(true).show(ui, |ui| {
+    show_table(ui, "modes", egui::Grid::new("modes").striped(true), |ui| {
         for heading in ["mode", "f_n (Hz)", "f_d (Hz)", "ζ", "3/(ζω_n) (s)"] {
             ui.label(RichText::new(heading).strong());
         }
@@ -438,7 +436,7 @@ fn modes_table(ui: &mut Ui, analysis: &Analysis, run_name: &str) {
 
 fn peaks_table(ui: &mut Ui, analysis: &Analysis, selected: &[usize]) {
     ui.label(RichText::new("FRF peaks of the selected entries").strong());
-    egui::Grid::new("peaks").striped(true).show(ui, |ui| {
+    show_table(ui, "peaks", egui::Grid::new("peaks").striped(true), |ui| {
         for heading in ["entry", "f (Hz)", "|H|"] {
             ui.label(RichText::new(heading).strong());
         }

@@ -3,7 +3,7 @@
 //! the paper's Figure 2: the loops for varied k, c and α with their energies.
 
 use super::central_view::{CentralView, ViewContext, ViewInfo};
-use super::layout::plot_columns;
+use super::layout::{plot_columns, scrolled_view, show_table};
 use super::run::run_tag;
 use crate::analysis::damping::hysteresis::{HysteresisLoop, FIGURE_2_CASES};
 use crate::analysis::explore::{loop_of, GridJob};
@@ -175,15 +175,17 @@ impl CentralView for HysteresisView {
     /// The Figure 2 switch, then Figure 2 or the element set by hand (the element stands on
     /// its own: no run is drawn).
     fn ui(&mut self, ui: &mut Ui, context: &mut ViewContext<'_, '_>) {
-        ui.checkbox(
-            &mut self.figure_2,
-            "The paper's Figure 2: loops for varied k, c and α",
-        );
-        if self.figure_2 {
-            figure_2_ui(ui, context.grids);
-        } else {
-            self.single_ui(ui, context.grids);
-        }
+        scrolled_view(ui, Self::INFO.key, |ui| {
+            ui.checkbox(
+                &mut self.figure_2,
+                "The paper's Figure 2: loops for varied k, c and α",
+            );
+            if self.figure_2 {
+                figure_2_ui(ui, context.grids);
+            } else {
+                self.single_ui(ui, context.grids);
+            }
+        });
     }
 }
 
@@ -223,91 +225,88 @@ fn figure_2_loops(grids: &mut GridStore) -> Vec<Figure2Loop> {
         .iter()
         .zip(results)
         .map(|(&(varied, k, c, order), result)| Figure2Loop {
-        varied,
-        k,
-        c,
-        order,
-        result,
-    })
-    .collect()
+            varied,
+            k,
+            c,
+            order,
+            result,
+        })
+        .collect()
 }
 
 /// The three panels of Figure 2 and the table of loop energies against the closed form.
 fn figure_2_ui(ui: &mut Ui, grids: &mut GridStore) {
-        let loops = figure_2_loops(grids);
-        ui.label(format!(
+    let loops = figure_2_loops(grids);
+    ui.label(format!(
             "F = k y + c D^α y under y = Y sin(2πf t), f = {} Hz, Y = {} m; k = 1000 N/m, c = 100 N·s^α/m and α = 0.5 unless varied (the paper prints no values for its Figure 2).",
             format_value(FIGURE_2_FREQ_HZ),
             format_value(FIGURE_2_AMPLITUDE_M)
         ));
-        // Room below the plots for the table's 13 rows.
-        let height = (ui.available_height() - 340.0).max(180.0);
-        let panel = |column: &mut Ui, (varied, title): (&str, &str)| {
-            column.label(title);
-            let curves: Vec<(String, Vec<[f64; 2]>, egui::Color32)> = loops
-                .iter()
-                .filter(|case| case.varied == varied)
-                .zip(RUN_COLORS)
-                .filter_map(|(case, color)| {
-                    let found = case.result.as_ref().ok()?;
-                    Some((case.name(), found.points(), color))
-                })
-                .collect();
-            loop_plot(column, ("figure 2", varied), &curves, height);
-        };
-        // Three panels side by side, or stacked on a phone.
-        if plot_columns(ui) == 1 {
-            for item in FIGURE_2_PANELS {
-                panel(ui, item);
-            }
-        } else {
-            ui.columns(3, |columns| {
-                for (column, item) in columns.iter_mut().zip(FIGURE_2_PANELS) {
-                    panel(column, item);
-                }
-            });
+    // Room below the plots for the table's 13 rows.
+    let height = (ui.available_height() - 340.0).max(180.0);
+    let panel = |column: &mut Ui, (varied, title): (&str, &str)| {
+        column.label(title);
+        let curves: Vec<(String, Vec<[f64; 2]>, egui::Color32)> = loops
+            .iter()
+            .filter(|case| case.varied == varied)
+            .zip(RUN_COLORS)
+            .filter_map(|(case, color)| {
+                let found = case.result.as_ref().ok()?;
+                Some((case.name(), found.points(), color))
+            })
+            .collect();
+        loop_plot(column, ("figure 2", varied), &curves, height);
+    };
+    // Three panels side by side, or stacked on a phone.
+    if plot_columns(ui) == 1 {
+        for item in FIGURE_2_PANELS {
+            panel(ui, item);
         }
-        ui.label(RichText::new("Energy dissipated per cycle: loop area against the closed form π c ω^α sin(απ/2) Y²").strong());
-        egui::ScrollArea::vertical()
-            .id_salt("figure 2 table")
-            .show(ui, |ui| {
-                egui::Grid::new("figure 2 energies")
-                    .striped(true)
-                    .show(ui, |ui| {
-                        for heading in [
-                            "k (N/m)",
-                            "c (N·s^α/m)",
-                            "α",
-                            "loop area (J)",
-                            "closed form (J)",
-                            "relative difference",
-                        ] {
-                            ui.label(RichText::new(heading).strong());
-                        }
-                        ui.end_row();
-                        for case in loops.iter() {
-                            ui.label(format_value(case.k));
-                            ui.label(format_value(case.c));
-                            ui.label(format_value(case.order));
-                            match &case.result {
-                                Ok(found) => {
-                                    ui.label(format_value(found.energy_j));
-                                    ui.label(format_value(found.energy_closed_form_j));
-                                    ui.label(format!(
-                                        "{:.1e}",
-                                        (found.energy_j - found.energy_closed_form_j).abs()
-                                            / found.energy_closed_form_j.abs()
-                                    ));
-                                }
-                                Err(why) => {
-                                    ui.label(why);
-                                }
-                            }
-                            ui.end_row();
-                        }
-                    });
-            });
+    } else {
+        ui.columns(3, |columns| {
+            for (column, item) in columns.iter_mut().zip(FIGURE_2_PANELS) {
+                panel(column, item);
+            }
+        });
     }
+    let title =
+        "Energy dissipated per cycle: loop area against the closed form π c ω^α sin(απ/2) Y²";
+    ui.label(RichText::new(title).strong());
+    let grid = egui::Grid::new("figure 2 energies").striped(true);
+    show_table(ui, "figure 2 energies", grid, |ui| {
+        for heading in [
+            "k (N/m)",
+            "c (N·s^α/m)",
+            "α",
+            "loop area (J)",
+            "closed form (J)",
+            "relative difference",
+        ] {
+            ui.label(RichText::new(heading).strong());
+        }
+        ui.end_row();
+        for case in loops.iter() {
+            ui.label(format_value(case.k));
+            ui.label(format_value(case.c));
+            ui.label(format_value(case.order));
+            match &case.result {
+                Ok(found) => {
+                    ui.label(format_value(found.energy_j));
+                    ui.label(format_value(found.energy_closed_form_j));
+                    ui.label(format!(
+                        "{:.1e}",
+                        (found.energy_j - found.energy_closed_form_j).abs()
+                            / found.energy_closed_form_j.abs()
+                    ));
+                }
+                Err(why) => {
+                    ui.label(why);
+                }
+            }
+            ui.end_row();
+        }
+    });
+}
 
 impl HysteresisView {
     /// Controls, the loop plot and the loop energies of the element set by hand.
@@ -317,23 +316,29 @@ impl HysteresisView {
              derivative (as the paper does); the last of ten cycles is drawn.",
         );
         let settings = &mut self.settings;
-        // Two rows: a slider with its number and label is too wide to wrap as one item.
+        // Two rows: a slider with its number and label is too wide to wrap as one item. Every
+        // number has fixed decimals: egui's automatic ones follow the screen's pixel ratio, so
+        // the same value read "2.0" on one screen and "2.00" on another.
         ui.horizontal(|ui| {
             ui.add(
                 Slider::new(&mut settings.k_n_per_m, 0.0..=100_000.0)
                     .suffix(" N/m")
+                    .fixed_decimals(0)
                     .text("Stiffness k"),
             )
             .on_hover_text("Spring stiffness of the element");
             ui.add(
                 Slider::new(&mut settings.c, 0.0..=20_000.0)
                     .suffix(" N·s^α/m")
+                    .fixed_decimals(0)
                     .text("Damping c"),
             )
             .on_hover_text("Coefficient of the fractional damper");
             ui.add_enabled(
                 !settings.compare_orders,
-                Slider::new(&mut settings.order, 0.05..=1.0).text("Order α"),
+                Slider::new(&mut settings.order, 0.05..=1.0)
+                    .fixed_decimals(2)
+                    .text("Order α"),
             )
             .on_hover_text("Fractional order; α = 1 is a viscous damper");
         });
@@ -342,6 +347,7 @@ impl HysteresisView {
                 Slider::new(&mut settings.freq_hz, 0.1..=20.0)
                     .logarithmic(true)
                     .suffix(" Hz")
+                    .fixed_decimals(2)
                     .text("Frequency f"),
             )
             .on_hover_text("Frequency of the imposed displacement");
@@ -349,6 +355,7 @@ impl HysteresisView {
                 Slider::new(&mut settings.amplitude_m, 0.001..=0.2)
                     .logarithmic(true)
                     .suffix(" m")
+                    .fixed_decimals(3)
                     .text("Amplitude Y"),
             )
             .on_hover_text("Amplitude of the imposed displacement");

@@ -4,7 +4,7 @@
 use super::central_view::{CentralView, ViewContext, ViewInfo};
 use super::run::runs_csv;
 use crate::analysis::io::csv::{self, Column};
-use super::layout::in_columns;
+use super::layout::{in_columns, show_table};
 use super::run::{cursor_entry, exact_rms_cell, longest_window_s, Run};
 use super::time_plot::{time_curve, TimePlot};
 use crate::analysis::comfort::iso2631::{WeightedChannel, Weighting, COMFORT_SCALE};
@@ -55,7 +55,7 @@ impl CentralView for IsoView {
         // A vertical scroll keeps every plot full height under the car strip on a short window.
         // The plot row takes what the window leaves below the text and tables (about 260 pt).
         let height = (ui.available_height() - 260.0).clamp(200.0, 420.0);
-        egui::ScrollArea::vertical().show(ui, |ui| iso_ui_content(ui, runs, cursor, height));
+        egui::ScrollArea::vertical().id_salt("iso").show(ui, |ui| iso_ui_content(ui, runs, cursor, height));
     }
 }
 
@@ -225,9 +225,9 @@ fn weighting_curves() -> &'static [Vec<[f64; 2]>; 3] {
 fn evaluation_table(ui: &mut Ui, runs: &[Run<'_>]) {
     ui.label(RichText::new("Evaluation values").strong());
     let random = runs.iter().any(|run| run.analysis.random.is_some());
-    egui::Grid::new("iso evaluation")
+    show_table(ui, "iso evaluation", egui::Grid::new("iso evaluation")
         .striped(true)
-        .show(ui, |ui| {
+        , |ui| {
             let mut headings = vec!["run", "channel", "a_w RMS", "MTVV", "VDV", "crest"];
             if random {
                 headings.push("exact RMS (random road)");

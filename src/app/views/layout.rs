@@ -2,6 +2,7 @@
 //! labelled number fields of their settings rows, and a curve scaled to its axis.
 
 use crate::app::plot::axis::Scale;
+use crate::app::plot::drawn::record_table;
 use egui::Ui;
 
 /// Width of the central area below which the plots stack in one column, points (a phone held
@@ -62,7 +63,8 @@ pub fn plot_height(ui: &Ui, rows: f32) -> f32 {
     ((ui.available_height() - 22.0 * rows) / rows).max(130.0)
 }
 
-/// A labelled number field (the label is its accessible name).
+/// A labelled number field (the label is its accessible name), with two decimals: egui's
+/// automatic ones follow the screen's pixel ratio ("3.0 s" at ratio 2 for "3.00 s" at 1).
 pub fn labelled_drag(
     ui: &mut Ui,
     label: &str,
@@ -75,6 +77,7 @@ pub fn labelled_drag(
         egui::DragValue::new(value)
             .range(range)
             .speed(0.05)
+            .fixed_decimals(2)
             .suffix(suffix.to_owned()),
     )
     .labelled_by(label.id);
@@ -97,4 +100,32 @@ pub fn scale_y(points: &mut [[f64; 2]], scale: Scale) {
     for point in points {
         point[1] = scale.apply(point[1]);
     }
+}
+
+/// Shows `grid` with its rows from `rows` and records it as the table `name` (see
+/// [`record_table`]), so that the tests can tell whether its last row can be seen.
+pub fn show_table<R>(
+    ui: &mut Ui,
+    name: &str,
+    grid: egui::Grid,
+    rows: impl FnOnce(&mut Ui) -> R,
+) -> R {
+    let shown = grid.show(ui, rows);
+    record_table(ui, name, shown.response.rect);
+    shown.inner
+}
+
+/// The whole of a view in one vertical scroll area (its id from `id_salt`, the view's key):
+/// what does not fit the screen, a plot's time axis or a table's last rows, is reached by
+/// scrolling, with the wheel or a swipe.
+pub fn scrolled_view<R>(
+    ui: &mut Ui,
+    id_salt: impl egui::AsIdSalt,
+    content: impl FnOnce(&mut Ui) -> R,
+) -> R {
+    egui::ScrollArea::vertical()
+        .id_salt(id_salt)
+        .auto_shrink([false, true])
+        .show(ui, content)
+        .inner
 }

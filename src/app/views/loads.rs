@@ -4,7 +4,7 @@
 use super::central_view::{CentralView, ViewContext, ViewInfo};
 use super::run::runs_csv;
 use crate::analysis::io::csv;
-use super::layout::{in_columns, scale_y};
+use super::layout::{in_columns, scale_y, show_table};
 use super::run::{cursor_entry, exact_rms_cell, longest_window_s, run_entries, Run};
 use super::time_plot::{time_curve, TimePlot};
 use crate::analysis::response::derived::{static_tire_load_n, Derived};
@@ -51,7 +51,7 @@ impl CentralView for LoadsView {
         // A vertical scroll keeps every plot full height under the car strip on a short window.
         // Three plot rows share what the window leaves below the table (about 200 pt).
         let height = ((ui.available_height() - 200.0) / 3.0).clamp(180.0, 300.0);
-        egui::ScrollArea::vertical().show(ui, |ui| loads_ui_content(ui, runs, cursor, height));
+        egui::ScrollArea::vertical().id_salt("loads").show(ui, |ui| loads_ui_content(ui, runs, cursor, height));
     }
 }
 
@@ -252,7 +252,7 @@ fn frf_row(ui: &mut Ui, runs: &[Run<'_>], height: f32) {
 /// Peak and RMS of each output per run, against the static load; the exact RMS on the random
 /// road.
 fn table(ui: &mut Ui, runs: &[Run<'_>]) {
-    egui::Grid::new("loads table").striped(true).show(ui, |ui| {
+    show_table(ui, "loads table", egui::Grid::new("loads table").striped(true), |ui| {
         for heading in [
             "run",
             "output",

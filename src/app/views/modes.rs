@@ -6,7 +6,7 @@ use super::central_view::{CentralView, ViewContext, ViewInfo};
 use super::run::runs_csv;
 use crate::analysis::io::csv::Column;
 use super::frf::zeta_text;
-use super::layout::in_columns;
+use super::layout::{in_columns, show_table, scrolled_view};
 use crate::analysis::explore::{locus_roots, Axis, GridJob};
 use crate::analysis::frequency::modes::{mode_name, Mode};
 use crate::app::plot::axis::{AxisKind, Scale};
@@ -161,161 +161,163 @@ impl CentralView for ModesView {
     /// The view for the current run; the locus is asked of the compute worker and drawn as
     /// it arrives.
     fn ui(&mut self, ui: &mut Ui, context: &mut ViewContext<'_, '_>) {
-        let Some(current) = context.runs.iter().find(|run| !run.ghost) else {
-            return;
-        };
-        let params = current.analysis.params;
-        let modes = &current.analysis.modes;
-        ui.horizontal_wrapped(|ui| {
-            egui::ComboBox::from_label("Root locus against")
-                .selected_text(self.locus.title())
-                .show_ui(ui, |ui| {
-                    for choice in LocusKeys::choices() {
-                        let (from, to) = choice.range();
-                        let title = choice.title();
-                        ui.selectable_value(&mut self.locus, choice.clone(), title)
-                            .on_hover_text(format!(
-                                "Move {} from {} to {} with everything else fixed (--locus {})",
-                                choice.key(),
-                                format_value(from),
-                                format_value(to),
-                                choice.key()
-                            ));
-                    }
-                })
-                .response
-                .on_hover_text("The parameter the root locus varies, over its slider's range");
-            ui.separator();
-            egui::ComboBox::from_label("Mode shape")
-                .selected_text(
-                    modes
-                        .get(self.selected)
-                        .map_or("–", |mode| mode_name(mode.dominant)),
-                )
-                .show_ui(ui, |ui| {
-                    for (index, mode) in modes.iter().enumerate() {
-                        ui.selectable_value(
-                            &mut self.selected,
-                            index,
-                            format!(
-                                "{} ({} Hz)",
-                                mode_name(mode.dominant),
-                                format_value(mode.f_d_hz)
-                            ),
-                        );
-                    }
-                })
-                .response
-                .on_hover_text("Which mode to draw on the half car");
-            ui.checkbox(&mut self.animate, "Animate")
-                .on_hover_text("Let the mode shape oscillate (the shape is Re[φ e^{iωt}])");
-        });
-        let job = self.locus.job(&params);
-        let mut locus: Vec<LocusPoint> = Vec::new();
-        let mut progress = None;
-        if let Some(job) = &job {
-            context.grids.want(job);
-            if let (Some(values), GridJob::Locus { axis, .. }) = (context.grids.get(job), job) {
-                if !values.is_complete() {
-                    progress = Some(values.fraction_done());
-                }
-                locus = (0..axis.count)
-                    .filter_map(|i| Some((axis.value(i), locus_roots(values.point(i)?))))
-                    .collect();
-            }
-        }
-        let (from, to) = self.locus.range();
-        let symbol = self.locus.title();
-        let height = (ui.available_height() - 150.0).clamp(200.0, 520.0);
-        in_columns(ui, 2, |column, index| {
-            if index == 1 {
-                if let Some(mode) = modes.get(self.selected) {
-                    column.label(format!(
-                        "Shape of the {} mode: f_d = {} Hz, ζ = {} (body, axles and springs; deflections exaggerated)",
-                        mode_name(mode.dominant),
-                        format_value(mode.f_d_hz),
-                        zeta_text(mode)
-                    ));
-                    let time = if self.animate {
-                        column.ctx().request_repaint();
-                        column.input(|input| input.time)
-                    } else {
-                        0.0
-                    };
-                    draw_shape(column, &params, mode, time, height);
-                }
+        scrolled_view(ui, Self::INFO.key, |ui| {
+            let Some(current) = context.runs.iter().find(|run| !run.ghost) else {
                 return;
-            }
-            column.label(format!(
-                "Roots of det M(s) in the s-plane; the traces follow {symbol} from {} (open) to {} (filled), the large markers are the current roots{}",
-                format_value(from),
-                format_value(to),
-                if progress.is_some() { " (the locus is being computed)" } else { "" }
-            ));
-            let entries: Vec<LegendEntry> = Dof::ALL
-                .into_iter()
-                .filter(|&dof| modes.iter().any(|mode| mode.dominant == dof))
-                .map(|dof| LegendEntry::line(mode_name(dof), mode_color(dof)))
-                .collect();
-            legend_row(column, &entries);
-            let shown = plot("modes s-plane")
-                .height(height)
-                .x_axis_label("Re s (1/s)")
-                .y_axis_label("Im s / 2π = f_d (Hz)")
-                .label_formatter(hover_label(
-                    "Re s",
-                    Scale::si("1/s"),
-                    "f_d".to_owned(),
-                    Scale::si("Hz"),
-                    false,
-                ))
-                .show(column, |plot_ui| {
-                    for dof in Dof::ALL {
-                        let trace: Vec<[f64; 2]> = locus
-                            .iter()
-                            .flat_map(|(_, roots)| roots.iter().filter(|(_, d)| *d == dof))
-                            .map(|([re, im], _)| [*re, im / std::f64::consts::TAU])
-                            .collect();
-                        if trace.is_empty() {
-                            continue;
+            };
+            let params = current.analysis.params;
+            let modes = &current.analysis.modes;
+            ui.horizontal_wrapped(|ui| {
+                egui::ComboBox::from_label("Root locus against")
+                    .selected_text(self.locus.title())
+                    .show_ui(ui, |ui| {
+                        for choice in LocusKeys::choices() {
+                            let (from, to) = choice.range();
+                            let title = choice.title();
+                            ui.selectable_value(&mut self.locus, choice.clone(), title)
+                                .on_hover_text(format!(
+                                    "Move {} from {} to {} with everything else fixed (--locus {})",
+                                    choice.key(),
+                                    format_value(from),
+                                    format_value(to),
+                                    choice.key()
+                                ));
                         }
-                        // One legend entry per mode: its trace, ends and current root share
-                        // the name.
-                        let color = mode_color(dof);
-                        let name = mode_name(dof);
-                        plot_ui
-                            .line(Line::new(name, trace.clone()).color(color.gamma_multiply(0.5)));
-                        if let (Some(first), Some(last)) = (trace.first(), trace.last()) {
-                            plot_ui.points(
-                                Points::new(name, vec![*first])
-                                    .color(color)
-                                    .filled(false)
-                                    .radius(4.0),
+                    })
+                    .response
+                    .on_hover_text("The parameter the root locus varies, over its slider's range");
+                ui.separator();
+                egui::ComboBox::from_label("Mode shape")
+                    .selected_text(
+                        modes
+                            .get(self.selected)
+                            .map_or("–", |mode| mode_name(mode.dominant)),
+                    )
+                    .show_ui(ui, |ui| {
+                        for (index, mode) in modes.iter().enumerate() {
+                            ui.selectable_value(
+                                &mut self.selected,
+                                index,
+                                format!(
+                                    "{} ({} Hz)",
+                                    mode_name(mode.dominant),
+                                    format_value(mode.f_d_hz)
+                                ),
                             );
-                            plot_ui.points(Points::new(name, vec![*last]).color(color).radius(4.0));
                         }
+                    })
+                    .response
+                    .on_hover_text("Which mode to draw on the half car");
+                ui.checkbox(&mut self.animate, "Animate")
+                    .on_hover_text("Let the mode shape oscillate (the shape is Re[φ e^{iωt}])");
+            });
+            let job = self.locus.job(&params);
+            let mut locus: Vec<LocusPoint> = Vec::new();
+            let mut progress = None;
+            if let Some(job) = &job {
+                context.grids.want(job);
+                if let (Some(values), GridJob::Locus { axis, .. }) = (context.grids.get(job), job) {
+                    if !values.is_complete() {
+                        progress = Some(values.fraction_done());
                     }
-                    for mode in modes {
-                        plot_ui.points(
-                            Points::new(mode_name(mode.dominant), vec![[mode.s[0], mode.f_d_hz]])
-                                .color(mode_color(mode.dominant))
-                                .shape(MarkerShape::Diamond)
-                                .radius(7.0),
-                        );
+                    locus = (0..axis.count)
+                        .filter_map(|i| Some((axis.value(i), locus_roots(values.point(i)?))))
+                        .collect();
+                }
+            }
+            let (from, to) = self.locus.range();
+            let symbol = self.locus.title();
+            let height = (ui.available_height() - 150.0).clamp(200.0, 520.0);
+            in_columns(ui, 2, |column, index| {
+                if index == 1 {
+                    if let Some(mode) = modes.get(self.selected) {
+                        column.label(format!(
+                            "Shape of the {} mode: f_d = {} Hz, ζ = {} (body, axles and springs; deflections exaggerated)",
+                            mode_name(mode.dominant),
+                            format_value(mode.f_d_hz),
+                            zeta_text(mode)
+                        ));
+                        let time = if self.animate {
+                            column.ctx().request_repaint();
+                            column.input(|input| input.time)
+                        } else {
+                            0.0
+                        };
+                        draw_shape(column, &params, mode, time, height);
                     }
-                });
-            record_plot(
-                column,
-                "modes s-plane",
-                &shown,
-                AxisKind::Decimal,
-                AxisKind::Decimal,
-            );
+                    return;
+                }
+                column.label(format!(
+                    "Roots of det M(s) in the s-plane; the traces follow {symbol} from {} (open) to {} (filled), the large markers are the current roots{}",
+                    format_value(from),
+                    format_value(to),
+                    if progress.is_some() { " (the locus is being computed)" } else { "" }
+                ));
+                let entries: Vec<LegendEntry> = Dof::ALL
+                    .into_iter()
+                    .filter(|&dof| modes.iter().any(|mode| mode.dominant == dof))
+                    .map(|dof| LegendEntry::line(mode_name(dof), mode_color(dof)))
+                    .collect();
+                legend_row(column, &entries);
+                let shown = plot("modes s-plane")
+                    .height(height)
+                    .x_axis_label("Re s (1/s)")
+                    .y_axis_label("Im s / 2π = f_d (Hz)")
+                    .label_formatter(hover_label(
+                        "Re s",
+                        Scale::si("1/s"),
+                        "f_d".to_owned(),
+                        Scale::si("Hz"),
+                        false,
+                    ))
+                    .show(column, |plot_ui| {
+                        for dof in Dof::ALL {
+                            let trace: Vec<[f64; 2]> = locus
+                                .iter()
+                                .flat_map(|(_, roots)| roots.iter().filter(|(_, d)| *d == dof))
+                                .map(|([re, im], _)| [*re, im / std::f64::consts::TAU])
+                                .collect();
+                            if trace.is_empty() {
+                                continue;
+                            }
+                            // One legend entry per mode: its trace, ends and current root share
+                            // the name.
+                            let color = mode_color(dof);
+                            let name = mode_name(dof);
+                            plot_ui
+                                .line(Line::new(name, trace.clone()).color(color.gamma_multiply(0.5)));
+                            if let (Some(first), Some(last)) = (trace.first(), trace.last()) {
+                                plot_ui.points(
+                                    Points::new(name, vec![*first])
+                                        .color(color)
+                                        .filled(false)
+                                        .radius(4.0),
+                                );
+                                plot_ui.points(Points::new(name, vec![*last]).color(color).radius(4.0));
+                            }
+                        }
+                        for mode in modes {
+                            plot_ui.points(
+                                Points::new(mode_name(mode.dominant), vec![[mode.s[0], mode.f_d_hz]])
+                                    .color(mode_color(mode.dominant))
+                                    .shape(MarkerShape::Diamond)
+                                    .radius(7.0),
+                            );
+                        }
+                    });
+                record_plot(
+                    column,
+                    "modes s-plane",
+                    &shown,
+                    AxisKind::Decimal,
+                    AxisKind::Decimal,
+                );
+            });
+            // A table wider than a phone scrolls sideways instead of widening the view.
+            egui::ScrollArea::horizontal()
+                .id_salt("modes table scroll")
+                .show(ui, |ui| modes_table(ui, modes));
         });
-        // A table wider than a phone scrolls sideways instead of widening the view.
-        egui::ScrollArea::horizontal()
-            .id_salt("modes table scroll")
-            .show(ui, |ui| modes_table(ui, modes));
     }
 }
 
@@ -409,9 +411,9 @@ fn draw_shape(ui: &mut Ui, params: &Params, mode: &Mode, time: f64, height: f32)
 
 /// The modes with their shapes as magnitude and phase per degree of freedom.
 fn modes_table(ui: &mut Ui, modes: &[Mode]) {
-    egui::Grid::new("modes shapes")
+    show_table(ui, "modes shapes", egui::Grid::new("modes shapes")
         .striped(true)
-        .show(ui, |ui| {
+        , |ui| {
             for heading in [
                 "mode",
                 "f_n (Hz)",

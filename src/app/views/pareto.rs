@@ -4,7 +4,7 @@
 use super::central_view::{CentralView, ViewContext, ViewInfo};
 use super::design_files::designs_file;
 use super::contour::colour;
-use super::layout::{labelled_count, labelled_drag};
+use super::layout::{labelled_count, labelled_drag, scrolled_view};
 use crate::analysis::explore::{non_dominated, Axis, DesignSpace, GridJob, Metric};
 use crate::app::compute::grid_store::GridStore;
 use crate::app::plot::axis::{format_value, AxisKind, Scale};
@@ -424,9 +424,11 @@ impl CentralView for ParetoView {
     };
 
     fn ui(&mut self, ui: &mut Ui, context: &mut ViewContext<'_, '_>) {
-        if let Some(params) = self.trade_off_ui(ui, context.params, context.grids) {
-            context.choose(params);
-        }
+        scrolled_view(ui, Self::INFO.key, |ui| {
+            if let Some(params) = self.trade_off_ui(ui, context.params, context.grids) {
+                context.choose(params);
+            }
+        });
     }
 
     /// The batch file the CLI's `pareto` writes (see [`designs_file`]).

@@ -4,7 +4,7 @@
 //! single mass on one element that the CRONE argument starts from.
 
 use super::central_view::{CentralView, ViewContext, ViewInfo};
-use super::layout::{in_columns, labelled_count, labelled_drag};
+use super::layout::{in_columns, labelled_count, labelled_drag, scrolled_view};
 use crate::analysis::damping::load::{load_table, verdict, LoadCurve, LoadModel, LoadPoint};
 use crate::analysis::damping::sdof::Sdof;
 use crate::analysis::explore::{load_points, Axis, GridJob};
@@ -148,110 +148,112 @@ impl CentralView for PayloadView {
     }
 
     fn ui(&mut self, ui: &mut Ui, context: &mut ViewContext<'_, '_>) {
-        let Some(current) = context.runs.iter().find(|run| !run.ghost) else {
-            return;
-        };
-        let params = current.analysis.params;
-        self.controls_ui(ui);
-        let job = match self.job(&params) {
-            Ok(job) => job,
-            Err(message) => {
-                ui.colored_label(ui.visuals().error_fg_color, message);
+        scrolled_view(ui, Self::INFO.key, |ui| {
+            let Some(current) = context.runs.iter().find(|run| !run.ghost) else {
                 return;
-            }
-        };
-        context.grids.want(&job);
-        let GridJob::Load { payloads, .. } = &job else {
-            return;
-        };
-        let curves = match self.curves(&job, &params, context) {
-            Ok(curves) => curves,
-            Err(message) => {
-                ui.colored_label(ui.visuals().error_fg_color, message);
+            };
+            let params = current.analysis.params;
+            self.controls_ui(ui);
+            let job = match self.job(&params) {
+                Ok(job) => job,
+                Err(message) => {
+                    ui.colored_label(ui.visuals().error_fg_color, message);
+                    return;
+                }
+            };
+            context.grids.want(&job);
+            let GridJob::Load { payloads, .. } = &job else {
                 return;
-            }
-        };
-        let complete = curves[0].points.len() == payloads.count;
-        ui.label(if complete {
-            verdict(&curves)
-        } else {
-            "The load sweep is being computed…".to_owned()
-        });
-        legend_row(
-            ui,
-            &LoadModel::ALL.map(|model| match model {
-                LoadModel::Fractional => LegendEntry::line(model.label(), model_color(model)),
-                _ => LegendEntry::dashed(model.label(), model_color(model)),
-            }),
-        );
-        // Three rows of plots (two of the sweep, one of the single mass) share the height.
-        let height = ((ui.available_height() - 330.0) / 3.0).clamp(120.0, 300.0);
-        type Quantity = fn(&LoadPoint) -> Option<f64>;
-        let panels: [(&str, &str, Quantity, Option<Quantity>); 4] = [
-            (
-                "Damping ratio ζ: bounce (and pitch, thinner)",
-                "ζ",
-                |p| p.bounce_zeta,
-                Some(|p| p.pitch_zeta),
-            ),
-            (
-                "Natural frequency f_n: bounce (and pitch, thinner)",
-                "f_n (Hz)",
-                |p| p.bounce_fn_hz,
-                Some(|p| p.pitch_fn_hz),
-            ),
-            (
-                "Bounce peak of |zc/z01|",
-                "|zc/z01| (m/m)",
-                |p| p.bounce_peak,
-                None,
-            ),
-            (
-                "Over the bump: max |zc| per unit bump height",
-                "max |zc| / |h| (m/m)",
-                |p| p.bump_overshoot,
-                None,
-            ),
-        ];
-        in_columns(ui, panels.len(), |column, index| {
-            let (title, y_label, main, thin) = panels[index];
-            column.label(title);
-            let id = format!("payload plot {index}");
-            let shown = plot(id.as_str())
-                .height(height)
-                .x_axis_label("payload (kg)")
-                .y_axis_label(y_label)
-                .show(column, |plot_ui| {
-                    for curve in &curves {
-                        let series = |quantity: Quantity| -> Vec<[f64; 2]> {
-                            curve
-                                .points
-                                .iter()
-                                .filter_map(|p| Some([p.payload_kg, quantity(p)?]))
-                                .collect()
-                        };
-                        let color = model_color(curve.model);
-                        let style = model_style(curve.model);
-                        plot_ui.line(
-                            Line::new(curve.model.label(), series(main))
-                                .color(color)
-                                .style(style)
-                                .width(2.0),
-                        );
-                        if let Some(thin) = thin {
+            };
+            let curves = match self.curves(&job, &params, context) {
+                Ok(curves) => curves,
+                Err(message) => {
+                    ui.colored_label(ui.visuals().error_fg_color, message);
+                    return;
+                }
+            };
+            let complete = curves[0].points.len() == payloads.count;
+            ui.label(if complete {
+                verdict(&curves)
+            } else {
+                "The load sweep is being computed…".to_owned()
+            });
+            legend_row(
+                ui,
+                &LoadModel::ALL.map(|model| match model {
+                    LoadModel::Fractional => LegendEntry::line(model.label(), model_color(model)),
+                    _ => LegendEntry::dashed(model.label(), model_color(model)),
+                }),
+            );
+            // Three rows of plots (two of the sweep, one of the single mass) share the height.
+            let height = ((ui.available_height() - 330.0) / 3.0).clamp(120.0, 300.0);
+            type Quantity = fn(&LoadPoint) -> Option<f64>;
+            let panels: [(&str, &str, Quantity, Option<Quantity>); 4] = [
+                (
+                    "Damping ratio ζ: bounce (and pitch, thinner)",
+                    "ζ",
+                    |p| p.bounce_zeta,
+                    Some(|p| p.pitch_zeta),
+                ),
+                (
+                    "Natural frequency f_n: bounce (and pitch, thinner)",
+                    "f_n (Hz)",
+                    |p| p.bounce_fn_hz,
+                    Some(|p| p.pitch_fn_hz),
+                ),
+                (
+                    "Bounce peak of |zc/z01|",
+                    "|zc/z01| (m/m)",
+                    |p| p.bounce_peak,
+                    None,
+                ),
+                (
+                    "Over the bump: max |zc| per unit bump height",
+                    "max |zc| / |h| (m/m)",
+                    |p| p.bump_overshoot,
+                    None,
+                ),
+            ];
+            in_columns(ui, panels.len(), |column, index| {
+                let (title, y_label, main, thin) = panels[index];
+                column.label(title);
+                let id = format!("payload plot {index}");
+                let shown = plot(id.as_str())
+                    .height(height)
+                    .x_axis_label("payload (kg)")
+                    .y_axis_label(y_label)
+                    .show(column, |plot_ui| {
+                        for curve in &curves {
+                            let series = |quantity: Quantity| -> Vec<[f64; 2]> {
+                                curve
+                                    .points
+                                    .iter()
+                                    .filter_map(|p| Some([p.payload_kg, quantity(p)?]))
+                                    .collect()
+                            };
+                            let color = model_color(curve.model);
+                            let style = model_style(curve.model);
                             plot_ui.line(
-                                Line::new(format!("{} · pitch", curve.model.label()), series(thin))
-                                    .color(color.gamma_multiply(0.6))
+                                Line::new(curve.model.label(), series(main))
+                                    .color(color)
                                     .style(style)
-                                    .width(1.0),
+                                    .width(2.0),
                             );
+                            if let Some(thin) = thin {
+                                plot_ui.line(
+                                    Line::new(format!("{} · pitch", curve.model.label()), series(thin))
+                                        .color(color.gamma_multiply(0.6))
+                                        .style(style)
+                                        .width(1.0),
+                                );
+                            }
                         }
-                    }
-                });
-            record_plot(column, &id, &shown, AxisKind::Decimal, AxisKind::Decimal);
+                    });
+                record_plot(column, &id, &shown, AxisKind::Decimal, AxisKind::Decimal);
+            });
+            ui.separator();
+            single_mass_ui(ui, context, &params, height);
         });
-        ui.separator();
-        single_mass_ui(ui, context, &params, height);
     }
 }
 

@@ -172,7 +172,7 @@ impl CentralView for TimeView {
             ("transient", 0.0, self.transient_s.min(t_end)),
             ("long-term", 0.0, t_end),
         ];
-        egui::ScrollArea::vertical().show(ui, |ui| {
+        egui::ScrollArea::vertical().id_salt("time").show(ui, |ui| {
             for dof in Dof::ALL {
                 row_if_visible(ui, ("time row", dof as usize), |ui| {
                     let name = channel_name(dof, derivative);
@@ -261,7 +261,7 @@ fn difference_ui(
     );
     let height = plot_height(ui, 4.0);
     let windows = [("transient", transient_s.min(t_end)), ("long-term", t_end)];
-    egui::ScrollArea::vertical().show(ui, |ui| {
+    egui::ScrollArea::vertical().id_salt("time difference").show(ui, |ui| {
         for dof in Dof::ALL {
             row_if_visible(ui, ("time difference row", dof as usize), |ui| {
                 let first = first_sample(current.analysis, dof, derivative).max(first_sample(

@@ -1,6 +1,7 @@
 //! The paper's validation benchmark (§3.5, Figure 8): the 3-DOF free vibration through the same
 //! numerical inverse Laplace transform as the half car, against its analytic modal solution.
 
+use super::layout::scrolled_view;
 use super::central_view::{CentralView, ViewContext, ViewInfo};
 use crate::analysis::crosscheck::benchmark::BenchmarkResult;
 use crate::analysis::explore::GridJob;
@@ -73,79 +74,81 @@ impl CentralView for ValidationView {
     /// The three coordinates, numerical (lines) against exact (markers), and the maximum error
     /// (the benchmark stands on its own: no run is drawn).
     fn ui(&mut self, ui: &mut Ui, context: &mut ViewContext<'_, '_>) {
-        let Some(result) = benchmark_result(context.grids) else {
-            ui.label("The benchmark is being computed…");
-            return;
-        };
-        let result = &result;
-        ui.label(
-            "Free vibration of M x'' + K x = 0 with M = diag(1, 1, 2), K = [[2, −1, 0], [−1, 2, −1], \
-             [0, −1, 1]], x(0) = (1, 0, 0) m, x'(0) = 0: the numerical inverse Laplace transform the \
-             half car uses, against the analytic modal sum.",
-        );
-        ui.label(
-            RichText::new(format!(
-                "max |x − x_exact| = {:.1e} m over 0–{} s (Δt = {} s, all three coordinates)",
-                result.max_error, T_END_S, DT_S
-            ))
-            .strong(),
-        );
-        let height = ((ui.available_height() - 3.0 * 22.0) / 3.0).max(130.0);
-        for (index, (numerical, exact)) in result.numerical.iter().zip(&result.exact).enumerate() {
-            let name = format!("x{}", index + 1);
-            let color = RUN_COLORS[index];
-            ui.label(format!("Coordinate {name}"));
-            legend_row(
-                ui,
-                &[
-                    LegendEntry::line(format!("{name} numerical (inverse Laplace)"), color),
-                    LegendEntry {
-                        name: format!("{name} exact (modal sum)"),
-                        swatch: Swatch::Marker(marker_color(color)),
-                    },
-                ],
+        scrolled_view(ui, Self::INFO.key, |ui| {
+            let Some(result) = benchmark_result(context.grids) else {
+                ui.label("The benchmark is being computed…");
+                return;
+            };
+            let result = &result;
+            ui.label(
+                "Free vibration of M x'' + K x = 0 with M = diag(1, 1, 2), K = [[2, −1, 0], [−1, 2, −1], \
+                 [0, −1, 1]], x(0) = (1, 0, 0) m, x'(0) = 0: the numerical inverse Laplace transform the \
+                 half car uses, against the analytic modal sum.",
             );
-            let scale = Scale::pick("m", max_abs(numerical.iter().chain(exact)));
-            let shown = plot(("validation", index))
-                .height(height)
-                .x_axis_label("t (s)")
-                .y_axis_label(format!("{name} ({})", scale.unit()))
-                .label_formatter(hover_label("t", Scale::si("s"), name.clone(), scale, false))
-                .show(ui, |plot_ui| {
-                    plot_ui.line(
-                        Line::new(
-                            format!("{name} numerical (inverse Laplace)"),
-                            envelope(&result.t_s, numerical, 0.0, T_END_S, 0)
-                                .into_iter()
-                                .map(|[t, x]| [t, scale.apply(x)])
-                                .collect::<Vec<_>>(),
-                        )
-                        .color(color)
-                        .width(1.6),
-                    );
-                    let markers: Vec<[f64; 2]> = result
-                        .t_s
-                        .iter()
-                        .zip(exact)
-                        .step_by(MARKER_STRIDE)
-                        .map(|(&t, &x)| [t, scale.apply(x)])
-                        .collect();
-                    plot_ui.points(
-                        Points::new(format!("{name} exact (modal sum)"), markers)
-                            .shape(MarkerShape::Circle)
-                            .radius(2.0)
-                            .filled(false)
-                            .color(marker_color(color)),
-                    );
-                });
-            record_plot(
-                ui,
-                format!("validation {name}"),
-                &shown,
-                AxisKind::Decimal,
-                AxisKind::Decimal,
+            ui.label(
+                RichText::new(format!(
+                    "max |x − x_exact| = {:.1e} m over 0–{} s (Δt = {} s, all three coordinates)",
+                    result.max_error, T_END_S, DT_S
+                ))
+                .strong(),
             );
-        }
+            let height = ((ui.available_height() - 3.0 * 22.0) / 3.0).max(130.0);
+            for (index, (numerical, exact)) in result.numerical.iter().zip(&result.exact).enumerate() {
+                let name = format!("x{}", index + 1);
+                let color = RUN_COLORS[index];
+                ui.label(format!("Coordinate {name}"));
+                legend_row(
+                    ui,
+                    &[
+                        LegendEntry::line(format!("{name} numerical (inverse Laplace)"), color),
+                        LegendEntry {
+                            name: format!("{name} exact (modal sum)"),
+                            swatch: Swatch::Marker(marker_color(color)),
+                        },
+                    ],
+                );
+                let scale = Scale::pick("m", max_abs(numerical.iter().chain(exact)));
+                let shown = plot(("validation", index))
+                    .height(height)
+                    .x_axis_label("t (s)")
+                    .y_axis_label(format!("{name} ({})", scale.unit()))
+                    .label_formatter(hover_label("t", Scale::si("s"), name.clone(), scale, false))
+                    .show(ui, |plot_ui| {
+                        plot_ui.line(
+                            Line::new(
+                                format!("{name} numerical (inverse Laplace)"),
+                                envelope(&result.t_s, numerical, 0.0, T_END_S, 0)
+                                    .into_iter()
+                                    .map(|[t, x]| [t, scale.apply(x)])
+                                    .collect::<Vec<_>>(),
+                            )
+                            .color(color)
+                            .width(1.6),
+                        );
+                        let markers: Vec<[f64; 2]> = result
+                            .t_s
+                            .iter()
+                            .zip(exact)
+                            .step_by(MARKER_STRIDE)
+                            .map(|(&t, &x)| [t, scale.apply(x)])
+                            .collect();
+                        plot_ui.points(
+                            Points::new(format!("{name} exact (modal sum)"), markers)
+                                .shape(MarkerShape::Circle)
+                                .radius(2.0)
+                                .filled(false)
+                                .color(marker_color(color)),
+                        );
+                    });
+                record_plot(
+                    ui,
+                    format!("validation {name}"),
+                    &shown,
+                    AxisKind::Decimal,
+                    AxisKind::Decimal,
+                );
+            }
+        });
     }
 }
 
