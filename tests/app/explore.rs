@@ -2,7 +2,7 @@
 //! follow, its pixels are the core's, a click sets both parameters; the trade-off draws its
 //! designs and loads one on a click.
 
-use egui_kittest::kittest::Queryable as _;
+use egui_kittest::kittest::{by, Queryable as _};
 use egui_kittest::Harness;
 use fracride::app::{drawn_plots, FracrideApp, View};
 use fracride::Params;
@@ -97,10 +97,17 @@ fn a_click_on_a_map_sets_its_axes_parameters_without_recomputing_it() {
         .into_iter()
         .find(|plot| plot.name == "map")
         .expect("the map is drawn");
+    let tab_before = harness.get_by_label("Trade-off").rect();
     click(&mut harness, plot.rect.center());
     let params = *harness.state().params();
     assert!((params.alpha - 0.55).abs() < 0.05, "{}", params.alpha);
     assert!((params.h2 - 10_250.0).abs() < 1500.0, "{}", params.h2);
+    // Rounded to the sliders' precision: α to thousandths, h2 (logarithmic) to three digits.
+    assert_eq!(params.alpha, (params.alpha * 1000.0).round() / 1000.0);
+    assert_eq!(params.h2, (params.h2 / 100.0).round() * 100.0);
+    // The h2 field's text stays as wide as before: the side panel and the tabs stay put.
+    harness.run_steps(2);
+    assert_eq!(harness.get_by_label("Trade-off").rect(), tab_before);
     for _ in 0..3 {
         harness.run_steps(1);
         assert!(harness
@@ -195,4 +202,58 @@ fn the_trade_off_draws_its_front_and_a_click_loads_a_design() {
         .query_all_by_label_contains("Road profile set to random (ISO 8608) (was sinusoid (paper))")
         .next()
         .is_some());
+}
+
+#[test]
+fn the_map_names_its_metric_in_words_and_its_lines_in_a_legend() {
+    let mut harness = harness(View::Map);
+    harness.run_steps(2);
+    // The metric's box: its name the label, its choice the value.
+    assert!(harness
+        .query_all(by().predicate(|node| {
+            node.value().as_deref() == Some("body bounce amplitude |zc| (m), sinusoid")
+        }))
+        .next()
+        .is_some());
+    for text in [
+        "v/l = f_n: a mode's resonance ridge",
+        "l = (a+b)/n: rear input in phase, no pitch",
+        "l = (a+b)/(n+½): rear input in antiphase, no bounce",
+        "current parameters",
+    ] {
+        assert!(
+            harness.query_all_by_label_contains(text).next().is_some(),
+            "{text}"
+        );
+    }
+    assert!(harness.query_all_by_label("zc-amplitude").next().is_none());
+    // The lift-off contour is named where it is drawn.
+    harness
+        .state_mut()
+        .apply_link("view=map&map=speed-kmh:20:150:16,wavelength:0.5:20:16:log,tire-load1-ratio");
+    harness.run_steps(2);
+    assert!(harness
+        .query_all_by_label_contains("lift-off: dynamic tire load = static load")
+        .next()
+        .is_some());
+}
+
+#[test]
+fn on_the_random_road_the_map_says_the_wavelength_does_not_apply() {
+    let mut harness = harness(View::Map);
+    harness
+        .state_mut()
+        .apply_link("view=map&map=speed-kmh:20:150:8,wavelength:0.5:20:8:log,awz-rms");
+    harness.run_steps(2);
+    assert!(harness
+        .query_all_by_label_contains(
+            "Road wavelength (l) does not apply on the ISO 8608 random road"
+        )
+        .next()
+        .is_some());
+    // Nor do the sinusoid's lines.
+    assert!(harness
+        .query_all_by_label_contains("rear input in phase")
+        .next()
+        .is_none());
 }

@@ -104,7 +104,7 @@ fn param_slider(ui: &mut Ui, params: &mut Params, spec: &ParamSpec, refused: &mu
             ui,
             Id::unique(("parameter field", spec.key)),
             quantity.shown(stored),
-            quantity.unit(),
+            &quantity,
         );
         let name = ui.label(slider_label(spec)).on_hover_text(&help);
         slider.labelled_by(name.id);
@@ -113,7 +113,9 @@ fn param_slider(ui: &mut Ui, params: &mut Params, spec: &ParamSpec, refused: &mu
             .labelled_by(name.id)
             .on_hover_text(field_help(&help, &quantity));
         if dragged != quantity.shown(stored) {
-            let value = quantity.stored(dragged);
+            // To the slider's precision, as a value from a map is: the field shows no more
+            // digits than its slider resolves, and keeps its width.
+            let value = spec.round_to_slider(quantity.stored(dragged));
             if spec.valid.contains(value) {
                 set_checked(params, spec, value, refused);
             } else {
@@ -305,10 +307,12 @@ pub fn compare_ui(
         .on_hover_text("How many of the values below are overlaid");
     let spec = sweep.param.spec();
     let quantity = Quantity::of(spec);
-    ui.horizontal_wrapped(|ui| {
+    // Two values a row, each with its label: wrapped as one row, the fourth field (the third
+    // with a unit as long as km/h) was left alone on a line of its own.
+    egui::Grid::new("sweep values").show(ui, |ui| {
         for (i, value) in sweep.values.iter_mut().take(sweep.count).enumerate() {
             let label = ui.label(format!("Value {}", i + 1));
-            let field = number_field(ui, Id::unique(("sweep value", i)), *value, quantity.unit());
+            let field = number_field(ui, Id::unique(("sweep value", i)), *value, &quantity);
             field.response.labelled_by(label.id).on_hover_text(format!(
                 "Value {} of {}: type it and press Enter (Esc cancels); valid range {}.",
                 i + 1,
@@ -317,6 +321,9 @@ pub fn compare_ui(
             ));
             if let Some(text) = field.committed {
                 commit(&quantity, &text, refused, |typed| *value = typed);
+            }
+            if i % 2 == 1 {
+                ui.end_row();
             }
         }
     });

@@ -33,9 +33,12 @@ pub struct FieldEdit {
     pub committed: Option<String>,
 }
 
-/// A single-line field with `value` and its `unit` (drawn after the text, not part of it).
-/// Typing replaces the shown value (the field selects it when it gains the focus).
-pub fn number_field(ui: &mut Ui, id: Id, value: f64, unit: &str) -> FieldEdit {
+/// A single-line field with `value` of `quantity` and its unit (drawn after the text, not
+/// part of it). Typing replaces the shown value (the field selects it when it gains the
+/// focus). The field keeps room for the ends of its slider, so that a value set on the slider
+/// or from a map (rounded alike) does not widen it, and the side panel with it.
+pub fn number_field(ui: &mut Ui, id: Id, value: f64, quantity: &Quantity<'_>) -> FieldEdit {
+    let unit = quantity.unit();
     let typed_id = id.with("typed");
     let typed: Option<String> = ui.data(|data| data.get_temp(typed_id));
     let shown = short_number(value);
@@ -52,9 +55,14 @@ pub fn number_field(ui: &mut Ui, id: Id, value: f64, unit: &str) -> FieldEdit {
     } else {
         text_width(format!(" {unit}"))
     };
-    // Wide enough for the number shown or typed (a stiffness has six digits), with room for
-    // the cursor, so that no digit is hidden behind the unit.
-    let number_width = NUMBER_WIDTH.max(text_width(text.clone()) + FIELD_SLACK);
+    // Wide enough for the slider's ends and for the number shown or typed (a stiffness has
+    // six digits), with room for the cursor, so that no digit is hidden behind the unit.
+    let widest = quantity
+        .slider_ends()
+        .map(|end| text_width(short_number(end)))
+        .into_iter()
+        .fold(text_width(text.clone()), f32::max);
+    let number_width = NUMBER_WIDTH.max(widest + FIELD_SLACK);
     let mut edit = TextEdit::singleline(&mut text)
         .id(id)
         .char_limit(MAX_TYPED_CHARS)
@@ -136,6 +144,12 @@ impl<'a> Quantity<'a> {
         } else {
             self.spec.unit
         }
+    }
+
+    /// The ends of the slider as shown, rounded as a value set on it is.
+    pub fn slider_ends(&self) -> [f64; 2] {
+        let (low, high) = self.spec.slider;
+        [low, high].map(|end| self.shown(self.spec.round_to_slider(end)))
     }
 
     /// The shown number of a parameter value.

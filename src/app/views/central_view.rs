@@ -5,6 +5,7 @@ use super::run::{Run, SweepPoint};
 use crate::analysis::recompute::Analysis;
 use crate::app::car::playback::Playback;
 use crate::app::compute::grid_store::GridStore;
+use crate::model::params::PARAMS;
 use crate::Params;
 use egui::Ui;
 
@@ -92,9 +93,17 @@ pub struct Chosen {
 }
 
 impl ViewContext<'_, '_> {
-    /// Asks for the car a point of a map or a trade-off stands for. That point is computed on
-    /// its own road, so a change of road profile is said.
-    pub fn choose(&mut self, params: Params) {
+    /// Asks for the car a point of a map or a trade-off stands for, each value it changes
+    /// rounded to its slider's precision (so that a field shows no more digits than one set
+    /// by hand, and the side panel does not widen). That point is computed on its own road,
+    /// so a change of road profile is said.
+    pub fn choose(&mut self, mut params: Params) {
+        for spec in PARAMS {
+            let value = params.get(spec.id);
+            if value != self.params.get(spec.id) {
+                params.set(spec.id, spec.round_to_slider(value));
+            }
+        }
         let message = (params.road_profile != self.params.road_profile).then(|| {
             format!(
                 "Road profile set to {} (was {}): the values you clicked are computed on it",

@@ -5,81 +5,26 @@
 //! over it. A click or a drag sets both parameters, and every other view follows.
 
 use super::central_view::{CentralView, ViewContext, ViewInfo};
-use super::contour::contour_segments;
 use super::design_files::map_file;
-use super::heat_map::{colour_bar_ui, image_placement, pixel, texture, value_range, ColourScale};
-use super::layout::{labelled_count, labelled_drag};
+use super::heat_map::{colour_bar_ui, image_placement, texture, value_range, ColourScale};
+use super::layout::{labelled_count, labelled_drag, scrolled_view};
+use super::map_axis::AxisSettings;
+use super::map_overlays::{legend, overlays, Overlays};
 use crate::analysis::explore::{Axis, GridJob, MapSpec, Metric};
 use crate::analysis::recompute::Analysis;
 use crate::app::compute::grid_store::{GridStore, GridValues};
 use crate::app::plot::axis::{format_value, AxisKind};
 use crate::app::plot::drawn::record_plot;
-use crate::app::plot::helpers::{log10_grid, log10_tick_label, plot};
+use crate::app::plot::helpers::{is_vertical_swipe, legend_row, log10_grid, log10_tick_label, plot};
 use crate::model::params::{ParamId, Params, RoadProfile, PARAMS};
-use egui::{Color32, Ui};
-use egui_plot::{Line, PlotImage, PlotPoints, Points};
+use egui::Ui;
+use egui_plot::PlotImage;
 
 /// The most points per axis the view offers (a 512 × 512 map has 262 144 pixels).
 pub(super) const MAX_LINK_POINTS: usize = 512;
 
 /// Points on each axis of the coarse preview.
 const COARSE_POINTS: usize = 16;
-
-/// One axis' settings.
-#[derive(Clone, Debug, PartialEq)]
-pub struct AxisSettings {
-    /// The parameter on the axis.
-    pub key: ParamId,
-    /// First value, in the parameter's unit.
-    pub from: f64,
-    /// Last value.
-    pub to: f64,
-    /// Number of values.
-    pub points: usize,
-    /// Spaced evenly in log(value).
-    pub log: bool,
-}
-
-impl AxisSettings {
-    fn axis(&self, points: usize) -> Result<Axis, String> {
-        Axis::new(vec![self.key], self.from, self.to, points, self.log).map_err(|e| e.to_string())
-    }
-
-    /// The axis value as a plot coordinate: `log10(value)` on a log axis.
-    fn to_plot(&self, value: f64) -> f64 {
-        if self.log {
-            value.log10()
-        } else {
-            value
-        }
-    }
-
-    fn value_at_plot(&self, coordinate: f64) -> f64 {
-        if self.log {
-            10f64.powf(coordinate)
-        } else {
-            coordinate
-        }
-    }
-
-    fn title(&self) -> String {
-        let spec = self.key.spec();
-        let log = if self.log { ", logarithmic" } else { "" };
-        if spec.unit.is_empty() {
-            format!("{}{log}", spec.symbol)
-        } else {
-            format!("{} ({}){log}", spec.symbol, spec.unit)
-        }
-    }
-
-    /// Keeps the range inside the parameter's valid range after the key changed.
-    fn fit_to_key(&mut self) {
-        let spec = self.key.spec();
-        self.from = spec.slider.0;
-        self.to = spec.slider.1;
-        self.log = spec.logarithmic;
-    }
-}
 
 /// The map view's settings.
 #[derive(Clone, Debug, PartialEq)]
@@ -168,6 +113,7 @@ impl MapView {
         let values = grids.get(&full_job).expect("wanted above");
         let coarse_values = coarse.as_ref().and_then(|job| grids.get(job));
         ui.label(caption(&full, values));
+        legend_row(ui, &legend(&self.overlays(values), current));
         let chosen = self.plot_ui(ui, &full, values, coarse_values, params, current);
         chosen.map(|(x, y)| {
             let mut changed = *params;
@@ -181,32 +127,46 @@ impl MapView {
         ui.horizontal_wrapped(|ui| {
             let label = ui.label("Metric");
             egui::ComboBox::from_id_salt("map metric")
-                .selected_text(self.metric.spec().key)
+                .selected_text(metric_text(self.metric))
                 .show_ui(ui, |ui| {
                     for metric in Metric::ALL {
-                        let road = match metric.spec().road {
-                            RoadProfile::Random => "random road",
-                            _ => "sinusoid",
-                        };
-                        ui.selectable_value(&mut self.metric, metric, metric.spec().key)
-                            .on_hover_text(format!("{} — {road}", metric.title()));
+                        ui.selectable_value(&mut self.metric, metric, metric_text(metric))
+                            .on_hover_text(format!("CLI key: --metric {}", metric.spec().key));
                     }
                 })
                 .response
                 .labelled_by(label.id)
-                .on_hover_text("What each pixel shows: a steady-state value on the sinusoid, or an exact RMS on the ISO 8608 random road (its class from the Road controls)");
+                .on_hover_text(format!(
+                    "What each pixel shows: a steady-state value on the sinusoid, or an exact RMS on the ISO 8608 random road (its class from the Road controls); CLI key: --metric {}",
+                    self.metric.spec().key
+                ));
             ui.checkbox(&mut self.log_colour, "log colours")
                 .on_hover_text("Space the colours evenly in log(value): small and large values both readable");
             ui.checkbox(&mut self.contours, "contours")
                 .on_hover_text("Draw eight contour lines over the map");
         });
-        axis_settings_ui(ui, "x", &mut self.x);
-        axis_settings_ui(ui, "y", &mut self.y);
+        let road = self.metric.spec().road;
+        axis_settings_ui(ui, "x", &mut self.x, road);
+        axis_settings_ui(ui, "y", &mut self.y, road);
         if self.x.key == self.y.key {
             ui.colored_label(
                 ui.visuals().error_fg_color,
                 "x and y show the same parameter: choose another for one of them",
             );
+        }
+        for axis in [&self.x, &self.y] {
+            if !applies_on(axis.key, road) {
+                let spec = axis.key.spec();
+                ui.colored_label(
+                    ui.visuals().warn_fg_color,
+                    format!(
+                        "{} ({}) does not apply on the {}: the map is the same along it. Choose another parameter for that axis.",
+                        spec.label,
+                        spec.symbol,
+                        road_words(road)
+                    ),
+                );
+            }
         }
     }
 
@@ -266,7 +226,7 @@ impl MapView {
                     let (center, size) = image_placement(spec);
                     plot_ui.image(PlotImage::new("map", handle.id(), center, size));
                 }
-                self.overlays(plot_ui, map, values, params, current);
+                overlays(&self.overlays(values), plot_ui, map, values, params, current);
             });
             record_plot(ui, "map", &shown, x_kind, y_kind);
             let response = &shown.response;
@@ -276,7 +236,7 @@ impl MapView {
                 if let Some(text) = hover_text(map, values, x, y) {
                     response.clone().on_hover_text_at_pointer(text);
                 }
-                if response.clicked() || response.dragged() {
+                if response.clicked() || (response.dragged() && !is_vertical_swipe(response)) {
                     let x = x.clamp(self.x.from, self.x.to);
                     let y = y.clamp(self.y.from, self.y.to);
                     chosen = Some((x, y));
@@ -287,142 +247,19 @@ impl MapView {
         chosen
     }
 
-    /// The current point, the lines through it, and on a speed × wavelength map the resonance
-    /// curves `l = v / f_n` and the wheelbase lines `l = (a+b)/n`.
-    fn overlays(
-        &self,
-        plot_ui: &mut egui_plot::PlotUi<'_>,
-        map: &MapSpec,
-        values: &GridValues,
-        params: &Params,
-        current: Option<&Analysis>,
-    ) {
-        let (x_now, y_now) = (params.get(self.x.key), params.get(self.y.key));
-        let marker = [self.x.to_plot(x_now), self.y.to_plot(y_now)];
-        let speed_wavelength = [self.x.key, self.y.key].contains(&ParamId::SpeedKmh)
-            && [self.x.key, self.y.key].contains(&ParamId::Wavelength);
-        if speed_wavelength {
-            let speed_is_x = self.x.key == ParamId::SpeedKmh;
-            let (speed, wavelength) = if speed_is_x {
-                (&self.x, &self.y)
-            } else {
-                (&self.y, &self.x)
-            };
-            let point = |v_kmh: f64, l_m: f64| {
-                if speed_is_x {
-                    [speed.to_plot(v_kmh), wavelength.to_plot(l_m)]
-                } else {
-                    [wavelength.to_plot(l_m), speed.to_plot(v_kmh)]
-                }
-            };
-            if let Some(analysis) = current {
-                for mode in &analysis.modes {
-                    let name = format!(
-                        "v/l = f_n of {} ({:.2} Hz)",
-                        crate::analysis::frequency::modes::mode_name(mode.dominant),
-                        mode.f_n_hz
-                    );
-                    let curve: Vec<[f64; 2]> = (0..=64)
-                        .map(|k| speed.from + (speed.to - speed.from) * k as f64 / 64.0)
-                        .map(|v| (v, v / 3.6 / mode.f_n_hz))
-                        .filter(|&(_, l)| l >= wavelength.from && l <= wavelength.to)
-                        .map(|(v, l)| point(v, l))
-                        .collect();
-                    plot_ui.line(
-                        Line::new(name, PlotPoints::from(curve))
-                            .color(Color32::WHITE)
-                            .width(1.5),
-                    );
-                }
-            }
-            // Where the rear wheel meets the road the front one met (a+b) earlier: in phase
-            // at l = (a+b)/n (pitch is not excited), in antiphase at l = (a+b)/(n + ½)
-            // (bounce is not).
-            let wheelbase = params.a_m + params.b_m;
-            for half_steps in 1..=24 {
-                let n = half_steps as f64 / 2.0;
-                let l = wheelbase / n;
-                if l < wavelength.from || l > wavelength.to {
-                    continue;
-                }
-                let in_phase = half_steps % 2 == 0;
-                let (name, colour) = if in_phase {
-                    (
-                        "l = (a+b)/n: rear input in phase, no pitch",
-                        Color32::from_rgb(255, 140, 140),
-                    )
-                } else {
-                    (
-                        "l = (a+b)/(n+½): rear input in antiphase, no bounce",
-                        Color32::from_rgb(140, 200, 255),
-                    )
-                };
-                let line = vec![point(speed.from, l), point(speed.to, l)];
-                plot_ui.line(
-                    Line::new(name, PlotPoints::from(line))
-                        .color(colour)
-                        .style(egui_plot::LineStyle::dashed_loose()),
-                );
-            }
-        } else {
-            let vertical = vec![
-                [marker[0], self.y.to_plot(self.y.from)],
-                [marker[0], self.y.to_plot(self.y.to)],
-            ];
-            let horizontal = vec![
-                [self.x.to_plot(self.x.from), marker[1]],
-                [self.x.to_plot(self.x.to), marker[1]],
-            ];
-            for line in [vertical, horizontal] {
-                plot_ui.line(
-                    Line::new("current value", PlotPoints::from(line))
-                        .color(Color32::from_gray(220))
-                        .style(egui_plot::LineStyle::dashed_dense()),
-                );
-            }
-        }
-        if values.is_complete() {
-            let level_lines = self.contour_levels(values);
-            for (level, strong) in level_lines {
-                let segments = contour_segments(
-                    map.x.count,
-                    map.y.count,
-                    |ix, iy| pixel(values, map, ix, iy),
-                    level,
-                );
-                for [a, b] in segments {
-                    let to_plot = |p: [f64; 2]| {
-                        [
-                            self.x.to_plot(map.x.value_at(p[0])),
-                            self.y.to_plot(map.y.value_at(p[1])),
-                        ]
-                    };
-                    let colour = if strong {
-                        Color32::RED
-                    } else {
-                        Color32::from_white_alpha(160)
-                    };
-                    plot_ui.line(
-                        Line::new(
-                            format!("contour {}", format_value(level)),
-                            PlotPoints::from(vec![to_plot(a), to_plot(b)]),
-                        )
-                        .color(colour)
-                        .width(if strong { 2.5 } else { 1.0 }),
-                    );
-                }
-            }
-        }
-        plot_ui.points(
-            Points::new("current parameters", vec![marker])
-                .radius(6.0)
-                .color(Color32::from_rgb(255, 60, 200))
-                .shape(egui_plot::MarkerShape::Cross),
-        );
-    }
-
     /// The levels to draw: the metric's critical level (lift-off) always, eight more when
     /// contours are on.
+    /// What the overlays need to know of the settings, with the contour levels of `values`.
+    fn overlays(&self, values: &GridValues) -> Overlays<'_> {
+        Overlays {
+            x: &self.x,
+            y: &self.y,
+            metric: self.metric,
+            contours: self.contours,
+            levels: self.contour_levels(values),
+        }
+    }
+
     fn contour_levels(&self, values: &GridValues) -> Vec<(f64, bool)> {
         let mut levels: Vec<(f64, bool)> = self
             .metric
@@ -450,14 +287,42 @@ fn kind(log: bool) -> AxisKind {
     }
 }
 
-fn axis_settings_ui(ui: &mut Ui, name: &str, axis: &mut AxisSettings) {
+/// Whether parameter `key` changes the metric on `road`: the sinusoid's wavelength and
+/// amplitude do not on the random road, the bump's size on neither.
+fn applies_on(key: ParamId, road: RoadProfile) -> bool {
+    Params {
+        road_profile: road,
+        ..Params::default()
+    }
+    .is_used(key)
+}
+
+/// The road a metric is computed on, in words.
+fn road_words(road: RoadProfile) -> &'static str {
+    match road {
+        RoadProfile::Random => "ISO 8608 random road",
+        _ => "sinusoid",
+    }
+}
+
+/// A metric in words with its unit and its road.
+fn metric_text(metric: Metric) -> String {
+    format!("{}, {}", metric.title(), road_words(metric.spec().road))
+}
+
+/// The settings of one axis; only the parameters that apply on the metric's `road` are
+/// offered.
+fn axis_settings_ui(ui: &mut Ui, name: &str, axis: &mut AxisSettings, road: RoadProfile) {
     ui.horizontal_wrapped(|ui| {
         let label = ui.label(format!("{name}:"));
         let before = axis.key;
         egui::ComboBox::from_id_salt(format!("map {name} key"))
             .selected_text(axis.key.spec().symbol)
             .show_ui(ui, |ui| {
-                for spec in PARAMS.iter().filter(|spec| spec.valid.min.is_finite()) {
+                let offered = PARAMS
+                    .iter()
+                    .filter(|spec| spec.valid.min.is_finite() && applies_on(spec.id, road));
+                for spec in offered {
                     ui.selectable_value(
                         &mut axis.key,
                         spec.id,
@@ -524,7 +389,7 @@ fn hover_text(map: &MapSpec, values: &GridValues, x: f64, y: f64) -> Option<Stri
         "{}\n{}\n{} = {value}\n(click to set both)",
         axis_line(&map.x, ix),
         axis_line(&map.y, iy),
-        spec.key
+        spec.label
     ))
 }
 
@@ -559,9 +424,11 @@ impl CentralView for MapView {
     );
 
     fn ui(&mut self, ui: &mut Ui, context: &mut ViewContext<'_, '_>) {
-        if let Some(params) = self.map_ui(ui, context.params, context.current, context.grids) {
-            context.choose(params);
-        }
+        scrolled_view(ui, Self::INFO.key, |ui| {
+            if let Some(params) = self.map_ui(ui, context.params, context.current, context.grids) {
+                context.choose(params);
+            }
+        });
     }
 
     /// The batch file the CLI's `map` writes (see [`map_file`]).

@@ -1,7 +1,8 @@
 //! The map's settings in a link: `map=X,Y,METRIC[,log-colours][,contours]`, each axis
 //! `KEY:FROM:TO:N[:log]` (see the URL state).
 
-use super::map::{AxisSettings, MapView, MAX_LINK_POINTS};
+use super::map::{MapView, MAX_LINK_POINTS};
+use super::map_axis::AxisSettings;
 use crate::analysis::explore::{Axis, Metric};
 
 impl MapView {

@@ -15,7 +15,9 @@ mod contour;
 mod design_files;
 mod heat_map;
 mod layout;
+mod map_axis;
 mod map_link;
+mod map_overlays;
 mod run;
 mod time_plot;
 

@@ -324,6 +324,35 @@ impl ParamId {
     }
 }
 
+impl ParamSpec {
+    /// `value` rounded to what its slider resolves: three significant digits on a logarithmic
+    /// slider, about a thousandth of the slider's span (the nearest power of ten) on a linear
+    /// one; kept inside the valid range. A value picked on a map or a trade-off is set so,
+    /// so that its field shows as few digits as one set by hand (`10100`, not `10090.4`).
+    pub fn round_to_slider(&self, value: f64) -> f64 {
+        if !value.is_finite() || value == 0.0 {
+            return value;
+        }
+        let step_exponent = if self.logarithmic {
+            value.abs().log10().floor() - 2.0
+        } else {
+            ((self.slider.1 - self.slider.0).abs() / 1000.0)
+                .log10()
+                .round()
+        };
+        let step = 10f64.powf(step_exponent);
+        let rounded = (value / step).round() * step;
+        // Printed with the step's decimals, so that 0.548 is not 0.5480000000000001.
+        let decimals = (-step_exponent).max(0.0) as usize;
+        let rounded: f64 = format!("{rounded:.decimals$}").parse().unwrap_or(rounded);
+        if self.valid.contains(rounded) {
+            rounded
+        } else {
+            value
+        }
+    }
+}
+
 // Row `i` of the table describes the variant with discriminant `i`, and there is one row per
 // variant: `ParamId::spec` indexes the table, so a misordered or missing row must not compile.
 const _: () = {
@@ -360,6 +389,19 @@ mod tests {
             assert!(PARAMS[row + 1..].iter().all(|other| other.id != spec.id));
             assert!(PARAMS[row + 1..].iter().all(|other| other.key != spec.key));
         }
+    }
+
+    #[test]
+    fn a_value_rounded_to_its_slider_keeps_what_the_slider_resolves() {
+        // h2's slider is logarithmic: three significant digits.
+        assert_eq!(ParamId::H2.spec().round_to_slider(10_090.4), 10_100.0);
+        assert_eq!(ParamId::H2.spec().round_to_slider(123.456), 123.0);
+        // α's is linear over [0.05, 1]: thousandths.
+        assert_eq!(ParamId::Alpha.spec().round_to_slider(0.548_27), 0.548);
+        // The speed's over [5, 200] km/h: tenths, near a thousandth of the span.
+        assert_eq!(ParamId::SpeedKmh.spec().round_to_slider(87.345), 87.3);
+        // Rounding never leaves the valid range: α = 0.0002 stays, it would round to 0.
+        assert_eq!(ParamId::Alpha.spec().round_to_slider(0.0002), 0.0002);
     }
 
     #[test]
