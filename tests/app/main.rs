@@ -1,13 +1,15 @@
 //! The app's integration tests, headless (egui_kittest without a GPU), one test crate so that
 //! it compiles and links once: `kittest` drives the controls and views, `teaching` the URL
 //! state, the shared cursor, presets and guided experiments, `equivalent` the viscous
-//! comparison, `explore` the map and the trade-off, `fit` the Fit panel, `fonts` the font
+//! comparison, `details` the sweep's fields, the pixel ratio and the status line's height,
+//! `explore` the map and the trade-off, `fit` the Fit panel, `fonts` the font
 //! subsets' coverage, `scrolling` the views' scrolling, `study_start` a study without what
 //! came before, `undamped` a car without damping in words, `worker` the recomputes off the UI
 //! thread.
 
 #![cfg(feature = "app")]
 
+mod details;
 mod equivalent;
 mod explore;
 mod fit;

@@ -6,6 +6,7 @@ use crate::analysis::recompute::Analysis;
 use crate::app::car::playback::sample_at;
 use crate::app::plot::helpers::{format_value, RUN_COLORS};
 use crate::model::half_car::Dof;
+use crate::model::road::RoadSurface;
 use crate::Derivative;
 use egui::{Painter, Pos2, Rect, Shape, Stroke, Vec2};
 
@@ -23,8 +24,8 @@ const OVERHANG_M: f64 = 0.75;
 const ROAD_MARGIN_M: f64 = 1.2;
 /// Order from which a damper counts as viscous (drawn as a dashpot).
 pub const VISCOUS_ORDER: f64 = 1.0 - 1e-9;
-/// Width kept free for the legend at the view's left, points (on a view at least twice as
-/// wide; a narrower one draws the legend over the road).
+/// Width kept free for the legend at the view's left, points, with no road under it (on a
+/// view at least twice as wide; a narrower one puts the legend below the view).
 pub const LEGEND_WIDTH: f32 = 250.0;
 
 /// The car's state at one instant, m and rad, before exaggeration.
@@ -95,6 +96,9 @@ pub struct Scene {
     cm_x: f32,
     /// Screen y of the road's zero level.
     ground_y: f32,
+    /// Width of the legend's column at the left, points (0 without it): the road starts
+    /// right of it, so that its line never strikes through the legend's text.
+    legend_width: f32,
     exaggeration: f64,
     a_m: f64,
     b_m: f64,
@@ -196,6 +200,7 @@ impl Scene {
             x_left_m: 0.0,
             cm_x,
             ground_y: top + high_m as f32 * scale,
+            legend_width: legend,
             exaggeration,
             a_m,
             b_m,
@@ -255,6 +260,24 @@ impl Scene {
         )
     }
 
+    /// World x where the road starts: at the rect's left, or right of the legend's column.
+    fn road_start_m(&self) -> f64 {
+        self.x_left_m + f64::from(self.legend_width / self.scale)
+    }
+
+    /// The road's surface on screen, every 2 points from [`Scene::road_start_m`] to world x
+    /// `x_right_m`.
+    fn road_line(&self, surface: &RoadSurface, x_right_m: f64) -> Vec<Pos2> {
+        let step_m = 2.0 / f64::from(self.scale);
+        let mut road = Vec::new();
+        let mut x = self.road_start_m();
+        while x <= x_right_m + step_m {
+            road.push(self.to_screen(x, self.exaggeration * surface.height_m(x)));
+            x += step_m;
+        }
+        road
+    }
+
     /// The screen position of an axle at world x `x_m` with displacement `z_m`.
     fn axle(&self, x_m: f64, z_m: f64) -> Pos2 {
         self.to_screen(x_m, WHEEL_RADIUS_M + self.exaggeration * z_m)
@@ -279,13 +302,7 @@ impl Scene {
         // The road surface, scrolling under the car, with posts every metre to show the motion
         // on a flat stretch.
         let surface = &analysis.surface;
-        let step_m = 2.0 / f64::from(self.scale);
-        let mut road: Vec<Pos2> = Vec::new();
-        let mut x = self.x_left_m;
-        while x <= x_right_m + step_m {
-            road.push(self.to_screen(x, e * surface.height_m(x)));
-            x += step_m;
-        }
+        let road = self.road_line(surface, x_right_m);
         // The ground under the wavy surface: one mesh of vertical strips (a wavy outline is not
         // convex, and one shape per strip would cost more than the plots).
         let road_fill = visuals.widgets.inactive.bg_fill;
@@ -301,7 +318,7 @@ impl Scene {
         }
         painter.add(Shape::mesh(ground));
         painter.add(Shape::line(road, Stroke::new(2.0, ink)));
-        let mut post = self.x_left_m.ceil();
+        let mut post = self.road_start_m().ceil();
         while post <= x_right_m {
             let top = self.to_screen(post, e * surface.height_m(post));
             painter.line_segment([top, top + Vec2::new(0.0, 8.0)], thin);
@@ -471,6 +488,39 @@ pub fn damper(
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_road_starts_right_of_the_legend_in_a_short_strip() {
+        // A study's strip: short, so that the legend's lines reach down to the road.
+        let params = crate::Params::default();
+        let surface = RoadSurface::new(&params);
+        let rect = Rect::from_min_size(Pos2::new(20.0, 300.0), Vec2::new(900.0, 90.0));
+        for legend_inside in [true, false] {
+            let mut scene = Scene::new(rect, &params, &MotionRange::default(), 5.0, legend_inside);
+            scene.place(&CarState {
+                t_s: 1.0,
+                zc_m: 0.0,
+                theta_rad: 0.0,
+                z1_m: 0.0,
+                z2_m: 0.0,
+                z01_m: 0.0,
+                z02_m: 0.0,
+            });
+            let right_m = scene.x_left_m + f64::from(rect.width() / scene.scale);
+            let road = scene.road_line(&surface, right_m);
+            let first = road.first().expect("a road").x;
+            let legend_right = rect.left() + LEGEND_WIDTH;
+            if legend_inside {
+                assert!(first >= legend_right - 0.5, "the road starts at {first}");
+            } else {
+                assert!(
+                    (first - rect.left()).abs() < 0.5,
+                    "the road starts at {first}"
+                );
+            }
+            assert!(road.last().expect("a road").x >= rect.right() - 2.0);
+        }
+    }
 
     #[test]
     fn the_car_stays_inside_its_strip_at_the_largest_exaggeration() {

@@ -13,6 +13,9 @@ use crate::{ParamId, Params};
 use std::collections::VecDeque;
 use std::sync::Arc;
 
+/// Rows the status line keeps for its warnings below the summary, whether there are any.
+const WARNING_ROWS: f32 = 2.0;
+
 /// How many recent parameter sets of a run are looked at for a result to show meanwhile.
 const RECENT: usize = 16;
 
@@ -216,7 +219,8 @@ impl Results {
         }
     }
 
-    /// The status line: the current run's summary, then one line per kind of warning of the
+    /// The status line: the current run's summary, then, in [`WARNING_ROWS`] rows reserved
+    /// for them, one line per kind of warning of the
     /// runs drawn (`pinned` first, if drawn), the sweep values not computed, and whether some
     /// curves still show older parameters.
     pub fn status_ui(
@@ -237,6 +241,9 @@ impl Results {
                 summary
             };
             ui.add(egui::Label::new(summary).truncate());
+        } else {
+            // The summary's row, kept before the first result too.
+            ui.label("Computing the first result…");
         }
         // The warnings of what the views draw: the sweep values, or the current run.
         let runs: Vec<(String, Vec<status::Warning>)> = self
@@ -256,17 +263,11 @@ impl Results {
         };
         let catching_up = sweep.enabled && self.pending;
         let crash = self.engine.crash();
-        if self.current_error.is_none()
-            && crash.is_none()
-            && groups.is_empty()
-            && sweep_errors.is_empty()
-            && !catching_up
-        {
-            return;
-        }
-        // One line per kind, in at most three lines' height: however many runs warn, the views
-        // keep their space, and the details open on a click (scrolling within this area).
-        // A line is as tall as its toggle (the interaction height), not just its text.
+        // One line per kind in a space of two lines' height, always there: however many runs
+        // warn, and whether any does, the views keep their space (a second line had shrunk
+        // the car strip and moved the row below it); more kinds scroll, and the details open
+        // on a click. A line is as tall as its toggle (the interaction height), not just its
+        // text.
         let row = ui
             .spacing()
             .interact_size
@@ -275,8 +276,8 @@ impl Results {
             + ui.spacing().item_spacing.y;
         egui::ScrollArea::vertical()
             .id_salt("status warnings")
-            .max_height(3.0 * row)
-            .auto_shrink([false, true])
+            .max_height(WARNING_ROWS * row)
+            .auto_shrink([false, false])
             .show(ui, |ui| {
                 if let Some(crash) = crash {
                     status::expandable_line(

@@ -39,9 +39,10 @@ const MAX_WHEELBASE_LINES: usize = 12;
 /// - the random road: its ISO 8608 band (0.011–2.83 cycles/m times v), clipped to the range,
 ///   and the wheelbase-filter frequencies n·v/(a+b), where the rear wheel's input (the front's,
 ///   (a+b)/v later) is in phase with the front's: bounce is excited fully and pitch not at all;
-/// - the bump: its passing frequency v/L_b.
+/// - the bump: its passing frequency v/L_b, at the range's edge with its value when it lies
+///   beyond (the bump's main frequency, which a short bump or a fast car puts off the axis).
 ///
-/// A mark outside the range (or not finite) is left out.
+/// Any other mark outside the range (or not finite) is left out.
 pub fn road_marks(params: &Params, f_lo: f64, f_hi: f64) -> Vec<RoadMark> {
     let v = params.speed_mps();
     let inside = |f: f64| f.is_finite() && f >= f_lo && f <= f_hi;
@@ -93,10 +94,18 @@ pub fn road_marks(params: &Params, f_lo: f64, f_hi: f64) -> Vec<RoadMark> {
         }
         RoadProfile::Bump => {
             let f_hz = v / params.bump_length_m;
+            let name = format!("bump passing v/L_b = {} Hz", format_value(f_hz));
             if inside(f_hz) {
+                marks.push(RoadMark::Line { name, f_hz });
+            } else if f_hz.is_finite() && f_lo <= f_hi {
+                let (edge, side) = if f_hz > f_hi {
+                    (f_hi, "beyond the axis: marked at its end")
+                } else {
+                    (f_lo, "below the axis: marked at its start")
+                };
                 marks.push(RoadMark::Line {
-                    name: format!("bump passing v/L_b = {} Hz", format_value(f_hz)),
-                    f_hz,
+                    name: format!("{name} ({side})"),
+                    f_hz: edge,
                 });
             }
         }
@@ -258,5 +267,27 @@ mod tests {
         let lines = frequencies(&road_marks(&params, 0.0, 15.0));
         assert_eq!(lines.len(), 1);
         assert!((lines[0] - 6.4815).abs() < 1e-3, "{lines:?}");
+    }
+
+    #[test]
+    fn a_bump_frequency_beyond_the_axis_is_marked_at_its_edge_with_its_value() {
+        let params = Params {
+            road_profile: RoadProfile::Bump,
+            speed_kmh: 70.0,
+            bump_length_m: 1.0,
+            ..Params::default()
+        };
+        // 19.444 m/s over 1 m: 19.44 Hz, beyond a 10 Hz axis.
+        let marks = road_marks(&params, 0.0, 10.0);
+        assert_eq!(frequencies(&marks), [10.0]);
+        let RoadMark::Line { name, .. } = &marks[0] else {
+            panic!("{marks:?}");
+        };
+        assert!(
+            name.contains("19.44 Hz") && name.contains("beyond"),
+            "{name}"
+        );
+        // Below the axis' start: at the start.
+        assert_eq!(frequencies(&road_marks(&params, 25.0, 100.0)), [25.0]);
     }
 }

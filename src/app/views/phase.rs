@@ -12,7 +12,7 @@ use crate::app::car::playback::{sample_at, CURSOR_COLOR, CURSOR_NAME};
 use crate::app::plot::axis::{max_abs, AxisKind, Scale};
 use crate::app::plot::drawn::record_plot;
 use crate::app::plot::helpers::{
-    format_value, hover_label, legend_row, plot, thinned_pairs, LegendEntry, Swatch,
+    hover_label, legend_row, plot, thinned_pairs, with_unit, LegendEntry, Swatch,
 };
 use crate::model::half_car::Dof;
 use crate::Derivative;
@@ -56,8 +56,10 @@ impl CentralView for PhaseView {
             labelled_drag(ui, "Plot from t =", &mut self.from_s, 0.0..=3600.0, " s");
             ui.label("(raise it to see the steady-state orbit without the transient)");
         });
+        let dofs = Dof::ALL;
+        let scales = dofs.map(|dof| axis_scales(runs, dof, self.from_s));
         if let Some(run) = runs.iter().find(|run| !run.ghost) {
-            ui.label(cursor_state_label(run.analysis, cursor.time_s));
+            ui.label(cursor_state_label(run.analysis, cursor.time_s, &scales));
         }
         let mut entries = run_entries(runs);
         entries.push(LegendEntry {
@@ -66,30 +68,12 @@ impl CentralView for PhaseView {
         });
         legend_row(ui, &entries);
         let height = plot_height(ui, 2.0);
-        let dofs = [Dof::Bounce, Dof::Pitch, Dof::FrontAxle, Dof::RearAxle];
-        egui::ScrollArea::vertical().show(ui, |ui| {
+        egui::ScrollArea::vertical().id_salt("phase").show(ui, |ui| {
             in_columns(ui, dofs.len(), |column, index| {
                 let dof = dofs[index];
                 let x_name = channel_name(dof, Derivative::Displacement);
                 let y_name = channel_name(dof, Derivative::Velocity);
-                let drawn = |derivative| {
-                    runs.iter()
-                        .map(|run| {
-                            let series = run.analysis.response.series(dof, derivative);
-                            max_abs(
-                                series
-                                    .get(phase_start(run, dof, self.from_s)..)
-                                    .unwrap_or(&[]),
-                            )
-                        })
-                        .fold(0.0, f64::max)
-                };
-                let x_scale = Scale::pick(
-                    Derivative::Displacement.unit(dof),
-                    drawn(Derivative::Displacement),
-                );
-                let y_scale =
-                    Scale::pick(Derivative::Velocity.unit(dof), drawn(Derivative::Velocity));
+                let [x_scale, y_scale] = scales[index];
                 column.label(format!("{}: {y_name} against {x_name}", dof.label()));
                 let shown = plot(("phase", dof as usize))
                     .height(height)
@@ -153,12 +137,29 @@ impl CentralView for PhaseView {
     }
 }
 
-/// The state of the first run at the cursor, for the phase view's caption.
-fn cursor_state_label(analysis: &Analysis, time_s: f64) -> String {
+/// The display scales of the displacement and velocity axes of `dof`'s portrait: what every
+/// run draws from its first drawn sample on.
+fn axis_scales(runs: &[Run<'_>], dof: Dof, from_s: f64) -> [Scale; 2] {
+    [Derivative::Displacement, Derivative::Velocity].map(|derivative| {
+        let largest = runs
+            .iter()
+            .map(|run| {
+                let series = run.analysis.response.series(dof, derivative);
+                max_abs(series.get(phase_start(run, dof, from_s)..).unwrap_or(&[]))
+            })
+            .fold(0.0, f64::max);
+        Scale::pick(derivative.unit(dof), largest)
+    })
+}
+
+/// The state of the first run at the cursor, for the phase view's caption, in the units of
+/// the portraits' axes (`scales`, per degree of freedom in `Dof::ALL`'s order).
+fn cursor_state_label(analysis: &Analysis, time_s: f64, scales: &[[Scale; 2]; 4]) -> String {
     let response = &analysis.response;
     let parts: Vec<String> = Dof::ALL
         .into_iter()
-        .filter_map(|dof| {
+        .zip(scales)
+        .filter_map(|(dof, [x_scale, v_scale])| {
             let x = sample_at(
                 response,
                 response.series(dof, Derivative::Displacement),
@@ -166,13 +167,11 @@ fn cursor_state_label(analysis: &Analysis, time_s: f64) -> String {
             )?;
             let v = sample_at(response, response.series(dof, Derivative::Velocity), time_s)?;
             Some(format!(
-                "{} = {} {}, {} = {} {}",
+                "{} = {}, {} = {}",
                 channel_name(dof, Derivative::Displacement),
-                format_value(x),
-                Derivative::Displacement.unit(dof),
+                with_unit(x_scale.apply(x), &x_scale.unit()),
                 channel_name(dof, Derivative::Velocity),
-                format_value(v),
-                Derivative::Velocity.unit(dof)
+                with_unit(v_scale.apply(v), &v_scale.unit()),
             ))
         })
         .collect();
@@ -181,4 +180,38 @@ fn cursor_state_label(analysis: &Analysis, time_s: f64) -> String {
         time_s,
         parts.join("; ")
     )
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::analysis::recompute::Analyzer;
+    use crate::app::plot::helpers::format_value;
+
+    #[test]
+    fn the_markers_caption_uses_the_axes_units() {
+        let analysis = Analyzer::new()
+            .analyze(&crate::Params::default())
+            .expect("the default car");
+        let scales = [
+            [Scale::pick("m", 0.005), Scale::pick("m/s", 0.05)],
+            [Scale::pick("rad", 0.005), Scale::pick("rad/s", 0.05)],
+            [Scale::pick("m", 0.005), Scale::pick("m/s", 0.05)],
+            [Scale::pick("m", 0.005), Scale::pick("m/s", 0.05)],
+        ];
+        let caption = cursor_state_label(&analysis, 1.0, &scales);
+        let response = &analysis.response;
+        let zc = sample_at(
+            response,
+            response.series(Dof::Bounce, Derivative::Displacement),
+            1.0,
+        )
+        .expect("sampled");
+        assert!(
+            caption.contains(&format!("zc = {} mm,", format_value(1e3 * zc))),
+            "{caption}"
+        );
+        assert!(caption.contains(" mrad,") && caption.contains(" mrad/s"), "{caption}");
+        assert!(!caption.contains(" m,") && !caption.contains(" rad,"), "{caption}");
+    }
 }

@@ -169,15 +169,21 @@ pub fn runs_csv(runs: &[Run<'_>], columns: impl Fn(&Analysis) -> Vec<Column>) ->
 
 /// A run's legend name as a column suffix: a swept value alone (`α = 0.3` → `0.3`,
 /// `k2 = k4 = 15000 N/m` → `15000`), other names in lower case with hyphens for spaces
-/// (`viscous equivalent` → `viscous-equivalent`); never a comma.
+/// (`viscous equivalent` → `viscous-equivalent`, `pinned = α 0.5` → `pinned`); never a comma.
 pub fn run_tag(name: &str) -> String {
-    let tag = match name.rsplit_once(" = ") {
-        Some((_, value)) => value.split_whitespace().next().unwrap_or(value).to_owned(),
-        None => name
-            .to_lowercase()
+    let hyphenated = |text: &str| {
+        text.to_lowercase()
             .split_whitespace()
             .collect::<Vec<_>>()
-            .join("-"),
+            .join("-")
+    };
+    let swept = name.rsplit_once(" = ").and_then(|(_, value)| {
+        let number = value.split_whitespace().next()?;
+        number.parse::<f64>().is_ok().then(|| number.to_owned())
+    });
+    let tag = match swept {
+        Some(number) => number,
+        None => hyphenated(name.split(" = ").next().unwrap_or(name)),
     };
     tag.replace(',', ";")
 }
@@ -191,6 +197,7 @@ mod tests {
         assert_eq!(run_tag("α = 0.3"), "0.3");
         assert_eq!(run_tag("k2 = k4 = 15000 N/m"), "15000");
         assert_eq!(run_tag("pinned"), "pinned");
+        assert_eq!(run_tag("pinned = α 0.5"), "pinned");
         assert_eq!(run_tag("viscous equivalent"), "viscous-equivalent");
         let analysis = crate::analysis::recompute::Analyzer::new()
             .analyze(&crate::Params {
