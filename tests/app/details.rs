@@ -111,3 +111,27 @@ fn a_second_status_line_moves_nothing_above_it() {
         .is_some());
     assert_eq!(car(&harness), before);
 }
+
+#[test]
+fn on_a_phone_the_status_summary_keeps_one_row_and_holds_its_whole_text() {
+    let mut harness = Harness::builder()
+        .with_size(egui::vec2(390.0, 844.0))
+        .with_max_steps(40)
+        .build_ui_state(
+            |ui, app: &mut FracrideApp| app.ui(ui),
+            FracrideApp::default(),
+        );
+    harness.run();
+    let summary = harness
+        .query_all(by().predicate(|node| {
+            node.value()
+                .is_some_and(|value| value.starts_with("recompute "))
+        }))
+        .next()
+        .expect("the status summary");
+    let text = summary.value().unwrap_or_default();
+    // Cut with "…" on the screen, whole on hover and for a screen reader.
+    assert!(text.contains("4001 samples · road: sinusoid"), "{text}");
+    assert!(summary.rect().height() <= 24.0, "{:?}", summary.rect());
+    assert!(summary.rect().right() <= 390.0, "{:?}", summary.rect());
+}
