@@ -648,6 +648,7 @@ fn paths_resolve_to_the_defining_file() {
     // `crate::model::params::Params` names a folder module's `mod.rs`.
     assert!(comfort.contains(&module("model::params")));
     assert!(library.files.contains_key(&module("model::params")));
-    // A path in code from a submodule's name (`drawer::narrow(…)` in the app's `mod.rs`).
-    assert!(graph[&module("app")].contains(&module("app::drawer")));
+    // A path in code from a submodule's name (`panels::drawer::narrow(…)` in the app's
+    // `mod.rs`).
+    assert!(graph[&module("app")].contains(&module("app::panels::drawer")));
 }

@@ -62,14 +62,16 @@ pub(super) fn designs_file(space: &DesignSpace, grids: &mut GridStore) -> String
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::app::views::MapView;
-    use crate::Params;
+    use crate::analysis::explore::{Axis, Metric};
+    use crate::{ParamId, Params};
 
     #[test]
     fn the_map_export_is_the_batch_file_the_cli_writes() {
-        let map = MapView::default()
-            .spec(&Params::default(), None)
-            .expect("the default map");
+        // The map view's default map, built here so that this file does not import the view.
+        let x = Axis::new(vec![ParamId::SpeedKmh], 20.0, 150.0, 128, false).expect("speed");
+        let y = Axis::new(vec![ParamId::Wavelength], 0.5, 20.0, 128, true).expect("wavelength");
+        let base = Params::default().check_ranges().expect("the defaults");
+        let map = MapSpec::new(x, y, Metric::ZcAmplitude, base).expect("the default map");
         let mut grids = GridStore::default();
         grids.want(&GridJob::Map(map.clone()));
         loop {
