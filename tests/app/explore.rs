@@ -216,7 +216,7 @@ fn the_map_names_its_metric_in_words_and_its_lines_in_a_legend() {
         .next()
         .is_some());
     for text in [
-        "v/l = f_n: a mode's resonance ridge",
+        "v/l = f_n: the modes' resonance ridges (f_n = ",
         "l = (a+b)/n: rear input in phase, no pitch",
         "l = (a+b)/(n+½): rear input in antiphase, no bounce",
         "current parameters",

@@ -54,9 +54,17 @@ fn speed_wavelength_lines_apply(x: &AxisSettings, y: &AxisSettings, metric: Metr
 pub(super) fn legend(view: &Overlays<'_>, current: Option<&Analysis>) -> Vec<LegendEntry> {
     let mut entries = Vec::new();
     if speed_wavelength_lines_apply(view.x, view.y, view.metric) {
-        if current.is_some() {
+        if let Some(analysis) = current {
+            let frequencies: Vec<String> = analysis
+                .modes
+                .iter()
+                .map(|mode| format!("{:.2}", mode.f_n_hz))
+                .collect();
             entries.push(LegendEntry::line(
-                "v/l = f_n: a mode's resonance ridge (its f_n on hover of the curve)",
+                format!(
+                    "v/l = f_n: the modes' resonance ridges (f_n = {} Hz)",
+                    frequencies.join(", ")
+                ),
                 RIDGE_COLOUR,
             ));
         }
