@@ -7,7 +7,7 @@ use egui_kittest::kittest::{NodeT as _, Queryable as _};
 use egui_kittest::Harness;
 use fracride::app::{drawn_plots, FracrideApp, View};
 
-/// The plots a view draws (besides the car view), in drawing order, and a text that only that
+/// The plots a view draws (besides the car view and its tables), in drawing order, and a text that only that
 /// view shows. A match without a catch-all: a new view must say what it draws.
 fn expected(view: View) -> (Vec<&'static str>, &'static str) {
     match view {
@@ -120,7 +120,7 @@ fn every_view_renders_its_plots_and_caption_without_an_error() {
         let drawn: Vec<String> = drawn_plots(&harness.ctx)
             .into_iter()
             .map(|plot| plot.name)
-            .filter(|name| name != "car view")
+            .filter(|name| name != "car view" && !name.starts_with(fracride::app::TABLE_PREFIX))
             .collect();
         assert_eq!(drawn, plots, "{view:?} draws these plots");
         // The views of the half car's runs show the car beside them (the modes and payload
@@ -169,7 +169,9 @@ fn every_plot_of_every_view_labels_three_ticks_on_both_axes() {
         show(&mut harness, view);
         let plots: Vec<_> = drawn_plots(&harness.ctx)
             .into_iter()
-            .filter(|plot| plot.name != "car view")
+            .filter(|plot| {
+                plot.name != "car view" && !plot.name.starts_with(fracride::app::TABLE_PREFIX)
+            })
             .collect();
         assert_eq!(
             plots.len(),

@@ -661,7 +661,11 @@ fn at_phone_width_the_plots_and_the_car_stay_on_screen() {
                 "{view:?}: no car view"
             );
         }
-        for plot in &plots {
+        // A table wider than the phone scrolls sideways.
+        let drawn = plots
+            .iter()
+            .filter(|plot| !plot.name.starts_with(fracride::app::TABLE_PREFIX));
+        for plot in drawn {
             assert!(
                 plot.rect.left() >= 0.0 && plot.rect.right() <= 390.0,
                 "{view:?} {}: {:?} is not within the 390 points of the screen",

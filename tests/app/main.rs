@@ -1,7 +1,8 @@
 //! The app's integration tests, headless (egui_kittest without a GPU), one test crate so that
 //! it compiles and links once: `kittest` drives the controls and views, `teaching` the shared
 //! cursor, presets and guided experiments, `links` the URL state, `equivalent` the viscous
-//! comparison, `explore` the map and the trade-off, `fit` the Fit panel, `fonts` the font
+//! comparison, `details` the sweep's fields, the pixel ratio and the status line's height,
+//! `explore` the map and the trade-off, `fit` the Fit panel, `fonts` the font
 //! subsets' coverage, `scrolling` the views' scrolling, `study_start` a study without what
 //! came before, `undamped` a car without damping in words, `worker` the recomputes off the UI
 //! thread, `every_view` each view's plots and captions, `link_fuzz` and `link_round_trip`
@@ -9,6 +10,7 @@
 
 #![cfg(feature = "app")]
 
+mod details;
 mod equivalent;
 mod every_view;
 mod explore;

@@ -67,15 +67,11 @@ mod tests {
 
     #[test]
     fn the_map_export_is_the_batch_file_the_cli_writes() {
-        // A small speed × wavelength map of the steady amplitude.
-        let axis = |key, from, to, log| Axis::new(vec![key], from, to, 12, log).expect("an axis");
-        let map = MapSpec::new(
-            axis(ParamId::SpeedKmh, 20.0, 150.0, false),
-            axis(ParamId::Wavelength, 0.5, 20.0, true),
-            Metric::ZcAmplitude,
-            Params::default().check_ranges().expect("the paper's car"),
-        )
-        .expect("the map");
+        // The map view's default map, built here so that this file does not import the view.
+        let x = Axis::new(vec![ParamId::SpeedKmh], 20.0, 150.0, 128, false).expect("speed");
+        let y = Axis::new(vec![ParamId::Wavelength], 0.5, 20.0, 128, true).expect("wavelength");
+        let base = Params::default().check_ranges().expect("the defaults");
+        let map = MapSpec::new(x, y, Metric::ZcAmplitude, base).expect("the default map");
         let mut grids = GridStore::default();
         grids.want(&GridJob::Map(map.clone()));
         loop {

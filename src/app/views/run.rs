@@ -154,7 +154,13 @@ pub fn exact_rms_cell(
 pub fn runs_csv(runs: &[Run<'_>], columns: impl Fn(&Analysis) -> Vec<Column>) -> String {
     let several = runs.len() > 1;
     let mut all: Vec<Column> = Vec::new();
-    for run in runs {
+    // The pinned run's columns first, as the status line lists the runs (the plots draw it
+    // last, on top).
+    let pinned_first = runs
+        .iter()
+        .filter(|run| run.ghost)
+        .chain(runs.iter().filter(|run| !run.ghost));
+    for run in pinned_first {
         let tag = run_tag(&run.name);
         all.extend(columns(run.analysis).into_iter().map(|column| {
             if several {
@@ -169,15 +175,21 @@ pub fn runs_csv(runs: &[Run<'_>], columns: impl Fn(&Analysis) -> Vec<Column>) ->
 
 /// A run's legend name as a column suffix: a swept value alone (`α = 0.3` → `0.3`,
 /// `k2 = k4 = 15000 N/m` → `15000`), other names in lower case with hyphens for spaces
-/// (`viscous equivalent` → `viscous-equivalent`); never a comma.
+/// (`viscous equivalent` → `viscous-equivalent`, `pinned = α 0.5` → `pinned`); never a comma.
 pub fn run_tag(name: &str) -> String {
-    let tag = match name.rsplit_once(" = ") {
-        Some((_, value)) => value.split_whitespace().next().unwrap_or(value).to_owned(),
-        None => name
-            .to_lowercase()
+    let hyphenated = |text: &str| {
+        text.to_lowercase()
             .split_whitespace()
             .collect::<Vec<_>>()
-            .join("-"),
+            .join("-")
+    };
+    let swept = name.rsplit_once(" = ").and_then(|(_, value)| {
+        let number = value.split_whitespace().next()?;
+        number.parse::<f64>().is_ok().then(|| number.to_owned())
+    });
+    let tag = match swept {
+        Some(number) => number,
+        None => hyphenated(name.split(" = ").next().unwrap_or(name)),
     };
     tag.replace(',', ";")
 }
@@ -191,6 +203,7 @@ mod tests {
         assert_eq!(run_tag("α = 0.3"), "0.3");
         assert_eq!(run_tag("k2 = k4 = 15000 N/m"), "15000");
         assert_eq!(run_tag("pinned"), "pinned");
+        assert_eq!(run_tag("pinned = α 0.5"), "pinned");
         assert_eq!(run_tag("viscous equivalent"), "viscous-equivalent");
         let analysis = crate::analysis::recompute::Analyzer::new()
             .analyze(&crate::Params {
@@ -198,13 +211,14 @@ mod tests {
                 ..crate::Params::default()
             })
             .unwrap();
-        let run = |name: &str| Run {
+        let run = |name: &str, ghost| Run {
             name: name.to_owned(),
             analysis: &analysis,
             color: Color32::GRAY,
-            ghost: false,
+            ghost,
         };
-        let csv = runs_csv(&[run("pinned"), run("α = 0.3")], |analysis| {
+        // In drawing order, the pinned run last; exported first.
+        let csv = runs_csv(&[run("α = 0.3", false), run("pinned", true)], |analysis| {
             vec![
                 crate::analysis::io::csv::time_column(&analysis.response.t_s),
                 Column::new("zc", "m", analysis.response.t_s.clone()),
@@ -212,7 +226,7 @@ mod tests {
             ]
         });
         let header = csv.lines().next().unwrap();
-        assert!(header.contains(",zc_m@pinned,"), "{header}");
-        assert!(header.contains(",zc_m@0.3,"), "{header}");
+        assert!(header.starts_with("t_s@pinned,zc_m@pinned,"), "{header}");
+        assert!(header.contains(",t_s@0.3,zc_m@0.3,"), "{header}");
     }
 }
