@@ -1,5 +1,5 @@
 //! The app's integration tests, headless (egui_kittest without a GPU), one test crate so that
-//! it compiles and links once: `kittest` drives the controls and views, `teaching` the shared
+//! it compiles and links once: `kittest` drives the controls and views, `typed_values` its fields, `teaching` the shared
 //! cursor, presets and guided experiments, `links` the URL state, `equivalent` the viscous
 //! comparison, `details` the sweep's fields, the pixel ratio and the status line's height,
 //! `explore` the map and the trade-off, `fit` the Fit panel, `fonts` the font
@@ -24,6 +24,7 @@ mod payload;
 mod scrolling;
 mod study_start;
 mod teaching;
+mod typed_values;
 mod undamped;
 mod worker;
 
