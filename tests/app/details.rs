@@ -45,6 +45,18 @@ fn the_sweeps_four_values_take_two_rows_of_two_even_in_km_per_h() {
     assert_eq!(tops[0], tops[1], "{tops:?}");
     assert_eq!(tops[2], tops[3], "{tops:?}");
     assert!(tops[2] > tops[0], "{tops:?}");
+    // Each field wide enough for its number beside the unit (a grid's cells had kept the
+    // width of the frame before and hidden the numbers).
+    harness.run();
+    for (i, shown) in ["40", "70", "100", "130"].into_iter().enumerate() {
+        let label = format!("Value {}", i + 1);
+        let field = harness
+            .query_all(by().label(&label).predicate(|node| node.value().is_some()))
+            .next()
+            .unwrap_or_else(|| panic!("no field {label}"));
+        assert_eq!(field.value().as_deref(), Some(shown));
+        assert!(field.rect().width() >= 90.0, "{label}: {:?}", field.rect());
+    }
 }
 
 #[test]

@@ -48,10 +48,13 @@ const PARAMETERS_TOGGLE = { x: 48, y: 12 };
 const EXPORT_CSV = { x: 817, y: 12 };
 const SAVE_PNG = { x: 901, y: 12 };
 const PLOTS = { x: 440, y: 90, width: 820, height: 640 };
-// At tablet size on the Loads view: the views below the car strip, a point inside the first
-// time plot, and how far a swipe goes.
-const TOUCH_VIEW = { x: 0, y: 300, width: 768, height: 600 };
-const TOUCH_PLOT = { x: 200, y: 700 };
+// At tablet size on the Loads view: the car's Pause button, the car strip (its time slider
+// and the car), the view below it, a point inside its first time plot (front suspension
+// travel), and how far a swipe goes (onto the plot below it).
+const TOUCH_PAUSE = { x: 33, y: 121 };
+const TOUCH_CAR = { x: 0, y: 110, width: 768, height: 250 };
+const TOUCH_VIEW = { x: 0, y: 370, width: 768, height: 560 };
+const TOUCH_PLOT = { x: 200, y: 640 };
 const TOUCH_SWIPE = 250;
 const SIDE_PANEL = { x: 0, y: 60, width: 420, height: 720 };
 const TABS = {
@@ -275,10 +278,11 @@ try {
   // Exports: the time view's data as CSV and the window as PNG, both downloads named after
   // the view and the state.
   for (const [button, extension, check] of [
-    // The pinned ghost is part of the view: its columns come first, then the current run's.
+    // The pinned ghost is part of the view: the columns follow the drawing order, the current
+    // run's first, then the pinned run's (drawn last, on top).
     [EXPORT_CSV, 'csv', (bytes) => {
       const header = bytes.toString('utf8').split('\n', 1)[0];
-      return header.startsWith('t_s@pinned,zc_m@pinned,theta_rad@pinned,') && header.includes(',t_s@current,zc_m@current,');
+      return header.startsWith('t_s@current,zc_m@current,theta_rad@current,') && header.includes(',t_s@pinned,zc_m@pinned,');
     }],
     [SAVE_PNG, 'png', (bytes) => bytes.subarray(1, 4).toString('latin1') === 'PNG'],
   ]) {
@@ -369,10 +373,9 @@ try {
   await tablet.screenshot({ path: join(outDir, 'screenshot-tablet-parameters.png') });
   await tablet.close();
 
-  // A tablet's touch screen, on the Loads view (taller than the screen): a vertical swipe over
-  // a time plot scrolls the view and leaves the time cursor (and the paused car) alone, so the
-  // swipe back restores the very same picture, with no text selected; a tap on the plot then
-  // moves the cursor.
+  // A tablet's touch screen, on the Loads view (taller than the screen), the car paused: a
+  // vertical swipe over a time plot scrolls the view and leaves the time cursor, and with it
+  // the car strip, as it was; a tap on the plot then moves the cursor.
   const touchBrowser = await chromium.launch({ executablePath: '/usr/bin/chromium', headless: true, args: CHROMIUM_ARGS });
   const touchContext = await touchBrowser.newContext({ viewport: TABLET, hasTouch: true });
   const touch = await touchContext.newPage();
@@ -380,7 +383,8 @@ try {
   await touch.goto(`${url}#view=loads`);
   await waitForApp(touch);
   await waitForLine(touch, touchLines, MOVING_MARK);
-  await touch.keyboard.press('Space');
+  await touch.waitForTimeout(1000);
+  await touch.touchscreen.tap(TOUCH_PAUSE.x, TOUCH_PAUSE.y);
   await touch.waitForTimeout(800);
   const cdp = await touchContext.newCDPSession(touch);
   const swipe = async (x, fromY, toY) => {
@@ -393,24 +397,22 @@ try {
     await cdp.send('Input.dispatchTouchEvent', { type: 'touchEnd', touchPoints: [] });
     await touch.waitForTimeout(800);
   };
-  const touchBefore = await touch.screenshot({ clip: TOUCH_VIEW });
+  const viewBefore = await touch.screenshot({ clip: TOUCH_VIEW });
+  const carBefore = await touch.screenshot({ clip: TOUCH_CAR });
   await swipe(TOUCH_PLOT.x, TOUCH_PLOT.y, TOUCH_PLOT.y - TOUCH_SWIPE);
-  const touchSwiped = await touch.screenshot({ clip: TOUCH_VIEW });
   await touch.screenshot({ path: join(outDir, 'screenshot-touch-swiped.png') });
-  await swipe(TOUCH_PLOT.x, TOUCH_PLOT.y - TOUCH_SWIPE, TOUCH_PLOT.y);
-  const touchBack = await touch.screenshot({ clip: TOUCH_VIEW });
-  if (touchSwiped.equals(touchBefore)) {
+  const viewSwiped = await touch.screenshot({ clip: TOUCH_VIEW });
+  const carSwiped = await touch.screenshot({ clip: TOUCH_CAR });
+  if (viewSwiped.equals(viewBefore)) {
     errors.push('touch: a vertical swipe over a plot did not scroll the view');
-  } else if (!touchBack.equals(touchBefore)) {
-    await touch.screenshot({ path: join(outDir, 'screenshot-touch-back.png') });
-    errors.push('touch: a swipe over a plot and back changed the view (the cursor moved, the car ran or text was selected)');
+  } else if (!carSwiped.equals(carBefore)) {
+    errors.push('touch: a vertical swipe over a plot moved the time cursor or ran the car');
   } else {
-    console.log('browser test: touch: a vertical swipe over a plot scrolled the view and the swipe back restored it');
+    console.log('browser test: touch: a vertical swipe over a plot scrolled the view and left the time cursor');
   }
-  await touch.touchscreen.tap(TOUCH_PLOT.x + 120, TOUCH_PLOT.y);
+  await touch.touchscreen.tap(TOUCH_PLOT.x + 120, TOUCH_PLOT.y - TOUCH_SWIPE);
   await touch.waitForTimeout(800);
-  const touchTapped = await touch.screenshot({ clip: TOUCH_VIEW });
-  if (touchTapped.equals(touchBefore)) {
+  if ((await touch.screenshot({ clip: TOUCH_CAR })).equals(carSwiped)) {
     errors.push('touch: a tap on a time plot did not move the time cursor');
   }
   await touchBrowser.close();

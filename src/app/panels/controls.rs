@@ -308,25 +308,27 @@ pub fn compare_ui(
     let spec = sweep.param.spec();
     let quantity = Quantity::of(spec);
     // Two values a row, each with its label: wrapped as one row, the fourth field (the third
-    // with a unit as long as km/h) was left alone on a line of its own.
-    egui::Grid::new("sweep values").show(ui, |ui| {
-        for (i, value) in sweep.values.iter_mut().take(sweep.count).enumerate() {
-            let label = ui.label(format!("Value {}", i + 1));
-            let field = number_field(ui, Id::unique(("sweep value", i)), *value, &quantity);
-            field.response.labelled_by(label.id).on_hover_text(format!(
-                "Value {} of {}: type it and press Enter (Esc cancels); valid range {}.",
-                i + 1,
-                slider_label(spec),
-                quantity.range_text()
-            ));
-            if let Some(text) = field.committed {
-                commit(&quantity, &text, refused, |typed| *value = typed);
+    // with a unit as long as km/h) was left alone on a line of its own. Rows, not a grid: a
+    // grid's cells keep the width of the frame before, which hid the numbers behind a unit.
+    let count = sweep.count;
+    for (row, pair) in sweep.values[..count].chunks_mut(2).enumerate() {
+        ui.horizontal(|ui| {
+            for (column, value) in pair.iter_mut().enumerate() {
+                let i = 2 * row + column;
+                let label = ui.label(format!("Value {}", i + 1));
+                let field = number_field(ui, Id::unique(("sweep value", i)), *value, &quantity);
+                field.response.labelled_by(label.id).on_hover_text(format!(
+                    "Value {} of {}: type it and press Enter (Esc cancels); valid range {}.",
+                    i + 1,
+                    slider_label(spec),
+                    quantity.range_text()
+                ));
+                if let Some(text) = field.committed {
+                    commit(&quantity, &text, refused, |typed| *value = typed);
+                }
             }
-            if i % 2 == 1 {
-                ui.end_row();
-            }
-        }
-    });
+        });
+    }
     if let Some(other) = sweep::partner(sweep.param) {
         ui.checkbox(
             &mut sweep.both_axles,
