@@ -278,11 +278,10 @@ try {
   // Exports: the time view's data as CSV and the window as PNG, both downloads named after
   // the view and the state.
   for (const [button, extension, check] of [
-    // The pinned ghost is part of the view: the columns follow the drawing order, the current
-    // run's first, then the pinned run's (drawn last, on top).
+    // The pinned ghost is part of the view: its columns come first, then the current run's.
     [EXPORT_CSV, 'csv', (bytes) => {
       const header = bytes.toString('utf8').split('\n', 1)[0];
-      return header.startsWith('t_s@current,zc_m@current,theta_rad@current,') && header.includes(',t_s@pinned,zc_m@pinned,');
+      return header.startsWith('t_s@pinned,zc_m@pinned,theta_rad@pinned,') && header.includes(',t_s@current,zc_m@current,');
     }],
     [SAVE_PNG, 'png', (bytes) => bytes.subarray(1, 4).toString('latin1') === 'PNG'],
   ]) {
