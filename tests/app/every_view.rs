@@ -92,9 +92,23 @@ fn texts(harness: &Harness<'static, FracrideApp>) -> Vec<String> {
         .collect()
 }
 
+/// The app in a window tall enough for every view's whole content, so that each plot is drawn
+/// without scrolling (`scrolling` checks that a laptop's window reaches them by scrolling).
+fn tall_app() -> Harness<'static, FracrideApp> {
+    let mut harness = Harness::builder()
+        .with_size(egui::vec2(1400.0, 3200.0))
+        .with_max_steps(40)
+        .build_ui_state(
+            |ui, app: &mut FracrideApp| app.ui(ui),
+            FracrideApp::default(),
+        );
+    harness.run();
+    harness
+}
+
 /// The app with a pinned run (the ghost) and the road input overlay.
 fn harness_with_ghost_and_road() -> Harness<'static, FracrideApp> {
-    let mut harness = crate::laptop_app(40);
+    let mut harness = tall_app();
     harness.get_by_label("Pin current run").click();
     harness.run();
     harness.get_by_label("Road input overlay").click();
@@ -164,7 +178,7 @@ fn distinct_labels(labels: &[String]) -> Vec<String> {
 
 #[test]
 fn every_plot_of_every_view_labels_three_ticks_on_both_axes() {
-    let mut harness = crate::laptop_app(40);
+    let mut harness = tall_app();
     for view in View::ALL {
         show(&mut harness, view);
         let plots: Vec<_> = drawn_plots(&harness.ctx)
