@@ -147,10 +147,17 @@ fn car_json(car: &CarElements) -> Value {
         .iter()
         .map(|(id, value)| (id.spec().key.to_owned(), json!(value)))
         .collect();
+    let std_errors: Map<String, Value> = car
+        .values
+        .iter()
+        .zip(&car.std_errors)
+        .map(|((id, _), se)| (id.spec().key.to_owned(), json!(se)))
+        .collect();
     json!({
         "position": car.position,
         "model": Model::Kelvin.key(),
         "values": values,
+        "std_errors": std_errors,
         "flags": car.flags(),
         "in_range": car.out_of_range().is_empty(),
         "notes": car.notes,

@@ -112,6 +112,53 @@ fn the_json_has_the_documented_keys_and_the_best_model() {
 }
 
 #[test]
+fn the_joint_fit_of_the_shipped_dampers_gives_the_cars_values_with_their_errors() {
+    let data = repository().join("assets/data");
+    let (front, rear) = (
+        data.join("fractional-damper.csv"),
+        data.join("fractional-damper-rear.csv"),
+    );
+    let (code, stdout, stderr) = cli(&[
+        "fit",
+        "--data",
+        front.to_str().unwrap(),
+        "--data",
+        rear.to_str().unwrap(),
+        "--as",
+        "suspensions",
+    ]);
+    assert_eq!(code, 0, "{stderr}");
+    let json: serde_json::Value = serde_json::from_str(&stdout).unwrap();
+    let car = &json["car"];
+    let keys = |object: &serde_json::Value| -> Vec<String> {
+        object.as_object().unwrap().keys().cloned().collect()
+    };
+    assert_eq!(keys(&car["values"]), ["alpha", "h2", "h4", "k2", "k4"]);
+    assert_eq!(keys(&car["std_errors"]), keys(&car["values"]));
+    // The recipes' truth (front k = 21000, h = 3500; rear k = 18000, h = 2800; α = 0.6)
+    // within 3 standard errors, and the joint order as sure as the precise rear record's.
+    for (key, truth) in [
+        ("k2", 21000.0),
+        ("h2", 3500.0),
+        ("k4", 18000.0),
+        ("h4", 2800.0),
+        ("alpha", 0.6),
+    ] {
+        let (value, se) = (
+            car["values"][key].as_f64().unwrap(),
+            car["std_errors"][key].as_f64().unwrap(),
+        );
+        assert!((value - truth).abs() < 3.0 * se, "{key} = {value} ± {se}");
+    }
+    let rear_alone = &json["sets"][1]["fits"][0];
+    assert_eq!(rear_alone["model"], "kelvin");
+    assert!(
+        car["std_errors"]["alpha"].as_f64().unwrap()
+            <= rear_alone["std_errors"]["alpha"].as_f64().unwrap()
+    );
+}
+
+#[test]
 fn fitted_suspensions_drive_the_car_through_their_flags() {
     let front = repository()
         .join("assets/data")

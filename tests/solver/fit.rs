@@ -5,6 +5,7 @@
 
 use fracride::analysis::fit::data::parse_measurement;
 use fracride::analysis::fit::examples::example_files;
+use fracride::analysis::fit::rig::LOOP_SAMPLES_KEPT;
 use fracride::analysis::fit::{
     best_by_aic, fit_kelvin_shared_order, fit_model, Model, StiffnessPoint,
 };
@@ -296,6 +297,44 @@ fn rig_records_give_the_parameters_of_the_elements_table() {
 }
 
 #[test]
+fn a_rig_tests_samples_and_loops_are_the_elements_steady_state() {
+    let params = (21000.0, 3500.0, 0.6);
+    let f_hz = [0.5, 3.0];
+    let measurement = parse_measurement("rig.csv", &rig_csv(params, &f_hz, 1.0, 1.0)).unwrap();
+    for (test, &f) in measurement.tests.iter().zip(&f_hz) {
+        let (omega, samples) = (TAU * f, &test.samples);
+        let k = kelvin(params.0, params.1, params.2, omega);
+        // The mean displacement x0 = 2 mm carries the static force k x0.
+        assert!((samples.x_mean_m - 0.002).abs() < 1e-12);
+        assert!(relative_error(samples.f_mean_n, params.0 * 0.002) < 1e-9);
+        // Kept: the used periods (6 of 8 at 100 samples each), under the drawing limit.
+        assert!(samples.t_s.len() <= LOOP_SAMPLES_KEPT && samples.t_s.len() > 300);
+        let span = samples.t_s.last().unwrap() - samples.t_s[0];
+        assert!(
+            (span * f - test.used_periods as f64).abs() < 0.02,
+            "{span} s"
+        );
+        // The element's force at the sample times is the recorded force.
+        let amplitude = 0.01 * k.norm();
+        for ((&t, &x), &force) in samples.t_s.iter().zip(&samples.x_m).zip(&samples.f_n) {
+            assert!((samples.force_at(k, omega, t) - force).abs() < 1e-9 * amplitude);
+            assert!((x - 0.002 - 0.01 * (omega * t).sin()).abs() < 1e-12);
+        }
+        // The loop encloses the energy dissipated per cycle, π X² K″ (shoelace formula).
+        let path = samples.loop_of(k, 4001);
+        let area: f64 = path
+            .windows(2)
+            .map(|pair| 0.5 * (pair[0][0] * pair[1][1] - pair[1][0] * pair[0][1]))
+            .sum();
+        let expected = std::f64::consts::PI * 0.01f64.powi(2) * k.im;
+        assert!(
+            relative_error(area.abs(), expected) < 1e-5,
+            "{area} against {expected}"
+        );
+    }
+}
+
+#[test]
 fn both_suspensions_share_one_fitted_order() {
     let front = Case {
         model: Model::Kelvin,
@@ -319,6 +358,54 @@ fn both_suspensions_share_one_fitted_order() {
     let joint = fit_kelvin_shared_order(&[&front_noisy, &rear_noisy]).unwrap();
     let alone = fit_model(&front_noisy, Model::Kelvin).unwrap();
     assert!(joint.order_std_error < alone.std_errors[2]);
+}
+
+#[test]
+fn a_joint_fit_weighs_each_set_by_its_own_noise() {
+    // A table of 1 % noise and one of 0.1 %: the joint order must be as sure as the precise
+    // set makes it, not as unsure as the noisy one (which an unweighted fit would pool).
+    let front = Case {
+        model: Model::Kelvin,
+        truth: &[21000.0, 3500.0, 0.6],
+        band_hz: (0.5, 20.0),
+        frequencies: 8,
+    };
+    let rear = Case {
+        truth: &[18000.0, 2800.0, 0.6],
+        ..front
+    };
+    let (mut within, mut estimates, mut errors, mut sharper) = (0, Vec::new(), Vec::new(), 0);
+    for seed in 0..SEEDS {
+        let noisy = front.table(NOISE, 1000 + seed);
+        let precise = rear.table(NOISE / 10.0, 2000 + seed);
+        let joint = fit_kelvin_shared_order(&[&noisy, &precise]).unwrap();
+        let alone = fit_model(&precise, Model::Kelvin).unwrap();
+        if (joint.order - 0.6).abs() < 2.0 * joint.order_std_error {
+            within += 1;
+        }
+        if joint.order_std_error <= alone.std_errors[2] {
+            sharper += 1;
+        }
+        estimates.push(joint.order);
+        errors.push(joint.order_std_error);
+    }
+    let count = SEEDS as f64;
+    let mean = estimates.iter().sum::<f64>() / count;
+    let spread = (estimates.iter().map(|a| (a - mean).powi(2)).sum::<f64>() / (count - 1.0)).sqrt();
+    let typical_error = (errors.iter().map(|e| e * e).sum::<f64>() / count).sqrt();
+    assert!(
+        within as f64 >= 0.9 * count,
+        "{within} of {SEEDS} within 2 standard errors"
+    );
+    assert!(
+        (1.0 / 1.5..1.5).contains(&(typical_error / spread)),
+        "standard error {typical_error} against the spread {spread}"
+    );
+    // Adding the noisy set sharpens the precise one's order in most seeds, never by much less.
+    assert!(
+        sharper as f64 >= 0.5 * count,
+        "sharper in {sharper} of {SEEDS}"
+    );
 }
 
 #[test]

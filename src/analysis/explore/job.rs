@@ -3,12 +3,15 @@
 //! load sweep, single masses' step responses, the 3-DOF benchmark, fractional elements' loops
 //! or the element models fitted to a measurement.
 
+use super::fit_values::{
+    fit_values, shared_order_values, shared_order_values_per_point, FIT_VALUES,
+};
 use super::{evaluate_metrics, Axis, DesignSpace, MapSpec, Metric, PixelError};
 use crate::analysis::crosscheck::benchmark;
 use crate::analysis::damping::hysteresis::{hysteresis_loop, HysteresisLoop, LOOP_SAMPLES};
 use crate::analysis::damping::load::{load_sweep, LoadModel, LoadPoint};
 use crate::analysis::damping::sdof::Sdof;
-use crate::analysis::fit::{fit_model, Model, ModelFit, StiffnessPoint};
+use crate::analysis::fit::{fit_kelvin_shared_order, fit_model, Model, StiffnessPoint};
 use crate::analysis::frequency::modes::{root_locus, Mode};
 use crate::model::half_car::Dof;
 use crate::model::params::InRangeParams;
@@ -79,48 +82,15 @@ pub enum GridJob {
         /// The measured points.
         points: Vec<StiffnessPoint>,
     },
-}
-
-/// The most parameters of a fitted model (the Zener element's four).
-const FIT_PARAMS: usize = 4;
-
-/// Values per point of a fit job: [`FIT_PARAMS`] parameters and as many standard errors
-/// (`None` past the model's own), then the relative RMS residual, AICc and BIC.
-pub const FIT_VALUES: usize = 2 * FIT_PARAMS + 3;
-
-/// A model fit's values (see [`FIT_VALUES`]).
-fn fit_values(fit: &ModelFit) -> Vec<Option<f64>> {
-    let padded = |values: &[f64]| {
-        (0..FIT_PARAMS)
-            .map(|i| values.get(i).copied())
-            .collect::<Vec<_>>()
-    };
-    let mut values = padded(&fit.params);
-    values.extend(padded(&fit.std_errors));
-    values.extend([
-        Some(fit.relative_rms_residual),
-        Some(fit.aic),
-        Some(fit.bic),
-    ]);
-    values
-}
-
-/// The fit of `model` from its point of a fit job, if its values are all there.
-pub fn model_fit_of(model: Model, values: &[Option<f64>]) -> Option<ModelFit> {
-    let count = model.param_names().len();
-    if values.len() != FIT_VALUES {
-        return None;
-    }
-    let take =
-        |from: usize| -> Option<Vec<f64>> { values[from..from + count].iter().copied().collect() };
-    Some(ModelFit {
-        model,
-        params: take(0)?,
-        std_errors: take(FIT_PARAMS)?,
-        relative_rms_residual: values[2 * FIT_PARAMS]?,
-        aic: values[2 * FIT_PARAMS + 1]?,
-        bic: values[2 * FIT_PARAMS + 2]?,
-    })
+    /// Fractional Kelvin elements fitted to several data sets with one order shared by all
+    /// (`fit::fit_kelvin_shared_order`, the car's one α for both suspensions): one point of
+    /// [`shared_order_values_per_point`] values (see [`shared_order_fit_of`]); one chunk.
+    ///
+    /// [`shared_order_fit_of`]: super::shared_order_fit_of
+    SharedOrder {
+        /// The data sets, front first.
+        sets: Vec<Vec<StiffnessPoint>>,
+    },
 }
 
 /// Values per point of the benchmark: the time (s), then the three coordinates by the
@@ -285,6 +255,7 @@ impl GridJob {
             Self::Benchmark { t_end_s, dt_s } => (t_end_s / dt_s).round() as usize + 1,
             Self::Loops { elements, .. } => elements.len(),
             Self::Fit { .. } => Model::ALL.len(),
+            Self::SharedOrder { .. } => 1,
         }
     }
 
@@ -300,6 +271,7 @@ impl GridJob {
             Self::Benchmark { .. } => BENCHMARK_VALUES,
             Self::Loops { .. } => LOOP_VALUES,
             Self::Fit { .. } => FIT_VALUES,
+            Self::SharedOrder { sets } => shared_order_values_per_point(sets.len()),
         }
     }
 
@@ -317,7 +289,8 @@ impl GridJob {
             | Self::Steps { .. }
             | Self::Benchmark { .. }
             | Self::Loops { .. }
-            | Self::Fit { .. } => return self.count().max(1),
+            | Self::Fit { .. }
+            | Self::SharedOrder { .. } => return self.count().max(1),
             Self::Map(map) => map.metric.is_random(),
             Self::Designs(space) => space.objectives.iter().any(|m| m.is_random()),
             Self::Point { metrics, .. } => metrics.iter().any(|m| m.is_random()),
@@ -444,6 +417,14 @@ impl GridJob {
                     chunk.push_partial(index, fitted.map_err(Into::into), per_point);
                 }
             }
+            Self::SharedOrder { sets } => {
+                if start == 0 && end > 0 {
+                    let sets: Vec<&[StiffnessPoint]> = sets.iter().map(Vec::as_slice).collect();
+                    let fitted =
+                        fit_kelvin_shared_order(&sets).map(|fit| shared_order_values(&fit));
+                    chunk.push_partial(0, fitted.map_err(Into::into), per_point);
+                }
+            }
         }
         chunk
     }
@@ -451,6 +432,7 @@ impl GridJob {
 
 #[cfg(test)]
 mod tests {
+    use super::super::fit_values::{model_fit_of, shared_order_fit_of, FIT_PARAMS};
     use super::*;
     use crate::analysis::fit::fit_models;
 
@@ -491,5 +473,39 @@ mod tests {
         let mut values = chunk.values[..FIT_VALUES].to_vec();
         values[0] = None;
         assert_eq!(model_fit_of(Model::Kelvin, &values), None);
+    }
+
+    #[test]
+    fn a_shared_order_job_gives_the_joint_fit_made_in_place() {
+        let front = kelvin_points();
+        // A stiffer rear element of the same order, its points scaled by 1.3.
+        let rear: Vec<StiffnessPoint> = front
+            .iter()
+            .map(|p| StiffnessPoint {
+                storage_n_per_m: 1.3 * p.storage_n_per_m,
+                loss_n_per_m: 1.3 * p.loss_n_per_m,
+                ..*p
+            })
+            .collect();
+        let job = GridJob::SharedOrder {
+            sets: vec![front.clone(), rear.clone()],
+        };
+        let chunk = job.evaluate(0, job.count());
+        assert!(chunk.gaps.is_empty(), "{:?}", chunk.gaps);
+        assert_eq!(chunk.values.len(), 4 * 2 + 5);
+        let in_place = fit_kelvin_shared_order(&[&front, &rear]).expect("fits");
+        assert_eq!(
+            shared_order_fit_of(2, &chunk.values),
+            Some(in_place.clone())
+        );
+        // The data's own order, and the rear element 1.3 times the front.
+        assert!((in_place.order - 0.6).abs() < 1e-8, "{}", in_place.order);
+        let ((k_front, _), (k_rear, _)) = (in_place.elements[0], in_place.elements[1]);
+        assert!((k_rear / k_front - 1.3).abs() < 1e-8);
+        // The wrong number of sets, or a value missing, gives no fit.
+        assert_eq!(shared_order_fit_of(3, &chunk.values), None);
+        let mut values = chunk.values.clone();
+        values[4 * 2] = None;
+        assert_eq!(shared_order_fit_of(2, &values), None);
     }
 }

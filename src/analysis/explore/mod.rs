@@ -9,6 +9,7 @@
 
 mod axis;
 pub mod batch_file;
+mod fit_values;
 mod job;
 mod map;
 mod metric;
@@ -16,9 +17,12 @@ mod pareto;
 
 pub use axis::{Axis, MAX_POINTS};
 pub use batch_file::{Manifest, Shard};
+pub use fit_values::{
+    model_fit_of, shared_order_fit_of, shared_order_values_per_point, FIT_VALUES,
+};
 pub use job::{
-    load_points, locus_roots, loop_of, model_fit_of, GridChunk, GridJob, BENCHMARK_VALUES,
-    FIT_VALUES, LOAD_VALUES, LOCUS_VALUES, LOOP_VALUES,
+    load_points, locus_roots, loop_of, GridChunk, GridJob, BENCHMARK_VALUES, LOAD_VALUES,
+    LOCUS_VALUES, LOOP_VALUES,
 };
 pub use map::{MapSpec, MAX_PIXELS};
 pub use metric::{Metric, MetricSpec};

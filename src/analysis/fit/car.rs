@@ -4,7 +4,9 @@
 //! The car has one order α for both suspensions and one β for both tires, so a fit to both
 //! suspensions (or both tires) from two data sets fits the order jointly.
 
-use super::{fit_kelvin_shared_order, fit_model, FitError, Model, ModelFit, StiffnessPoint};
+use super::{
+    fit_kelvin_shared_order, fit_model, FitError, Model, ModelFit, SharedOrderFit, StiffnessPoint,
+};
 use crate::model::params::ParamId;
 
 /// Where in the car a fitted element goes.
@@ -81,6 +83,8 @@ pub struct CarElements {
     pub position: CarPosition,
     /// `(parameter, value)`, each element's stiffness and damping, then the order.
     pub values: Vec<(ParamId, f64)>,
+    /// The standard error of each value, in the same order.
+    pub std_errors: Vec<f64>,
     /// What the reader must know: the joint order, and any value outside its valid range.
     pub notes: Vec<String>,
 }
@@ -138,14 +142,26 @@ pub fn fit_for_car(
     if sets.len() == 1 {
         return Ok(kelvin_in_car(position, &fit_model(sets[0], Model::Kelvin)?));
     }
-    let fit = fit_kelvin_shared_order(sets)?;
+    Ok(shared_in_car(position, &fit_kelvin_shared_order(sets)?))
+}
+
+/// The car's parameters for Kelvin elements fitted with one shared order at a two-element
+/// `position` (both suspensions or both tires; `fit.elements` front first), with the note
+/// that says the order was fitted jointly.
+pub fn shared_in_car(position: CarPosition, fit: &SharedOrderFit) -> CarElements {
     let symbol = position.order().spec().symbol;
     let note = format!(
         "the car has one order {symbol} for both elements: {symbol} = {} ± {} is fitted to both \
-         data sets jointly",
+         data sets jointly, each weighted by the inverse of its own noise",
         fit.order, fit.order_std_error
     );
-    Ok(car_elements(position, &fit.elements, fit.order, vec![note]))
+    car_elements(
+        position,
+        &fit.elements,
+        &fit.element_std_errors,
+        (fit.order, fit.order_std_error),
+        vec![note],
+    )
 }
 
 /// The car's parameters for one Kelvin element already fitted (`fit.model` is
@@ -154,28 +170,34 @@ pub fn kelvin_in_car(position: CarPosition, fit: &ModelFit) -> CarElements {
     car_elements(
         position,
         &[(fit.params[0], fit.params[1])],
-        fit.params[2],
+        &[(fit.std_errors[0], fit.std_errors[1])],
+        (fit.params[2], fit.std_errors[2]),
         Vec::new(),
     )
 }
 
-/// The elements `(k, h)` and the order as the car's parameters at `position`, with the notes
-/// and a note for each value outside its valid range.
+/// The elements `(k, h)` and the order, with their standard errors, as the car's parameters
+/// at `position`, with the notes and a note for each value outside its valid range.
 fn car_elements(
     position: CarPosition,
     pairs: &[(f64, f64)],
-    order: f64,
+    pair_errors: &[(f64, f64)],
+    (order, order_error): (f64, f64),
     notes: Vec<String>,
 ) -> CarElements {
-    let mut values = Vec::new();
-    for (&(k_id, h_id), &(k, h)) in position.elements().iter().zip(pairs) {
-        values.push((k_id, k));
-        values.push((h_id, h));
+    let (mut values, mut std_errors) = (Vec::new(), Vec::new());
+    for ((&(k_id, h_id), &(k, h)), &(se_k, se_h)) in
+        position.elements().iter().zip(pairs).zip(pair_errors)
+    {
+        values.extend([(k_id, k), (h_id, h)]);
+        std_errors.extend([se_k, se_h]);
     }
     values.push((position.order(), order));
+    std_errors.push(order_error);
     let mut car = CarElements {
         position,
         values,
+        std_errors,
         notes,
     };
     let problems = car.out_of_range();

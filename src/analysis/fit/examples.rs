@@ -60,7 +60,7 @@ pub struct Recipe {
 }
 
 /// The shipped examples; `assets/data/README.md` lists the same.
-pub const RECIPES: [Recipe; 3] = [
+pub const RECIPES: [Recipe; 4] = [
     Recipe {
         name: "fractional-damper.csv",
         model: Model::Kelvin,
@@ -93,6 +93,20 @@ pub const RECIPES: [Recipe; 3] = [
             periods: 6,
             samples_per_period: 50,
             amplitude_m: 0.005,
+        },
+    },
+    Recipe {
+        name: "fractional-damper-rear.csv",
+        model: Model::Kelvin,
+        params: &[18000.0, 2800.0, 0.6],
+        band_hz: (0.5, 10.0),
+        frequencies: 6,
+        noise: 0.01,
+        seed: 4,
+        format: Format::RigRecords {
+            periods: 5,
+            samples_per_period: 40,
+            amplitude_m: 0.01,
         },
     },
 ];

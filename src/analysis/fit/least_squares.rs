@@ -29,6 +29,10 @@ pub(super) struct Layout<'a> {
     pub model: Model,
     /// Indices into [`Model::param_names`] of the parameters every set shares.
     pub shared: Vec<usize>,
+    /// Each set's weight, the inverse of its relative noise (up to one common factor): a
+    /// table of 1 % noise and a rig record averaged to 0.1 % then count each by its own
+    /// precision. One set has weight 1.
+    pub weights: Vec<f64>,
 }
 
 impl Layout<'_> {
@@ -139,8 +143,9 @@ impl Problem<'_, '_> {
                 let model = self.layout.model;
                 let k = model.stiffness_and_gradient(&params, point.omega(), &mut gradient);
                 // Relative to the measured modulus: every frequency weighs alike, and a loss
-                // far below the storage (or the reverse) is not magnified by its own noise.
-                let weight = 1.0 / point.modulus();
+                // far below the storage (or the reverse) is not magnified by its own noise;
+                // times the set's weight.
+                let weight = self.layout.weights[set] / point.modulus();
                 let misfit = (k - point.complex()) * weight;
                 residuals[row] = misfit.re;
                 residuals[row + 1] = misfit.im;
@@ -250,14 +255,29 @@ pub(super) fn solve(layout: &Layout, starts: &[Vec<f64>]) -> Result<Solution, Fi
             std_errors[i] = se;
         }
     }
-    let (aic, bic) = information_criteria(sum_of_squares, m, n);
+    let (aic, bic) = information_criteria(sum_of_squares, layout, n);
     Ok(Solution {
         values,
         std_errors,
-        relative_rms_residual: (sum_of_squares / m as f64).sqrt(),
+        relative_rms_residual: (unweighted(layout, &problem)? / m as f64).sqrt(),
         aic,
         bic,
     })
+}
+
+/// The sum of squares of the relative residuals without the sets' weights.
+fn unweighted(layout: &Layout, problem: &Problem) -> Result<f64, FitError> {
+    let residuals = problem.residuals().ok_or(FitError::NoConvergence {
+        model: layout.model,
+    })?;
+    let mut sum = 0.0;
+    let mut row = 0;
+    for (set, weight) in layout.sets.iter().zip(&layout.weights) {
+        let rows = 2 * set.len();
+        sum += residuals.rows(row, rows).norm_squared() / (weight * weight);
+        row += rows;
+    }
+    Ok(sum)
 }
 
 fn is_log_unknown(layout: &Layout, i: usize) -> bool {
@@ -267,14 +287,24 @@ fn is_log_unknown(layout: &Layout, i: usize) -> bool {
 /// AIC and BIC of a least-squares fit with Gaussian errors of unknown variance: `m ln(S/m)`
 /// plus `2K` or `K ln m`, where K counts the fitted parameters and the variance.
 ///
+/// With several weighted sets, S is the weighted sum and the variance of set i is σ²/wᵢ²: the
+/// likelihood gains `−Σ mᵢ ln wᵢ²` and K one variance per set.
+///
 /// AIC is the small-sample corrected AICc, `+ 2K(K+1)/(m−K−1)` (Hurvich & Tsai 1989), because
 /// a table of 8 frequencies has 16 residuals for up to 4 parameters, where the plain AIC
 /// prefers the larger model too often.
-fn information_criteria(sum_of_squares: f64, m: usize, n: usize) -> (f64, f64) {
-    let (m_f, k) = (m as f64, (n + 1) as f64);
+fn information_criteria(sum_of_squares: f64, layout: &Layout, n: usize) -> (f64, f64) {
+    let m = layout.residual_count();
+    let (m_f, k) = (m as f64, (n + layout.sets.len()) as f64);
     // A noise-free fit can reach a sum of squares of zero; its logarithm is then bounded by
     // the rounding of the residuals instead of being −∞.
-    let fit_term = m_f * (sum_of_squares.max(m_f * 1e-32) / m_f).ln();
+    let weights_term: f64 = layout
+        .sets
+        .iter()
+        .zip(&layout.weights)
+        .map(|(set, weight)| 2.0 * set.len() as f64 * (weight * weight).ln())
+        .sum();
+    let fit_term = m_f * (sum_of_squares.max(m_f * 1e-32) / m_f).ln() - weights_term;
     let correction = if m_f - k - 1.0 > 0.0 {
         2.0 * k * (k + 1.0) / (m_f - k - 1.0)
     } else {

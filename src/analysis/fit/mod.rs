@@ -68,6 +68,7 @@ pub fn fit_model(points: &[StiffnessPoint], model: Model) -> Result<ModelFit, Fi
         sets: vec![points],
         model,
         shared: Vec::new(),
+        weights: vec![1.0],
     };
     let solution = solve(&layout, &starts(points, model))?;
     Ok(ModelFit {
@@ -146,26 +147,39 @@ pub struct SharedOrderFit {
     pub bic: f64,
 }
 
-/// Fits one fractional Kelvin element to each set, all with the same order α.
+/// The relative noise of a set of `points` from its own fit, `sqrt(S/(m − n))` of its `m`
+/// residuals and `n` parameters, at least 1e-12 (the rounding of noise-free data, which then
+/// weigh alike).
+fn noise_estimate(fit: &ModelFit, points: &[StiffnessPoint]) -> f64 {
+    let (m, n) = (2 * points.len(), fit.params.len());
+    let dof_corrected = fit.relative_rms_residual * (m as f64 / (m - n) as f64).sqrt();
+    dof_corrected.max(1e-12)
+}
+
+/// Fits one fractional Kelvin element to each set, all with the same order α: each set
+/// weighted by the inverse of its relative noise, estimated from its own fit.
 pub fn fit_kelvin_shared_order(sets: &[&[StiffnessPoint]]) -> Result<SharedOrderFit, FitError> {
-    for set in sets {
-        check_count(set, Model::Kelvin)?;
-    }
+    // Each set alone first: its own starting values, and its noise, which weights it.
+    let alone: Vec<ModelFit> = sets
+        .iter()
+        .map(|set| fit_model(set, Model::Kelvin))
+        .collect::<Result<_, _>>()?;
     let layout = Layout {
         sets: sets.to_vec(),
         model: Model::Kelvin,
         shared: vec![2],
+        weights: alone
+            .iter()
+            .zip(sets)
+            .map(|(fit, set)| 1.0 / noise_estimate(fit, set))
+            .collect(),
     };
-    // Each set's own computed start, at the mean of their orders.
-    let per_set: Vec<Vec<f64>> = sets
-        .iter()
-        .map(|set| Model::Kelvin.starting_values(set))
-        .collect();
-    let alpha = per_set.iter().map(|s| s[2]).sum::<f64>() / sets.len() as f64;
+    // The sets' own fits start it, at the mean of their orders.
+    let alpha = alone.iter().map(|fit| fit.params[2]).sum::<f64>() / sets.len() as f64;
     let mut start = vec![0.0; layout.unknowns()];
-    for (set, values) in per_set.iter().enumerate() {
-        start[layout.index(set, 0)] = values[0];
-        start[layout.index(set, 1)] = values[1];
+    for (set, fit) in alone.iter().enumerate() {
+        start[layout.index(set, 0)] = fit.params[0];
+        start[layout.index(set, 1)] = fit.params[1];
     }
     start[layout.index(0, 2)] = alpha;
     let solution = solve(&layout, &[start])?;

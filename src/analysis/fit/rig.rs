@@ -13,6 +13,8 @@ use std::f64::consts::TAU;
 const GOLDEN_STEPS: usize = 64;
 /// Gauss–Newton steps after it; each squares the relative error of ω.
 const GAUSS_NEWTON_STEPS: usize = 3;
+/// The most samples of a test's used periods kept for drawing its loop.
+pub const LOOP_SAMPLES_KEPT: usize = 1000;
 
 /// One harmonic test of a rig record, reduced.
 #[derive(Clone, Debug, PartialEq, serde::Serialize)]
@@ -29,6 +31,52 @@ pub struct RigTest {
     pub used_periods: usize,
     /// Amplitude of the displacement, m.
     pub displacement_amplitude_m: f64,
+    /// The used periods' samples and harmonic fit, for drawing the force–displacement loop.
+    #[serde(skip)]
+    pub samples: RigSamples,
+}
+
+/// The samples of a test's used periods (at most [`LOOP_SAMPLES_KEPT`], evenly thinned) and
+/// the harmonic that the reduction fitted to its displacement and force.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct RigSamples {
+    /// Sample times, s.
+    pub t_s: Vec<f64>,
+    /// Displacement samples, m.
+    pub x_m: Vec<f64>,
+    /// Force samples, N.
+    pub f_n: Vec<f64>,
+    /// The displacement's mean, m.
+    pub x_mean_m: f64,
+    /// The force's mean, N.
+    pub f_mean_n: f64,
+    /// The displacement's complex amplitude X, with `x ≈ x̄ + Re(X e^{iωt})`, m.
+    pub x_phasor_m: Complex64,
+}
+
+impl RigSamples {
+    /// One period of the steady loop of an element of complex stiffness `stiffness` under
+    /// this test's displacement: `(x̄ + Re(X e^{iθ}), F̄ + Re(K* X e^{iθ}))` at `count` phases
+    /// θ from 0 to 2π, ends included (the measured force's mean kept, as a preload).
+    pub fn loop_of(&self, stiffness: Complex64, count: usize) -> Vec<[f64; 2]> {
+        let force = stiffness * self.x_phasor_m;
+        (0..count)
+            .map(|i| {
+                let turn = Complex64::from_polar(1.0, TAU * i as f64 / (count.max(2) - 1) as f64);
+                [
+                    self.x_mean_m + (self.x_phasor_m * turn).re,
+                    self.f_mean_n + (force * turn).re,
+                ]
+            })
+            .collect()
+    }
+
+    /// The steady force of an element of complex stiffness `stiffness` under this test's
+    /// displacement at time `t_s` (s), the test's angular frequency `omega` (rad/s):
+    /// `F̄ + Re(K* X e^{iωt})`.
+    pub fn force_at(&self, stiffness: Complex64, omega: f64, t_s: f64) -> f64 {
+        self.f_mean_n + (stiffness * self.x_phasor_m * Complex64::from_polar(1.0, omega * t_s)).re
+    }
 }
 
 impl RigTest {
@@ -99,9 +147,11 @@ pub(super) fn reduce_test(
     let window: Vec<usize> = (0..t.len())
         .filter(|&i| t[i] >= start && t[i] <= end + 1e-9 * (end - start))
         .collect();
-    let displacement = phasor(&t, &x, &window, omega);
-    let force = phasor(&t, &f, &window, omega);
+    let (x_mean_m, displacement) = harmonic(&t, &x, &window, omega);
+    let (f_mean_n, force) = harmonic(&t, &f, &window, omega);
     let stiffness = force / displacement;
+    let stride = window.len().div_ceil(LOOP_SAMPLES_KEPT).max(1);
+    let kept: Vec<usize> = window.iter().copied().step_by(stride).collect();
     Ok(RigTest {
         name,
         point: StiffnessPoint {
@@ -113,6 +163,14 @@ pub(super) fn reduce_test(
         dropped_periods: dropped,
         used_periods: used,
         displacement_amplitude_m: displacement.norm(),
+        samples: RigSamples {
+            t_s: kept.iter().map(|&i| t[i]).collect(),
+            x_m: kept.iter().map(|&i| x[i]).collect(),
+            f_n: kept.iter().map(|&i| f[i]).collect(),
+            x_mean_m,
+            f_mean_n,
+            x_phasor_m: displacement,
+        },
     })
 }
 
@@ -233,11 +291,14 @@ fn projected_energy(t: &[f64], y: &[f64], window: &[usize], omega: f64) -> f64 {
         .map_or(0.0, |cholesky| rhs.dot(&cholesky.solve(&rhs)))
 }
 
-/// The complex amplitude Y with `y ≈ c + Re(Y e^{iωt})`, that is `a − i b`.
-fn phasor(t: &[f64], y: &[f64], window: &[usize], omega: f64) -> Complex64 {
+/// The mean c and the complex amplitude Y with `y ≈ c + Re(Y e^{iωt})`, that is `a − i b`.
+fn harmonic(t: &[f64], y: &[f64], window: &[usize], omega: f64) -> (f64, Complex64) {
     let (gram, rhs) = normal_equations(t, y, window, omega);
     let coefficients = gram
         .cholesky()
         .map_or(Vector3::zeros(), |cholesky| cholesky.solve(&rhs));
-    Complex64::new(coefficients[1], -coefficients[2])
+    (
+        coefficients[0],
+        Complex64::new(coefficients[1], -coefficients[2]),
+    )
 }

@@ -217,6 +217,7 @@ impl GridStore {
                     GridJob::Benchmark { .. } => "benchmark",
                     GridJob::Loops { .. } => "hysteresis loops",
                     GridJob::Fit { .. } => "fits",
+                    GridJob::SharedOrder { .. } => "shared-order fit",
                 };
                 log_line(&format!(
                     "fracride: {kind} of {} points complete in {:.0} ms over {} frames \
