@@ -8,7 +8,8 @@
 // takes screenshots in the dark theme and at tablet portrait size (768×1024), swipes over a plot
 // on a touch screen (the view scrolls, the time cursor stays), opens three of the
 // paper's studies by URL (#study=NAME) and saves a screenshot of each, opens the viscous-equivalent
-// comparison by link (#compare=viscous-equivalent&view=frf), opens the payload study
+// comparison by link (#compare=viscous-equivalent&view=frf), opens a rig record in the Fit
+// panel's file chooser and drops a bad file onto it (#view=fit), opens the payload study
 // (#view=payload) and logs when its load sweep is complete, then runs the #bench mode
 // and saves its JSON line, requiring its 128 × 128 random-road map to fill within 1.5 times its
 // computing time. It also prints the gzipped sizes of the two wasm files (the app and
@@ -57,6 +58,8 @@ const TOUCH_VIEW = { x: 0, y: 370, width: 768, height: 560 };
 const TOUCH_PLOT = { x: 200, y: 640 };
 const TOUCH_SWIPE = 250;
 const SIDE_PANEL = { x: 0, y: 60, width: 420, height: 720 };
+// On the Fit panel (#view=fit) at 1280×800: its Open CSV… button.
+const FIT_OPEN = { x: 763, y: 121 };
 const TABS = {
   time: { x: 461, y: 43 },
   phase: { x: 517, y: 43 },
@@ -494,6 +497,54 @@ try {
       await view.close();
     }
   }
+  // The Fit panel: a rig record opened in the file dialog (the browser's file chooser) is
+  // loaded and fitted, and a bad file dropped onto the page is refused with its line and
+  // column, the rig record staying loaded.
+  const fit = await context.newPage();
+  const fitLines = watch(fit, 'fit');
+  // Listened for before the page opens: Playwright intercepts the file chooser only once it
+  // has a listener, and a listener added just before the click came too late for it here.
+  const chooserOpened = fit.waitForEvent('filechooser', { timeout: 90_000 }).catch(() => null);
+  await fit.goto(`${url}#view=fit`);
+  await waitForApp(fit);
+  if (!(await waitForLine(fit, fitLines, 'fits of 3 points complete', 60_000))) {
+    errors.push('the Fit panel did not fit its example');
+  }
+  fitLines.length = 0;
+  await fit.mouse.click(FIT_OPEN.x, FIT_OPEN.y);
+  const chooser = await chooserOpened;
+  if (chooser) {
+    await chooser.setFiles(join(ROOT, 'assets', 'data', 'viscous-damper.csv'));
+  } else {
+    errors.push('Open CSV… in the Fit panel opened no file chooser');
+  }
+  const opened = await waitForLine(fit, fitLines, 'fracride: fit data loaded: viscous-damper.csv, 8 points');
+  const refitted = await waitForLine(fit, fitLines, 'fits of 3 points complete', 60_000);
+  if (!opened || !refitted) {
+    errors.push(`the file opened in the Fit panel's dialog was not loaded and fitted (${opened}, ${refitted})`);
+  } else {
+    console.log(`browser test: ${opened}, fitted`);
+  }
+  await fit.waitForTimeout(500);
+  await fit.screenshot({ path: join(outDir, 'screenshot-fit-opened.png') });
+  await fit.evaluate(() => {
+    const transfer = new DataTransfer();
+    transfer.items.add(new File(['f_hz,storage_n_per_m,loss_n_per_m\n1,100,10\n2,NaN,20\n3,100,30\n'], 'bad.csv', { type: 'text/csv' }));
+    const canvas = document.querySelector('canvas');
+    for (const type of ['dragenter', 'dragover', 'drop']) {
+      canvas.dispatchEvent(new DragEvent(type, { dataTransfer: transfer, bubbles: true, cancelable: true }));
+    }
+  });
+  const refused = await waitForLine(fit, fitLines, 'fracride: fit data refused: bad.csv: line 3, column storage_n_per_m');
+  if (!refused) {
+    errors.push('a bad file dropped onto the Fit panel was not refused with its line and column');
+  } else {
+    console.log(`browser test: ${refused}`);
+  }
+  await fit.waitForTimeout(500);
+  await fit.screenshot({ path: join(outDir, 'screenshot-fit-refused.png') });
+  await fit.close();
+
   // The payload study, by link: its load sweep comes from the worker, logged when complete.
   const loaded = await context.newPage();
   const loadedLines = watch(loaded, 'payload');
