@@ -36,14 +36,7 @@ fn fit_panel() -> Harness<'static, FracrideApp> {
 
 /// The Fit panel in a window tall enough for both data sets' tables and plots.
 fn tall_fit_panel() -> Harness<'static, FracrideApp> {
-    let mut harness = Harness::builder()
-        .with_size(egui::vec2(1400.0, 6000.0))
-        .with_max_steps(40)
-        .build_ui_state(
-            |ui, app: &mut FracrideApp| app.ui(ui),
-            FracrideApp::default(),
-        );
-    harness.run();
+    let mut harness = crate::app_in_window(egui::vec2(1400.0, 6000.0), 40);
     harness.state_mut().set_view(View::Fit);
     harness.run();
     harness
@@ -224,4 +217,25 @@ fn a_file_dropped_for_the_rear_data_set_replaces_only_it() {
     assert!(harness
         .query_by_label_contains("Loaded: fractional-damper-rear.csv")
         .is_none());
+}
+
+#[test]
+fn a_viscous_dampers_fit_goes_into_the_car_at_order_one() {
+    let mut harness = tall_fit_panel();
+    choose(&mut harness, "example", 0, "viscous-damper.csv");
+    // Its Kelvin fit's α is a hair above 1, which the car refuses, with the value readable.
+    assert!(harness
+        .query_by_label_contains("the fitted α = 1.00041 is outside the car's valid range (0, 1]")
+        .is_some());
+    harness.get_by_label("Use the viscous fit").click();
+    harness.run();
+    let params = *harness.state().params();
+    // The recipe: k = 15000 N/m, c = 1500 N·s/m.
+    assert!(
+        (params.k2_n_per_m - 15000.0).abs() < 100.0,
+        "{}",
+        params.k2_n_per_m
+    );
+    assert!((params.h2 - 1500.0).abs() < 10.0, "{}", params.h2);
+    assert_eq!(params.alpha, 1.0);
 }

@@ -28,11 +28,14 @@ mod typed_values;
 mod undamped;
 mod worker;
 
-/// The app in a laptop-sized window, its first frames run, stepping at most `max_steps` per
-/// `run` (a sweep, a map or a design grid computes over several frames).
-fn laptop_app(max_steps: u64) -> egui_kittest::Harness<'static, fracride::app::FracrideApp> {
+/// The app in a window of `size` points, its first frames run, stepping at most `max_steps`
+/// per `run` (a sweep, a map or a design grid computes over several frames).
+fn app_in_window(
+    size: egui::Vec2,
+    max_steps: u64,
+) -> egui_kittest::Harness<'static, fracride::app::FracrideApp> {
     let mut harness = egui_kittest::Harness::builder()
-        .with_size(egui::vec2(1400.0, 900.0))
+        .with_size(size)
         .with_max_steps(max_steps)
         .build_ui_state(
             |ui, app: &mut fracride::app::FracrideApp| app.ui(ui),
@@ -40,4 +43,9 @@ fn laptop_app(max_steps: u64) -> egui_kittest::Harness<'static, fracride::app::F
         );
     harness.run();
     harness
+}
+
+/// The app in a laptop-sized window (1400 × 900), as [`app_in_window`].
+fn laptop_app(max_steps: u64) -> egui_kittest::Harness<'static, fracride::app::FracrideApp> {
+    app_in_window(egui::vec2(1400.0, 900.0), max_steps)
 }

@@ -109,8 +109,11 @@ impl CarElements {
                     ""
                 };
                 format!(
-                    "the fitted {} = {value} is outside the car's valid range {}{unit} for --{}{hint}",
-                    spec.symbol, spec.valid, spec.key
+                    "the fitted {} = {} is outside the car's valid range {}{unit} for --{}{hint}",
+                    spec.symbol,
+                    six_digits(*value),
+                    spec.valid,
+                    spec.key
                 )
             })
             .collect()
@@ -123,6 +126,26 @@ impl CarElements {
             .map(|(id, value)| format!("--{} {value}", id.spec().key))
             .collect::<Vec<_>>()
             .join(" ")
+    }
+}
+
+/// `value` to six significant digits, as a reader wants it in a sentence (the flags keep every
+/// digit).
+fn six_digits(value: f64) -> String {
+    if value == 0.0 || !value.is_finite() {
+        return value.to_string();
+    }
+    let magnitude = value.abs().log10().floor();
+    if (-3.0..7.0).contains(&magnitude) {
+        let decimals = (5.0 - magnitude).max(0.0) as usize;
+        let text = format!("{value:.decimals$}");
+        if text.contains('.') {
+            text.trim_end_matches('0').trim_end_matches('.').to_owned()
+        } else {
+            text
+        }
+    } else {
+        format!("{value:.5e}")
     }
 }
 
@@ -176,6 +199,19 @@ pub fn kelvin_in_car(position: CarPosition, fit: &ModelFit) -> CarElements {
     )
 }
 
+/// The car's parameters for a viscous element already fitted (`fit.model` is
+/// [`Model::Viscous`]) at a single-element `position`: its `k` and its `c` as the damping
+/// coefficient, with the order 1, at which the fractional element is the viscous one.
+pub fn viscous_in_car(position: CarPosition, fit: &ModelFit) -> CarElements {
+    car_elements(
+        position,
+        &[(fit.params[0], fit.params[1])],
+        &[(fit.std_errors[0], fit.std_errors[1])],
+        (1.0, 0.0),
+        Vec::new(),
+    )
+}
+
 /// The elements `(k, h)` and the order, with their standard errors, as the car's parameters
 /// at `position`, with the notes and a note for each value outside its valid range.
 fn car_elements(
@@ -223,4 +259,46 @@ pub enum CarFitError {
     /// The least squares failed.
     #[error(transparent)]
     Fit(#[from] FitError),
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn values_in_sentences_have_six_significant_digits() {
+        let cases = [
+            (1.0004149453971534, "1.00041"),
+            (21125.473289878595, "21125.5"),
+            (0.000121266, "1.21266e-4"),
+            (2.5e7, "2.50000e7"),
+            (1.0, "1"),
+            (-0.5, "-0.5"),
+        ];
+        for (value, shown) in cases {
+            assert_eq!(six_digits(value), shown);
+        }
+    }
+
+    #[test]
+    fn a_viscous_fit_goes_into_the_car_at_order_one() {
+        let fit = ModelFit {
+            model: Model::Viscous,
+            params: vec![15000.0, 1500.0],
+            std_errors: vec![8.0, 0.6],
+            relative_rms_residual: 0.001,
+            aic: -200.0,
+            bic: -199.0,
+        };
+        let car = viscous_in_car(CarPosition::RearSuspension, &fit);
+        assert_eq!(
+            car.values,
+            [
+                (ParamId::K4, 15000.0),
+                (ParamId::H4, 1500.0),
+                (ParamId::Alpha, 1.0)
+            ]
+        );
+        assert!(car.out_of_range().is_empty());
+    }
 }

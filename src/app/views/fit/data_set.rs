@@ -211,3 +211,50 @@ impl DataSet {
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A rig record of `periods` periods of 1 Hz at 40 samples per period, the force `force(t)`.
+    fn rig(periods: usize, force: impl Fn(f64) -> f64) -> String {
+        let mut text = String::from("t_s,x_m,f_n\n");
+        for i in 0..=periods * 40 {
+            let t = i as f64 / 40.0;
+            let x = 0.01 * (std::f64::consts::TAU * t).sin();
+            text.push_str(&format!("{t},{x},{}\n", force(t)));
+        }
+        text
+    }
+
+    #[test]
+    fn every_kind_of_bad_data_is_refused_with_its_place_and_changes_nothing() {
+        let table = "f_hz,storage_n_per_m,loss_n_per_m\n";
+        let spring = |t: f64| 1000.0 * (std::f64::consts::TAU * t).sin();
+        let cases = [
+            ("f_hz,storage_n_per_m\n1,2\n".to_owned(), "column loss_n_per_m"),
+            (format!("{table}1,100,10\n2,NaN,20\n3,100,30\n"), "line 3, column storage_n_per_m"),
+            (format!("{table}1,100,10\n2,100,soft\n3,100,30\n"), "line 3, column loss_n_per_m"),
+            (format!("{table}1,100,10\n2,100,20\n"), "column f_hz"),
+            (format!("{table}1,100,10\n-2,100,20\n3,100,30\n"), "line 3, column f_hz"),
+            (rig(4, spring).replacen("\n0.05,", "\n0.025,", 1), "line 4, column t_s"),
+            (rig(1, spring), "column t_s"),
+            (rig(4, |_| 50.0), "column f_n"),
+        ];
+        let mut set = DataSet::example("fractional-damper.csv");
+        let before = set.measurement().cloned();
+        assert!(before.is_some());
+        for (text, place) in cases {
+            set.load("bad.csv", &text);
+            let message = set.message.clone().unwrap_or_default();
+            assert!(message.starts_with("bad.csv: line ") || message.starts_with("bad.csv: column "), "{message}");
+            assert!(message.contains(place), "{place}: {message}");
+            assert!(message.ends_with("(nothing was loaded)"), "{message}");
+            assert_eq!(set.measurement(), before.as_ref());
+        }
+        // Bytes that are not UTF-8 are refused likewise.
+        set.take_file(("binary.csv".to_owned(), Ok(vec![0xff, 0xfe, 0x00])));
+        assert!(set.message.as_deref().unwrap_or_default().starts_with("binary.csv: cannot read it"));
+        assert_eq!(set.measurement(), before.as_ref());
+    }
+}

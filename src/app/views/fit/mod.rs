@@ -13,8 +13,10 @@ mod open;
 use super::central_view::{CentralView, Chosen, ViewContext, ViewInfo};
 use super::layout::scrolled_view;
 use crate::analysis::explore::{shared_order_fit_of, GridJob};
-use crate::analysis::fit::car::{kelvin_in_car, shared_in_car, CarElements, CarPosition};
-use crate::analysis::fit::SharedOrderFit;
+use crate::analysis::fit::car::{
+    kelvin_in_car, shared_in_car, viscous_in_car, CarElements, CarPosition,
+};
+use crate::analysis::fit::{Model, SharedOrderFit};
 use crate::app::compute::grid_store::GridStore;
 use crate::app::plot::helpers::{format_value, RUN_COLORS};
 use crate::model::params::ParamId;
@@ -209,32 +211,65 @@ fn car_elements(position: CarPosition, shown: &Shown) -> Result<CarElements, Str
     }
 }
 
-/// *Use in the car*, with what the car takes and why a value is refused.
+/// *Use in the car*, with what the car takes and why a value is refused; for one data set
+/// whose viscous fit AIC chooses, or whose Kelvin element the car refuses, also the viscous
+/// fit at order 1.
 fn car_ui(ui: &mut Ui, position: CarPosition, shown: &Shown) -> Option<Vec<(ParamId, f64)>> {
-    // The Kelvin fit the tables show, not a second fit.
-    let car = car_elements(position, shown);
+    // The fits the tables show, not a second fit.
+    let kelvin = car_elements(position, shown);
+    let mut chosen = offer(
+        ui,
+        "Use in the car",
+        "Puts the fitted fractional Kelvin element into the car; every view follows",
+        &kelvin,
+        "the car takes the fractional Kelvin element (the other fits are shown for comparison)",
+    );
+    let single = shown.sets.first().filter(|_| shown.joint.is_none());
+    let viscous = single.and_then(|fitted| {
+        let fit = fitted.fits.iter().find(|fit| fit.model == Model::Viscous)?;
+        let refused = kelvin.as_ref().map_or(true, |car| !car.out_of_range().is_empty());
+        (refused || fitted.best == Some(Model::Viscous)).then(|| viscous_in_car(position, fit))
+    });
+    if let Some(viscous) = viscous {
+        chosen = chosen.or(offer(
+            ui,
+            "Use the viscous fit",
+            "Puts the viscous fit into the car: its c as the damping coefficient at order 1",
+            &Ok(viscous),
+            "at order 1 the fractional element is the viscous one",
+        ));
+    }
+    chosen
+}
+
+/// A button that gives `car`'s values when clicked, enabled when they are all in range, with
+/// what it sets and `meaning`, or why it cannot.
+fn offer(
+    ui: &mut Ui,
+    label: &str,
+    hover: &str,
+    car: &Result<CarElements, String>,
+    meaning: &str,
+) -> Option<Vec<(ParamId, f64)>> {
     let mut chosen = None;
     ui.horizontal_wrapped(|ui| {
         let problems = car.as_ref().map(CarElements::out_of_range);
         let usable = matches!(&problems, Ok(problems) if problems.is_empty());
-        let button = ui
-            .add_enabled(usable, egui::Button::new("Use in the car"))
-            .on_hover_text("Puts the fitted fractional Kelvin element into the car; every view follows");
-        if button.clicked() {
+        if ui
+            .add_enabled(usable, egui::Button::new(label))
+            .on_hover_text(hover)
+            .clicked()
+        {
             chosen = car.as_ref().ok().map(|car| car.values.clone());
         }
-        let text = match (&car, &problems) {
+        let text = match (car, &problems) {
             (Ok(car), Ok(problems)) if problems.is_empty() => {
                 let values: Vec<String> = car
                     .values
                     .iter()
                     .map(|(id, value)| format!("{} = {}", id.spec().symbol, format_value(*value)))
                     .collect();
-                format!(
-                    "sets {}: the car takes the fractional Kelvin element (the other fits are \
-                     shown for comparison)",
-                    values.join(", ")
-                )
+                format!("sets {}: {meaning}", values.join(", "))
             }
             (_, Ok(problems)) => problems.join("; "),
             (Err(error), _) => error.clone(),
@@ -278,7 +313,7 @@ fn joint_ui(ui: &mut Ui, position: CarPosition, joint: &SharedOrderFit, sets: &[
             name: format!("{side}, joint fit"),
             color,
             stiffness: Box::new(move |omega| {
-                crate::analysis::fit::Model::Kelvin.stiffness(&[k, h, joint.order], omega)
+                Model::Kelvin.stiffness(&[k, h, joint.order], omega)
             }),
         })
         .collect();
