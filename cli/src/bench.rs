@@ -115,19 +115,17 @@ const FIT_TABLE_50: Recipe = Recipe {
 };
 
 /// A rig record of 10 010 rows: 10 harmonic tests, 0.5–20 Hz, of 10 periods of 100 samples.
+/// The same element, noise and seed as the table.
 const FIT_RIG_10000_ROWS: Recipe = Recipe {
     name: "bench-rig.csv",
-    model: Model::Kelvin,
-    params: &[21000.0, 3500.0, 0.6],
     band_hz: (0.5, 20.0),
     frequencies: 10,
-    noise: 0.01,
-    seed: 1,
     format: Format::RigRecords {
         periods: 10,
         samples_per_period: 100,
         amplitude_m: 0.005,
     },
+    ..FIT_TABLE_50
 };
 
 /// The wall time of reading `text` and fitting the three models to it, ms.

@@ -126,14 +126,7 @@ fn a_second_status_line_moves_nothing_above_it() {
 
 #[test]
 fn on_a_phone_the_status_summary_keeps_one_row_and_holds_its_whole_text() {
-    let mut harness = Harness::builder()
-        .with_size(egui::vec2(390.0, 844.0))
-        .with_max_steps(40)
-        .build_ui_state(
-            |ui, app: &mut FracrideApp| app.ui(ui),
-            FracrideApp::default(),
-        );
-    harness.run();
+    let harness = crate::app_in_window(egui::vec2(390.0, 844.0), 40);
     let summary = harness
         .query_all(by().predicate(|node| {
             node.value()

@@ -95,15 +95,7 @@ fn texts(harness: &Harness<'static, FracrideApp>) -> Vec<String> {
 /// The app in a window tall enough for every view's whole content, so that each plot is drawn
 /// without scrolling (`scrolling` checks that a laptop's window reaches them by scrolling).
 fn tall_app() -> Harness<'static, FracrideApp> {
-    let mut harness = Harness::builder()
-        .with_size(egui::vec2(1400.0, 3200.0))
-        .with_max_steps(40)
-        .build_ui_state(
-            |ui, app: &mut FracrideApp| app.ui(ui),
-            FracrideApp::default(),
-        );
-    harness.run();
-    harness
+    crate::app_in_window(egui::vec2(1400.0, 3200.0), 40)
 }
 
 /// The app with a pinned run (the ghost) and the road input overlay.

@@ -12,15 +12,7 @@ use fracride::{Derivative, Params};
 /// The app in a laptop-sized window. A sweep computes its four runs over a few frames, so the
 /// harness may step more often than its default of four.
 pub(crate) fn harness() -> Harness<'static, FracrideApp> {
-    let mut harness = Harness::builder()
-        .with_size(egui::vec2(1400.0, 900.0))
-        .with_max_steps(40)
-        .build_ui_state(
-            |ui, app: &mut FracrideApp| app.ui(ui),
-            FracrideApp::default(),
-        );
-    harness.run();
-    harness
+    crate::laptop_app(40)
 }
 
 fn bounce(app: &FracrideApp) -> Vec<f64> {
@@ -320,14 +312,7 @@ fn a_four_value_sweep_keeps_its_warnings_to_a_few_lines() {
 #[test]
 fn on_a_phone_the_parameter_drawer_spans_the_screen_and_its_sliders_fit() {
     let (width, height) = (390.0, 844.0);
-    let mut harness = Harness::builder()
-        .with_size(egui::vec2(width, height))
-        .with_max_steps(40)
-        .build_ui_state(
-            |ui, app: &mut FracrideApp| app.ui(ui),
-            FracrideApp::default(),
-        );
-    harness.run();
+    let mut harness = crate::app_in_window(egui::vec2(width, height), 40);
     assert!(harness
         .query_by_role_and_label(Role::Slider, "Suspension order α")
         .is_none());
@@ -462,14 +447,7 @@ fn a_run_pinned_while_sweeping_is_drawn_last_and_named_after_its_twin() {
 
 #[test]
 fn at_phone_width_the_plots_and_the_car_stay_on_screen() {
-    let mut harness = Harness::builder()
-        .with_size(egui::vec2(390.0, 844.0))
-        .with_max_steps(40)
-        .build_ui_state(
-            |ui, app: &mut FracrideApp| app.ui(ui),
-            FracrideApp::default(),
-        );
-    harness.run();
+    let mut harness = crate::app_in_window(egui::vec2(390.0, 844.0), 40);
     for view in [
         View::Time,
         View::Phase,

@@ -67,14 +67,7 @@ fn every_plot_and_every_table_row_of_every_view_can_be_scrolled_into_sight() {
     let mut seen_anywhere: Vec<String> = Vec::new();
     for (width, height) in SCREENS {
         let screen = egui::vec2(width, height);
-        let mut harness = egui_kittest::Harness::builder()
-            .with_size(screen)
-            .with_max_steps(40)
-            .build_ui_state(
-                |ui, app: &mut fracride::app::FracrideApp| app.ui(ui),
-                fracride::app::FracrideApp::default(),
-            );
-        harness.run();
+        let mut harness = crate::app_in_window(screen, 40);
         for view in fracride::app::View::ALL {
             harness.state_mut().set_view(view);
             // The root locus, the load sweep and the benchmark arrive over a few frames.
@@ -197,14 +190,7 @@ fn swipe(
 #[test]
 fn on_a_touch_screen_a_vertical_swipe_over_a_time_plot_scrolls_and_a_sideways_drag_moves_the_cursor(
 ) {
-    let mut harness = egui_kittest::Harness::builder()
-        .with_size(egui::vec2(768.0, 1024.0))
-        .with_max_steps(40)
-        .build_ui_state(
-            |ui, app: &mut fracride::app::FracrideApp| app.ui(ui),
-            fracride::app::FracrideApp::default(),
-        );
-    harness.run();
+    let mut harness = crate::app_in_window(egui::vec2(768.0, 1024.0), 40);
     // The Loads view is taller than a tablet's screen.
     harness.state_mut().set_view(fracride::app::View::Loads);
     harness.run();

@@ -188,14 +188,7 @@ fn keyboard_focus_reaches_the_teaching_controls_and_the_sliders() {
 
 #[test]
 fn a_tablet_in_portrait_opens_the_parameters_as_a_drawer() {
-    let mut harness = Harness::builder()
-        .with_size(egui::vec2(768.0, 1024.0))
-        .with_max_steps(40)
-        .build_ui_state(
-            |ui, app: &mut FracrideApp| app.ui(ui),
-            FracrideApp::default(),
-        );
-    harness.run();
+    let mut harness = crate::app_in_window(egui::vec2(768.0, 1024.0), 40);
     assert!(harness
         .query_by_role_and_label(Role::Slider, "Suspension order α")
         .is_none());

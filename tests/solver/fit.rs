@@ -336,20 +336,16 @@ fn a_rig_tests_samples_and_loops_are_the_elements_steady_state() {
 
 #[test]
 fn both_suspensions_share_one_fitted_order() {
-    let front = Case {
-        model: Model::Kelvin,
-        truth: &[21000.0, 3500.0, 0.6],
-        band_hz: (0.5, 20.0),
-        frequencies: 8,
-    };
+    // The Kelvin case of the recovery tests.
+    let front = &CASES[0];
     let rear = Case {
         truth: &[25000.0, 4200.0, 0.6],
-        ..front
+        ..*front
     };
     let (front_table, rear_table) = (front.table(0.0, 1), rear.table(0.0, 2));
     let fit = fit_kelvin_shared_order(&[&front_table, &rear_table]).unwrap();
     assert!(relative_error(fit.order, 0.6) < 1e-8);
-    for ((k, h), case) in fit.elements.iter().zip([&front, &rear]) {
+    for ((k, h), case) in fit.elements.iter().zip([front, &rear]) {
         assert!(relative_error(*k, case.truth[0]) < 1e-8);
         assert!(relative_error(*h, case.truth[1]) < 1e-8);
     }
@@ -364,15 +360,11 @@ fn both_suspensions_share_one_fitted_order() {
 fn a_joint_fit_weighs_each_set_by_its_own_noise() {
     // A table of 1 % noise and one of 0.1 %: the joint order must be as sure as the precise
     // set makes it, not as unsure as the noisy one (which an unweighted fit would pool).
-    let front = Case {
-        model: Model::Kelvin,
-        truth: &[21000.0, 3500.0, 0.6],
-        band_hz: (0.5, 20.0),
-        frequencies: 8,
-    };
+    // The Kelvin case of the recovery tests.
+    let front = &CASES[0];
     let rear = Case {
         truth: &[18000.0, 2800.0, 0.6],
-        ..front
+        ..*front
     };
     let (mut within, mut estimates, mut errors, mut sharper) = (0, Vec::new(), Vec::new(), 0);
     for seed in 0..SEEDS {

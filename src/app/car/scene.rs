@@ -411,6 +411,13 @@ impl Scene {
     }
 }
 
+/// The length of `from → to` and its unit vector; `None` below one point, too short to draw.
+fn direction(from: Pos2, to: Pos2) -> Option<(f32, Vec2)> {
+    let axis = to - from;
+    let length = axis.length();
+    (length >= 1.0).then(|| (length, axis / length))
+}
+
 /// A zigzag spring from `from` to `to`, `half_width` wide either side, with `coils` turns.
 pub fn spring(
     painter: &Painter,
@@ -420,12 +427,9 @@ pub fn spring(
     coils: usize,
     stroke: Stroke,
 ) {
-    let axis = to - from;
-    let length = axis.length();
-    if length < 1.0 {
+    let Some((length, along)) = direction(from, to) else {
         return;
-    }
-    let along = axis / length;
+    };
     let across = along.rot90();
     // Straight leads at both ends, the zigzag in between.
     let lead = 0.15 * length;
@@ -453,14 +457,11 @@ pub fn damper(
     viscous: bool,
     stroke: Stroke,
 ) {
-    let axis = to - from;
-    let length = axis.length();
-    if length < 1.0 {
+    let Some((length, along)) = direction(from, to) else {
         return;
-    }
-    let along = axis / length;
+    };
     let across = along.rot90() * half_width;
-    let middle = from + axis * 0.5;
+    let middle = from + along * (0.5 * length);
     if viscous {
         // Cylinder open towards `to`, with the piston rod coming from `to`.
         let bottom = from + along * (0.3 * length);

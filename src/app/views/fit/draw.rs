@@ -55,6 +55,17 @@ fn scrolled_table(ui: &mut Ui, name: &str, rows: impl FnOnce(&mut Ui)) {
         .show(ui, |ui| show_table(ui, name, egui::Grid::new(name).striped(true), rows));
 }
 
+/// The residual, AIC, BIC and parameter cells of a model fit's row, and the row's end.
+fn fit_cells(ui: &mut Ui, fit: &ModelFit) {
+    criteria(ui, fit.relative_rms_residual, fit.aic, fit.bic);
+    let params: Vec<String> = fit
+        .named_params()
+        .map(|(name, value, se)| with_error(name, value, se))
+        .collect();
+    ui.label(params.join("\n"));
+    ui.end_row();
+}
+
 /// The residual, AIC and BIC cells of a row.
 fn criteria(ui: &mut Ui, residual: f64, aic: f64, bic: f64) {
     ui.label(format!("{residual:.4}"));
@@ -75,13 +86,7 @@ pub fn model_table(ui: &mut Ui, name: &str, fitted: &Fitted) {
             } else {
                 ""
             });
-            criteria(ui, fit.relative_rms_residual, fit.aic, fit.bic);
-            let params: Vec<String> = fit
-                .named_params()
-                .map(|(name, value, se)| with_error(name, value, se))
-                .collect();
-            ui.label(params.join("\n"));
-            ui.end_row();
+            fit_cells(ui, fit);
         }
     });
 }
@@ -101,13 +106,7 @@ pub fn joint_table(
             let Some(fit) = fit else { continue };
             ui.label(side);
             ui.label("");
-            criteria(ui, fit.relative_rms_residual, fit.aic, fit.bic);
-            let params: Vec<String> = fit
-                .named_params()
-                .map(|(name, value, se)| with_error(name, value, se))
-                .collect();
-            ui.label(params.join("\n"));
-            ui.end_row();
+            fit_cells(ui, fit);
         }
         ui.label("joint");
         ui.label(format!("one {order}, into the car"));
