@@ -21,7 +21,27 @@ const LOOP_POINTS: usize = 181;
 
 /// `value ± error`, both with the precision they need.
 fn with_error(name: &str, value: f64, error: f64) -> String {
-    format!("{name} = {} ± {}", format_value(value), format_value(error))
+    format!("{name} = {}", value_with_error(value, error))
+}
+
+/// `value ± error` to the precision the error gives: the error to two significant digits and
+/// the value to the same decimal place (0.6019 ± 0.0065, 1.00041 ± 0.00023, 21125 ± 285), in
+/// powers of ten outside [0.001, 10⁶) (1.26e8 ± 9.5e7). An undetermined error (NaN) says so.
+fn value_with_error(value: f64, error: f64) -> String {
+    if !(error.is_finite() && error > 0.0 && value.is_finite()) {
+        let error = if error == 0.0 { "0".to_owned() } else { "undetermined".to_owned() };
+        return format!("{} ± {error}", format_value(value));
+    }
+    let error_exponent = error.log10().floor() as i32;
+    let magnitude = value.abs().max(error);
+    if (1e-3..1e6).contains(&magnitude) {
+        let decimals = (1 - error_exponent).max(0) as usize;
+        format!("{value:.decimals$} ± {error:.decimals$}")
+    } else {
+        let value_exponent = magnitude.log10().floor() as i32;
+        let digits = (value_exponent - error_exponent + 1).clamp(0, 6) as usize;
+        format!("{value:.digits$e} ± {error:.1e}")
+    }
 }
 
 /// The table's header row.
@@ -272,4 +292,26 @@ pub fn loop_plot(ui: &mut Ui, suffix: &str, tests: &[RigTest], shown: &mut usize
             }
         });
     record_plot(ui, name, &shown_plot, AxisKind::Decimal, AxisKind::Decimal);
+}
+
+#[cfg(test)]
+mod tests {
+    use super::value_with_error;
+
+    #[test]
+    fn a_value_is_given_to_the_precision_of_its_error() {
+        let cases = [
+            (0.6019272, 0.0064526, "0.6019 ± 0.0065"),
+            (1.0004149, 0.000233, "1.00041 ± 0.00023"),
+            (21125.47, 284.51, "21125 ± 285"),
+            (528.8693, 82.89, "529 ± 83"),
+            (3458.24, 10.28, "3458 ± 10"),
+            (1.264e8, 9.478e7, "1.26e8 ± 9.5e7"),
+            (1.193e-5, 8.964e-6, "1.19e-5 ± 9.0e-6"),
+            (0.5, f64::NAN, "0.5 ± undetermined"),
+        ];
+        for (value, error, shown) in cases {
+            assert_eq!(value_with_error(value, error), shown);
+        }
+    }
 }
