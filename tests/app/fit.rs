@@ -238,4 +238,7 @@ fn a_viscous_dampers_fit_goes_into_the_car_at_order_one() {
     );
     assert!((params.h2 - 1500.0).abs() < 10.0, "{}", params.h2);
     assert_eq!(params.alpha, 1.0);
+    assert!(harness
+        .query_by_label_contains("The viscous fit of viscous-damper.csv is in the car, at order 1")
+        .is_some());
 }

@@ -123,7 +123,7 @@ impl FitView {
     }
 
     /// Draws the panel; gives the car's parameters to set when *Use in the car* is clicked.
-    fn panel_ui(&mut self, ui: &mut Ui, grids: &mut GridStore) -> Option<Vec<(ParamId, f64)>> {
+    fn panel_ui(&mut self, ui: &mut Ui, grids: &mut GridStore) -> Option<(Vec<(ParamId, f64)>, Taken)> {
         self.take_files(ui);
         ui.horizontal_wrapped(|ui| {
             egui::ComboBox::from_label("Position")
@@ -211,10 +211,23 @@ fn car_elements(position: CarPosition, shown: &Shown) -> Result<CarElements, Str
     }
 }
 
+/// Which fit a button put into the car.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Taken {
+    /// The fractional Kelvin element (of one data set, or both with one order).
+    Kelvin,
+    /// The viscous fit, at order 1.
+    Viscous,
+}
+
 /// *Use in the car*, with what the car takes and why a value is refused; for one data set
 /// whose viscous fit AIC chooses, or whose Kelvin element the car refuses, also the viscous
 /// fit at order 1.
-fn car_ui(ui: &mut Ui, position: CarPosition, shown: &Shown) -> Option<Vec<(ParamId, f64)>> {
+fn car_ui(
+    ui: &mut Ui,
+    position: CarPosition,
+    shown: &Shown,
+) -> Option<(Vec<(ParamId, f64)>, Taken)> {
     // The fits the tables show, not a second fit.
     let kelvin = car_elements(position, shown);
     let mut chosen = offer(
@@ -223,7 +236,8 @@ fn car_ui(ui: &mut Ui, position: CarPosition, shown: &Shown) -> Option<Vec<(Para
         "Puts the fitted fractional Kelvin element into the car; every view follows",
         &kelvin,
         "the car takes the fractional Kelvin element (the other fits are shown for comparison)",
-    );
+    )
+    .map(|values| (values, Taken::Kelvin));
     let single = shown.sets.first().filter(|_| shown.joint.is_none());
     let viscous = single.and_then(|fitted| {
         let fit = fitted.fits.iter().find(|fit| fit.model == Model::Viscous)?;
@@ -237,7 +251,8 @@ fn car_ui(ui: &mut Ui, position: CarPosition, shown: &Shown) -> Option<Vec<(Para
             "Puts the viscous fit into the car: its c as the damping coefficient at order 1",
             &Ok(viscous),
             "at order 1 the fractional element is the viscous one",
-        ));
+        )
+        .map(|values| (values, Taken::Viscous)));
     }
     chosen
 }
@@ -333,7 +348,7 @@ impl CentralView for FitView {
 
     fn ui(&mut self, ui: &mut Ui, context: &mut ViewContext<'_, '_>) {
         scrolled_view(ui, Self::INFO.key, |ui| {
-            if let Some(values) = self.panel_ui(ui, context.grids) {
+            if let Some((values, taken)) = self.panel_ui(ui, context.grids) {
                 let mut params = *context.params;
                 for &(id, value) in &values {
                     params.set(id, value);
@@ -342,12 +357,16 @@ impl CentralView for FitView {
                     .iter()
                     .filter_map(DataSet::source)
                     .collect();
+                let sources = sources.join(" and ");
+                let message = match taken {
+                    Taken::Kelvin => format!("The Kelvin element fitted to {sources} is in the car"),
+                    Taken::Viscous => {
+                        format!("The viscous fit of {sources} is in the car, at order 1")
+                    }
+                };
                 context.chosen = Some(Chosen {
                     params,
-                    message: Some(format!(
-                        "The Kelvin element fitted to {} is in the car",
-                        sources.join(" and ")
-                    )),
+                    message: Some(message),
                 });
             }
         });
