@@ -160,14 +160,6 @@ fn every_view_renders_its_plots_and_caption_without_an_error() {
     }
 }
 
-/// The distinct non-empty texts among `labels`.
-fn distinct_labels(labels: &[String]) -> Vec<String> {
-    let mut distinct: Vec<String> = labels.iter().filter(|l| !l.is_empty()).cloned().collect();
-    distinct.sort();
-    distinct.dedup();
-    distinct
-}
-
 #[test]
 fn every_plot_of_every_view_labels_three_ticks_on_both_axes() {
     let mut harness = tall_app();
@@ -188,7 +180,7 @@ fn every_plot_of_every_view_labels_three_ticks_on_both_axes() {
         for plot in &plots {
             for (axis, ticks) in [("x", &plot.x_ticks), ("y", &plot.y_ticks)] {
                 assert!(
-                    distinct_labels(ticks).len() >= 3,
+                    crate::distinct_labels(ticks).len() >= 3,
                     "{view:?} {}: {axis} ticks {ticks:?}",
                     plot.name
                 );

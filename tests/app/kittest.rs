@@ -383,14 +383,6 @@ fn settle(harness: &mut Harness<'static, FracrideApp>) {
     }
 }
 
-/// The distinct non-empty texts among `labels`.
-fn distinct_labels(labels: &[String]) -> Vec<String> {
-    let mut distinct: Vec<String> = labels.iter().filter(|l| !l.is_empty()).cloned().collect();
-    distinct.sort();
-    distinct.dedup();
-    distinct
-}
-
 #[test]
 fn the_default_time_plots_label_three_ticks_in_millimetres_and_milliradians() {
     let harness = harness();
@@ -402,9 +394,9 @@ fn the_default_time_plots_label_three_ticks_in_millimetres_and_milliradians() {
                 .iter()
                 .find(|plot| plot.name == name)
                 .unwrap_or_else(|| panic!("no plot {name:?} among {plots:?}"));
-            let y = distinct_labels(&plot.y_ticks);
+            let y = crate::distinct_labels(&plot.y_ticks);
             assert!(y.len() >= 3, "{name}: y ticks {:?}", plot.y_ticks);
-            let x = distinct_labels(&plot.x_ticks);
+            let x = crate::distinct_labels(&plot.x_ticks);
             assert!(x.len() >= 3, "{name}: x ticks {:?}", plot.x_ticks);
         }
     }

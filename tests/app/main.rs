@@ -49,3 +49,11 @@ fn app_in_window(
 fn laptop_app(max_steps: u64) -> egui_kittest::Harness<'static, fracride::app::FracrideApp> {
     app_in_window(egui::vec2(1400.0, 900.0), max_steps)
 }
+
+/// The distinct non-empty texts among `labels`.
+fn distinct_labels(labels: &[String]) -> Vec<String> {
+    let mut distinct: Vec<String> = labels.iter().filter(|l| !l.is_empty()).cloned().collect();
+    distinct.sort();
+    distinct.dedup();
+    distinct
+}
